@@ -1,0 +1,28 @@
+import tseslint from 'typescript-eslint';
+
+// No user-supplied string may reach HTML parsing or code evaluation (issue 7): the figure is
+// built with createElement/textContent only.
+const noHtmlSinks = [
+  { selector: "AssignmentExpression[left.property.name='innerHTML']", message: 'Do not assign innerHTML: build nodes with createElement and textContent.' },
+  { selector: "AssignmentExpression[left.property.name='outerHTML']", message: 'Do not assign outerHTML.' },
+  { selector: "CallExpression[callee.property.name='insertAdjacentHTML']", message: 'Do not use insertAdjacentHTML.' },
+  { selector: "CallExpression[callee.property.name='createContextualFragment']", message: 'Do not parse HTML strings.' },
+  { selector: "CallExpression[callee.property.name='write'][callee.object.name='document']", message: 'Do not use document.write.' },
+  { selector: "CallExpression[callee.property.name='setAttribute'][arguments.0.value=/^on/i]", message: 'No inline event handlers: use addEventListener.' },
+  { selector: "CallExpression[callee.property.name='setAttribute'][arguments.0.value='style']", message: 'style attributes break under a strict CSP: use classes or el.style.setProperty.' },
+];
+
+export default tseslint.config(
+  { ignores: ['dist/', 'lib/', 'node_modules/', 'tests/screenshots/', 'coverage/'] },
+  ...tseslint.configs.recommended,
+  {
+    rules: {
+      'no-eval': 'error',
+      'no-implied-eval': 'error',
+      'no-new-func': 'error',
+      'no-script-url': 'error',
+      'no-restricted-syntax': ['error', ...noHtmlSinks],
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+    },
+  },
+);

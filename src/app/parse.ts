@@ -1,0 +1,235 @@
+import type { Extrapolation, Interpolation, Key, Tangents } from '../spline';
+import { formatNumber, parseNumber, quote, type Parsed } from './number';
+import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
+import { DEFAULT_STATE, keysOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
+
+export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
+export type { Parsed } from './number';
+
+/** Every parameter name, in the order serializeState writes them. */
+export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 't', 'step', 'views'] as const;
+export type Param = (typeof PARAMS)[number];
+
+export interface ParseError {
+  param: Param;
+  /** Starts with the parameter name: 'keys: key 1 ("2:"): the value after ":" is missing'. */
+  message: string;
+}
+
+const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
+const fail = <T>(message: string): Parsed<T> => ({ ok: false, message });
+
+function tooLong(text: string): string | null {
+  return text.length > MAX_INPUT_LENGTH
+    ? `the text is ${text.length} characters long (the limit is ${MAX_INPUT_LENGTH})`
+    : null;
+}
+
+/** Split a comma list, naming empty items by position; items come back trimmed. */
+function splitList(text: string, noun: string): Parsed<string[]> {
+  const long = tooLong(text);
+  if (long) return fail(long);
+  if (text.trim() === '') return fail(`no ${noun}s given`);
+  // Count commas before splitting so 10^5 items do not allocate 10^5 strings.
+  let commas = 0;
+  for (let i = text.indexOf(','); i !== -1 && commas < MAX_KEYS; i = text.indexOf(',', i + 1)) commas++;
+  if (commas >= MAX_KEYS) return fail(`more than ${MAX_KEYS} ${noun}s (the limit is ${MAX_KEYS})`);
+  const items = text.split(',').map((s) => s.trim());
+  const last = items.length - 1;
+  for (let i = 0; i <= last; i++) {
+    if (items[i] !== '') continue;
+    const hint = i === 0 ? 'a comma at the start?' : i === last ? 'a comma at the end?' : 'two commas in a row?';
+    return fail(`${noun} ${i} is empty (${hint})`);
+  }
+  return ok(items);
+}
+
+/** "0:0,2:2,5:-4" → keys <0,0>, <2,2>, <5,−4>, checked as the math checks them (times strictly increasing). */
+export function parseKeys(text: string): Parsed<Key[]> {
+  const items = splitList(text, 'key');
+  if (!items.ok) return items;
+  const keys: Key[] = [];
+  for (const [i, item] of items.value.entries()) {
+    const where = `key ${i} (${quote(item)})`;
+    const parts = item.split(':');
+    if (parts.length === 1) return fail(`${where}: expected time:value like 2:-4`);
+    if (parts.length > 2) return fail(`${where}: expected one ":" between time and value, like 2:-4`);
+    const [tText, pText] = parts as [string, string];
+    if (tText.trim() === '') return fail(`${where}: the time before ":" is missing`);
+    if (pText.trim() === '') return fail(`${where}: the value after ":" is missing`);
+    const t = parseNumber(tText);
+    if (!t.ok) return fail(`${where}: time ${t.message}`);
+    const p = parseNumber(pText);
+    if (!p.ok) return fail(`${where}: value ${p.message}`);
+    keys.push({ t: t.value, p: p.value });
+  }
+  const problem = keysProblem(keys);
+  return problem ? fail(problem) : ok(keys);
+}
+
+/** "1,3,2" → values of keys at uniform times. */
+export function parseValues(text: string): Parsed<number[]> {
+  const items = splitList(text, 'value');
+  if (!items.ok) return items;
+  const values: number[] = [];
+  for (const [i, item] of items.value.entries()) {
+    const p = parseNumber(item);
+    if (!p.ok) return fail(`value ${i}: ${p.message}`);
+    values.push(p.value);
+  }
+  return ok(values);
+}
+
+function parseLimitedNumber(text: string): Parsed<number> {
+  const long = tooLong(text);
+  return long ? fail(long) : parseNumber(text);
+}
+
+export function parseT0(text: string): Parsed<number> {
+  const t0 = parseLimitedNumber(text);
+  if (!t0.ok) return t0;
+  if (Math.abs(t0.value) > MAX_TIME) return fail(`${formatNumber(t0.value)} is beyond the time limit ±${formatNumber(MAX_TIME)}`);
+  return t0;
+}
+
+export function parseDt(text: string): Parsed<number> {
+  const dt = parseLimitedNumber(text);
+  if (!dt.ok) return dt;
+  if (!(dt.value > 0)) return fail(`${formatNumber(dt.value)} must be greater than 0 (the time from one key to the next)`);
+  return dt;
+}
+
+function oneOf<T extends string>(allowed: readonly T[]): (text: string) => Parsed<T> {
+  return (text) => {
+    const s = text.trim().toLowerCase();
+    if ((allowed as readonly string[]).includes(s)) return ok(s as T);
+    return fail(`${quote(text.trim())} is not one of ${allowed.join(', ')}`);
+  };
+}
+
+export const parseInterpolation = oneOf<Interpolation>(['linear', 'catmull-rom']);
+export const parseExtrapolation = oneOf<Extrapolation>(['clamp', 'extrapolate']);
+export const parseTangents = oneOf<Tangents>(['uniform', 'time-scaled']);
+
+export function parseStep(text: string): Parsed<Step> {
+  const n = parseLimitedNumber(text);
+  if (!n.ok) return fail(`${n.message}; expected 1, 2, 3 or 4`);
+  if (!Number.isInteger(n.value)) return fail(`${formatNumber(n.value)} is not a whole number (expected 1, 2, 3 or 4)`);
+  if (n.value < 1 || n.value > 4) return fail(`${formatNumber(n.value)} is out of range (expected 1, 2, 3 or 4)`);
+  return ok(n.value as Step);
+}
+
+/** t, checked against the keys: within 100 key spans of them and |t| ≤ 1e15. */
+export function parseT(text: string, keys: readonly Key[]): Parsed<number> {
+  const t = parseLimitedNumber(text);
+  if (!t.ok) return t;
+  const problem = tProblem(t.value, keys);
+  return problem ? fail(problem) : t;
+}
+
+/** "arm,derivative" → views in display order, duplicates and empty items dropped. */
+export function parseViews(text: string): Parsed<View[]> {
+  const long = tooLong(text);
+  if (long) return fail(long);
+  const names = text.split(',').map((s) => s.trim().toLowerCase()).filter((s) => s !== '');
+  const unknown = [...new Set(names.filter((s) => !(VIEWS as readonly string[]).includes(s)))];
+  if (unknown.length > 0) {
+    const list = unknown.slice(0, 5).map((s) => quote(s)).join(', ') + (unknown.length > 5 ? ', …' : '');
+    return fail(`unknown view${unknown.length > 1 ? 's' : ''} ${list} (known: ${VIEWS.join(', ')})`);
+  }
+  return ok(VIEWS.filter((v) => names.includes(v)));
+}
+
+/** Why a state is not one parseState could return, or null. */
+export function stateProblems(state: AppState): string[] {
+  const problems: string[] = [];
+  const k = state.keys;
+  const keyProblem = k.kind === 'explicit' ? keysProblem(k.keys) : uniformProblem(k.values.length, k.t0, k.dt);
+  if (keyProblem) problems.push(`keys: ${keyProblem}`);
+  if (k.kind === 'uniform' && !k.values.every(Number.isFinite)) problems.push('values: must be finite numbers');
+  if (!keyProblem) {
+    const tp = tProblem(state.t, keysOf(state));
+    if (tp) problems.push(`t: ${tp}`);
+  }
+  if (!parseInterpolation(state.interpolation).ok) problems.push('interpolation: unknown');
+  if (!parseExtrapolation(state.extrapolation).ok) problems.push('extrapolation: unknown');
+  if (!parseTangents(state.tangents).ok) problems.push('tangents: unknown');
+  if (![1, 2, 3, 4].includes(state.step)) problems.push('step: not 1..4');
+  const views = parseViews(state.views.join(','));
+  if (!views.ok || views.value.join() !== state.views.join()) problems.push('views: unknown or out of order');
+  return problems;
+}
+
+/**
+ * Read a whole state from named parameters: URLSearchParams.get or element.getAttribute both fit.
+ * A missing parameter takes its default silently; a malformed one takes its default and adds an error,
+ * and the other parameters are kept. Given both keys and values, keys wins.
+ */
+export function parseState(get: (name: string) => string | null): { state: AppState; errors: ParseError[] } {
+  const errors: ParseError[] = [];
+  const read = <T>(param: Param, parse: (text: string) => Parsed<T>): T | undefined => {
+    const text = get(param);
+    if (text === null || text === undefined) return undefined;
+    const r = parse(text);
+    if (r.ok) return r.value;
+    errors.push({ param, message: `${param}: ${r.message}` });
+    return undefined;
+  };
+
+  let keys: KeySource = DEFAULT_STATE.keys;
+  if (get('keys') !== null && get('keys') !== undefined) {
+    const explicit = read('keys', parseKeys);
+    if (explicit) keys = { kind: 'explicit', keys: explicit };
+    for (const param of ['values', 't0', 'dt'] as const) {
+      if (get(param) !== null && get(param) !== undefined) {
+        errors.push({ param, message: `${param}: ignored, because keys is given (keys wins)` });
+      }
+    }
+  } else {
+    const values = read('values', parseValues);
+    const t0 = read('t0', parseT0) ?? 0;
+    const dt = read('dt', parseDt) ?? 1;
+    if (values) {
+      const problem = uniformProblem(values.length, t0, dt);
+      if (problem) errors.push({ param: 'dt', message: `dt: ${problem}; using the default keys` });
+      else keys = { kind: 'uniform', values, t0, dt };
+    } else if (values === undefined && get('values') === null) {
+      for (const param of ['t0', 'dt'] as const) {
+        if (get(param) !== null && get(param) !== undefined) {
+          errors.push({ param, message: `${param}: ignored, because there are no values to space out` });
+        }
+      }
+    }
+  }
+
+  const base = { ...DEFAULT_STATE, keys };
+  const materialised = keysOf(base);
+  // The default t = 3 may not suit other keys; then t starts at the first key.
+  const defaultT = tProblem(DEFAULT_STATE.t, materialised) === null ? DEFAULT_STATE.t : materialised[0]!.t;
+  const state: AppState = {
+    keys,
+    interpolation: read('interpolation', parseInterpolation) ?? DEFAULT_STATE.interpolation,
+    extrapolation: read('extrapolation', parseExtrapolation) ?? DEFAULT_STATE.extrapolation,
+    tangents: read('tangents', parseTangents) ?? DEFAULT_STATE.tangents,
+    t: read('t', (text) => parseT(text, materialised)) ?? defaultT,
+    step: read('step', parseStep) ?? DEFAULT_STATE.step,
+    views: read('views', parseViews) ?? DEFAULT_STATE.views,
+  };
+  return { state, errors };
+}
+
+/** The state as a query string without "?": parseState(new URLSearchParams(serializeState(s)).get) gives s back. */
+export function serializeState(state: AppState): string {
+  const f = formatNumber;
+  const k = state.keys;
+  const parts: [Param, string][] =
+    k.kind === 'explicit'
+      ? [['keys', k.keys.map((key) => `${f(key.t)}:${f(key.p)}`).join(',')]]
+      : [['values', k.values.map(f).join(',')], ['t0', f(k.t0)], ['dt', f(k.dt)]];
+  parts.push(['interpolation', state.interpolation], ['extrapolation', state.extrapolation]);
+  if (state.tangents !== 'uniform') parts.push(['tangents', state.tangents]);
+  parts.push(['t', f(state.t)], ['step', String(state.step)]);
+  if (state.views.length > 0) parts.push(['views', state.views.join(',')]);
+  // ":" and "," are left readable: URLSearchParams reads them back unchanged.
+  return parts.map(([name, value]) => `${name}=${encodeURIComponent(value).replace(/%3A/g, ':').replace(/%2C/g, ',')}`).join('&');
+}

@@ -1,0 +1,48 @@
+import { DEFAULT_STATE, type AppState } from './state';
+
+export interface Preset {
+  readonly id: string;
+  readonly label: string;
+  readonly state: AppState;
+}
+
+const keys = (pairs: [number, number][]): AppState['keys'] => ({ kind: 'explicit', keys: pairs.map(([t, p]) => ({ t, p })) });
+
+/** Named starting points, in menu order; the first is the lecture's worked example and the default. */
+export const PRESETS: readonly Preset[] = [
+  { id: 'worked-example', label: 'Worked example: t = 3', state: DEFAULT_STATE },
+  {
+    id: 'catmull-rom-uniform',
+    label: 'Catmull-Rom, uniform times',
+    state: { ...DEFAULT_STATE, keys: { kind: 'uniform', values: [1, 3, 2, 4, 3], t0: 0, dt: 1 }, interpolation: 'catmull-rom', t: 1.5, step: 3 },
+  },
+  {
+    id: 'angle',
+    label: 'Angle over time',
+    // A rotation channel in degrees, the notes' first example; the arm view turns by p.
+    state: { ...DEFAULT_STATE, keys: keys([[0, 0], [1, 45], [2, 90], [3, 180], [4, 200]]), interpolation: 'catmull-rom', t: 2.5, views: ['arm'] },
+  },
+  {
+    id: 'clamp-vs-extrapolate',
+    label: 'Clamp vs extrapolate: t before the first key',
+    state: {
+      ...DEFAULT_STATE,
+      keys: keys([[1, 1], [2, 3], [3, 2], [4, 4]]),
+      interpolation: 'catmull-rom',
+      extrapolation: 'extrapolate',
+      t: 0,
+      step: 4,
+      views: ['slope'],
+    },
+  },
+  {
+    id: 'uneven-times',
+    label: 'Uneven key times',
+    // Lecture tangents on purpose: the derivative view shows dp/dt jumping at keys 1 and 2.
+    state: { ...DEFAULT_STATE, keys: keys([[0, 0], [1, 2], [4, 3], [5, 0]]), interpolation: 'catmull-rom', t: 2.5, views: ['derivative'] },
+  },
+];
+
+export function presetById(id: string): Preset | undefined {
+  return PRESETS.find((p) => p.id === id);
+}

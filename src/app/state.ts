@@ -1,0 +1,265 @@
+import { createSpline } from '../spline';
+import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Tangents, UniformKeys } from '../spline';
+import { parseNumber } from './number';
+import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
+
+export type Step = 1 | 2 | 3 | 4;
+
+/** Optional extra panels, in the order they are shown (and serialised). */
+export const VIEWS = ['derivative', 'continuity', 'slope', 'casteljau', 'arm'] as const;
+export type View = (typeof VIEWS)[number];
+
+/** Keys as the user gave them: explicit <t, p> pairs, or values at uniform times whose times are not stored. */
+export type KeySource =
+  | { readonly kind: 'explicit'; readonly keys: readonly Key[] }
+  | { readonly kind: 'uniform'; readonly values: readonly number[]; readonly t0: number; readonly dt: number };
+
+export interface AppState {
+  readonly keys: KeySource;
+  readonly interpolation: Interpolation;
+  readonly extrapolation: Extrapolation;
+  readonly tangents: Tangents;
+  readonly t: number;
+  /** Which of the four lookup steps is shown. */
+  readonly step: Step;
+  readonly views: readonly View[];
+}
+
+/** The lecture's worked example: linear through <0,0>, <2,2>, <5,−4>, value at t = 3 (which is 0). */
+export const DEFAULT_STATE: AppState = Object.freeze({
+  keys: Object.freeze({ kind: 'explicit', keys: Object.freeze([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }]) }),
+  interpolation: 'linear',
+  extrapolation: 'clamp',
+  tangents: 'uniform',
+  t: 3,
+  step: 1,
+  views: Object.freeze([]),
+} as AppState);
+
+/** The keys with their times, materialising uniform ones at t0 + i·dt. */
+export function keysOf(state: AppState): Key[] {
+  const k = state.keys;
+  if (k.kind === 'explicit') return k.keys.slice();
+  const times = uniformTimes(k.values.length, k.t0, k.dt);
+  return k.values.map((p, i) => ({ t: times[i]!, p }));
+}
+
+/** The arguments for createSpline(keys, options). */
+export function splineInput(state: AppState): { keys: Key[] | UniformKeys; options: Required<SplineOptions> } {
+  const k = state.keys;
+  return {
+    keys: k.kind === 'explicit' ? k.keys.slice() : { values: k.values.slice(), t0: k.t0, dt: k.dt },
+    options: { interpolation: state.interpolation, extrapolation: state.extrapolation, tangents: state.tangents },
+  };
+}
+
+export function splineOf(state: AppState): Spline {
+  const { keys, options } = splineInput(state);
+  return createSpline(keys, options);
+}
+
+/** Structural equality; numbers compare with ===, so 0 equals -0. */
+export function statesEqual(a: AppState, b: AppState): boolean {
+  const sameNumbers = (x: readonly number[], y: readonly number[]) => x.length === y.length && x.every((v, i) => v === y[i]);
+  const ka = a.keys;
+  const kb = b.keys;
+  let sameKeys: boolean;
+  if (ka.kind === 'explicit' && kb.kind === 'explicit') {
+    sameKeys = ka.keys.length === kb.keys.length && ka.keys.every((k, i) => k.t === kb.keys[i]!.t && k.p === kb.keys[i]!.p);
+  } else if (ka.kind === 'uniform' && kb.kind === 'uniform') {
+    sameKeys = ka.t0 === kb.t0 && ka.dt === kb.dt && sameNumbers(ka.values, kb.values);
+  } else {
+    sameKeys = false;
+  }
+  return (
+    sameKeys &&
+    a.interpolation === b.interpolation &&
+    a.extrapolation === b.extrapolation &&
+    a.tangents === b.tangents &&
+    a.t === b.t &&
+    a.step === b.step &&
+    a.views.length === b.views.length &&
+    a.views.every((v, i) => v === b.views[i])
+  );
+}
+
+/** Nearest multiple of grid, without float noise: snap(0.30000000000000004) is 0.3. */
+export function snap(x: number, grid = 0.1): number {
+  if (!Number.isFinite(x) || !(grid > 0) || !Number.isFinite(grid)) return x;
+  const n = Math.round(x / grid);
+  const inverse = 1 / grid;
+  // n / 10 is the double nearest to the true n/10; n * 0.1 is not always.
+  if (Number.isInteger(inverse)) return n / inverse + 0;
+  const exp = /e-(\d+)$/.exec(String(grid));
+  const decimals = exp ? Number(exp[1]) + (String(grid).split('e')[0]!.split('.')[1]?.length ?? 0) : (String(grid).split('.')[1]?.length ?? 0);
+  return Number((n * grid).toFixed(Math.min(decimals, 100))) + 0;
+}
+
+// ---- pure updates: each returns a new state and never mutates its argument ----
+
+/** t is clamped to the range the parser accepts, so the state stays valid. */
+export function setT(state: AppState, t: number): AppState {
+  if (!Number.isFinite(t)) return state;
+  return { ...state, t: clampT(t, keysOf(state)) };
+}
+
+export function setStep(state: AppState, step: number): AppState {
+  if (Number.isNaN(step)) return state;
+  return { ...state, step: Math.min(4, Math.max(1, Math.round(step))) as Step };
+}
+
+/** Steps stop at 4 and at 1 rather than wrapping. */
+export const nextStep = (state: AppState): AppState => setStep(state, state.step + 1);
+export const prevStep = (state: AppState): AppState => setStep(state, state.step - 1);
+
+export const setInterpolation = (state: AppState, interpolation: Interpolation): AppState => ({ ...state, interpolation });
+export const setExtrapolation = (state: AppState, extrapolation: Extrapolation): AppState => ({ ...state, extrapolation });
+export const setTangents = (state: AppState, tangents: Tangents): AppState => ({ ...state, tangents });
+
+export function setViews(state: AppState, views: readonly string[]): AppState {
+  return { ...state, views: VIEWS.filter((v) => views.includes(v)) };
+}
+
+export function toggleView(state: AppState, view: View): AppState {
+  const on = state.views.includes(view);
+  return setViews(state, on ? state.views.filter((v) => v !== view) : [...state.views, view]);
+}
+
+/** New keys, with t pulled back into its allowed range if the keys moved away from it. */
+export function withKeys(state: AppState, keys: KeySource): AppState {
+  const next = { ...state, keys };
+  return { ...next, t: clampT(state.t, keysOf(next)) };
+}
+
+/** Uniform keys given as explicit keys, so their times can be edited. */
+export function toExplicit(state: AppState): AppState {
+  return state.keys.kind === 'explicit' ? state : withKeys(state, { kind: 'explicit', keys: keysOf(state) });
+}
+
+/** A dragged key stays at least this far from its neighbours (or as close as it already is, if closer). */
+export const MIN_GAP = 0.01;
+
+/**
+ * Move key i to <t, p>. The time is clamped so key i stays strictly between its neighbours:
+ * at least MIN_GAP away from each (or no closer than it already is), and within ±MAX_TIME.
+ * Uniform keys have no stored times, so only the value changes.
+ * A bad index or a non-finite value leaves the state as it is.
+ */
+export function moveKey(state: AppState, index: number, t: number, p: number): AppState {
+  const k = state.keys;
+  if (!Number.isFinite(p)) return state;
+  if (k.kind === 'uniform') {
+    if (!(index >= 0 && index < k.values.length) || !Number.isInteger(index)) return state;
+    const values = k.values.slice();
+    values[index] = p + 0;
+    return withKeys(state, { ...k, values });
+  }
+  const keys = k.keys;
+  const key = keys[index];
+  if (!key || !Number.isInteger(index)) return state;
+  let time = key.t;
+  if (Number.isFinite(t)) {
+    const prev = keys[index - 1]?.t;
+    const next = keys[index + 1]?.t;
+    const lo = prev === undefined ? -MAX_TIME : prev + Math.min(MIN_GAP, key.t - prev);
+    const hi = next === undefined ? MAX_TIME : next - Math.min(MIN_GAP, next - key.t);
+    const clamped = Math.min(hi, Math.max(lo, t)) + 0;
+    // Near ±1e15 adding MIN_GAP can round back onto the neighbour; then the time stays put.
+    if ((prev === undefined || clamped > prev) && (next === undefined || clamped < next)) time = clamped;
+  }
+  const moved = keys.slice();
+  moved[index] = { t: time, p: p + 0 };
+  return withKeys(state, { kind: 'explicit', keys: moved });
+}
+
+/** 12 significant digits, so an inserted key reads 0.666666666667 in the URL, not 0.6666666666666666. */
+const tidy = (x: number): number => Number(x.toPrecision(12)) + 0;
+
+/**
+ * Add one key where the lecturer is looking: at the midpoint of the segment that contains t,
+ * with the value the spline has there (so a linear curve does not change shape).
+ * If t is before the first key or at/after the last one, the key goes one interval beyond that end.
+ * Uniform keys keep their spacing: the new value is appended at t0 + n·dt.
+ * Beyond MAX_KEYS, or if no distinct time fits, the state is returned unchanged.
+ */
+export function addKey(state: AppState): AppState {
+  const keys = keysOf(state);
+  if (keys.length >= MAX_KEYS) return state;
+  const spline = splineOf(state);
+  const k = state.keys;
+  if (k.kind === 'uniform') {
+    const values = [...k.values, tidy(spline.evaluate(k.t0 + k.values.length * k.dt))];
+    return checked(state, { ...k, values });
+  }
+  const n = keys.length;
+  const first = keys[0]!.t;
+  const last = keys[n - 1]!.t;
+  let at: number;
+  let where: number; // index the new key will have
+  if (n === 1) {
+    at = last + 1;
+    where = 1;
+  } else if (state.t < first) {
+    at = first - (keys[1]!.t - first);
+    where = 0;
+  } else if (state.t >= last) {
+    at = last + (last - keys[n - 2]!.t);
+    where = n;
+  } else {
+    let i = 0;
+    while (keys[i + 1]!.t <= state.t) i++;
+    const a = keys[i]!.t;
+    const b = keys[i + 1]!.t;
+    at = tidy(a + (b - a) / 2);
+    if (!(at > a && at < b)) at = a + (b - a) / 2;
+    where = i + 1;
+  }
+  const p = tidy(spline.evaluate(at));
+  const added = [...keys.slice(0, where), { t: at + 0, p }, ...keys.slice(where)];
+  return checked(state, { kind: 'explicit', keys: added });
+}
+
+function checked(state: AppState, keys: KeySource): AppState {
+  const next = withKeys(state, keys);
+  return keysProblem(keysOf(next)) === null ? next : state;
+}
+
+/**
+ * Remove key i. One key must remain (a one-key spline is a constant, which the math supports).
+ * For uniform keys, removing key 0 moves t0 on by dt so the other keys keep their times;
+ * removing a later key shifts the keys after it one dt earlier, since their times follow from the index.
+ */
+export function removeKey(state: AppState, index: number): AppState {
+  const k = state.keys;
+  const n = k.kind === 'explicit' ? k.keys.length : k.values.length;
+  if (n <= 1 || !Number.isInteger(index) || index < 0 || index >= n) return state;
+  if (k.kind === 'explicit') return withKeys(state, { kind: 'explicit', keys: k.keys.filter((_, i) => i !== index) });
+  const values = k.values.filter((_, i) => i !== index);
+  return checked(state, { ...k, values, t0: index === 0 ? k.t0 + k.dt : k.t0 });
+}
+
+/**
+ * Set one cell of the key table from text: field 't' (time) or 'p' (value) of key i.
+ * Unlike moveKey nothing is clamped: a time out of order is an error the table shows.
+ */
+export function editKey(state: AppState, index: number, field: 't' | 'p', text: string): { state: AppState; error: string | null } {
+  const keys = keysOf(state);
+  if (!keys[index]) return { state, error: `there is no key ${index}` };
+  const parsed = parseNumber(text);
+  if (!parsed.ok) return { state, error: `key ${index}: ${field === 't' ? 'time' : 'value'} ${parsed.message}` };
+  const k = state.keys;
+  if (field === 'p') {
+    if (k.kind === 'uniform') {
+      const values = k.values.slice();
+      values[index] = parsed.value;
+      return { state: withKeys(state, { ...k, values }), error: null };
+    }
+    keys[index] = { t: keys[index]!.t, p: parsed.value };
+    return { state: withKeys(state, { kind: 'explicit', keys }), error: null };
+  }
+  if (k.kind === 'uniform') return { state, error: `key ${index}: uniform key times follow from t0 and dt; change those instead` };
+  keys[index] = { t: parsed.value, p: keys[index]!.p };
+  const problem = keysProblem(keys);
+  if (problem) return { state, error: problem };
+  return { state: withKeys(state, { kind: 'explicit', keys }), error: null };
+}

@@ -1,0 +1,19 @@
+/**
+ * The few operations the control-point formulas need, so one kernel serves both the fast
+ * float path and the exact rational trace.
+ */
+export interface Arithmetic<T> {
+  add(a: T, b: T): T;
+  sub(a: T, b: T): T;
+  mul(a: T, b: T): T;
+  div(a: T, b: T): T;
+  int(n: number): T;
+}
+
+export const floats: Arithmetic<number> = {
+  add: (a, b) => a + b,
+  sub: (a, b) => a - b,
+  mul: (a, b) => a * b,
+  div: (a, b) => a / b,
+  int: (n) => n,
+};

@@ -1,0 +1,19 @@
+/**
+ * The one error type the math module throws. `key` is the index of the offending key when
+ * there is one, so a caller can point at the right row of a key table.
+ */
+export class SplineError extends Error {
+  readonly key: number | undefined;
+
+  constructor(message: string, key?: number) {
+    super(message);
+    this.name = 'SplineError';
+    this.key = key;
+  }
+}
+
+export function requireFinite(name: string, x: number): void {
+  if (!Number.isFinite(x)) {
+    throw new SplineError(`${name} must be a finite number, got ${String(x)}`);
+  }
+}

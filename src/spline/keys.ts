@@ -1,0 +1,78 @@
+import { SplineError } from './errors.ts';
+import type { Key, UniformKeys } from './types.ts';
+
+/**
+ * Validated keys in flat arrays: values always, times only when they are explicit
+ * (uniform times follow from the index, as the lecture stores them: t_i = t0 + i·dt).
+ */
+export interface KeyTable {
+  readonly count: number;
+  readonly values: Float64Array;
+  readonly times: Float64Array | null;
+  readonly t0: number;
+  readonly dt: number;
+}
+
+export function isUniformKeys(input: readonly Key[] | UniformKeys): input is UniformKeys {
+  return !Array.isArray(input);
+}
+
+function checkValue(i: number, p: unknown): number {
+  if (typeof p !== 'number' || !Number.isFinite(p)) {
+    throw new SplineError(`key ${i}: value ${String(p)} is not a finite number`, i);
+  }
+  return p;
+}
+
+function explicitTable(keys: readonly Key[]): KeyTable {
+  const count = keys.length;
+  const values = new Float64Array(count);
+  const times = new Float64Array(count);
+  for (let i = 0; i < count; i++) {
+    const key = keys[i];
+    if (key === null || typeof key !== 'object') {
+      throw new SplineError(`key ${i}: expected an object { t, p }, got ${String(key)}`, i);
+    }
+    const t = key.t;
+    if (typeof t !== 'number' || !Number.isFinite(t)) {
+      throw new SplineError(`key ${i}: time ${String(t)} is not a finite number`, i);
+    }
+    values[i] = checkValue(i, key.p);
+    times[i] = t;
+    if (i > 0 && !(t > (times[i - 1] as number))) {
+      throw new SplineError(`key ${i}: time ${t} is not after key ${i - 1} (time ${times[i - 1]})`, i);
+    }
+  }
+  return { count, values, times, t0: times[0] as number, dt: 0 };
+}
+
+function uniformTable(input: UniformKeys): KeyTable {
+  const { values: given, t0 = 0, dt = 1 } = input;
+  if (!Array.isArray(given)) throw new SplineError('values must be an array of numbers');
+  if (typeof t0 !== 'number' || !Number.isFinite(t0)) {
+    throw new SplineError(`t0 must be a finite number, got ${String(t0)}`);
+  }
+  if (typeof dt !== 'number' || !Number.isFinite(dt) || dt <= 0) {
+    throw new SplineError(`dt must be a positive finite number, got ${String(dt)}`);
+  }
+  const count = given.length;
+  const values = new Float64Array(count);
+  for (let i = 0; i < count; i++) values[i] = checkValue(i, given[i]);
+  if (count > 1 && !Number.isFinite(t0 + (count - 1) * dt)) {
+    throw new SplineError(`key ${count - 1}: time t0 + ${count - 1}·dt is not a finite number`, count - 1);
+  }
+  return { count, values, times: null, t0, dt };
+}
+
+export function keyTable(input: readonly Key[] | UniformKeys): KeyTable {
+  if (input === null || typeof input !== 'object') {
+    throw new SplineError('keys must be an array of { t, p } or { values, t0, dt }');
+  }
+  const table = isUniformKeys(input) ? uniformTable(input) : explicitTable(input);
+  if (table.count === 0) throw new SplineError('no keys: a spline needs at least one key');
+  return table;
+}
+
+export function timeOf(table: KeyTable, i: number): number {
+  return table.times ? (table.times[i] as number) : table.t0 + i * table.dt;
+}

@@ -1,0 +1,240 @@
+import { bernsteinWeights } from './bezier.ts';
+import { type ContinuityJoin, continuityReport } from './continuity.ts';
+import { SplineError, requireFinite } from './errors.ts';
+import { type ExactLookup, exactLookup } from './exact-lookup.ts';
+import { type KeyTable, keyTable, timeOf } from './keys.ts';
+import { resolveOptions } from './options.ts';
+import { findSegment, uniformPosition } from './segment-search.ts';
+import { powerCoefficients, segmentControls } from './segments.ts';
+import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
+
+export interface Spline {
+  readonly keys: readonly Key[];
+  readonly options: Readonly<Required<SplineOptions>>;
+  /** Set when the spline was built from values at uniform times. */
+  readonly uniform: { readonly t0: number; readonly dt: number } | null;
+  /** max(1, keys − 1): a one-key spline has one flat segment. */
+  readonly segmentCount: number;
+  /** Time of the first and of the last key. */
+  readonly start: number;
+  readonly end: number;
+  evaluate(t: number): number;
+  /** dp/dt. Without a side, the segment step 1 picks; with one, the one-sided limit. */
+  derivative(t: number, side?: Side): number;
+  secondDerivative(t: number, side?: Side): number;
+  lookup(t: number): Lookup;
+  /** The same trace in exact fractions, reading every input as the decimal it prints as. */
+  lookupExact(t: number): ExactLookup;
+  controls(segment: number): readonly number[];
+  sample(times: ArrayLike<number>, out?: Float64Array): Float64Array;
+  sampleRange(tStart: number, tEnd: number, count: number, out?: Float64Array): Float64Array;
+  continuity(): ContinuityJoin[];
+}
+
+class KeyedSpline implements Spline {
+  readonly options: Readonly<Required<SplineOptions>>;
+  readonly uniform: { readonly t0: number; readonly dt: number } | null;
+  readonly segmentCount: number;
+  readonly start: number;
+  readonly end: number;
+  private readonly table: KeyTable;
+  private readonly coefficients: Float64Array;
+  private readonly startValue: number;
+  private readonly endValue: number;
+  private readonly startSlope: number;
+  private readonly endSlope: number;
+  private readonly extrapolates: boolean;
+  private keyList: readonly Key[] | null = null;
+  /** Segment of the last lookup, where a sweep's next lookup most likely is. */
+  private hint = 0;
+  /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
+  private u = 0;
+
+  constructor(input: readonly Key[] | UniformKeys, options: SplineOptions | undefined) {
+    this.options = resolveOptions(options);
+    const table = keyTable(input);
+    this.table = table;
+    this.uniform = table.times ? null : Object.freeze({ t0: table.t0, dt: table.dt });
+    this.segmentCount = Math.max(1, table.count - 1);
+    this.start = timeOf(table, 0);
+    this.end = timeOf(table, table.count - 1);
+    this.coefficients = powerCoefficients(table, this.options.interpolation, this.options.tangents);
+    this.startValue = table.values[0] as number;
+    this.endValue = table.values[table.count - 1] as number;
+    this.extrapolates = this.options.extrapolation === 'extrapolate';
+    // The curve's own slope at its ends, in time units (p'(0) = 3(b1 − b0) over the duration).
+    this.startSlope = table.count > 1 ? this.segmentDerivative(1, 0, 0) : 0;
+    this.endSlope = table.count > 1 ? this.segmentDerivative(1, this.segmentCount - 1, 1) : 0;
+  }
+
+  get keys(): readonly Key[] {
+    if (this.keyList === null) {
+      const list: Key[] = [];
+      for (let i = 0; i < this.table.count; i++) {
+        list.push(Object.freeze({ t: timeOf(this.table, i), p: this.table.values[i] as number }));
+      }
+      this.keyList = Object.freeze(list);
+    }
+    return this.keyList;
+  }
+
+  evaluate(t: number): number {
+    if (t - t !== 0) throw new SplineError(`t must be a finite number, got ${String(t)}`);
+    if (t <= this.start) {
+      if (t === this.start) return this.startValue;
+      return this.extrapolates ? this.startValue + this.startSlope * (t - this.start) : this.startValue;
+    }
+    if (t >= this.end) {
+      if (t === this.end) return this.endValue;
+      return this.extrapolates ? this.endValue + this.endSlope * (t - this.end) : this.endValue;
+    }
+    const j = 4 * this.locate(t);
+    const u = this.u;
+    const c = this.coefficients;
+    return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
+  }
+
+  derivative(t: number, side?: Side): number {
+    return this.derivativeOfOrder(1, t, side);
+  }
+
+  secondDerivative(t: number, side?: Side): number {
+    return this.derivativeOfOrder(2, t, side);
+  }
+
+  lookup(t: number): Lookup {
+    requireFinite('t', t);
+    const region = this.regionOf(t);
+    let segment = 0;
+    let u = 0;
+    if (region === 'after') {
+      segment = this.segmentCount - 1;
+      u = 1;
+    } else if (region === 'inside' && this.table.count > 1) {
+      segment = this.locate(t);
+      u = this.u;
+    }
+    const controls = this.controls(segment);
+    const lookup: Lookup = {
+      t,
+      region,
+      segment,
+      t0: timeOf(this.table, segment),
+      t1: timeOf(this.table, Math.min(segment + 1, this.table.count - 1)),
+      u,
+      controls,
+      weights: bernsteinWeights(controls.length - 1, u),
+      p: this.evaluate(t),
+    };
+    if (region !== 'inside' && this.extrapolates) lookup.slope = region === 'before' ? this.startSlope : this.endSlope;
+    return lookup;
+  }
+
+  lookupExact(t: number): ExactLookup {
+    requireFinite('t', t);
+    const region = this.regionOf(t);
+    const segment =
+      region === 'inside' && this.table.times && this.table.count > 1 ? this.locate(t) : null;
+    return exactLookup(this.table, this.options, t, region, segment);
+  }
+
+  controls(segment: number): readonly number[] {
+    if (!Number.isInteger(segment) || segment < 0 || segment >= this.segmentCount) {
+      throw new SplineError(
+        `segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`,
+      );
+    }
+    return segmentControls(this.table, this.options.interpolation, this.options.tangents, segment);
+  }
+
+  sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
+    if (out.length < times.length) {
+      throw new SplineError(`out has room for ${out.length} values, ${times.length} needed`);
+    }
+    for (let k = 0; k < times.length; k++) out[k] = this.evaluate(times[k] as number);
+    return out;
+  }
+
+  sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
+    requireFinite('tStart', tStart);
+    requireFinite('tEnd', tEnd);
+    if (!Number.isInteger(count) || count < 1) {
+      throw new SplineError(`count must be a positive integer, got ${String(count)}`);
+    }
+    if (out.length < count) throw new SplineError(`out has room for ${out.length} values, ${count} needed`);
+    const step = count > 1 ? (tEnd - tStart) / (count - 1) : 0;
+    for (let k = 0; k < count - 1; k++) out[k] = this.evaluate(tStart + k * step);
+    out[count - 1] = this.evaluate(count > 1 ? tEnd : tStart);
+    return out;
+  }
+
+  continuity(): ContinuityJoin[] {
+    return continuityReport(this.coefficients, (i) => this.duration(i), (i) => timeOf(this.table, i), this.table.count);
+  }
+
+  private regionOf(t: number): Region {
+    return t < this.start ? 'before' : t > this.end ? 'after' : 'inside';
+  }
+
+  private duration(segment: number): number {
+    const times = this.table.times;
+    return times ? (times[segment + 1] as number) - (times[segment] as number) : this.table.dt;
+  }
+
+  /** Steps 1 and 2 for t in [start, end]: returns the segment and leaves u in this.u. */
+  private locate(t: number): number {
+    const last = this.segmentCount - 1;
+    if (t >= this.end) {
+      this.u = this.table.count > 1 ? 1 : 0;
+      return last;
+    }
+    const times = this.table.times;
+    if (times !== null) {
+      const i = findSegment(times, t, this.hint);
+      this.hint = i;
+      this.u = (t - (times[i] as number)) / ((times[i + 1] as number) - (times[i] as number));
+      return i;
+    }
+    const q = uniformPosition(t, this.table.t0, this.table.dt);
+    let i = Math.floor(q);
+    if (i > last) i = last;
+    else if (i < 0) i = 0;
+    const u = q - i;
+    this.u = u < 0 ? 0 : u > 1 ? 1 : u;
+    return i;
+  }
+
+  private derivativeOfOrder(order: 1 | 2, t: number, side: Side | undefined): number {
+    requireFinite('t', t);
+    const before = side === 'left' ? t <= this.start : t < this.start;
+    const after = side === 'right' ? t >= this.end : t > this.end;
+    if (before || after) return this.extrapolates && order === 1 ? (before ? this.startSlope : this.endSlope) : 0;
+    if (this.table.count === 1) return 0;
+    let i = this.locate(t);
+    let u = this.u;
+    if (side === 'left' && u === 0 && i > 0) {
+      i -= 1;
+      u = 1;
+    }
+    return this.segmentDerivative(order, i, u);
+  }
+
+  /** d/dt or d²/dt² of segment i at u: the power form differentiated, over the duration. */
+  private segmentDerivative(order: 1 | 2, i: number, u: number): number {
+    const c = this.coefficients;
+    const j = 4 * i;
+    const h = this.duration(i);
+    if (order === 1) {
+      return ((c[j + 1] as number) + u * (2 * (c[j + 2] as number) + 3 * u * (c[j + 3] as number))) / h;
+    }
+    return (2 * (c[j + 2] as number) + 6 * u * (c[j + 3] as number)) / (h * h);
+  }
+}
+
+/**
+ * A keyframe spline through the given keys: explicit { t, p } pairs, or values at uniform
+ * times. Throws SplineError naming the key when the keys are not usable.
+ */
+export function createSpline(keys: readonly Key[] | UniformKeys, options?: SplineOptions): Spline {
+  return new KeyedSpline(keys, options);
+}

@@ -1,0 +1,25 @@
+import { describe, expect, it } from 'vitest';
+import * as api from '../../src/spline/index.ts';
+
+describe('the public surface of src/spline', () => {
+  it('exports exactly these names', () => {
+    expect(Object.keys(api).sort()).toEqual([
+      'Rational',
+      'SplineError',
+      'bernsteinWeights',
+      'bezier',
+      'bezierDerivative',
+      'createSpline',
+      'deCasteljau',
+      'exactBernsteinWeights',
+    ]);
+  });
+
+  it('defaults to Catmull-Rom, clamp and the lecture\'s uniform tangents', () => {
+    expect(api.createSpline({ values: [1, 2] }).options).toEqual({
+      interpolation: 'catmull-rom',
+      extrapolation: 'clamp',
+      tangents: 'uniform',
+    });
+  });
+});

@@ -1,0 +1,53 @@
+import { createReadStream, existsSync, statSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import { extname, join, normalize, resolve } from 'node:path';
+
+/** The policy every page of the project must run under (issue 7). */
+export const STRICT_CSP =
+  "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:";
+
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.json': 'application/json',
+  '.ico': 'image/x-icon',
+};
+
+/**
+ * A static server over several folders (the first that has the file wins), sending the strict
+ * CSP header on every response, so every browser test runs under the policy. `/fixtures/...`
+ * maps to tests/fixtures for host pages written by the tests.
+ */
+export function startStaticServer(roots: string[], port = 0): Promise<{ server: Server; url: string }> {
+  const server = createServer((req, res) => {
+    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    const relative = normalize(path).replace(/^([/\\])+/, '');
+    for (const root of roots) {
+      let file = resolve(join(root, relative));
+      if (!file.startsWith(resolve(root))) continue;
+      if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
+      if (existsSync(file) && statSync(file).isFile()) {
+        res.writeHead(200, {
+          'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
+          'Content-Security-Policy': STRICT_CSP,
+          'Cache-Control': 'no-store',
+        });
+        createReadStream(file).pipe(res);
+        return;
+      }
+    }
+    res.writeHead(404, { 'Content-Type': 'text/plain' });
+    res.end('not found');
+  });
+  return new Promise((ok) => {
+    server.listen(port, '127.0.0.1', () => {
+      const address = server.address();
+      const actual = typeof address === 'object' && address ? address.port : port;
+      ok({ server, url: `http://127.0.0.1:${actual}` });
+    });
+  });
+}

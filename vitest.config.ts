@@ -1,0 +1,28 @@
+import { defineConfig } from 'vitest/config';
+
+export default defineConfig({
+  test: {
+    // Browser tests each drive a Chromium; two workers is what a 2-core machine takes.
+    maxWorkers: 2,
+    projects: [
+      {
+        test: {
+          name: 'unit',
+          include: ['tests/spline/**/*.test.ts', 'tests/app/**/*.test.ts'],
+          environment: 'node',
+        },
+      },
+      {
+        test: {
+          name: 'browser',
+          include: ['tests/view/**/*.test.ts', 'tests/embed/**/*.test.ts', 'tests/e2e/**/*.test.ts'],
+          environment: 'node',
+          // Builds the site once and serves dist/ under the strict CSP.
+          globalSetup: ['tests/support/global-setup.ts'],
+          testTimeout: 60_000,
+          hookTimeout: 180_000,
+        },
+      },
+    ],
+  },
+});
