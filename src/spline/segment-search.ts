@@ -1,20 +1,26 @@
 /*
- * Step 1 of the lookup for explicit key times: the largest i with times[i] <= t, for t in
- * [times[0], times[last]). Start from where the last lookup ended (playback and drawing sweep
- * in order), else from the guess an even spacing would give, galloping outwards so uneven
- * spacing still costs O(log n).
+ * Step 1 of the lookup for explicit key times, when the even-spacing guess missed: the largest
+ * i with times[i] <= t, for t in (times[0], times[last]). Try the guess's neighbour (jittered
+ * keys), then the segment where the last lookup ended and the one after it (playback and
+ * drawing sweep in order over uneven keys), then gallop outwards from the guess, so any
+ * spacing costs O(log n).
  */
-export function findSegment(times: Float64Array, t: number, hint: number): number {
-  const lastKey = times.length - 1;
-  if (hint >= 0 && hint < lastKey && (times[hint] as number) <= t) {
-    if (t < (times[hint + 1] as number)) return hint;
-    if (hint + 2 <= lastKey && t < (times[hint + 2] as number)) return hint + 1;
+export function findSegment(times: Float64Array, t: number, guess: number, hint: number): number {
+  const lastSegment = times.length - 2;
+  if ((times[guess] as number) > t) {
+    if (guess > 0 && (times[guess - 1] as number) <= t) return guess - 1;
+  } else if (guess < lastSegment && t < (times[guess + 2] as number)) {
+    return guess + 1;
   }
-  const first = times[0] as number;
-  let guess = Math.floor(((t - first) / ((times[lastKey] as number) - first)) * lastKey);
-  if (!(guess >= 0)) guess = 0;
-  if (guess > lastKey - 1) guess = lastKey - 1;
+  if (hint >= 0 && hint < lastSegment && (times[hint + 1] as number) <= t && t < (times[hint + 2] as number)) {
+    return hint + 1;
+  }
+  if ((times[hint] as number) <= t && t < (times[hint + 1] as number)) return hint;
+  return gallop(times, t, guess);
+}
 
+function gallop(times: Float64Array, t: number, guess: number): number {
+  const lastKey = times.length - 1;
   // Invariant: times[lo] <= t < times[hi].
   let lo: number;
   let hi: number;
@@ -42,15 +48,4 @@ export function findSegment(times: Float64Array, t: number, hint: number): numbe
     else hi = mid;
   }
   return lo;
-}
-
-/**
- * Uniform times: q = (t − t0)/dt and segment = ⌊q⌋. A t typed as a key's time (0.3 with
- * dt = 0.1) can land an ulp short of it; nudge it onto the key so the float trace names the
- * same segment as the exact one.
- */
-export function uniformPosition(t: number, t0: number, dt: number): number {
-  const q = (t - t0) / dt;
-  const nearest = Math.round(q);
-  return Math.abs(q - nearest) <= Math.abs(nearest) * 4.5e-16 ? nearest : q;
 }

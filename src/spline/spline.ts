@@ -4,7 +4,7 @@ import { SplineError, requireFinite } from './errors.ts';
 import { type ExactLookup, exactLookup } from './exact-lookup.ts';
 import { type KeyTable, keyTable, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
-import { findSegment, uniformPosition } from './segment-search.ts';
+import { findSegment } from './segment-search.ts';
 import { powerCoefficients, segmentControls } from './segments.ts';
 import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
 
@@ -31,6 +31,9 @@ export interface Spline {
   continuity(): ContinuityJoin[];
 }
 
+/** How close (relative) q = (t − t0)/dt must come to a whole number to count as on the key. */
+const SNAP = 4.5e-16;
+
 class KeyedSpline implements Spline {
   readonly options: Readonly<Required<SplineOptions>>;
   readonly uniform: { readonly t0: number; readonly dt: number } | null;
@@ -39,6 +42,12 @@ class KeyedSpline implements Spline {
   readonly end: number;
   private readonly table: KeyTable;
   private readonly coefficients: Float64Array;
+  // The key table's fields again, one property load away on the hot path.
+  private readonly times: Float64Array | null;
+  private readonly t0: number;
+  private readonly dt: number;
+  /** Segments per unit of time: turns t into the segment an even spacing would give. */
+  private readonly guessScale: number;
   private readonly startValue: number;
   private readonly endValue: number;
   private readonly startSlope: number;
@@ -58,6 +67,10 @@ class KeyedSpline implements Spline {
     this.segmentCount = Math.max(1, table.count - 1);
     this.start = timeOf(table, 0);
     this.end = timeOf(table, table.count - 1);
+    this.times = table.times;
+    this.t0 = table.t0;
+    this.dt = table.dt;
+    this.guessScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
     this.coefficients = powerCoefficients(table, this.options.interpolation, this.options.tangents);
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
@@ -79,19 +92,49 @@ class KeyedSpline implements Spline {
   }
 
   evaluate(t: number): number {
+    // Inside the keys first: the hot path, one segment found and one Horner step, inlined
+    // here (rather than calling locateInside) because a call per evaluation doubles its cost.
+    if (t > this.start && t < this.end) {
+      const c = this.coefficients;
+      const times = this.times;
+      let i: number;
+      let u: number;
+      if (times === null) {
+        const q = (t - this.t0) / this.dt;
+        i = Math.floor(q);
+        u = q - i;
+        if (u <= q * SNAP || 1 - u <= q * SNAP || i >= this.segmentCount) {
+          return this.evaluateAt(this.locateInside(t), this.u);
+        }
+      } else {
+        // Keyframe times are usually nearly even: try the segment an even spacing gives.
+        i = Math.floor((t - this.start) * this.guessScale);
+        if (i >= this.segmentCount) i = this.segmentCount - 1;
+        let a = times[i] as number;
+        let b = times[i + 1] as number;
+        if (a > t || t >= b) {
+          i = findSegment(times, t, i, this.hint);
+          this.hint = i;
+          a = times[i] as number;
+          b = times[i + 1] as number;
+        }
+        u = (t - a) / (b - a);
+      }
+      const j = 4 * i;
+      return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
+    }
+    return this.evaluateOutside(t);
+  }
+
+  /** Off the hot path: at or beyond the end keys, or not a finite t at all. */
+  private evaluateOutside(t: number): number {
     if (t - t !== 0) throw new SplineError(`t must be a finite number, got ${String(t)}`);
     if (t <= this.start) {
       if (t === this.start) return this.startValue;
       return this.extrapolates ? this.startValue + this.startSlope * (t - this.start) : this.startValue;
     }
-    if (t >= this.end) {
-      if (t === this.end) return this.endValue;
-      return this.extrapolates ? this.endValue + this.endSlope * (t - this.end) : this.endValue;
-    }
-    const j = 4 * this.locate(t);
-    const u = this.u;
-    const c = this.coefficients;
-    return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
+    if (t === this.end) return this.endValue;
+    return this.extrapolates ? this.endValue + this.endSlope * (t - this.end) : this.endValue;
   }
 
   derivative(t: number, side?: Side): number {
@@ -181,26 +224,47 @@ class KeyedSpline implements Spline {
     return times ? (times[segment + 1] as number) - (times[segment] as number) : this.table.dt;
   }
 
+  private evaluateAt(i: number, u: number): number {
+    const c = this.coefficients;
+    const j = 4 * i;
+    return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
+  }
+
   /** Steps 1 and 2 for t in [start, end]: returns the segment and leaves u in this.u. */
   private locate(t: number): number {
-    const last = this.segmentCount - 1;
-    if (t >= this.end) {
-      this.u = this.table.count > 1 ? 1 : 0;
-      return last;
-    }
-    const times = this.table.times;
+    if (t < this.end) return t > this.start ? this.locateInside(t) : ((this.u = 0), 0);
+    this.u = this.table.count > 1 ? 1 : 0;
+    return this.segmentCount - 1;
+  }
+
+  /** Steps 1 and 2 for start < t < end. */
+  private locateInside(t: number): number {
+    const times = this.times;
     if (times !== null) {
-      const i = findSegment(times, t, this.hint);
+      let i = Math.floor((t - this.start) * this.guessScale);
+      if (i >= this.segmentCount) i = this.segmentCount - 1;
+      if (!((times[i] as number) <= t && t < (times[i + 1] as number))) i = findSegment(times, t, i, this.hint);
       this.hint = i;
-      this.u = (t - (times[i] as number)) / ((times[i + 1] as number) - (times[i] as number));
+      const a = times[i] as number;
+      this.u = (t - a) / ((times[i + 1] as number) - a);
       return i;
     }
-    const q = uniformPosition(t, this.table.t0, this.table.dt);
+    const q = (t - this.t0) / this.dt;
     let i = Math.floor(q);
-    if (i > last) i = last;
-    else if (i < 0) i = 0;
-    const u = q - i;
-    this.u = u < 0 ? 0 : u > 1 ? 1 : u;
+    let u = q - i;
+    // A t typed as a key's time (0.3 with dt = 0.1) can land an ulp short of it: put it on the
+    // key, so the float trace names the same segment as the exact one.
+    if (1 - u <= q * SNAP) {
+      i += 1;
+      u = 0;
+    } else if (u <= q * SNAP) {
+      u = 0;
+    }
+    if (i >= this.segmentCount) {
+      i = this.segmentCount - 1;
+      u = 1;
+    }
+    this.u = u;
     return i;
   }
 

@@ -1,0 +1,154 @@
+// One benchmark configuration, in a process of its own (V8 tiers and inline caches from one
+// configuration would otherwise distort the next). Prints one JSON line of medians (ns/eval).
+// Usage: node bench/math-job.mjs '{"n":1000,"pattern":"random","times":"explicit","rounds":7}'
+import { Bezier } from 'bezier-js';
+import { CatmullRomCurve3, Vector3 } from 'three';
+import { createSpline } from '../lib/spline/index.js';
+
+const config = JSON.parse(process.argv[2] ?? '{}');
+const { n = 1000, pattern = 'random', times: timing = 'uniform', rounds = 7 } = config;
+
+// Deterministic data: a small LCG, so every run measures the same keys and queries.
+let seed = 12345;
+const random = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
+
+const values = Float64Array.from({ length: n }, () => random() * 200 - 100);
+// Near-even explicit times, the usual keyframe data: step 1 with ±10 % jitter.
+const keyTimes = Float64Array.from({ length: n }, (_, i) => (timing === 'explicit' && i > 0 && i < n - 1 ? i + (random() - 0.5) * 0.2 : i));
+const start = keyTimes[0];
+const end = keyTimes[n - 1];
+
+const queryCount = Math.max(200_000, 2 * n);
+const queries = new Float64Array(queryCount);
+for (let k = 0; k < queryCount; k++) {
+  queries[k] = pattern === 'sweep' ? start + ((end - start) * k) / (queryCount - 1) : start + random() * (end - start);
+}
+
+// --- The minimal reference: per-segment power-form coefficients in one Float64Array, Horner.
+function lectureControls(i) {
+  const p = (j) => values[Math.min(Math.max(j, 0), n - 1)];
+  return [p(i), p(i) + (p(i + 1) - p(i - 1)) / 6, p(i + 1) - (p(i + 2) - p(i)) / 6, p(i + 1)];
+}
+const coefficients = new Float64Array(4 * (n - 1));
+for (let i = 0; i < n - 1; i++) {
+  const [b0, b1, b2, b3] = lectureControls(i);
+  coefficients.set([b0, 3 * (b1 - b0), 3 * (b0 - 2 * b1 + b2), b3 - b0 + 3 * (b1 - b2)], 4 * i);
+}
+let refLast = 0;
+function referenceBinary(t) {
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >>> 1;
+    if (keyTimes[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  const u = (t - keyTimes[lo]) / (keyTimes[lo + 1] - keyTimes[lo]);
+  const j = 4 * lo;
+  return coefficients[j] + u * (coefficients[j + 1] + u * (coefficients[j + 2] + u * coefficients[j + 3]));
+}
+function referenceSweep(t) {
+  let i = refLast;
+  if (t < keyTimes[i]) i = 0;
+  while (i < n - 2 && t >= keyTimes[i + 1]) i++;
+  refLast = i;
+  const u = (t - keyTimes[i]) / (keyTimes[i + 1] - keyTimes[i]);
+  const j = 4 * i;
+  return coefficients[j] + u * (coefficients[j + 1] + u * (coefficients[j + 2] + u * coefficients[j + 3]));
+}
+function referenceFloor(t) {
+  let i = Math.floor((t - start) / ((end - start) / (n - 1)));
+  if (i > n - 2) i = n - 2;
+  else if (i < 0) i = 0;
+  const u = (t - start) / ((end - start) / (n - 1)) - i;
+  const j = 4 * i;
+  return coefficients[j] + u * (coefficients[j + 1] + u * (coefficients[j + 2] + u * coefficients[j + 3]));
+}
+
+// --- This module.
+const spline =
+  timing === 'uniform'
+    ? createSpline({ values: Array.from(values), t0: 0, dt: 1 })
+    : createSpline(Array.from(values, (p, i) => ({ t: keyTimes[i], p })));
+
+// --- three.js: uniform in the point index, so it serves uniform times only.
+const curve = new CatmullRomCurve3(Array.from(values, (p, i) => new Vector3(i, p, 0)), false, 'catmullrom', 0.5);
+const target = new Vector3();
+
+// --- bezier-js: one Bezier per segment, found by binary search (or floor for uniform times).
+const bezierMemoryLimit = 100_000;
+const segments = [];
+if (n <= bezierMemoryLimit) {
+  for (let i = 0; i < n - 1; i++) {
+    const [b0, b1, b2, b3] = lectureControls(i);
+    const a = keyTimes[i];
+    const h = keyTimes[i + 1] - a;
+    segments.push(new Bezier(a, b0, a + h / 3, b1, a + (2 * h) / 3, b2, a + h, b3));
+  }
+}
+function bezierJs(t) {
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >>> 1;
+    if (keyTimes[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  return segments[lo].compute((t - keyTimes[lo]) / (keyTimes[lo + 1] - keyTimes[lo])).y;
+}
+
+// Each contender gets a loop of its own, so no call site sees more than one callee.
+let sink = 0;
+const loops = {
+  module() {
+    let s = 0;
+    for (let k = 0; k < queryCount; k++) s += spline.evaluate(queries[k]);
+    sink += s;
+  },
+  reference() {
+    let s = 0;
+    refLast = 0;
+    if (pattern === 'sweep') for (let k = 0; k < queryCount; k++) s += referenceSweep(queries[k]);
+    else for (let k = 0; k < queryCount; k++) s += referenceBinary(queries[k]);
+    sink += s;
+  },
+  floor() {
+    let s = 0;
+    for (let k = 0; k < queryCount; k++) s += referenceFloor(queries[k]);
+    sink += s;
+  },
+  three() {
+    let s = 0;
+    const span = end - start;
+    for (let k = 0; k < queryCount; k++) s += curve.getPoint((queries[k] - start) / span, target).y;
+    sink += s;
+  },
+  bezierjs() {
+    if (segments.length === 0) return;
+    let s = 0;
+    for (let k = 0; k < queryCount; k++) s += bezierJs(queries[k]);
+    sink += s;
+  },
+};
+const contenders = Object.keys(loops).filter((name) => !(name === 'three' && timing !== 'uniform'));
+
+const samples = Object.fromEntries(contenders.map((name) => [name, []]));
+for (const name of contenders) loops[name](); // warm-up
+for (let round = 0; round < rounds; round++) {
+  for (const name of contenders) {
+    const t0 = process.hrtime.bigint();
+    loops[name]();
+    const ns = Number(process.hrtime.bigint() - t0);
+    samples[name].push(ns / queryCount);
+  }
+}
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? s[(s.length - 1) >> 1] : null;
+};
+const result = { n, pattern, times: timing, queries: queryCount, sink: Number.isFinite(sink) };
+for (const name of contenders) result[name] = name === 'bezierjs' && segments.length === 0 ? null : median(samples[name]);
+// Ratios within this process, from medians measured side by side.
+result.vsReference = result.module / result.reference;
+result.vsFloor = result.module / result.floor;
+console.log(JSON.stringify(result));
