@@ -10,6 +10,8 @@ export default defineConfig({
           name: 'unit',
           include: ['tests/spline/**/*.test.ts', 'tests/app/**/*.test.ts'],
           environment: 'node',
+          // The fuzz tests run 10,000 cases; beside browser tests on two cores that can take a while.
+          testTimeout: 60_000,
         },
       },
       {

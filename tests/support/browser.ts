@@ -33,7 +33,7 @@ async function sharedBrowser(): Promise<Browser> {
         '--disable-sync',
         '--no-first-run',
         '--disable-quic',
-        `--user-data-dir=${profile}`,
+        // Playwright gives every launch a fresh temporary profile; it rejects --user-data-dir here.
       ],
     });
     shared = {

@@ -9,11 +9,15 @@ declare module 'vitest' {
   }
 }
 
-/** Build the site once, then serve dist/ (and tests/fixtures/) for every browser test. */
+/** Build the site and the embed once, then serve dist/ (and tests/fixtures/) for every browser test. */
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   const root = resolve(import.meta.dirname, '../..');
   const onlyNode = process.env.SKIP_BROWSER === '1';
-  if (!onlyNode) await build({ root, logLevel: 'warn' });
+  if (!onlyNode) {
+    await build({ root, logLevel: 'warn' });
+    // dist/spline-lookup.js, the one-file embed (npm run build does the same second step).
+    await build({ root, configFile: resolve(root, 'vite.embed.config.ts'), logLevel: 'warn' });
+  }
   const { server, url } = await startStaticServer([resolve(root, 'dist'), resolve(root, 'tests')]);
   project.provide('baseURL', url);
   return () => new Promise((ok) => server.close(() => ok()));

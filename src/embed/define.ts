@@ -1,0 +1,21 @@
+import { SplineLookupElement } from './spline-lookup-element.ts';
+
+/**
+ * Importing this module registers <spline-lookup> (once; a second copy of the script is a
+ * no-op rather than an error). To use another tag name, import the class from
+ * 'spline-lookup/embed' and call SplineLookupElement.define('my-tag') instead.
+ */
+SplineLookupElement.define();
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'spline-lookup': SplineLookupElement;
+  }
+  interface HTMLElementEventMap {
+    'spline-change': CustomEvent<import('./spline-lookup-element.ts').SplineChangeDetail>;
+    'spline-error': CustomEvent<import('./spline-lookup-element.ts').SplineErrorDetail>;
+  }
+}
+
+export default SplineLookupElement;
+export * from './spline-lookup-element.ts';

@@ -1,0 +1,282 @@
+/// <reference types="vite/client" />
+import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Tangents } from '../spline/index.ts';
+import { formatNumber } from '../app/number.ts';
+import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../app/state.ts';
+import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
+import figureCss from '../view/figure.css?inline';
+import embedCss from './spline-lookup.css?inline';
+import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout } from './attributes.ts';
+
+/** The panels `controls` may name, in the order the figure shows them. */
+export const PANELS = ['steps', 'table', 'toolbar'] as const satisfies readonly Panel[];
+export type PanelName = (typeof PANELS)[number];
+/** Without `controls`: the plot and the four step cards, which fit a text column. */
+export const DEFAULT_PANELS: readonly PanelName[] = ['steps'];
+
+/** A rejected attribute: its name, and a message that starts with it. */
+export interface AttributeMessage {
+  readonly param: string;
+  readonly message: string;
+}
+
+/** What `spline-change` carries: enough to rebuild the spline with createSpline(keys, options). */
+export interface SplineChangeDetail {
+  readonly keys: readonly Key[];
+  readonly options: Readonly<Required<SplineOptions>>;
+  readonly t: number;
+  readonly step: 1 | 2 | 3 | 4;
+  /** 'user' for a drag, key press or table edit; 'attribute' for a changed attribute or property. */
+  readonly source: 'user' | 'attribute';
+}
+
+/** What `spline-error` carries: every attribute that was rejected, with a readable message. */
+export interface SplineErrorDetail {
+  readonly errors: readonly AttributeMessage[];
+}
+
+let sheets: CSSStyleSheet[] | null = null;
+/** One pair of constructable sheets shared by every element: CSP-safe (no <style>) and parsed once. */
+function styleSheets(): CSSStyleSheet[] {
+  if (!sheets) {
+    sheets = [figureCss, embedCss].map((css) => {
+      const sheet = new CSSStyleSheet();
+      sheet.replaceSync(css);
+      return sheet;
+    });
+  }
+  return sheets;
+}
+
+/**
+ * <spline-lookup keys="0:0,2:2,5:-4" interpolation="linear" t="3">: the lecture figure as a
+ * custom element. Attributes are the source of truth: they are parsed by the demo's own parser
+ * into the demo's state, and a user change is written back to them.
+ */
+export class SplineLookupElement extends HTMLElement {
+  static readonly observedAttributes: readonly string[] = [...STATE_ATTRIBUTES, ...LAYOUT_ATTRIBUTES];
+
+  static define(tag = 'spline-lookup', registry: CustomElementRegistry = customElements): typeof SplineLookupElement {
+    if (!registry.get(tag)) registry.define(tag, this);
+    return this;
+  }
+
+  #root: ShadowRoot;
+  #container: HTMLDivElement;
+  #figure: Figure | null = null;
+  #state: AppState | null = null;
+  #layout: Layout<PanelName> | null = null;
+  #errors: readonly AttributeMessage[] = [];
+  #pending = false;
+  #writing = false;
+
+  constructor() {
+    super();
+    this.#root = this.attachShadow({ mode: 'open' });
+    this.#root.adoptedStyleSheets = styleSheets();
+    this.#container = document.createElement('div');
+    this.#container.className = 'sl-embed';
+    this.#container.setAttribute('part', 'figure');
+    this.#root.append(this.#container);
+  }
+
+  /** Sizing needs nothing here: the figure's own ResizeObserver follows its container's width. */
+  connectedCallback(): void {
+    this.#sync('attribute');
+  }
+
+  disconnectedCallback(): void {
+    this.#figure?.destroy();
+    this.#figure = null;
+    this.#layout = null;
+  }
+
+  attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
+    if (this.#writing || old === value || !this.isConnected) return;
+    // Coalesce: a script setting keys then t gets one update (and one event), not a transient error.
+    if (this.#pending) return;
+    this.#pending = true;
+    queueMicrotask(() => this.#flush());
+  }
+
+  // ---- properties: getters give what the figure shows; setters write the attribute ----
+
+  /** The spline the figure shows, for computing values in a course page's own script. */
+  get spline(): Spline {
+    return splineOf(this.#current());
+  }
+  /** The attributes rejected at the last update (empty when all are fine). */
+  get errors(): readonly AttributeMessage[] {
+    this.#flush();
+    return this.#errors;
+  }
+  /** The shown keys as "t:p,…" (also for uniform keys). Setting it replaces values/t0/dt. */
+  get keys(): string {
+    return keysOf(this.#current()).map((k) => `${formatNumber(k.t)}:${formatNumber(k.p)}`).join(',');
+  }
+  set keys(text: string) {
+    for (const name of ['values', 't0', 'dt']) this.removeAttribute(name);
+    this.setAttribute('keys', text);
+  }
+  /** The values of uniform keys as "p0,p1,…", or null when the keys have explicit times. */
+  get values(): string | null {
+    const k = this.#current().keys;
+    return k.kind === 'uniform' ? k.values.map(formatNumber).join(',') : null;
+  }
+  set values(text: string | null) {
+    this.removeAttribute('keys');
+    this.#set('values', text);
+  }
+  get t0(): number | null {
+    const k = this.#current().keys;
+    return k.kind === 'uniform' ? k.t0 : null;
+  }
+  set t0(value: number | null) {
+    this.#set('t0', value === null ? null : formatNumber(value));
+  }
+  get dt(): number | null {
+    const k = this.#current().keys;
+    return k.kind === 'uniform' ? k.dt : null;
+  }
+  set dt(value: number | null) {
+    this.#set('dt', value === null ? null : formatNumber(value));
+  }
+  get interpolation(): Interpolation {
+    return this.#current().interpolation;
+  }
+  set interpolation(value: Interpolation) {
+    this.setAttribute('interpolation', value);
+  }
+  get extrapolation(): Extrapolation {
+    return this.#current().extrapolation;
+  }
+  set extrapolation(value: Extrapolation) {
+    this.setAttribute('extrapolation', value);
+  }
+  get tangents(): Tangents {
+    return this.#current().tangents;
+  }
+  set tangents(value: Tangents) {
+    this.setAttribute('tangents', value);
+  }
+  get t(): number {
+    return this.#current().t;
+  }
+  set t(value: number) {
+    this.setAttribute('t', formatNumber(value));
+  }
+  get step(): 1 | 2 | 3 | 4 {
+    return this.#current().step;
+  }
+  set step(value: 1 | 2 | 3 | 4) {
+    this.setAttribute('step', String(value));
+  }
+  get editable(): boolean {
+    return this.hasAttribute('editable');
+  }
+  set editable(on: boolean) {
+    this.toggleAttribute('editable', on);
+  }
+  /** The shown panels as a comma list ("" for the plot alone). */
+  get controls(): string {
+    return this.#readLayout().layout.panels.join(',');
+  }
+  set controls(list: string | null) {
+    this.#set('controls', list);
+  }
+  get height(): number | null {
+    return this.#readLayout().layout.height ?? null;
+  }
+  set height(px: number | null) {
+    this.#set('height', px === null ? null : formatNumber(px));
+  }
+
+  // ---- internals ----
+
+  #set(name: string, value: string | null): void {
+    if (value === null) this.removeAttribute(name);
+    else this.setAttribute(name, value);
+  }
+
+  #current(): AppState {
+    this.#flush();
+    return this.#state ?? readState((n) => this.getAttribute(n), null).state;
+  }
+
+  #flush(): void {
+    if (!this.#pending) return;
+    this.#pending = false;
+    this.#sync('attribute');
+  }
+
+  #readLayout() {
+    return readLayout<PanelName>((n) => this.getAttribute(n), PANELS, DEFAULT_PANELS);
+  }
+
+  /** Attributes → state and layout → figure; reports rejected attributes inside the figure. */
+  #sync(source: 'attribute'): void {
+    this.#pending = false;
+    const get = (n: string) => this.getAttribute(n);
+    const previous = this.#state;
+    const parsed = readState(get, previous);
+    const { layout, errors: layoutErrors } = this.#readLayout();
+    const state = parsed.state;
+    try {
+      if (!this.#figure || !this.#layout || !layoutsEqual(layout, this.#layout)) {
+        this.#mount(state, layout);
+      } else if (!previous || !statesEqual(state, previous)) {
+        this.#figure.setState(state);
+      }
+      this.#state = state;
+    } catch (error) {
+      // The parser should have caught it; if not, keep the last good figure and say why.
+      layoutErrors.push({ param: 'keys', message: `keys: ${error instanceof Error ? error.message : String(error)}` });
+      if (previous && this.#figure) this.#figure.setState(previous);
+    }
+    this.#showErrors([...parsed.errors, ...layoutErrors]);
+    if (previous && this.#state && !statesEqual(this.#state, previous)) this.#emit(this.#state, source);
+  }
+
+  #mount(state: AppState, layout: Layout<PanelName>): void {
+    const old = this.#figure;
+    const figure = mountFigure(this.#container, state, {
+      panels: layout.panels,
+      editable: layout.editable,
+      height: layout.height,
+      onChange: (next) => this.#userChange(next),
+    });
+    old?.destroy();
+    this.#figure = figure;
+    this.#layout = layout;
+  }
+
+  #showErrors(errors: readonly AttributeMessage[]): void {
+    const changed = errors.map((e) => e.message).join('\n') !== this.#errors.map((e) => e.message).join('\n');
+    this.#errors = errors;
+    this.#figure?.showErrors(errors);
+    if (changed && errors.length > 0) {
+      this.dispatchEvent(new CustomEvent<SplineErrorDetail>('spline-error', { bubbles: true, composed: true, detail: { errors } }));
+    }
+  }
+
+  /** A drag, key press or table edit: write the new state back to the attributes, then tell the page. */
+  #userChange(state: AppState): void {
+    if (this.#state && statesEqual(state, this.#state)) return;
+    this.#state = state;
+    this.#writing = true;
+    try {
+      for (const [name, value] of attributesFor(state, (n) => this.hasAttribute(n))) {
+        if (this.getAttribute(name) !== value) this.#set(name, value);
+      }
+    } finally {
+      this.#writing = false;
+    }
+    this.#showErrors(this.#readLayout().errors);
+    this.#emit(state, 'user');
+  }
+
+  #emit(state: AppState, source: SplineChangeDetail['source']): void {
+    const { options } = splineInput(state);
+    const detail: SplineChangeDetail = { keys: keysOf(state), options, t: state.t, step: state.step, source };
+    this.dispatchEvent(new CustomEvent<SplineChangeDetail>('spline-change', { bubbles: true, composed: true, detail }));
+  }
+}

@@ -1,0 +1,108 @@
+import { Rational } from '../spline';
+import { mfrac, mn, mo, mrow, paren } from './mathml';
+
+/** Typeset numbers use the Unicode minus, as printed notes do. */
+export const MINUS = '\u2212';
+
+/** A number of the trace: exact when the math module could give it, a float otherwise. */
+export type Num = Rational | number;
+
+const MAX_DEN = 1_000_000n;
+const MAX_DECIMALS = 4;
+
+export type NumberShape =
+  | { kind: 'integer'; negative: boolean; text: string }
+  | { kind: 'decimal'; negative: boolean; text: string; approx: boolean }
+  | { kind: 'fraction'; negative: boolean; num: string; den: string };
+
+/** ~6 significant digits, no exponent noise for ordinary sizes. */
+function shortDecimal(x: number): string {
+  const a = Math.abs(x);
+  if (a === 0) return '0';
+  if (a >= 1e6 || a < 1e-4) {
+    const [m, e] = a.toExponential(5).split('e') as [string, string];
+    return `${m.replace(/\.?0+$/, '')}×10^${e.replace('+', '')}`;
+  }
+  return String(Number(a.toPrecision(6)));
+}
+
+/**
+ * How a number is shown: integers as they are, short decimals as decimals (what was typed),
+ * other exact values as fractions while the denominator stays small, else ~6 significant digits.
+ */
+export function shapeOf(x: Num): NumberShape {
+  if (typeof x === 'number') {
+    const negative = x < 0;
+    if (Number.isInteger(x) && Math.abs(x) < 1e15) return { kind: 'integer', negative, text: String(Math.abs(x)) };
+    const text = shortDecimal(x);
+    return { kind: 'decimal', negative, text, approx: Number(text) !== Math.abs(x) };
+  }
+  const negative = x.sign() < 0;
+  const abs = negative ? x.neg() : x;
+  if (abs.isInteger() && abs.num < 10n ** 15n) return { kind: 'integer', negative, text: abs.num.toString() };
+  if (abs.isFiniteDecimal()) {
+    const d = abs.toDecimal(MAX_DECIMALS);
+    if (Rational.from(d).equals(abs)) return { kind: 'decimal', negative, text: d, approx: false };
+  }
+  if (abs.den <= MAX_DEN && abs.num <= MAX_DEN * 1000n) {
+    return { kind: 'fraction', negative, num: abs.num.toString(), den: abs.den.toString() };
+  }
+  const value = abs.toNumber();
+  return { kind: 'decimal', negative, text: shortDecimal(value), approx: true };
+}
+
+export function toNumber(x: Num): number {
+  return typeof x === 'number' ? x : x.toNumber();
+}
+
+/** Plain text: "1/3", "−4", "≈ 0.142857". */
+export function formatText(x: Num): string {
+  const s = shapeOf(x);
+  const sign = s.negative ? MINUS : '';
+  if (s.kind === 'fraction') return `${sign}${s.num}/${s.den}`;
+  if (s.kind === 'decimal' && s.approx) return `≈ ${sign}${s.text}`;
+  return sign + s.text;
+}
+
+/** A plain decimal for axis ticks and labels, Unicode minus, at most ~6 significant digits. */
+export function formatDecimal(x: number): string {
+  const s = shortDecimal(x);
+  return (x < 0 ? MINUS : '') + s;
+}
+
+/** The number as MathML; `wrap` puts negatives in parentheses, for products like (−4)·(1/3). */
+export function mathNumber(x: Num, wrap = false): Element {
+  const s = shapeOf(x);
+  const body = s.kind === 'fraction' ? mfrac(mn(s.num), mn(s.den)) : mn(s.text);
+  const approx = s.kind === 'decimal' && s.approx;
+  let out: Element = s.negative ? mrow(mo(MINUS), body) : body;
+  if (approx) out = mrow(mo('≈'), out);
+  return wrap && (s.negative || approx) ? paren(out) : out;
+}
+
+const SMALL = ['zero', 'one', 'two', 'three', 'four', 'five', 'six', 'seven', 'eight', 'nine', 'ten'];
+const ORDINAL: Record<string, [string, string]> = {
+  '2': ['half', 'halves'],
+  '3': ['third', 'thirds'],
+  '4': ['quarter', 'quarters'],
+  '5': ['fifth', 'fifths'],
+  '6': ['sixth', 'sixths'],
+  '7': ['seventh', 'sevenths'],
+  '8': ['eighth', 'eighths'],
+  '9': ['ninth', 'ninths'],
+  '10': ['tenth', 'tenths'],
+};
+
+/** Words for a screen reader: "one third", "minus 4", "2.5", "about 0.142857". */
+export function spokenNumber(x: Num): string {
+  const s = shapeOf(x);
+  const sign = s.negative ? 'minus ' : '';
+  if (s.kind === 'fraction') {
+    const ord = ORDINAL[s.den];
+    const n = Number(s.num);
+    if (ord && n <= 10) return `${sign}${SMALL[n]} ${n === 1 ? ord[0] : ord[1]}`;
+    return `${sign}${s.num} over ${s.den}`;
+  }
+  if (s.kind === 'decimal' && s.approx) return `about ${sign}${s.text}`;
+  return sign + s.text;
+}

@@ -1,0 +1,115 @@
+import { drag, type D3DragEvent } from 'd3-drag';
+import { select } from 'd3-selection';
+import { formatDecimal } from './format';
+import type { PlotModel } from './model';
+import { SVG_NS } from './plot/layer';
+
+/** What the interaction layer asks the figure to do; the figure owns state and history. */
+export interface InteractHandlers {
+  /** A pointer gesture starts or ends: one undo entry per gesture. */
+  gesture(active: boolean): void;
+  setT(t: number, free: boolean): void;
+  moveKey(index: number, t: number, p: number, free: boolean): void;
+  select(index: number | null): void;
+  keyKeydown(index: number, event: KeyboardEvent): void;
+}
+
+export interface Interaction {
+  readonly svg: SVGSVGElement;
+  render(model: PlotModel): void;
+  renderTrace(model: PlotModel): void;
+  focusKey(index: number): void;
+}
+
+type PointerDrag = D3DragEvent<SVGElement, unknown, unknown>;
+/** Alt or Shift frees a drag from the 0.1 grid. */
+const free = (e: PointerDrag) => {
+  const s = e.sourceEvent as MouseEvent | undefined;
+  return Boolean(s && (s.altKey || s.shiftKey));
+};
+
+/**
+ * A transparent SVG over the plot that takes all pointer and keyboard input: the plot stays a
+ * pure drawing (role="img", exportable as it is), and the handles here are real focusable
+ * controls. Key handles have a 44 px hit area for touch.
+ */
+export function createInteraction(container: HTMLElement, handlers: InteractHandlers, editable: boolean): Interaction {
+  const el = document.createElementNS(SVG_NS, 'svg');
+  el.setAttribute('class', 'sl-interact');
+  container.append(el);
+  const svg = select(el);
+  const background = svg.append('rect').attr('class', 'sl-interact-bg');
+  const tHandle = svg.append('rect').attr('class', 'sl-t-handle').attr('width', 36);
+  const keyLayer = svg.append('g').attr('class', 'sl-key-handles');
+  let model: PlotModel | null = null;
+
+  const tDrag = drag<SVGRectElement, unknown>()
+    .container(() => el)
+    .on('start', (e: PointerDrag) => {
+      handlers.gesture(true);
+      if (model) handlers.setT(model.frame.x.invert(e.x), free(e));
+    })
+    .on('drag', (e: PointerDrag) => {
+      if (model) handlers.setT(model.frame.x.invert(e.x), free(e));
+    })
+    .on('end', () => handlers.gesture(false));
+  background.call(tDrag);
+  tHandle.call(tDrag);
+
+  function render(next: PlotModel): void {
+    model = next;
+    const { width, height, margin } = next.frame;
+    svg.attr('width', width).attr('height', height);
+    background.attr('x', margin.left).attr('y', margin.top)
+      .attr('width', Math.max(0, width - margin.left - margin.right))
+      .attr('height', Math.max(0, height - margin.top - margin.bottom));
+    const { x, y } = next.frame;
+    const keys = next.spline.keys.map((k, i) => ({ k, i }));
+    const handles = keyLayer
+      .selectAll<SVGCircleElement, (typeof keys)[number]>('circle.sl-key-handle')
+      .data(editable ? keys : [])
+      .join((enter) =>
+        enter
+          .append('circle')
+          .attr('class', 'sl-key-handle')
+          .attr('r', 22)
+          .attr('tabindex', 0)
+          .attr('role', 'button')
+          .on('focus', (_e, d) => handlers.select(d.i))
+          .on('keydown', (e: KeyboardEvent, d) => handlers.keyKeydown(d.i, e))
+          .call(
+            drag<SVGCircleElement, (typeof keys)[number]>()
+              .container(() => el)
+              .subject((_e, d) => (model ? { x: model.frame.x(d.k.t), y: model.frame.y(d.k.p) } : { x: 0, y: 0 }))
+              .on('start', (_e, d) => {
+                handlers.gesture(true);
+                handlers.select(d.i);
+              })
+              .on('drag', (e: PointerDrag, d) => {
+                if (!model) return;
+                handlers.moveKey(d.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e));
+              })
+              .on('end', () => handlers.gesture(false)),
+          ),
+      );
+    handles
+      .attr('cx', (d) => x(d.k.t))
+      .attr('cy', (d) => y(d.k.p))
+      .attr('aria-label', (d) => `Key ${d.i}: t = ${formatDecimal(d.k.t)}, p = ${formatDecimal(d.k.p)}. Arrow keys move it, Shift for bigger steps.`)
+      .classed('is-selected', (d) => d.i === next.selected);
+    renderTrace(next);
+  }
+
+  function renderTrace(next: PlotModel): void {
+    model = next;
+    const { x, margin, height } = next.frame;
+    tHandle.attr('x', x(next.lookup.t) - 18).attr('y', margin.top).attr('height', Math.max(0, height - margin.top - margin.bottom));
+  }
+
+  function focusKey(index: number): void {
+    const node = keyLayer.selectAll<SVGCircleElement, unknown>('circle.sl-key-handle').nodes()[index];
+    node?.focus();
+  }
+
+  return { svg: el, render, renderTrace, focusKey };
+}

@@ -1,0 +1,58 @@
+/** The figure's keyboard shortcuts, shown on "?" and in the README. */
+export const KEYMAP: readonly [string, string][] = [
+  ['← / →', 'previous / next step (when no key is selected)'],
+  ['Home / End', 'first / last step'],
+  ['Space', 'play / pause t'],
+  ['[ / ]', 'move t by 0.1 (Shift: by 1)'],
+  ['Tab', 'select the next key on the plot'],
+  ['Arrow keys', 'move the selected key by 0.1 (Shift: by 1)'],
+  ['Delete', 'remove the selected key'],
+  ['Esc', 'release the selected key / close this list'],
+  ['Ctrl+Z', 'undo'],
+  ['Ctrl+Shift+Z, Ctrl+Y', 'redo'],
+  ['Alt or Shift while dragging', 'move off the 0.1 grid'],
+  ['?', 'show / hide this list'],
+];
+
+export interface KeymapView {
+  readonly root: HTMLElement;
+  toggle(show?: boolean): void;
+  readonly open: boolean;
+}
+
+export function createKeymapView(uid: string): KeymapView {
+  const root = document.createElement('section');
+  root.className = 'sl-keymap';
+  root.hidden = true;
+  root.setAttribute('aria-labelledby', `${uid}-keymap-title`);
+  const title = document.createElement('h2');
+  title.id = `${uid}-keymap-title`;
+  title.textContent = 'Keyboard';
+  const close = document.createElement('button');
+  close.type = 'button';
+  close.className = 'sl-button';
+  close.textContent = 'Close';
+  close.addEventListener('click', () => toggle(false));
+  const dl = document.createElement('dl');
+  for (const [k, what] of KEYMAP) {
+    const dt = document.createElement('dt');
+    const kbd = document.createElement('kbd');
+    kbd.textContent = k;
+    dt.append(kbd);
+    const dd = document.createElement('dd');
+    dd.textContent = what;
+    dl.append(dt, dd);
+  }
+  root.append(title, dl, close);
+  function toggle(show?: boolean): void {
+    root.hidden = !(show ?? root.hidden);
+    if (!root.hidden) close.focus();
+  }
+  return {
+    root,
+    toggle,
+    get open() {
+      return !root.hidden;
+    },
+  };
+}

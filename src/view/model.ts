@@ -1,0 +1,61 @@
+import type { AppState } from '../app/state';
+import type { ExactLookup, Lookup, Spline } from '../spline';
+import type { Num } from './format';
+import type { Frame } from './plot/frame';
+
+/** Everything a view layer draws from: the state, the math's answer for it, and the frame. */
+export interface PlotModel {
+  readonly state: AppState;
+  readonly spline: Spline;
+  readonly lookup: Lookup;
+  /** The exact trace; null when the inputs have no exact form the math module accepts. */
+  readonly exact: ExactLookup | null;
+  readonly frame: Frame;
+  /** Index of the key selected with click or Tab, if any. */
+  readonly selected: number | null;
+}
+
+export function traceOf(spline: Spline, t: number): { lookup: Lookup; exact: ExactLookup | null } {
+  const lookup = spline.lookup(t);
+  let exact: ExactLookup | null = null;
+  try {
+    exact = spline.lookupExact(t);
+  } catch {
+    exact = null;
+  }
+  return { lookup, exact };
+}
+
+/** The traced numbers, exact where possible. */
+export interface TraceNumbers {
+  t: Num;
+  t0: Num;
+  t1: Num;
+  u: Num;
+  p: Num;
+  controls: Num[];
+  weights: Num[];
+  slope: Num | undefined;
+}
+
+export function traceNumbers(model: Pick<PlotModel, 'lookup' | 'exact'>): TraceNumbers {
+  const { lookup: l, exact: e } = model;
+  if (e) {
+    return { t: e.t, t0: e.t0, t1: e.t1, u: e.u, p: e.p, controls: [...e.controls], weights: [...e.weights], slope: e.slope };
+  }
+  return { t: l.t, t0: l.t0, t1: l.t1, u: l.u, p: l.p, controls: [...l.controls], weights: [...l.weights], slope: l.slope };
+}
+
+/** The test hooks' values: the exact value's nearest double when exact, else the float trace. */
+export function traceValues(model: Pick<PlotModel, 'lookup' | 'exact'>): Record<'segment' | 't0' | 't1' | 'u' | 'p' | 'controls', string> {
+  const { lookup: l, exact: e } = model;
+  const n = (x: { toNumber(): number } | undefined, f: number) => String(x ? x.toNumber() : f);
+  return {
+    segment: String(l.segment),
+    t0: n(e?.t0, l.t0),
+    t1: n(e?.t1, l.t1),
+    u: n(e?.u, l.u),
+    p: n(e?.p, l.p),
+    controls: (e ? e.controls.map((c) => c.toNumber()) : l.controls).map(String).join(','),
+  };
+}

@@ -1,0 +1,63 @@
+import { scaleLinear, type ScaleLinear } from 'd3-scale';
+import type { Spline } from '../../spline';
+
+export interface Frame {
+  readonly width: number;
+  readonly height: number;
+  readonly margin: { readonly top: number; readonly right: number; readonly bottom: number; readonly left: number };
+  readonly x: ScaleLinear<number, number>;
+  readonly y: ScaleLinear<number, number>;
+}
+
+/** Room beyond the keys on each side, as a fraction of their span, so clamp/extrapolate show. */
+const OUTSIDE = 0.18;
+
+export function xDomain(spline: Spline, t: number): [number, number] {
+  const span = spline.end > spline.start ? spline.end - spline.start : 1;
+  let lo = spline.start - OUTSIDE * span;
+  let hi = spline.end + OUTSIDE * span;
+  if (t < lo) lo = t - 0.05 * (hi - t);
+  if (t > hi) hi = t + 0.05 * (t - lo);
+  return [lo, hi];
+}
+
+function yDomain(spline: Spline, [lo, hi]: [number, number]): [number, number] {
+  let min = Infinity;
+  let max = -Infinity;
+  const take = (v: number) => {
+    if (Number.isFinite(v)) {
+      if (v < min) min = v;
+      if (v > max) max = v;
+    }
+  };
+  take(spline.evaluate(lo));
+  take(spline.evaluate(hi));
+  for (const k of spline.keys) take(k.p);
+  // The Bezier curve stays inside its control points' hull, so they bound it exactly.
+  if (spline.options.interpolation === 'catmull-rom' && spline.segmentCount <= 5000) {
+    for (let i = 0; i < spline.segmentCount; i++) spline.controls(i).forEach(take);
+  }
+  if (!(max > min)) {
+    const c = Number.isFinite(min) ? min : 0;
+    const r = Math.max(1, Math.abs(c) * 0.1);
+    return [c - r, c + r];
+  }
+  const pad = (max - min) * 0.12;
+  return [min - pad * 1.5, max + pad * 2.4];
+}
+
+/** Scales for a plot of this size; margins leave room for readable tick labels. */
+export function makeFrame(width: number, height: number, spline: Spline, t: number): Frame {
+  const narrow = width < 560;
+  const margin = { top: 34, right: narrow ? 16 : 28, bottom: 48, left: narrow ? 58 : 72 };
+  const x = scaleLinear().domain(xDomain(spline, t)).range([margin.left, width - margin.right]);
+  const y = scaleLinear().domain(yDomain(spline, x.domain() as [number, number])).range([height - margin.bottom, margin.top]).nice();
+  return { width, height, margin, x, y };
+}
+
+/** True when t can be drawn in this frame without rescaling. */
+export function fitsFrame(frame: Frame, spline: Spline, t: number): boolean {
+  const [lo, hi] = frame.x.domain() as [number, number];
+  const [a, b] = xDomain(spline, t);
+  return a === lo && b === hi;
+}

@@ -1,0 +1,90 @@
+import { select, type Selection } from 'd3-selection';
+import { formatDecimal } from '../format';
+import type { PlotModel } from '../model';
+import { arm } from './arm';
+import { axes } from './axes';
+import { curve, outside } from './curve';
+import { keys } from './keys';
+import { SVG_NS, type Group } from './layer';
+import { tangents, currentTangent } from './tangents';
+import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './trace';
+
+export interface Plot {
+  readonly svg: SVGSVGElement;
+  /** Everything: axes, curve, keys, handles, and the trace. */
+  render(model: PlotModel): void;
+  /** Only what depends on t and the step: O(1) per call. */
+  renderTrace(model: PlotModel): void;
+}
+
+/** Step layers in drawing order; layer k belongs to step k. */
+const STEP_LAYERS = [intervalLayer, rulerLayer, controlsLayer, resultLayer] as const;
+
+function describe(model: PlotModel): string {
+  const { spline, lookup, state } = model;
+  const keysText = spline.keys.length <= 12
+    ? spline.keys.map((k) => `(${formatDecimal(k.t)}, ${formatDecimal(k.p)})`).join(', ')
+    : `${spline.keys.length} keys from t = ${formatDecimal(spline.start)} to ${formatDecimal(spline.end)}`;
+  const kind = state.interpolation === 'linear' ? 'Linear' : 'Catmull-Rom';
+  return `${kind} spline through the keys ${keysText}, ${state.extrapolation} outside them. ` +
+    `The current point is t = ${formatDecimal(lookup.t)}, p = ${formatDecimal(lookup.p)}, in segment ${lookup.segment}.`;
+}
+
+export function createPlot(container: HTMLElement, uid: string): Plot {
+  const svgEl = document.createElementNS(SVG_NS, 'svg');
+  container.append(svgEl);
+  const svg = select(svgEl)
+    .attr('class', 'sl-plot')
+    .attr('data-plot', 'main')
+    .attr('role', 'img')
+    .attr('xmlns', SVG_NS)
+    .attr('aria-labelledby', `${uid}-plot-title ${uid}-plot-desc`);
+  svg.append('title').attr('id', `${uid}-plot-title`).text('Value p over time t');
+  const desc = svg.append('desc').attr('id', `${uid}-plot-desc`);
+  const bg = svg.append('rect').attr('class', 'sl-bg');
+  const layer = (cls: string): Group => svg.append('g').attr('class', cls) as unknown as Group;
+  const gOutside = layer('sl-layer-outside');
+  const gStep1 = layer('sl-layer sl-step-layer').attr('data-layer-step', '1');
+  const gAxes = layer('sl-layer-axes');
+  const gTangents = layer('sl-layer-tangents');
+  const gCurve = layer('sl-layer-curve');
+  const gCurrent = layer('sl-layer-current');
+  const gStep3 = layer('sl-layer sl-step-layer').attr('data-layer-step', '3');
+  const gKeys = layer('sl-layer-keys');
+  const gStep2 = layer('sl-layer sl-step-layer').attr('data-layer-step', '2');
+  const gTime = layer('sl-layer-time');
+  const gStep4 = layer('sl-layer sl-step-layer').attr('data-layer-step', '4');
+  const gArm = layer('sl-layer-arm');
+  const stepGroups = [gStep1, gStep2, gStep3, gStep4];
+
+  function renderTrace(model: PlotModel): void {
+    const step = model.state.step;
+    stepGroups.forEach((g, k) => {
+      // Steps up to the current one are shown (the story so far); the current one is emphasised.
+      const n = k + 1;
+      g.classed('is-shown', n <= step).classed('is-current', n === step);
+      if (n <= step) STEP_LAYERS[k]!(g, model);
+    });
+    currentTangent(gCurrent, model);
+    timeLayer(gTime, model);
+    arm(gArm, model);
+    desc.text(describe(model));
+  }
+
+  function render(model: PlotModel): void {
+    const { width, height } = model.frame;
+    svg.attr('width', width).attr('height', height);
+    bg.attr('width', width).attr('height', height);
+    svg.classed('is-cubic', model.state.interpolation === 'catmull-rom');
+    axes(gAxes, model);
+    outside(gOutside, model);
+    tangents(gTangents, model);
+    curve(gCurve, model);
+    keys(gKeys, model);
+    renderTrace(model);
+  }
+
+  return { svg: svgEl, render, renderTrace };
+}
+
+export type SvgSelection = Selection<SVGSVGElement, unknown, null, undefined>;

@@ -1,0 +1,138 @@
+import { formatDecimal, formatText } from '../format';
+import { traceNumbers } from '../model';
+import type { Group, Layer } from './layer';
+
+const SUB = '₀₁₂₃₄₅₆₇₈₉';
+/** "b₁", "p₁₂": indices as Unicode subscripts, for SVG text where MathML is not available. */
+export const subscript = (name: string, i: number): string =>
+  name + String(i).replace(/\d/g, (d) => SUB[Number(d)]!).replace('-', '₋');
+
+function one<E extends SVGElement>(g: Group, tag: string, cls: string) {
+  return g.selectAll<E, null>(`${tag}.${cls}`).data([null]).join(tag).attr('class', cls);
+}
+
+/** Step 1: the interval that contains t (or the outside region and its rule). */
+export const intervalLayer: Layer = (g, { frame, lookup, spline, state }) => {
+  const { x, margin, height } = frame;
+  const [lo, hi] = x.domain() as [number, number];
+  let a = lookup.t0;
+  let b = lookup.t1;
+  let label = `segment ${lookup.segment}: [${subscript('t', lookup.segment)}, ${subscript('t', lookup.segment + 1)}]`;
+  if (lookup.region === 'before') [a, b, label] = [Math.max(lo, Math.min(lookup.t, spline.start)), spline.start, `before the keys: ${state.extrapolation}`];
+  if (lookup.region === 'after') [a, b, label] = [spline.end, Math.min(hi, Math.max(lookup.t, spline.end)), `after the keys: ${state.extrapolation}`];
+  if (b - a <= 0) b = a + (hi - lo) * 0.002;
+  one<SVGRectElement>(g, 'rect', 'sl-interval')
+    .attr('x', x(a))
+    .attr('width', Math.max(2, x(b) - x(a)))
+    .attr('y', margin.top)
+    .attr('height', height - margin.top - margin.bottom);
+  // On a narrow plot the symbols go; the step card still has them.
+  if (frame.width < 560 && lookup.region === 'inside') label = `segment ${lookup.segment}`;
+  const half = label.length * 4.8;
+  const px = x(lookup.t);
+  const w = frame.width;
+  let lx = Math.min(Math.max((x(a) + x(b)) / 2, margin.left + half), w - margin.right - half);
+  let anchor = 'middle';
+  if (Math.abs(lx - px) < half + 10) {
+    // Beside the t line, on the side with more room.
+    const right = w - margin.right - px > px - margin.left;
+    lx = px + (right ? 12 : -12);
+    anchor = right ? 'start' : 'end';
+  }
+  one<SVGTextElement>(g, 'text', 'sl-interval-label')
+    .attr('x', lx)
+    .attr('y', margin.top + 22)
+    .attr('text-anchor', anchor)
+    .text(label);
+};
+
+/** Step 2: a 0..1 ruler inside the interval with u marked on it. */
+export const rulerLayer: Layer = (g, model) => {
+  const { frame, lookup } = model;
+  const { x, height, margin } = frame;
+  const y0 = height - margin.bottom - 22;
+  const a = x(lookup.t0);
+  const b = x(lookup.t1);
+  const at = a + (b - a) * lookup.u;
+  const ticks = b - a > 8 ? [0, 0.25, 0.5, 0.75, 1] : [];
+  one<SVGLineElement>(g, 'line', 'sl-ruler').attr('x1', a).attr('x2', b).attr('y1', y0).attr('y2', y0);
+  g.selectAll<SVGLineElement, number>('line.sl-ruler-tick')
+    .data(ticks)
+    .join('line')
+    .attr('class', 'sl-ruler-tick')
+    .attr('x1', (d) => a + (b - a) * d)
+    .attr('x2', (d) => a + (b - a) * d)
+    .attr('y1', (d) => y0 - (d === 0 || d === 1 ? 10 : 5))
+    .attr('y2', y0 + (0));
+  const ends = b - a > 60 ? [{ u: 0, x: a, s: 'u = 0' }, { u: 1, x: b, s: '1' }] : [];
+  g.selectAll<SVGTextElement, (typeof ends)[number]>('text.sl-ruler-end')
+    .data(ends)
+    .join('text')
+    .attr('class', 'sl-ruler-end')
+    .attr('x', (d) => d.x)
+    .attr('y', y0 + 18)
+    .attr('text-anchor', (d) => (d.u === 0 ? 'start' : 'end'))
+    .text((d) => d.s);
+  one<SVGPathElement>(g, 'path', 'sl-ruler-mark').attr('d', `M${at},${y0}l-8,-14h16z`);
+  one<SVGTextElement>(g, 'text', 'sl-ruler-label')
+    .attr('x', at)
+    .attr('y', y0 - 20)
+    .attr('text-anchor', 'middle')
+    .text(`u = ${formatText(traceNumbers(model).u)}`);
+};
+
+/** Step 3: the control points of the segment in use, named as in the lecture. */
+export const controlsLayer: Layer = (g, { frame, lookup, spline }) => {
+  const { x, y } = frame;
+  const c = lookup.controls;
+  const h = lookup.t1 - lookup.t0;
+  const linear = c.length === 2;
+  const i = lookup.segment;
+  const pts = c.map((v, k) => ({
+    t: linear ? (k === 0 ? lookup.t0 : lookup.t1) : lookup.t0 + (h * k) / 3,
+    v,
+    name: linear ? subscript('p', i + k) : subscript('b', k),
+  }));
+  if (spline.keys.length === 1) pts.length = 1;
+  one<SVGPathElement>(g, 'path', 'sl-polygon').attr('d', pts.map((p, k) => `${k ? 'L' : 'M'}${x(p.t)},${y(p.v)}`).join(''));
+  const node = g
+    .selectAll<SVGGElement, (typeof pts)[number]>('g.sl-control')
+    .data(pts)
+    .join((e) => {
+      const n = e.append('g').attr('class', 'sl-control');
+      n.append('circle').attr('r', 13);
+      n.append('text').attr('x', 17).attr('y', 7);
+      return n;
+    })
+    .attr('transform', (d) => `translate(${x(d.t)},${y(d.v)})`);
+  node.select('text').text((d) => d.name);
+};
+
+/** The time line (dashed) with its label; the point p(t) sits on it. */
+export const timeLayer: Layer = (g, { frame, lookup }) => {
+  const { x, y, margin, height, width } = frame;
+  const px = x(lookup.t);
+  one<SVGLineElement>(g, 'line', 'sl-tline').attr('x1', px).attr('x2', px).attr('y1', margin.top).attr('y2', height - margin.bottom);
+  one<SVGTextElement>(g, 'text', 'sl-tline-label')
+    .attr('x', px + (px > width - margin.right - 80 ? -8 : 8))
+    .attr('y', margin.top - 10)
+    .attr('text-anchor', px > width - margin.right - 80 ? 'end' : 'start')
+    .text(`t = ${formatDecimal(lookup.t)}`);
+  one<SVGCircleElement>(g, 'circle', 'sl-point').attr('cx', px).attr('cy', y(lookup.p)).attr('r', 8);
+};
+
+/** Step 4: the result, read off on the p axis. */
+export const resultLayer: Layer = (g, model) => {
+  const { frame, lookup } = model;
+  const { x, y, margin, width } = frame;
+  const px = x(lookup.t);
+  const py = y(lookup.p);
+  one<SVGLineElement>(g, 'line', 'sl-result-guide').attr('x1', margin.left).attr('x2', px).attr('y1', py).attr('y2', py);
+  one<SVGCircleElement>(g, 'circle', 'sl-result-ring').attr('cx', px).attr('cy', py).attr('r', 16);
+  const right = px < width - margin.right - 170;
+  one<SVGTextElement>(g, 'text', 'sl-result-label')
+    .attr('x', px + (right ? 22 : -22))
+    .attr('y', py + (py < margin.top + 40 ? 34 : -16))
+    .attr('text-anchor', right ? 'start' : 'end')
+    .text(`p(${formatDecimal(lookup.t)}) = ${formatText(traceNumbers(model).p)}`);
+};

@@ -1,0 +1,134 @@
+import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
+import { math, mfrac, mi, mn, mrow, msup, paren, sub } from '../mathml';
+import { traceValues } from '../model';
+import { listText, trace, type Row, type StepBuilder } from './content';
+
+const dot = '·';
+
+/** Rows b_k = formula = value for Catmull-Rom, the end rules where a neighbour is missing. */
+function catmullRomRows(i: number, last: number, timeScaled: boolean, c: readonly Num[]): Row[] {
+  const p = (j: number) => sub('p', Math.min(Math.max(j, 0), last));
+  const t = (j: number): Element => {
+    if (j < 0) return paren(mn('2'), sub('t', 0), '−', sub('t', 1));
+    if (j > last) return paren(mn('2'), sub('t', last), '−', sub('t', last - 1));
+    return sub('t', j);
+  };
+  const start = i === 0;
+  const end = i + 1 === last;
+  const slopeTerm = (a: number, b: number) =>
+    timeScaled
+      ? mrow(mfrac(mrow(sub('t', i + 1), '−', sub('t', i)), mn('3')), dot, mfrac(mrow(p(a), '−', p(b)), mrow(t(a), '−', t(b))))
+      : mfrac(mrow(p(a), '−', p(b)), mn('6'));
+  const note = (on: boolean): string[] => (on ? [' (end rule)'] : []);
+  return [
+    [math([sub('b', 0), '=', sub('p', i), '=', N(c[0]!)])],
+    [math([sub('b', 1), '=', sub('p', i), '+', slopeTerm(i + 1, i - 1), '=', N(c[1]!)]), ...note(start)],
+    [math([sub('b', 2), '=', sub('p', i + 1), '−', slopeTerm(i + 2, i), '=', N(c[2]!)]), ...note(end)],
+    [math([sub('b', 3), '=', sub('p', i + 1), '=', N(c[3]!)])],
+  ];
+}
+
+/** Step 3: the control points of segment i, each with the formula that made it. */
+export const controlsStep: StepBuilder = (model, n) => {
+  const { lookup: l, spline, state } = model;
+  const v = traceValues(model);
+  const i = l.segment;
+  const last = spline.keys.length - 1;
+  const c = n.controls;
+  const result = ['control points ', trace('controls', v.controls, listText(c))];
+  if (state.interpolation === 'linear' || last === 0) {
+    const single = last === 0;
+    return {
+      rows: [
+        [
+          math([sub('p', i), '=', N(c[0]!)]),
+          ', ',
+          math([sub('p', single ? i : i + 1), '=', N(c[c.length - 1]!)]),
+        ],
+        [single ? 'one key: the curve is constant' : 'linear: just the two keys’ values'],
+      ],
+      result,
+      spoken: `Step 3 of 4: for linear interpolation the control points of segment ${i} are the values p ${i} equals ${say(c[0]!)} and p ${i + 1} equals ${say(c[c.length - 1]!)}.`,
+    };
+  }
+  const timeScaled = state.tangents === 'time-scaled';
+  return {
+    rows: catmullRomRows(i, last, timeScaled, c),
+    result,
+    spoken: `Step 3 of 4: the Catmull-Rom control points of segment ${i} are ${c.map((x, k) => `b ${k} equals ${say(x)}`).join(', ')}.`,
+  };
+};
+
+const oneMinusU = () => paren(mn('1'), '−', mi('u'));
+
+/** The Bernstein form of the cubic, with the weights' symbols. */
+function bernsteinSymbols(): Element {
+  return math([
+    mi('p'), '=',
+    msup(oneMinusU(), mn('3')), sub('b', 0), '+',
+    mn('3'), mi('u'), msup(oneMinusU(), mn('2')), sub('b', 1), '+',
+    mn('3'), msup(mi('u'), mn('2')), oneMinusU(), sub('b', 2), '+',
+    msup(mi('u'), mn('3')), sub('b', 3),
+  ]);
+}
+
+/** Step 4: the interpolation with every number substituted, or the out-of-range rule. */
+export const interpolateStep: StepBuilder = (model, n) => {
+  const { lookup: l, spline, state } = model;
+  const v = traceValues(model);
+  const last = spline.keys.length - 1;
+  const i = l.segment;
+  const result = [`p(${formatText(n.t)}) = `, trace('p', v.p, formatText(n.p))];
+  const c = n.controls;
+  const w = n.weights;
+  const spokenEnd = `which is ${say(n.p)}.`;
+
+  if (l.region !== 'inside' && state.extrapolation === 'extrapolate' && last > 0 && n.slope !== undefined) {
+    const before = l.region === 'before';
+    const k = before ? 0 : last;
+    const edgeT = before ? n.t0 : n.t1;
+    const edgeP = before ? c[0]! : c[c.length - 1]!;
+    const cubic = c.length === 4;
+    const slope = before
+      ? mfrac(cubic ? mrow(mn('3'), paren(sub('b', 1), '−', sub('b', 0))) : mrow(sub('p', 1), '−', sub('p', 0)), mrow(sub('t', 1), '−', sub('t', 0)))
+      : mfrac(cubic ? mrow(mn('3'), paren(sub('b', 3), '−', sub('b', 2))) : mrow(sub('p', last), '−', sub('p', last - 1)), mrow(sub('t', last), '−', sub('t', last - 1)));
+    return {
+      rows: [
+        [math([mi('m'), '=', slope, '=', N(n.slope)]), ' (the end slope)'],
+        [
+          math([mi('p'), '=', sub('p', k), '+', mi('m'), dot, paren(mi('t'), '−', sub('t', k))]),
+          math(['=', N(edgeP), '+', N(n.slope, true), dot, paren(N(n.t), '−', N(edgeT, true)), '=', N(n.p)]),
+        ],
+      ],
+      result,
+      spoken: `Step 4 of 4: extrapolate: p equals ${say(edgeP)} plus the slope ${say(n.slope)} times ${say(n.t)} minus ${say(edgeT)}, ${spokenEnd}`,
+    };
+  }
+  if (l.region !== 'inside') {
+    const k = l.region === 'before' ? 0 : last;
+    return {
+      rows: [[math([mi('p'), '=', sub('p', k), '=', N(n.p)]), ' (clamp: hold the end value)']],
+      result,
+      spoken: `Step 4 of 4: clamp: p holds the end value p ${k}, ${spokenEnd}`,
+    };
+  }
+  if (c.length === 2) {
+    return {
+      rows: [
+        [
+          math([mi('p'), '=', sub('p', i), oneMinusU(), '+', sub('p', i + 1), dot, mi('u')]),
+          math(['=', N(c[0]!, true), dot, N(w[0]!, true), '+', N(c[1]!, true), dot, N(w[1]!, true)]),
+          math(['=', N(n.p)]),
+        ],
+      ],
+      result,
+      spoken: `Step 4 of 4: p equals ${say(c[0]!)} times ${say(w[0]!)} plus ${say(c[1]!)} times ${say(w[1]!)}, ${spokenEnd}`,
+    };
+  }
+  const terms: Row = c.map((b, k) => math([k === 0 ? '=' : '+', N(w[k]!, true), dot, N(b, true)]));
+  return {
+    rows: [[bernsteinSymbols()], [...terms, math(['=', N(n.p)])]],
+    result,
+    spoken: `Step 4 of 4: p is the sum of the Bernstein weights ${w.map(say).join(', ')} times the control points, ${spokenEnd}`,
+  };
+};

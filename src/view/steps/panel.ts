@@ -1,0 +1,138 @@
+import type { PlotModel } from '../model';
+import { traceNumbers } from '../model';
+import type { StepBuilder, StepContent } from './content';
+import { controlsStep, interpolateStep } from './evaluate';
+import { findStep, parameterStep } from './find';
+
+const STEPS: { title: string; build: StepBuilder }[] = [
+  { title: 'Find the interval', build: findStep },
+  { title: 'Compute u', build: parameterStep },
+  { title: 'Get the control points', build: controlsStep },
+  { title: 'Interpolate', build: interpolateStep },
+];
+
+export interface StepsPanel {
+  readonly root: HTMLElement;
+  /** Cap the cards' height (they scroll inside) and keep the current card in view; null: no cap. */
+  fit(maxHeight: number | null): void;
+  /** Refill the cards; returns the narration of the current step. */
+  update(model: PlotModel): string;
+}
+
+export interface StepsHandlers {
+  step(delta: -1 | 1): void;
+  goto(step: number): void;
+}
+
+function button(text: string, label: string, onClick: () => void): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.className = 'sl-button';
+  b.textContent = text;
+  b.setAttribute('aria-label', label);
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+/** The four-step panel: one card per step of the lookup, the current one marked aria-current="step". */
+export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPanel {
+  const root = document.createElement('section');
+  root.className = 'sl-steps';
+  root.setAttribute('aria-labelledby', `${uid}-steps-title`);
+  const head = document.createElement('div');
+  head.className = 'sl-steps-head';
+  const title = document.createElement('h2');
+  title.id = `${uid}-steps-title`;
+  title.textContent = 'The four steps';
+  const prev = button('◀ Previous', 'Previous step', () => handlers.step(-1));
+  const next = button('Next ▶', 'Next step', () => handlers.step(1));
+  const nav = document.createElement('div');
+  nav.className = 'sl-steps-nav';
+  nav.append(prev, next);
+  head.append(title, nav);
+  const list = document.createElement('ol');
+  list.className = 'sl-cards';
+  // Focusable: the list may scroll, and focus here makes ←/→ step through it.
+  list.tabIndex = 0;
+  list.setAttribute('aria-label', 'The four steps; ← and → change the step');
+  const cards = STEPS.map((s, k) => {
+    const li = document.createElement('li');
+    li.className = 'sl-card';
+    li.dataset.step = String(k + 1);
+    const h = document.createElement('h3');
+    h.className = 'sl-card-head';
+    const num = document.createElement('span');
+    num.className = 'sl-card-num';
+    num.textContent = String(k + 1);
+    num.setAttribute('aria-hidden', 'true');
+    const name = document.createElement('span');
+    name.textContent = s.title;
+    const hidden = document.createElement('span');
+    hidden.className = 'sl-visually-hidden';
+    hidden.textContent = `Step ${k + 1}: `;
+    h.append(num, hidden, name);
+    // Clicking a card's heading shows that step.
+    h.addEventListener('click', () => handlers.goto(k + 1));
+    const formula = document.createElement('div');
+    formula.className = 'sl-formula';
+    const result = document.createElement('p');
+    result.className = 'sl-card-result';
+    li.append(h, formula, result);
+    list.append(li);
+    return { li, formula, result };
+  });
+  root.append(head, list);
+
+  function fill(card: (typeof cards)[number], content: StepContent): void {
+    const rows = content.rows.map((row) => {
+      const div = document.createElement('div');
+      div.className = 'sl-formula-row';
+      for (const item of row) {
+        if (typeof item === 'string') {
+          const span = document.createElement('span');
+          span.className = 'sl-words';
+          span.textContent = item;
+          div.append(span);
+        } else div.append(item);
+      }
+      return div;
+    });
+    card.formula.replaceChildren(...rows);
+    card.result.replaceChildren(...content.result);
+  }
+
+  function update(model: PlotModel): string {
+    const numbers = traceNumbers(model);
+    const step = model.state.step;
+    let spoken = '';
+    STEPS.forEach((s, k) => {
+      const card = cards[k]!;
+      const content = s.build(model, numbers);
+      fill(card, content);
+      if (k + 1 === step) {
+        card.li.setAttribute('aria-current', 'step');
+        spoken = content.spoken;
+      } else card.li.removeAttribute('aria-current');
+    });
+    // aria-disabled, not disabled: a disabled button would drop the keyboard focus.
+    prev.setAttribute('aria-disabled', String(step <= 1));
+    next.setAttribute('aria-disabled', String(step >= 4));
+    return spoken;
+  }
+
+  function reveal(): void {
+    const li = list.querySelector<HTMLElement>('[aria-current="step"]');
+    if (!li || list.scrollHeight <= list.clientHeight) return;
+    const top = li.offsetTop - list.offsetTop;
+    if (top < list.scrollTop) list.scrollTop = top;
+    else if (top + li.offsetHeight > list.scrollTop + list.clientHeight) list.scrollTop = top + li.offsetHeight - list.clientHeight;
+  }
+
+  function fit(maxHeight: number | null): void {
+    if (maxHeight === null) list.style.removeProperty('max-height');
+    else list.style.setProperty('max-height', `${Math.round(maxHeight)}px`);
+    reveal();
+  }
+
+  return { root, update: (model) => { const s = update(model); reveal(); return s; }, fit };
+}

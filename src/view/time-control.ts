@@ -1,0 +1,69 @@
+import { formatNumber, parseNumber } from '../app/number';
+import { snap } from '../app/state';
+import type { Spline } from '../spline';
+import { MINUS } from './format';
+import { xDomain } from './plot/frame';
+
+export interface TimeControlHandlers {
+  setT(t: number): void;
+  play(): void;
+}
+
+export interface TimeControl {
+  readonly root: HTMLElement;
+  render(t: number, spline: Spline, playing: boolean): void;
+}
+
+/** t as a slider (0.1 steps over the plotted range), a typed number, and Play/Pause. */
+export function createTimeControl(uid: string, h: TimeControlHandlers): TimeControl {
+  const root = document.createElement('div');
+  root.className = 'sl-time';
+  const play = document.createElement('button');
+  play.type = 'button';
+  play.className = 'sl-button sl-play';
+  play.dataset.control = 'play';
+  play.addEventListener('click', () => h.play());
+  const label = document.createElement('label');
+  label.className = 'sl-time-label';
+  label.htmlFor = `${uid}-t-range`;
+  label.textContent = 't';
+  const range = document.createElement('input');
+  range.type = 'range';
+  range.id = `${uid}-t-range`;
+  range.className = 'sl-range';
+  range.step = '0.1';
+  range.addEventListener('input', () => h.setT(range.step === '0.1' ? snap(Number(range.value), 0.1) : Number(range.value)));
+  const number = document.createElement('input');
+  number.type = 'text';
+  number.inputMode = 'decimal';
+  number.className = 'sl-cell sl-t-input';
+  number.dataset.control = 't';
+  number.setAttribute('aria-label', 't, typed exactly');
+  number.addEventListener('input', () => {
+    const r = parseNumber(number.value);
+    number.setAttribute('aria-invalid', String(!r.ok));
+    if (r.ok) h.setT(r.value);
+  });
+  root.append(play, label, range, number);
+
+  function render(t: number, spline: Spline, playing: boolean): void {
+    const [lo, hi] = xDomain(spline, t);
+    const step = Number(((hi - lo) / 200).toPrecision(1));
+    range.step = String(Math.min(0.1, step));
+    range.min = String(lo);
+    range.max = String(hi);
+    range.value = String(t);
+    range.setAttribute('aria-valuetext', `t = ${formatNumber(t)}`);
+    const typed = parseNumber(number.value);
+    const focused = (number.getRootNode() as Document | ShadowRoot).activeElement === number;
+    // While the field has focus, its text stays as typed unless it no longer means t.
+    if (focused ? typed.ok && typed.value !== t : !(typed.ok && typed.value === t)) {
+      number.value = formatNumber(t).replace('-', MINUS);
+      number.setAttribute('aria-invalid', 'false');
+    }
+    play.textContent = playing ? '❚❚ Pause' : '▶ Play';
+    play.setAttribute('aria-pressed', String(playing));
+  }
+
+  return { root, render };
+}

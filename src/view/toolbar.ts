@@ -1,0 +1,79 @@
+import type { AppState } from '../app/state';
+import type { Extrapolation, Interpolation, Tangents } from '../spline';
+
+export interface ToolbarHandlers {
+  interpolation(v: Interpolation): void;
+  extrapolation(v: Extrapolation): void;
+  tangents(v: Tangents): void;
+  undo(): void;
+  redo(): void;
+  help(): void;
+}
+
+export interface Toolbar {
+  readonly root: HTMLElement;
+  render(state: AppState, canUndo: boolean, canRedo: boolean): void;
+}
+
+function choice<T extends string>(uid: string, name: string, label: string, options: [T, string][], on: (v: T) => void) {
+  const wrap = document.createElement('label');
+  wrap.className = 'sl-field';
+  const text = document.createElement('span');
+  text.textContent = label;
+  const select = document.createElement('select');
+  select.className = 'sl-select';
+  select.name = `${uid}-${name}`;
+  for (const [value, shown] of options) {
+    const o = document.createElement('option');
+    o.value = value;
+    o.textContent = shown;
+    select.append(o);
+  }
+  select.addEventListener('change', () => on(select.value as T));
+  wrap.append(text, select);
+  return { wrap, select };
+}
+
+function button(text: string, title: string, on: () => void): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.className = 'sl-button';
+  b.textContent = text;
+  b.title = title;
+  b.addEventListener('click', on);
+  return b;
+}
+
+/** Interpolation, out-of-range rule, tangents (Catmull-Rom only), undo/redo and the keymap. */
+export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
+  const root = document.createElement('div');
+  root.className = 'sl-toolbar';
+  root.setAttribute('role', 'group');
+  root.setAttribute('aria-label', 'Spline options');
+  const interp = choice<Interpolation>(uid, 'interpolation', 'Interpolation', [['linear', 'Linear'], ['catmull-rom', 'Catmull-Rom']], h.interpolation);
+  const extra = choice<Extrapolation>(uid, 'extrapolation', 'Outside the keys', [['clamp', 'Clamp'], ['extrapolate', 'Extrapolate']], h.extrapolation);
+  const tang = choice<Tangents>(uid, 'tangents', 'Tangents', [['uniform', 'Lecture'], ['time-scaled', 'Time-scaled']], h.tangents);
+  const undo = button('↶ Undo', 'Undo (Ctrl+Z)', h.undo);
+  const redo = button('↷ Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', h.redo);
+  const help = button('?', 'Keyboard shortcuts (?)', h.help);
+  interp.select.dataset.control = 'interpolation';
+  extra.select.dataset.control = 'extrapolation';
+  tang.select.dataset.control = 'tangents';
+  undo.dataset.control = 'undo';
+  redo.dataset.control = 'redo';
+  const history = document.createElement('div');
+  history.className = 'sl-toolbar-buttons';
+  history.append(undo, redo, help);
+  root.append(interp.wrap, extra.wrap, tang.wrap, history);
+
+  function render(state: AppState, canUndo: boolean, canRedo: boolean): void {
+    interp.select.value = state.interpolation;
+    extra.select.value = state.extrapolation;
+    tang.select.value = state.tangents;
+    tang.wrap.hidden = state.interpolation !== 'catmull-rom';
+    undo.setAttribute('aria-disabled', String(!canUndo));
+    redo.setAttribute('aria-disabled', String(!canRedo));
+  }
+
+  return { root, render };
+}

@@ -1,0 +1,37 @@
+import { describe, expect, it } from 'vitest';
+import { parseState } from '../../src/app/parse';
+import { embedSnippets } from '../../src/app/share';
+import { DEFAULT_STATE, statesEqual } from '../../src/app/state';
+
+const PAGE = 'https://course.example/spline/index.html?old=1#x';
+
+describe('embedSnippets', () => {
+  it('gives the page URL, the element snippet and the iframe snippet for the worked example', () => {
+    const s = embedSnippets(DEFAULT_STATE, PAGE);
+    expect(s.pageUrl).toBe('https://course.example/spline/index.html?keys=0:0,2:2,5:-4&interpolation=linear&extrapolation=clamp&t=3&step=1');
+    expect(s.elementSnippet).toBe(
+      '<script type="module" src="https://course.example/spline/spline-lookup.js"></script>\n' +
+        '<spline-lookup keys="0:0,2:2,5:-4" interpolation="linear" extrapolation="clamp" t="3" step="1"></spline-lookup>',
+    );
+    expect(s.iframeSnippet).toBe(
+      '<iframe src="https://course.example/spline/embed.html?keys=0:0,2:2,5:-4&amp;interpolation=linear&amp;extrapolation=clamp&amp;t=3&amp;step=1" ' +
+        'title="Spline lookup figure" width="640" height="560" loading="lazy"></iframe>',
+    );
+  });
+
+  it('round-trips: the snippet attributes parse back to the same state', () => {
+    const state = { ...DEFAULT_STATE, keys: { kind: 'uniform', values: [1, 3, 2], t0: 0.5, dt: 2 }, interpolation: 'catmull-rom', t: 2, step: 3 } as const;
+    const s = embedSnippets(state, PAGE);
+    const attrs = new Map([...s.elementSnippet.matchAll(/ (\w+)="([^"]*)"/g)].filter((m) => m[1] !== 'src').map((m) => [m[1]!, m[2]!]));
+    const back = parseState((n) => attrs.get(n) ?? null);
+    expect(back.errors).toEqual([]);
+    expect(statesEqual(back.state, state)).toBe(true);
+    const frame = new URL(/src="([^"]*)"/.exec(s.iframeSnippet)![1]!.replace(/&amp;/g, '&'));
+    expect(statesEqual(parseState((n) => frame.searchParams.get(n)).state, state)).toBe(true);
+  });
+
+  it('contains no style attribute, which a strict CSP on the course page would block', () => {
+    const s = embedSnippets(DEFAULT_STATE, PAGE);
+    expect(s.elementSnippet + s.iframeSnippet).not.toMatch(/style=|on\w+=/);
+  });
+});

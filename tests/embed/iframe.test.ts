@@ -1,0 +1,69 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, openPage } from '../support/browser';
+import { alertsOf, num, traceOf } from './trace';
+
+afterAll(closeBrowser);
+
+const shown = () => document.querySelector('spline-lookup')?.shadowRoot?.querySelector('[data-trace=p]');
+
+describe('embed.html, for pages that allow only iframes', () => {
+  it('shows the state from its URL inside an iframe of another page, under the strict CSP', async () => {
+    const s = await openPage('fixtures/iframe.html');
+    try {
+      const frame = s.page.frameLocator('#figure');
+      await frame.locator('spline-lookup').waitFor({ state: 'attached' });
+      const handle = await s.page.$('#figure');
+      const content = (await handle!.contentFrame())!;
+      await content.waitForFunction(shown);
+      const trace = await traceOf(content, 'spline-lookup');
+      expect(num(trace.segment)).toBe(0);
+      expect(num(trace.u)).toBe(0.25);
+      expect(num(trace.p)).toBe(2);
+      expect(await alertsOf(content, 'spline-lookup')).toBe('');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('maps every URL parameter to the attribute of the same name, and reports a bad one inside the figure', async () => {
+    const s = await openPage('embed.html?values=1,3,2&t0=0&dt=2&interpolation=linear&t=3&step=2&editable=0&controls=steps,bogus');
+    try {
+      await s.page.waitForFunction(shown);
+      const attrs = await s.page.evaluate(() => {
+        const el = document.querySelector('spline-lookup')!;
+        return Object.fromEntries(el.getAttributeNames().map((n) => [n, el.getAttribute(n)]));
+      });
+      expect(attrs).toEqual({ values: '1,3,2', t0: '0', dt: '2', interpolation: 'linear', t: '3', step: '2', controls: 'steps,bogus' });
+      const trace = await traceOf(s.page, 'spline-lookup');
+      // Keys <0,1>, <2,3>, <4,2>: t = 3 is in segment 1 with u = 1/2, p = 2.5.
+      expect(num(trace.segment)).toBe(1);
+      expect(num(trace.u)).toBe(0.5);
+      expect(num(trace.p)).toBe(2.5);
+      expect(await alertsOf(s.page, 'spline-lookup')).toMatch(/controls.*bogus/);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
+describe('the example course page', () => {
+  it('shows both figures, one element and one iframe, with no CSP violation', async () => {
+    const s = await openPage('example-course-page.html', { width: 800 });
+    try {
+      await s.page.waitForFunction(shown);
+      const a = await traceOf(s.page, 'spline-lookup');
+      expect(num(a.u)).toBeCloseTo(1 / 3, 12);
+      expect(num(a.p)).toBeCloseTo(0, 12);
+      const frame = (await (await s.page.$('iframe'))!.contentFrame())!;
+      await frame.waitForFunction(shown);
+      const b = await traceOf(frame, 'spline-lookup');
+      expect(num(b.segment)).toBe(1);
+      expect(num(b.p)).toBeCloseTo(10 / 27, 12);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});

@@ -1,0 +1,52 @@
+import { describe, expect, it } from 'vitest';
+import { Rational } from '../../src/spline';
+import { formatDecimal, formatText, shapeOf, spokenNumber } from '../../src/view/format';
+import { traceValues } from '../../src/view/model';
+import { createSpline } from '../../src/spline';
+
+const q = (n: number, d = 1) => Rational.of(BigInt(n), BigInt(d));
+
+describe('numbers as the step panel shows them', () => {
+  it('writes exact values as the lecture does: integers, short decimals, fractions, Unicode minus', () => {
+    expect(formatText(q(1, 3))).toBe('1/3');
+    expect(formatText(q(-4))).toBe('−4');
+    expect(formatText(q(-4, 3))).toBe('−4/3');
+    expect(formatText(q(5, 2))).toBe('2.5');
+    expect(formatText(q(0))).toBe('0');
+  });
+
+  it('falls back to ~6 significant digits when the denominator is huge', () => {
+    const r = Rational.of(1n, 10_000_019n);
+    expect(shapeOf(r).kind).toBe('decimal');
+    expect(formatText(r)).toBe('≈ 9.99998×10^-8');
+    expect(formatText(Rational.of(22n, 7_000_001n))).toMatch(/^≈ /);
+  });
+
+  it('keeps huge and tiny floats readable, never NaN', () => {
+    expect(formatDecimal(1e300)).toBe('1×10^300');
+    expect(formatDecimal(-1e-300)).toBe('−1×10^-300');
+    expect(formatDecimal(2 / 3)).toBe('0.666667');
+  });
+
+  it('speaks numbers for the narration', () => {
+    expect(spokenNumber(q(1, 3))).toBe('one third');
+    expect(spokenNumber(q(2, 3))).toBe('two thirds');
+    expect(spokenNumber(q(-4))).toBe('minus 4');
+    expect(spokenNumber(q(10, 27))).toBe('10 over 27');
+  });
+});
+
+describe('test hooks', () => {
+  it('the worked example traces segment 1, u = 1/3, p = 0 as plain decimals', () => {
+    const s = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'linear' });
+    const v = traceValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
+    expect(v).toEqual({ segment: '1', t0: '2', t1: '5', u: '0.3333333333333333', p: '0', controls: '2,-4' });
+  });
+
+  it('Catmull-Rom segment 1 has the lecture’s control points 2, 4/3, −3, −4 and p(3) = 10/27', () => {
+    const s = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'catmull-rom' });
+    const v = traceValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
+    expect(v.controls).toBe(`2,${4 / 3},-3,-4`);
+    expect(v.p).toBe(String(10 / 27));
+  });
+});
