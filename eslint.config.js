@@ -4,7 +4,17 @@ import tseslint from 'typescript-eslint';
 // built with createElement/textContent only.
 const noHtmlSinks = [
   { selector: "AssignmentExpression[left.property.name='innerHTML']", message: 'Do not assign innerHTML: build nodes with createElement and textContent.' },
+  { selector: "AssignmentExpression[left.property.value='innerHTML']", message: 'Do not assign innerHTML: build nodes with createElement and textContent.' },
   { selector: "AssignmentExpression[left.property.name='outerHTML']", message: 'Do not assign outerHTML.' },
+  { selector: "AssignmentExpression[left.property.value='outerHTML']", message: 'Do not assign outerHTML.' },
+  { selector: "AssignmentExpression[left.property.name='srcdoc']", message: 'Do not assign srcdoc: it is parsed as HTML.' },
+  { selector: "CallExpression[callee.property.name='parseFromString']", message: 'Do not parse HTML strings (DOMParser).' },
+  { selector: "CallExpression[callee.property.name='setHTMLUnsafe']", message: 'Do not parse HTML strings.' },
+  // no-implied-eval only knows declared globals; in TS files setTimeout is not one, so say it here too.
+  {
+    selector: "CallExpression[callee.name=/^set(Timeout|Interval)$/][arguments.0.type=/^(Literal|TemplateLiteral|BinaryExpression)$/]",
+    message: 'Do not pass a string to setTimeout/setInterval: it is evaluated as code (no-implied-eval).',
+  },
   { selector: "CallExpression[callee.property.name='insertAdjacentHTML']", message: 'Do not use insertAdjacentHTML.' },
   { selector: "CallExpression[callee.property.name='createContextualFragment']", message: 'Do not parse HTML strings.' },
   { selector: "CallExpression[callee.property.name='write'][callee.object.name='document']", message: 'Do not use document.write.' },

@@ -17,7 +17,7 @@ export default defineConfig({
       {
         test: {
           name: 'browser',
-          include: ['tests/view/**/*.test.ts', 'tests/embed/**/*.test.ts', 'tests/e2e/**/*.test.ts'],
+          include: ['tests/view/**/*.test.ts', 'tests/embed/**/*.test.ts', 'tests/e2e/**/*.test.ts', 'tests/budget/**/*.test.ts'],
           environment: 'node',
           // Builds the site once and serves dist/ under the strict CSP.
           globalSetup: ['tests/support/global-setup.ts'],

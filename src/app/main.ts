@@ -13,16 +13,57 @@ const actions = document.querySelector<HTMLElement>('.demo-actions')!;
 const params = new URLSearchParams(location.search);
 const { state, errors } = parseState((name) => params.get(name));
 
-function syncUrl(s: AppState): void {
+function writeUrl(s: AppState): void {
   history.replaceState(null, '', `${location.pathname}?${serializeState(s)}`);
 }
 
+/**
+ * The URL follows every change, but history.replaceState is not free: a few ms for a short URL,
+ * tens to hundreds of ms for the ~100 KB URL of 10,000 keys, and Chromium throttles it. So:
+ * during a pointer gesture (a drag on the plot or the slider) it is written once, when the
+ * pointer is released; a long URL is written when changes pause for URL_PAUSE ms; a short one
+ * at once (a click, a key press, typing).
+ */
+const URL_PAUSE = 300;
+const LONG_URL = 4096;
+let pointers = 0;
+let pending: AppState | null = null;
+let urlTimer = 0;
+function flushUrl(): void {
+  window.clearTimeout(urlTimer);
+  urlTimer = 0;
+  if (pending) writeUrl(pending);
+  pending = null;
+}
+function syncUrl(s: AppState): void {
+  pending = s;
+  window.clearTimeout(urlTimer);
+  urlTimer = 0;
+  // A held pointer whose release the page never sees (it left the window) still gets its URL after a pause.
+  const long = s.keys.kind === 'explicit' ? s.keys.keys.length * 8 > LONG_URL : s.keys.values.length * 4 > LONG_URL;
+  if (pointers > 0) urlTimer = window.setTimeout(flushUrl, 3 * URL_PAUSE);
+  else if (long) urlTimer = window.setTimeout(flushUrl, URL_PAUSE);
+  else flushUrl();
+}
+window.addEventListener('pointerdown', () => pointers++, true);
+for (const type of ['pointerup', 'pointercancel'] as const) {
+  window.addEventListener(type, () => {
+    pointers = Math.max(0, pointers - 1);
+    if (pointers === 0 && pending) flushUrl();
+  }, true);
+}
+document.addEventListener('visibilitychange', () => {
+  if (document.visibilityState === 'hidden') flushUrl();
+});
+
 const figure = mountFigure(host, state, {
-  panels: ['toolbar', 'steps', 'table'],
+  panels: ['toolbar', 'views', 'steps', 'table'],
   editable: true,
   onChange: syncUrl,
 });
 figure.showErrors(errors);
+// The first complete figure is drawn (mountFigure renders synchronously); npm run bench:ui reads this.
+performance.mark('figure-ready');
 
 function button(text: string, title: string, on: () => void): HTMLButtonElement {
   const b = document.createElement('button');

@@ -218,18 +218,33 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
   return { state, errors };
 }
 
+// ":" and "," are left readable: URLSearchParams reads them back unchanged.
+const param = (name: Param, value: string) => `${name}=${encodeURIComponent(value).replace(/%3A/g, ':').replace(/%2C/g, ',')}`;
+
+/**
+ * The key parameters of a key source, encoded, kept per source object (states are immutable):
+ * a t change writes the URL on every frame, and 10,000 keys should not be formatted each time.
+ */
+const keyParamsCache = new WeakMap<KeySource, string>();
+function keyParams(k: KeySource): string {
+  let text = keyParamsCache.get(k);
+  if (text === undefined) {
+    const f = formatNumber;
+    const parts: [Param, string][] = k.kind === 'explicit'
+      ? [['keys', k.keys.map((key) => `${f(key.t)}:${f(key.p)}`).join(',')]]
+      : [['values', k.values.map(f).join(',')], ['t0', f(k.t0)], ['dt', f(k.dt)]];
+    text = parts.map(([name, value]) => param(name, value)).join('&');
+    keyParamsCache.set(k, text);
+  }
+  return text;
+}
+
 /** The state as a query string without "?": parseState(new URLSearchParams(serializeState(s)).get) gives s back. */
 export function serializeState(state: AppState): string {
   const f = formatNumber;
-  const k = state.keys;
-  const parts: [Param, string][] =
-    k.kind === 'explicit'
-      ? [['keys', k.keys.map((key) => `${f(key.t)}:${f(key.p)}`).join(',')]]
-      : [['values', k.values.map(f).join(',')], ['t0', f(k.t0)], ['dt', f(k.dt)]];
-  parts.push(['interpolation', state.interpolation], ['extrapolation', state.extrapolation]);
+  const parts: [Param, string][] = [['interpolation', state.interpolation], ['extrapolation', state.extrapolation]];
   if (state.tangents !== 'uniform') parts.push(['tangents', state.tangents]);
   parts.push(['t', f(state.t)], ['step', String(state.step)]);
   if (state.views.length > 0) parts.push(['views', state.views.join(',')]);
-  // ":" and "," are left readable: URLSearchParams reads them back unchanged.
-  return parts.map(([name, value]) => `${name}=${encodeURIComponent(value).replace(/%3A/g, ':').replace(/%2C/g, ',')}`).join('&');
+  return [keyParams(state.keys), ...parts.map(([name, value]) => param(name, value))].join('&');
 }

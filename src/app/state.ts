@@ -6,7 +6,7 @@ import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 export type Step = 1 | 2 | 3 | 4;
 
 /** Optional extra panels, in the order they are shown (and serialised). */
-export const VIEWS = ['derivative', 'continuity', 'slope', 'casteljau', 'arm'] as const;
+export const VIEWS = ['derivative', 'second-derivative', 'continuity', 'slope', 'casteljau', 'arm'] as const;
 export type View = (typeof VIEWS)[number];
 
 /** Keys as the user gave them: explicit <t, p> pairs, or values at uniform times whose times are not stored. */
@@ -64,7 +64,9 @@ export function statesEqual(a: AppState, b: AppState): boolean {
   const ka = a.keys;
   const kb = b.keys;
   let sameKeys: boolean;
-  if (ka.kind === 'explicit' && kb.kind === 'explicit') {
+  // The same key source (a t or step change): no need to compare n keys.
+  if (ka === kb) sameKeys = true;
+  else if (ka.kind === 'explicit' && kb.kind === 'explicit') {
     sameKeys = ka.keys.length === kb.keys.length && ka.keys.every((k, i) => k.t === kb.keys[i]!.t && k.p === kb.keys[i]!.p);
   } else if (ka.kind === 'uniform' && kb.kind === 'uniform') {
     sameKeys = ka.t0 === kb.t0 && ka.dt === kb.dt && sameNumbers(ka.values, kb.values);

@@ -8,7 +8,7 @@ import embedCss from './spline-lookup.css?inline';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout } from './attributes.ts';
 
 /** The panels `controls` may name, in the order the figure shows them. */
-export const PANELS = ['steps', 'table', 'toolbar'] as const satisfies readonly Panel[];
+export const PANELS = ['steps', 'table', 'toolbar', 'views'] as const satisfies readonly Panel[];
 export type PanelName = (typeof PANELS)[number];
 /** Without `controls`: the plot and the four step cards, which fit a text column. */
 export const DEFAULT_PANELS: readonly PanelName[] = ['steps'];

@@ -7,3 +7,6 @@ export { SplineError } from './errors.ts';
 export { Rational } from './rational.ts';
 export { bernsteinWeights, bezier, bezierDerivative, deCasteljau } from './bezier.ts';
 export { exactBernsteinWeights } from './exact-lookup.ts';
+export type { KeySlope } from './key-slope.ts';
+export { holdContinuity } from './hold.ts';
+export { keySlope } from './key-slope.ts';

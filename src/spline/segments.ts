@@ -14,12 +14,12 @@ export function segmentControls(
   interpolation: Interpolation,
   tangents: Tangents,
   i: number,
+  keys: KeyAccess<number> = floatKeys(table),
 ): number[] {
   if (table.count === 1) {
     const p = table.values[0] as number;
     return interpolation === 'linear' ? [p, p] : [p, p, p, p];
   }
-  const keys = floatKeys(table);
   return interpolation === 'linear' ? linearControls(keys, i) : catmullRomControls(floats, keys, i, tangents);
 }
 
@@ -35,8 +35,9 @@ export function powerCoefficients(
 ): Float64Array {
   const segments = Math.max(1, table.count - 1);
   const c = new Float64Array(4 * segments);
+  const keys = floatKeys(table);
   for (let i = 0; i < segments; i++) {
-    const b = segmentControls(table, interpolation, tangents, i);
+    const b = segmentControls(table, interpolation, tangents, i, keys);
     const j = 4 * i;
     const b0 = b[0] as number;
     if (b.length === 2) {

@@ -1,7 +1,7 @@
 import { History } from '../app/history';
 import {
   addKey, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setStep, setT, setTangents,
-  snap, splineOf, statesEqual, type AppState,
+  snap, splineOf, statesEqual, toggleView, type AppState,
 } from '../app/state';
 import type { Spline } from '../spline';
 import { createInteraction } from './interact';
@@ -15,8 +15,10 @@ import { createStepsPanel } from './steps/panel';
 import { createKeyTable } from './table';
 import { createTimeControl } from './time-control';
 import { createToolbar } from './toolbar';
+import { createWhyViews } from './why';
+import { createViewsMenu } from './why/views-menu';
 
-export type Panel = 'steps' | 'table' | 'toolbar';
+export type Panel = 'steps' | 'table' | 'toolbar' | 'views';
 
 export interface FigureOptions {
   panels: readonly Panel[];
@@ -44,6 +46,45 @@ let figures = 0;
 
 const sameSpline = (a: AppState, b: AppState) =>
   a.keys === b.keys && a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && a.tangents === b.tangents;
+
+/** Past this many changed keys a redraw of everything is as cheap as a partial one. */
+const PARTIAL_LIMIT = 8;
+
+/**
+ * The indices of the keys that differ between a and b when only some keys moved in place (same
+ * count, same options: a drag or a nudge), else null. O(n) comparisons, no allocation per key.
+ */
+function movedKeys(a: AppState, b: AppState): number[] | null {
+  if (a.interpolation !== b.interpolation || a.extrapolation !== b.extrapolation || a.tangents !== b.tangents) return null;
+  const ka = a.keys;
+  const kb = b.keys;
+  const out: number[] = [];
+  const add = (i: number) => out.push(i) <= PARTIAL_LIMIT;
+  if (ka.kind === 'explicit' && kb.kind === 'explicit') {
+    if (ka.keys.length !== kb.keys.length) return null;
+    for (let i = 0; i < ka.keys.length; i++) {
+      const x = ka.keys[i]!;
+      const y = kb.keys[i]!;
+      if (x !== y && (x.t !== y.t || x.p !== y.p) && !add(i)) return null;
+    }
+  } else if (ka.kind === 'uniform' && kb.kind === 'uniform') {
+    if (ka.values.length !== kb.values.length || ka.t0 !== kb.t0 || ka.dt !== kb.dt) return null;
+    for (let i = 0; i < ka.values.length; i++) if (ka.values[i] !== kb.values[i] && !add(i)) return null;
+  } else return null;
+  return out;
+}
+
+/** The keys and t lie inside the frame's time range (it may be wider than a fresh frame's). */
+function insideFrame(frame: Frame, spline: Spline, t: number): boolean {
+  const [lo, hi] = frame.x.domain() as [number, number];
+  return lo <= Math.min(spline.start, t) && Math.max(spline.end, t) <= hi;
+}
+
+/** Same size and scales: what was drawn in one is where it would be drawn in the other. */
+function sameFrame(a: Frame, b: Frame): boolean {
+  const same = (u: number[], v: number[]) => u.length === v.length && u.every((x, i) => x === v[i]);
+  return a.width === b.width && a.height === b.height && same(a.x.domain(), b.x.domain()) && same(a.y.domain(), b.y.domain());
+}
 
 function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
@@ -91,6 +132,9 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   }
 
   const plot = createPlot(plotWrap, uid);
+  // The why views (issue 5): derivatives right under the plot, the rest below the steps.
+  const why = createWhyViews(uid, plot.svg);
+  plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,
     {
@@ -108,10 +152,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
         change(moveKey(state, i, f(t), f(p)));
       },
       select(i) {
-        if (selected !== i) {
-          selected = i;
-          show(state, true);
-        }
+        if (selected !== i) reselect(i);
       },
       keyKeydown(i, e) {
         const nudge = keyNudge(e);
@@ -165,10 +206,12 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
         },
       })
     : null;
+  const viewsMenu = has('views') ? createViewsMenu((v) => change(toggleView(state, v))) : null;
   const keymap = createKeymapView(uid);
   root.append(alert);
   if (toolbar) root.append(toolbar.root);
-  root.append(main);
+  if (viewsMenu) root.append(viewsMenu.root);
+  root.append(main, why.panel);
   if (table) root.append(table.root);
   root.append(keymap.root, live);
   container.append(root);
@@ -180,10 +223,18 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   function deselect(): void {
     if (keymap.open) keymap.toggle(false);
-    if (selected !== null) {
-      selected = null;
-      show(state, true);
-    }
+    if (selected !== null) reselect(null);
+  }
+
+  /** Only the keys whose selection changed are redrawn (two nodes, not all n). */
+  function reselect(i: number | null): void {
+    const was = selected;
+    selected = i;
+    if (!frame) return show(state, true);
+    const model: PlotModel = { state, spline, ...traceOf(spline, state.t), frame, selected };
+    const indices = [was, i].filter((k): k is number => k !== null && k < spline.keys.length);
+    plot.renderSelection(model, indices);
+    interaction.renderKeys(model, indices);
   }
 
   function renderAlert(): void {
@@ -204,42 +255,79 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     return { width, height };
   }
 
-  /** Redraw for `next`: everything when the spline or the frame changes, else only the trace. */
+  /**
+   * Redraw for `next`: everything when the frame or the key count changes; when some keys moved
+   * in place (a drag, a nudge) and the scales stay, only those keys, their segments' handles,
+   * their table rows and the curve path; else (t, step) only the trace. No layout is read here
+   * except the plot's size on a full redraw.
+   */
   function show(next: AppState, forceFull = false): void {
     const prev = state;
     state = next;
     let full = forceFull || frame === null || prev.views !== next.views;
+    let moved: number[] | null = null;
     if (!sameSpline(prev, next)) {
+      const before = spline;
       try {
         spline = splineOf(next);
       } catch {
         // keep the last good spline drawn
       }
-      full = true;
+      if (!full && spline !== before) moved = movedKeys(prev, next);
+      if (moved === null) full = true;
     }
     if (full && selected !== null && selected >= spline.keys.length) selected = null;
-    const { width, height } = size();
-    if (!frame || frame.width !== width || frame.height !== height || !fitsFrame(frame, spline, next.t) || (full && !keyDrag)) {
+    // The size only changes with the layout (the ResizeObserver and window resize redraw fully).
+    const { width, height } = full || !frame ? size() : frame;
+    // While a key is dragged the scales stay put as long as the keys and t are inside them.
+    const fits = frame && (keyDrag && !full ? insideFrame(frame, spline, next.t) : fitsFrame(frame, spline, next.t));
+    if (!frame || frame.width !== width || frame.height !== height || !fits || (full && !keyDrag)) {
       frame = makeFrame(width, height, spline, next.t);
       full = true;
+    } else if (moved && !keyDrag) {
+      // A nudge or a typed value: the scales follow the keys, as on a full redraw, unless they come out the same.
+      const fresh = makeFrame(width, height, spline, next.t);
+      if (!sameFrame(fresh, frame)) {
+        frame = fresh;
+        full = true;
+      }
     }
     const model: PlotModel = { state: next, spline, ...traceOf(spline, next.t), frame, selected };
-    if (full) {
+    if (!full && moved) {
+      plot.renderKeys(model, moved);
+      interaction.renderKeys(model, moved);
+      table?.renderRows(next, moved);
+      why.render(model);
+    } else if (full) {
       plot.render(model);
       interaction.render(model);
       table?.render(next);
+      why.render(model);
     } else {
       plot.renderTrace(model);
       interaction.renderTrace(model);
+      why.renderTrace(model);
     }
     root.dataset.currentStep = String(next.step);
     time.render(next.t, spline, player.playing);
     toolbar?.render(next, history.canUndo, history.canRedo);
+    viewsMenu?.render(next);
     const spoken = steps?.update(model);
-    if (steps && full) fitSteps();
+    if (steps && full) scheduleFit();
     if (spoken !== undefined) {
       win.clearTimeout(liveTimer);
       liveTimer = win.setTimeout(() => (live.textContent = spoken), 350);
+    }
+  }
+
+  /** fitSteps reads layout: in the next frame, once, not right after the writes of a redraw. */
+  let fitting = 0;
+  function scheduleFit(): void {
+    if (!fitting) {
+      fitting = win.requestAnimationFrame(() => {
+        fitting = 0;
+        fitSteps();
+      });
     }
   }
 
@@ -290,6 +378,13 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     if (frame && Math.floor(plotWrap.clientWidth) !== frame.width) show(state, true);
   });
   observer.observe(plotWrap);
+  // The height follows the window's too; t changes no longer read the size, so a resize redraws.
+  const onWindowResize = () => {
+    if (!frame) return;
+    const { width, height } = size();
+    if (width !== frame.width || height !== frame.height) show(state, true);
+  };
+  win.addEventListener('resize', onWindowResize);
   show(state, true);
 
   return {
@@ -310,6 +405,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     destroy() {
       player.stop();
       observer.disconnect();
+      win.removeEventListener('resize', onWindowResize);
+      win.cancelAnimationFrame(fitting);
       win.clearTimeout(liveTimer);
       root.remove();
     },

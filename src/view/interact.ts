@@ -1,7 +1,9 @@
 import { drag, type D3DragEvent } from 'd3-drag';
-import { select } from 'd3-selection';
+import { select, selectAll, type BaseType, type Selection } from 'd3-selection';
+import type { Key } from '../spline';
 import { formatDecimal } from './format';
 import type { PlotModel } from './model';
+import { KEY_NODE_LIMIT } from './plot/keys';
 import { SVG_NS } from './plot/layer';
 
 /** What the interaction layer asks the figure to do; the figure owns state and history. */
@@ -18,10 +20,16 @@ export interface Interaction {
   readonly svg: SVGSVGElement;
   render(model: PlotModel): void;
   renderTrace(model: PlotModel): void;
+  /** Only the handles of the keys at `indices` (same key count): a drag or a selection change. */
+  renderKeys(model: PlotModel, indices: readonly number[]): void;
   focusKey(index: number): void;
 }
 
 type PointerDrag = D3DragEvent<SVGElement, unknown, unknown>;
+interface Item {
+  k: Key;
+  i: number;
+}
 /** Alt or Shift frees a drag from the 0.1 grid. */
 const free = (e: PointerDrag) => {
   const s = e.sourceEvent as MouseEvent | undefined;
@@ -63,11 +71,29 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     background.attr('x', margin.left).attr('y', margin.top)
       .attr('width', Math.max(0, width - margin.left - margin.right))
       .attr('height', Math.max(0, height - margin.top - margin.bottom));
-    const { x, y } = next.frame;
-    const keys = next.spline.keys.map((k, i) => ({ k, i }));
+    joinKeys(next);
+    renderTrace(next);
+  }
+
+  /**
+   * Up to KEY_NODE_LIMIT keys, a handle per key. Past it (keys closer together than a finger,
+   * and 10,000 tab stops help nobody), handles only for the keys of the segment t is in and the
+   * selected key: they follow t, so any key can be reached by moving t to it.
+   */
+  function shownKeys(next: PlotModel): Item[] {
+    const list = next.spline.keys;
+    if (!editable) return [];
+    if (list.length <= KEY_NODE_LIMIT) return list.map((k, i) => ({ k, i }));
+    const at = [...new Set([next.lookup.segment, next.lookup.segment + 1, next.selected])]
+      .filter((i): i is number => i !== null && i >= 0 && i < list.length)
+      .sort((a, b) => a - b);
+    return at.map((i) => ({ k: list[i]!, i }));
+  }
+
+  function joinKeys(next: PlotModel): void {
     const handles = keyLayer
-      .selectAll<SVGCircleElement, (typeof keys)[number]>('circle.sl-key-handle')
-      .data(editable ? keys : [])
+      .selectAll<SVGCircleElement, Item>('circle.sl-key-handle')
+      .data(shownKeys(next), (d) => d.i)
       .join((enter) =>
         enter
           .append('circle')
@@ -78,7 +104,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
           .on('focus', (_e, d) => handlers.select(d.i))
           .on('keydown', (e: KeyboardEvent, d) => handlers.keyKeydown(d.i, e))
           .call(
-            drag<SVGCircleElement, (typeof keys)[number]>()
+            drag<SVGCircleElement, Item>()
               .container(() => el)
               .subject((_e, d) => (model ? { x: model.frame.x(d.k.t), y: model.frame.y(d.k.p) } : { x: 0, y: 0 }))
               .on('start', (_e, d) => {
@@ -92,11 +118,29 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
               .on('end', () => handlers.gesture(false)),
           ),
       );
+    paint(handles, next);
+  }
+
+  function paint<P extends BaseType, PD>(handles: Selection<SVGCircleElement, Item, P, PD>, next: PlotModel): void {
+    const { x, y } = next.frame;
     handles
       .attr('cx', (d) => x(d.k.t))
       .attr('cy', (d) => y(d.k.p))
       .attr('aria-label', (d) => `Key ${d.i}: t = ${formatDecimal(d.k.t)}, p = ${formatDecimal(d.k.p)}. Arrow keys move it, Shift for bigger steps.`)
       .classed('is-selected', (d) => d.i === next.selected);
+  }
+
+  function renderKeys(next: PlotModel, indices: readonly number[]): void {
+    const nodes = keyLayer.node()!.children;
+    const list = next.spline.keys;
+    model = next;
+    if (list.length > KEY_NODE_LIMIT) {
+      joinKeys(next);
+      return renderTrace(next);
+    }
+    if (nodes.length !== (editable ? list.length : 0)) return render(next);
+    const at = indices.filter((i) => i >= 0 && i < nodes.length);
+    paint(selectAll<SVGCircleElement, Item>(at.map((i) => nodes[i] as SVGCircleElement)).data(at.map((i) => ({ k: list[i]!, i }))), next);
     renderTrace(next);
   }
 
@@ -104,12 +148,14 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     model = next;
     const { x, margin, height } = next.frame;
     tHandle.attr('x', x(next.lookup.t) - 18).attr('y', margin.top).attr('height', Math.max(0, height - margin.top - margin.bottom));
+    // Past the limit the handles follow t: at most three, so O(1).
+    if (next.spline.keys.length > KEY_NODE_LIMIT) joinKeys(next);
   }
 
   function focusKey(index: number): void {
-    const node = keyLayer.selectAll<SVGCircleElement, unknown>('circle.sl-key-handle').nodes()[index];
+    const node = keyLayer.selectAll<SVGCircleElement, Item>('circle.sl-key-handle').filter((d) => d.i === index).node();
     node?.focus();
   }
 
-  return { svg: el, render, renderTrace, focusKey };
+  return { svg: el, render, renderTrace, renderKeys, focusKey };
 }

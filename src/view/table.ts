@@ -1,5 +1,5 @@
 import { formatNumber, parseNumber } from '../app/number';
-import { editKey, keysOf, type AppState } from '../app/state';
+import { editKey, type AppState } from '../app/state';
 import { formatDecimal, MINUS } from './format';
 
 export interface KeyTableHandlers {
@@ -14,9 +14,26 @@ export interface KeyTableHandlers {
 export interface KeyTable {
   readonly root: HTMLElement;
   render(state: AppState): void;
+  /** Only the rows of the keys at `indices` (same key count): a drag touches one row, not all. */
+  renderRows(state: AppState, indices: readonly number[]): void;
 }
 
 type Field = 't' | 'p';
+
+/**
+ * Past this many keys the table shows the first ROW_LIMIT rows and a "Show all" button: 10,000
+ * rows of text fields take long to build and lay out, and nobody types them one by one.
+ */
+export const ROW_LIMIT = 100;
+
+/** Key i of the state without materialising all keys (O(1)). */
+function keyAt(state: AppState, i: number): { t: number; p: number } {
+  const k = state.keys;
+  // The same formula as uniformTimes: t0 + i·dt.
+  return k.kind === 'explicit' ? k.keys[i]! : { t: k.t0 + i * k.dt, p: k.values[i]! };
+}
+
+const countOf = (state: AppState) => (state.keys.kind === 'explicit' ? state.keys.keys.length : state.keys.values.length);
 
 /**
  * The keys as a table of text fields, typed exactly. A bad entry keeps the user's text, is
@@ -45,13 +62,30 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   add.className = 'sl-button';
   add.textContent = '+ Add key';
   add.addEventListener('click', () => handlers.add());
-  root.append(title, note, table);
+  const more = document.createElement('p');
+  more.className = 'sl-table-more';
+  const moreText = document.createElement('span');
+  const moreButton = document.createElement('button');
+  moreButton.type = 'button';
+  moreButton.className = 'sl-button';
+  moreButton.dataset.control = 'table-all';
+  moreButton.addEventListener('click', () => {
+    showAll = !showAll;
+    if (current) render(current);
+  });
+  more.append(moreText, ' ', moreButton);
+  root.append(title, note, table, more);
   if (editable) root.append(add);
 
   /** Text the user typed that is not (yet) a valid key, per "row:field". */
   const drafts = new Map<string, { text: string; message: string }>();
   let current: AppState | null = null;
   let rowCount = -1;
+  let keyCount = -1;
+  let showAll = false;
+  /** The text fields of the rows shown, by row. */
+  let cells: { t: HTMLInputElement; p: HTMLInputElement }[] = [];
+  let removes: HTMLButtonElement[] = [];
 
   function report(): void {
     handlers.invalid([...drafts.values()].map((d) => d.message));
@@ -74,7 +108,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
     if (msg) msg.textContent = error ?? '';
   }
 
-  function cell(row: HTMLTableRowElement, i: number, field: Field, readOnly: boolean): void {
+  function cell(row: HTMLTableRowElement, i: number, field: Field, readOnly: boolean): HTMLInputElement {
     const td = row.insertCell();
     const input = document.createElement('input');
     input.type = 'text';
@@ -93,18 +127,20 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
     msg.className = 'sl-cell-error';
     msg.id = msgId;
     td.append(input, msg);
+    return input;
   }
 
   function build(count: number, uniform: boolean): void {
     body.replaceChildren();
+    cells = [];
+    removes = [];
     for (let i = 0; i < count; i++) {
       const row = body.insertRow();
       const th = document.createElement('th');
       th.scope = 'row';
       th.textContent = String(i);
       row.append(th);
-      cell(row, i, 't', uniform);
-      cell(row, i, 'p', false);
+      cells.push({ t: cell(row, i, 't', uniform), p: cell(row, i, 'p', false) });
       const td = row.insertCell();
       if (editable) {
         const rm = document.createElement('button');
@@ -114,37 +150,67 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
         rm.setAttribute('aria-label', `Remove key ${i}`);
         rm.addEventListener('click', () => handlers.remove(i));
         td.append(rm);
+        removes.push(rm);
       }
     }
   }
 
+  /** Show the state's value in one field, unless the user's text there is a draft or means the same number. */
+  function fill(input: HTMLInputElement, i: number, field: Field, value: number): void {
+    const draft = drafts.get(`${i}:${field}`);
+    if (draft) {
+      // Never overwrite what the user typed (rows rebuilt by "Show all" get it back).
+      if (input.value !== draft.text) {
+        input.value = draft.text;
+        mark(input, draft.message);
+      }
+      return;
+    }
+    const typed = parseNumber(input.value);
+    // Leave "2." or "2.50" alone while it still means the state's number.
+    if (!(typed.ok && typed.value === value)) input.value = formatNumber(value).replace('-', MINUS);
+    if (input.getAttribute('aria-invalid') !== 'false') mark(input, null);
+  }
+
   function render(state: AppState): void {
     current = state;
-    const keys = keysOf(state);
+    const count = countOf(state);
     const uniform = state.keys.kind === 'uniform';
-    if (keys.length !== rowCount || body.dataset.uniform !== String(uniform)) {
-      if (rowCount !== -1) drafts.clear();
-      rowCount = keys.length;
+    const shown = showAll ? count : Math.min(count, ROW_LIMIT);
+    if (count !== keyCount || shown !== rowCount || body.dataset.uniform !== String(uniform)) {
+      // Row indices shift when keys come or go: drafts no longer belong to their rows.
+      if (keyCount !== -1 && count !== keyCount) drafts.clear();
+      keyCount = count;
+      rowCount = shown;
       body.dataset.uniform = String(uniform);
-      build(keys.length, uniform);
+      build(shown, uniform);
       report();
     }
     note.textContent = uniform && state.keys.kind === 'uniform'
       ? `Uniform times: tᵢ = ${formatDecimal(state.keys.t0)} + i·${formatDecimal(state.keys.dt)} (not stored).`
       : 'Type times and values exactly; −4 and -4 both work.';
-    body.querySelectorAll<HTMLInputElement>('input.sl-cell').forEach((input) => {
-      const i = Number(input.dataset.key);
-      const field = input.dataset.field as Field;
-      const draft = drafts.get(`${i}:${field}`);
-      if (draft) return; // never overwrite what the user typed
-      const value = keys[i]![field];
-      const typed = parseNumber(input.value);
-      // Leave "2." or "2.50" alone while it still means the state's number.
-      if (!(typed.ok && typed.value === value)) input.value = formatNumber(value).replace('-', MINUS);
-      mark(input, null);
-    });
-    body.querySelectorAll<HTMLButtonElement>('button.sl-remove').forEach((b) => (b.disabled = keys.length <= 1));
+    more.hidden = count <= ROW_LIMIT;
+    moreText.textContent = shown < count ? `Showing keys 0 to ${shown - 1} of ${count}.` : `Showing all ${count} keys.`;
+    moreButton.textContent = shown < count ? `Show all ${count} keys` : `Show the first ${ROW_LIMIT}`;
+    for (let i = 0; i < shown; i++) {
+      const key = keyAt(state, i);
+      fill(cells[i]!.t, i, 't', key.t);
+      fill(cells[i]!.p, i, 'p', key.p);
+    }
+    for (const b of removes) b.disabled = count <= 1;
   }
 
-  return { root, render };
+  function renderRows(state: AppState, indices: readonly number[]): void {
+    if (countOf(state) !== keyCount || (state.keys.kind === 'uniform') !== (body.dataset.uniform === 'true')) return render(state);
+    current = state;
+    for (const i of indices) {
+      const row = cells[i];
+      if (!row) continue; // not shown
+      const key = keyAt(state, i);
+      fill(row.t, i, 't', key.t);
+      fill(row.p, i, 'p', key.p);
+    }
+  }
+
+  return { root, render, renderRows };
 }

@@ -12,6 +12,8 @@ describe('the public surface of src/spline', () => {
       'createSpline',
       'deCasteljau',
       'exactBernsteinWeights',
+      'holdContinuity',
+      'keySlope',
     ]);
   });
 

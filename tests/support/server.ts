@@ -23,7 +23,8 @@ const TYPES: Record<string, string> = {
  * maps to tests/fixtures for host pages written by the tests.
  */
 export function startStaticServer(roots: string[], port = 0): Promise<{ server: Server; url: string }> {
-  const server = createServer((req, res) => {
+  // Headers up to 4 MB: a test may send the longest URL Chromium accepts (2 MB), and the page, not the server, must reject it.
+  const server = createServer({ maxHeaderSize: 4 << 20 }, (req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
     const relative = normalize(path).replace(/^([/\\])+/, '');
     for (const root of roots) {

@@ -1,8 +1,53 @@
 import type { Spline } from '../../spline';
 import type { Frame } from './frame';
-import type { Layer } from './layer';
+import type { PlotModel } from '../model';
+import type { Group, Layer } from './layer';
 
-const r = (v: number) => Math.round(v * 100) / 100;
+/**
+ * Pixels to 2 decimals, clamped to ±1e7 px: a curve drawn into a zoomed-in frame (the slope view
+ * draws the whole spline around one key) can map far keys to 1e21 px and beyond, which Chromium
+ * rejects in a path ("Expected number"); that far off the plot the clamp changes nothing visible.
+ */
+const LIMIT = 1e7;
+const r = (v: number) => Math.round(Math.min(LIMIT, Math.max(-LIMIT, v)) * 100) / 100;
+
+/**
+ * A d3 linear scale's mapping without the call overhead (same formula as d3's normalize and
+ * interpolateNumber, so the same numbers): the curve maps 3n + 1 points per redraw.
+ */
+export function linearMap(scale: Frame['x']): (v: number) => number {
+  const [a, b] = scale.domain() as [number, number];
+  const [r0, r1] = scale.range() as [number, number];
+  const span = b - a;
+  if (scale.domain().length !== 2 || scale.range().length !== 2 || !(span !== 0) || scale.clamp()) return (v) => scale(v);
+  return (v) => {
+    const t = (v - a) / span;
+    return r0 * (1 - t) + r1 * t;
+  };
+}
+
+/** One segment's path command: `L` for linear, the exact cubic `C` for Catmull-Rom. */
+function segmentCommand(spline: Spline, i: number, X: (v: number) => number, Y: (v: number) => number): string {
+  const keys = spline.keys;
+  const t0 = keys[i]!.t;
+  const t1 = keys[i + 1]!.t;
+  const c = spline.controls(i);
+  if (spline.options.interpolation !== 'catmull-rom') return `L${r(X(t1))},${r(Y(c[1]!))}`;
+  const h = t1 - t0;
+  return `C${r(X(t0 + h / 3))},${r(Y(c[1]!))} ${r(X(t0 + (2 * h) / 3))},${r(Y(c[2]!))} ${r(X(t1))},${r(Y(c[3]!))}`;
+}
+
+/** The path's commands: the `M` to the first key, then one command per segment. */
+function curveParts(spline: Spline, x: Frame['x'], y: Frame['y']): string[] {
+  const keys = spline.keys;
+  const X = linearMap(x);
+  const Y = linearMap(y);
+  const first = keys[0]!;
+  const parts = [`M${r(X(first.t))},${r(Y(first.p))}`];
+  if (keys.length === 1) return [parts[0] + `H${r(X(first.t) + 0.01)}`];
+  for (let i = 0; i < spline.segmentCount; i++) parts.push(segmentCommand(spline, i, X, Y));
+  return parts;
+}
 
 /**
  * The curve inside the keys as an exact SVG path, O(n) long: a linear segment is one `L`; a
@@ -10,33 +55,44 @@ const r = (v: number) => Math.round(v * 100) / 100;
  * control points b0..b3 at times t_i, t_i + h/3, t_i + 2h/3, t_i + h (t is linear in u).
  */
 export function curvePath(spline: Spline, { x, y }: Pick<Frame, 'x' | 'y'>): string {
-  const keys = spline.keys;
-  const first = keys[0]!;
-  const parts = [`M${r(x(first.t))},${r(y(first.p))}`];
-  if (keys.length === 1) return parts[0] + `H${r(x(first.t) + 0.01)}`;
-  const cubic = spline.options.interpolation === 'catmull-rom';
-  for (let i = 0; i < spline.segmentCount; i++) {
-    const t0 = keys[i]!.t;
-    const t1 = keys[i + 1]!.t;
-    const c = spline.controls(i);
-    if (!cubic) {
-      parts.push(`L${r(x(t1))},${r(y(c[1]!))}`);
-      continue;
-    }
-    const h = t1 - t0;
-    parts.push(`C${r(x(t0 + h / 3))},${r(y(c[1]!))} ${r(x(t0 + (2 * h) / 3))},${r(y(c[2]!))} ${r(x(t1))},${r(y(c[3]!))}`);
-  }
-  return parts.join('');
+  return curveParts(spline, x, y).join('');
 }
+
+/** What the curve layer last drew, so a drag rebuilds only the commands of the segments it moved. */
+const drawn = new WeakMap<Element, { frame: Frame; interpolation: string; parts: string[] }>();
 
 /** The spline between its first and last key. */
 export const curve: Layer = (g, { spline, frame }) => {
-  g.selectAll<SVGPathElement, null>('path.sl-curve')
+  const parts = curveParts(spline, frame.x, frame.y);
+  const path = g.selectAll<SVGPathElement, null>('path.sl-curve')
     .data([null])
     .join('path')
     .attr('class', 'sl-curve')
-    .attr('d', curvePath(spline, frame));
+    .attr('d', parts.join(''));
+  drawn.set(path.node()!, { frame, interpolation: spline.options.interpolation, parts });
 };
+
+/**
+ * After the keys at `indices` moved (same count, same frame): the commands of the segments that
+ * depend on them (i − 3 … i + 2, as for the handles) are rebuilt and the path string is joined
+ * again, O(n) in string length but O(changed) in arithmetic.
+ */
+export function updateCurve(g: Group, model: PlotModel, indices: readonly number[]): void {
+  const { spline, frame } = model;
+  const node = g.select<SVGPathElement>('path.sl-curve').node();
+  const last = node ? drawn.get(node) : undefined;
+  if (!node || !last || last.frame !== frame || last.interpolation !== spline.options.interpolation ||
+      spline.keys.length < 2 || last.parts.length !== spline.segmentCount + 1) return curve(g, model);
+  const X = linearMap(frame.x);
+  const Y = linearMap(frame.y);
+  const parts = last.parts;
+  const first = spline.keys[0]!;
+  for (const i of indices) {
+    if (i === 0) parts[0] = `M${r(X(first.t))},${r(Y(first.p))}`;
+    for (let s = Math.max(0, i - 3); s <= Math.min(spline.segmentCount - 1, i + 2); s++) parts[s + 1] = segmentCommand(spline, s, X, Y);
+  }
+  node.setAttribute('d', parts.join(''));
+}
 
 /**
  * Before the first and after the last key: a shaded band, a dashed line (flat for clamp, along

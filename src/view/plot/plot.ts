@@ -1,12 +1,11 @@
 import { select, type Selection } from 'd3-selection';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
-import { arm } from './arm';
 import { axes } from './axes';
-import { curve, outside } from './curve';
-import { keys } from './keys';
+import { curve, outside, updateCurve } from './curve';
+import { keys, updateKeys } from './keys';
 import { SVG_NS, type Group } from './layer';
-import { tangents, currentTangent } from './tangents';
+import { currentTangent, tangents, updateTangents } from './tangents';
 import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './trace';
 
 export interface Plot {
@@ -15,6 +14,14 @@ export interface Plot {
   render(model: PlotModel): void;
   /** Only what depends on t and the step: O(1) per call. */
   renderTrace(model: PlotModel): void;
+  /**
+   * After the keys at `indices` changed in place (same count, options and frame: a drag): the
+   * curve path (one string), the outside lines, those keys and the handles of the segments that
+   * depend on them, and the trace. Axes and every other key and handle stay as they are.
+   */
+  renderKeys(model: PlotModel, indices: readonly number[]): void;
+  /** The selected key changed from or to one of `indices`: only those keys are redrawn. */
+  renderSelection(model: PlotModel, indices: readonly number[]): void;
 }
 
 /** Step layers in drawing order; layer k belongs to step k. */
@@ -54,7 +61,6 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const gStep2 = layer('sl-layer sl-step-layer').attr('data-layer-step', '2');
   const gTime = layer('sl-layer-time');
   const gStep4 = layer('sl-layer sl-step-layer').attr('data-layer-step', '4');
-  const gArm = layer('sl-layer-arm');
   const stepGroups = [gStep1, gStep2, gStep3, gStep4];
 
   function renderTrace(model: PlotModel): void {
@@ -67,7 +73,6 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     });
     currentTangent(gCurrent, model);
     timeLayer(gTime, model);
-    arm(gArm, model);
     desc.text(describe(model));
   }
 
@@ -84,7 +89,15 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     renderTrace(model);
   }
 
-  return { svg: svgEl, render, renderTrace };
+  function renderKeys(model: PlotModel, indices: readonly number[]): void {
+    outside(gOutside, model);
+    updateTangents(gTangents, model, indices);
+    updateCurve(gCurve, model, indices);
+    updateKeys(gKeys, model, indices);
+    renderTrace(model);
+  }
+
+  return { svg: svgEl, render, renderTrace, renderKeys, renderSelection: (model, indices) => updateKeys(gKeys, model, indices) };
 }
 
 export type SvgSelection = Selection<SVGSVGElement, unknown, null, undefined>;

@@ -12,7 +12,8 @@ function one<E extends SVGElement>(g: Group, tag: string, cls: string) {
 }
 
 /** Step 1: the interval that contains t (or the outside region and its rule). */
-export const intervalLayer: Layer = (g, { frame, lookup, spline, state }) => {
+export const intervalLayer: Layer = (g, model) => {
+  const { frame, lookup, spline, state } = model;
   const { x, margin, height } = frame;
   const [lo, hi] = x.domain() as [number, number];
   let a = lookup.t0;
@@ -39,12 +40,32 @@ export const intervalLayer: Layer = (g, { frame, lookup, spline, state }) => {
     lx = px + (right ? 12 : -12);
     anchor = right ? 'start' : 'end';
   }
+  const left = anchor === 'start' ? lx : anchor === 'end' ? lx - 2 * half : lx - half;
   one<SVGTextElement>(g, 'text', 'sl-interval-label')
     .attr('x', lx)
-    .attr('y', margin.top + 22)
+    .attr('y', labelRow(model, left, left + 2 * half))
     .attr('text-anchor', anchor)
     .text(label);
 };
+
+/**
+ * The interval label goes near the top of the plot, unless a key (and its ⟨t, p⟩ label) sits
+ * there under it; then just above the u ruler, where keys are rarer.
+ */
+function labelRow({ frame, spline, lookup }: Parameters<Layer>[1], left: number, right: number): number {
+  const { x, y, margin, height } = frame;
+  const rows = [margin.top + 22, height - margin.bottom - 70];
+  // Only keys near the segment in use can sit under its label: O(1) per t change.
+  const near = spline.keys.slice(Math.max(0, lookup.segment - 3), lookup.segment + 5);
+  const clear = (row: number) =>
+    !near.some((k) => {
+      const kx = x(k.t);
+      const ky = y(k.p);
+      // A key's ⟨t, p⟩ label sits up to ~40 px above or below its point.
+      return kx > left - 45 && kx < right + 45 && Math.abs(ky - row) < 58;
+    });
+  return rows.find(clear) ?? (rows[0] as number);
+}
 
 /** Step 2: a 0..1 ruler inside the interval with u marked on it. */
 export const rulerLayer: Layer = (g, model) => {

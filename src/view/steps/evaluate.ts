@@ -61,15 +61,14 @@ export const controlsStep: StepBuilder = (model, n) => {
 
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
 
-/** The Bernstein form of the cubic, with the weights' symbols. */
-function bernsteinSymbols(): Element {
-  return math([
-    mi('p'), '=',
-    msup(oneMinusU(), mn('3')), sub('b', 0), '+',
-    mn('3'), mi('u'), msup(oneMinusU(), mn('2')), sub('b', 1), '+',
-    mn('3'), msup(mi('u'), mn('2')), oneMinusU(), sub('b', 2), '+',
-    msup(mi('u'), mn('3')), sub('b', 3),
-  ]);
+/** The Bernstein form of the cubic, with the weights' symbols, one term per piece so it wraps. */
+function bernsteinSymbols(): Element[] {
+  return [
+    math([mi('p'), '=', msup(oneMinusU(), mn('3')), sub('b', 0)]),
+    math(['+', mn('3'), mi('u'), msup(oneMinusU(), mn('2')), sub('b', 1)]),
+    math(['+', mn('3'), msup(mi('u'), mn('2')), oneMinusU(), sub('b', 2)]),
+    math(['+', msup(mi('u'), mn('3')), sub('b', 3)]),
+  ];
 }
 
 /** Step 4: the interpolation with every number substituted, or the out-of-range rule. */
@@ -127,7 +126,7 @@ export const interpolateStep: StepBuilder = (model, n) => {
   }
   const terms: Row = c.map((b, k) => math([k === 0 ? '=' : '+', N(w[k]!, true), dot, N(b, true)]));
   return {
-    rows: [[bernsteinSymbols()], [...terms, math(['=', N(n.p)])]],
+    rows: [bernsteinSymbols(), [...terms, math(['=', N(n.p)])]],
     result,
     spoken: `Step 4 of 4: p is the sum of the Bernstein weights ${w.map(say).join(', ')} times the control points, ${spokenEnd}`,
   };

@@ -101,14 +101,26 @@ export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPan
     card.result.replaceChildren(...content.result);
   }
 
+  /**
+   * Step 3 (the control points) depends on the spline and the segment, not on t: while t moves
+   * inside one segment its card is kept as it is rather than rebuilt (it is the biggest card).
+   */
+  let kept: { spline: PlotModel['spline']; segment: number; region: string; content: StepContent } | null = null;
+
   function update(model: PlotModel): string {
     const numbers = traceNumbers(model);
     const step = model.state.step;
+    const { spline, lookup } = model;
     let spoken = '';
     STEPS.forEach((s, k) => {
       const card = cards[k]!;
-      const content = s.build(model, numbers);
-      fill(card, content);
+      let content: StepContent;
+      if (k === 2 && kept && kept.spline === spline && kept.segment === lookup.segment && kept.region === lookup.region) content = kept.content;
+      else {
+        content = s.build(model, numbers);
+        fill(card, content);
+        if (k === 2) kept = { spline, segment: lookup.segment, region: lookup.region, content };
+      }
       if (k + 1 === step) {
         card.li.setAttribute('aria-current', 'step');
         spoken = content.spoken;
@@ -128,11 +140,38 @@ export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPan
     else if (top + li.offsetHeight > list.scrollTop + list.clientHeight) list.scrollTop = top + li.offsetHeight - list.clientHeight;
   }
 
+  /**
+   * reveal() reads layout; right after update() wrote the cards that would force a synchronous
+   * layout on every t change. So it runs once, in the next animation frame, and only when the
+   * current step or the cap changed (a t change keeps the same card current).
+   */
+  let revealing = 0;
+  let revealedStep = 0;
+  function scheduleReveal(): void {
+    if (revealing) return;
+    const win = root.ownerDocument.defaultView ?? window;
+    revealing = win.requestAnimationFrame(() => {
+      revealing = 0;
+      reveal();
+    });
+  }
+
   function fit(maxHeight: number | null): void {
     if (maxHeight === null) list.style.removeProperty('max-height');
     else list.style.setProperty('max-height', `${Math.round(maxHeight)}px`);
-    reveal();
+    scheduleReveal();
   }
 
-  return { root, update: (model) => { const s = update(model); reveal(); return s; }, fit };
+  return {
+    root,
+    update(model) {
+      const s = update(model);
+      if (model.state.step !== revealedStep) {
+        revealedStep = model.state.step;
+        scheduleReveal();
+      }
+      return s;
+    },
+    fit,
+  };
 }

@@ -1,0 +1,77 @@
+import { createSpline, type Interpolation, type Spline } from '../../spline';
+import { formatDecimal } from '../format';
+import type { PlotModel } from '../model';
+import { html, makeSvg, type WhyView } from './common';
+
+const DIALS: { interpolation: Interpolation; name: string }[] = [
+  { interpolation: 'linear', name: 'Linear' },
+  { interpolation: 'catmull-rom', name: 'Catmull-Rom' },
+];
+
+/**
+ * The notes' first example: an arm whose angle (degrees, counter-clockwise) is the spline value,
+ * for linear and Catmull-Rom side by side at the same t, so as t plays the linear arm's sudden
+ * change of speed at each key is felt beside the smooth one. The turning rate is printed too.
+ */
+export function createArmView(): WhyView<PlotModel> {
+  const root = html('section', 'sl-why sl-arm-view');
+  root.append(html('h3', 'sl-why-title', 'Angle over time: the value turns an arm'));
+  const { svg, desc } = makeSvg(root, 'arm', 'Two arms turned by p(t) degrees: linear and Catmull-Rom');
+  svg.classed('sl-arm', true);
+  const W = 520;
+  const H = 250;
+  const R = 80;
+  svg.attr('viewBox', `0 0 ${W} ${H}`);
+  const dials = DIALS.map((d, k) => {
+    const g = svg.append('g').attr('class', `sl-dial is-${d.interpolation}`).attr('transform', `translate(${W / 4 + (k * W) / 2},${R + 22})`);
+    g.append('circle').attr('class', 'sl-arm-dial').attr('r', R);
+    g.append('line').attr('class', 'sl-arm-zero').attr('x2', R);
+    const ticks = g.append('g').attr('class', 'sl-arm-keys');
+    g.append('line').attr('class', `sl-arm-hand is-${d.interpolation}`);
+    g.append('circle').attr('class', 'sl-arm-hub').attr('r', 6);
+    const name = g.append('text').attr('class', 'sl-arm-name').attr('y', R + 30).attr('text-anchor', 'middle').text(d.name);
+    const value = g.append('text').attr('class', 'sl-arm-label').attr('y', R + 56).attr('text-anchor', 'middle');
+    return { ...d, g, ticks, name, value };
+  });
+  let splines: Spline[] = [];
+
+  function render(model: PlotModel): void {
+    const { spline, state } = model;
+    try {
+      splines = DIALS.map((d) => createSpline(spline.keys, { interpolation: d.interpolation, extrapolation: state.extrapolation, tangents: state.tangents }));
+    } catch {
+      splines = [];
+    }
+    // A tick at each key's angle: where the linear arm changes speed.
+    const angles = spline.keys.length <= 60 ? spline.keys.map((k) => (-k.p * Math.PI) / 180) : [];
+    for (const d of dials) {
+      d.ticks
+        .selectAll('line')
+        .data(angles)
+        .join('line')
+        .attr('x1', (a) => (R - 10) * Math.cos(a))
+        .attr('y1', (a) => (R - 10) * Math.sin(a))
+        .attr('x2', (a) => R * Math.cos(a))
+        .attr('y2', (a) => R * Math.sin(a));
+    }
+    renderTrace(model);
+  }
+
+  function renderTrace(model: PlotModel): void {
+    const t = model.lookup.t;
+    const parts: string[] = [];
+    dials.forEach((d, k) => {
+      const s = splines[k];
+      if (!s) return;
+      const p = s.evaluate(t);
+      const rate = s.derivative(t);
+      const a = (-p * Math.PI) / 180;
+      d.g.select('.sl-arm-hand').attr('x2', (R - 4) * Math.cos(a)).attr('y2', (R - 4) * Math.sin(a));
+      d.value.attr('data-trace', `angle-${d.interpolation}`).attr('data-value', String(p)).text(`${formatDecimal(Number(p.toPrecision(4)))}°, turning ${formatDecimal(Number(rate.toPrecision(3)))}°/s`);
+      parts.push(`${d.name}: ${formatDecimal(Number(p.toPrecision(4)))} degrees`);
+    });
+    desc.text(`At t = ${formatDecimal(t)}: ${parts.join('; ')}.`);
+  }
+
+  return { root, render, renderTrace };
+}

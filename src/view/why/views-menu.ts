@@ -1,0 +1,41 @@
+import { VIEWS, type AppState, type View } from '../../app/state';
+import { html } from './common';
+
+/** What each view's toggle says. */
+export const VIEW_LABELS: Record<View, string> = {
+  derivative: 'dp/dt',
+  'second-derivative': 'd²p/dt²',
+  continuity: 'Continuity',
+  slope: 'Slope at a key',
+  casteljau: 'de Casteljau',
+  arm: 'Angle arm',
+};
+
+export interface ViewsMenu {
+  readonly root: HTMLElement;
+  render(state: AppState): void;
+}
+
+/** The "Views" group: one toggle button (aria-pressed) per optional view. */
+export function createViewsMenu(toggle: (view: View) => void): ViewsMenu {
+  const root = html('div', 'sl-views');
+  root.setAttribute('role', 'group');
+  const label = html('span', 'sl-views-label', 'Views');
+  label.id = '';
+  root.setAttribute('aria-label', 'Views');
+  root.append(label);
+  const buttons = VIEWS.map((v) => {
+    const b = html('button', 'sl-button sl-toggle', VIEW_LABELS[v]);
+    b.type = 'button';
+    b.dataset.control = `view-${v}`;
+    b.addEventListener('click', () => toggle(v));
+    root.append(b);
+    return { v, b };
+  });
+  return {
+    root,
+    render(state) {
+      for (const { v, b } of buttons) b.setAttribute('aria-pressed', String(state.views.includes(v)));
+    },
+  };
+}

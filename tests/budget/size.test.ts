@@ -1,0 +1,55 @@
+import { readFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { describe, expect, it } from 'vitest';
+
+/**
+ * Page weight (issue 6): the demo's JavaScript and the one-file embed each at most 60 KB gzip
+ * (level 9), math typesetting included. Runs in the browser project, whose global setup has just
+ * built dist/ (the site, then dist/spline-lookup.js).
+ */
+const DIST = resolve(import.meta.dirname, '../../dist');
+const BUDGET = 60 * 1024;
+
+const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
+const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
+
+/** Every .js file a page loads: its module scripts and modulepreloads, then their static and dynamic imports. */
+function scriptsOf(html: string): string[] {
+  const page = readFileSync(html, 'utf8');
+  const found = new Set<string>();
+  const queue: string[] = [];
+  const add = (from: string, ref: string) => {
+    if (!ref.endsWith('.js') || /^[a-z]+:/i.test(ref)) return;
+    const file = resolve(dirname(from), ref);
+    if (!found.has(file)) {
+      found.add(file);
+      queue.push(file);
+    }
+  };
+  for (const m of page.matchAll(/<script\b[^>]*\bsrc="([^"]+)"/g)) add(html, m[1]!);
+  for (const m of page.matchAll(/<link\b[^>]*\brel="modulepreload"[^>]*\bhref="([^"]+)"/g)) add(html, m[1]!);
+  while (queue.length > 0) {
+    const file = queue.shift()!;
+    const code = readFileSync(file, 'utf8');
+    for (const m of code.matchAll(/(?:\bfrom\s*|\bimport\s*\(?\s*)["'](\.{1,2}\/[^"']+\.js)["']/g)) add(file, m[1]!);
+  }
+  return [...found];
+}
+
+describe('size budgets (gzip -9)', () => {
+  it(`the demo's JavaScript (index.html and every chunk it loads) is at most ${kb(BUDGET)}`, () => {
+    const files = scriptsOf(join(DIST, 'index.html'));
+    expect(files.length).toBeGreaterThan(0);
+    const sizes = files.map((f) => ({ file: f.slice(DIST.length + 1), gzip: gzip(f) }));
+    const total = sizes.reduce((s, f) => s + f.gzip, 0);
+    console.log(`demo JS: ${sizes.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ')}; total ${kb(total)} gzip (budget ${kb(BUDGET)})`);
+    expect(total).toBeLessThanOrEqual(BUDGET);
+  });
+
+  it(`dist/spline-lookup.js is at most ${kb(BUDGET)}`, () => {
+    const size = gzip(join(DIST, 'spline-lookup.js'));
+    console.log(`dist/spline-lookup.js: ${kb(size)} gzip (budget ${kb(BUDGET)})`);
+    expect(size).toBeLessThanOrEqual(BUDGET);
+  });
+});
