@@ -33,6 +33,11 @@ function keyAt(state: AppState, i: number): { t: number; p: number } {
   return k.kind === 'explicit' ? k.keys[i]! : { t: k.t0 + i * k.dt, p: k.values[i]! };
 }
 
+const sameKey = (a: { t: number; p: number }, b: { t: number; p: number }) => a.t === b.t && a.p === b.p;
+
+/** A draft's message names its key: "key 3: …" becomes "key 4: …" when the row moves. */
+const renumber = (message: string, from: number, to: number) => message.replace(`key ${from}`, `key ${to}`);
+
 const countOf = (state: AppState) => (state.keys.kind === 'explicit' ? state.keys.keys.length : state.keys.values.length);
 
 /**
@@ -172,14 +177,35 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
     if (input.getAttribute('aria-invalid') !== 'false') mark(input, null);
   }
 
+  /**
+   * A key was added or removed: the first row whose key differs is where. Drafts above it stay,
+   * a draft on a removed key goes with it, and drafts below it move by one row.
+   */
+  function moveDrafts(before: AppState, after: AppState): void {
+    const shift = countOf(after) - countOf(before);
+    const limit = Math.min(countOf(before), countOf(after));
+    let at = 0;
+    while (at < limit && sameKey(keyAt(before, at), keyAt(after, at))) at++;
+    const moved = new Map<string, { text: string; message: string }>();
+    for (const [id, draft] of drafts) {
+      const [row, field] = id.split(':') as [string, Field];
+      const i = Number(row);
+      if (i < at) moved.set(id, draft);
+      else if (shift > 0 || i > at) moved.set(`${i + shift}:${field}`, { ...draft, message: renumber(draft.message, i, i + shift) });
+    }
+    drafts.clear();
+    for (const [id, draft] of moved) drafts.set(id, draft);
+  }
+
   function render(state: AppState): void {
+    const previous = current;
     current = state;
     const count = countOf(state);
     const uniform = state.keys.kind === 'uniform';
     const shown = showAll ? count : Math.min(count, ROW_LIMIT);
     if (count !== keyCount || shown !== rowCount || body.dataset.uniform !== String(uniform)) {
-      // Row indices shift when keys come or go: drafts no longer belong to their rows.
-      if (keyCount !== -1 && count !== keyCount) drafts.clear();
+      // Row indices shift when keys come or go: move the drafts with their keys.
+      if (previous && keyCount !== -1 && count !== keyCount) moveDrafts(previous, state);
       keyCount = count;
       rowCount = shown;
       body.dataset.uniform = String(uniform);

@@ -1,6 +1,7 @@
 import { formatNumber, parseNumber } from '../app/number';
 import { snap } from '../app/state';
-import type { Spline } from '../spline';
+import { tProblem } from '../app/rules';
+import type { Key, Spline } from '../spline';
 import { MINUS } from './format';
 import { xDomain } from './plot/frame';
 
@@ -39,14 +40,23 @@ export function createTimeControl(uid: string, h: TimeControlHandlers): TimeCont
   number.className = 'sl-cell sl-t-input';
   number.dataset.control = 't';
   number.setAttribute('aria-label', 't, typed exactly');
+  const message = document.createElement('span');
+  message.className = 'sl-cell-error';
+  message.id = `${uid}-t-err`;
+  number.setAttribute('aria-describedby', message.id);
+  let keys: readonly Key[] = [];
   number.addEventListener('input', () => {
     const r = parseNumber(number.value);
-    number.setAttribute('aria-invalid', String(!r.ok));
-    if (r.ok) h.setT(r.value);
+    // A number too far from the keys keeps its text, marked, rather than being clamped quietly.
+    const problem = r.ok ? tProblem(r.value, keys) : r.message;
+    number.setAttribute('aria-invalid', String(problem !== null));
+    message.textContent = problem === null ? '' : `t: ${problem}`;
+    if (r.ok && problem === null) h.setT(r.value);
   });
-  root.append(play, label, range, number);
+  root.append(play, label, range, number, message);
 
   function render(t: number, spline: Spline, playing: boolean): void {
+    keys = spline.keys;
     const [lo, hi] = xDomain(spline, t);
     const step = Number(((hi - lo) / 200).toPrecision(1));
     range.step = String(Math.min(0.1, step));
@@ -57,9 +67,12 @@ export function createTimeControl(uid: string, h: TimeControlHandlers): TimeCont
     const typed = parseNumber(number.value);
     const focused = (number.getRootNode() as Document | ShadowRoot).activeElement === number;
     // While the field has focus, its text stays as typed unless it no longer means t.
-    if (focused ? typed.ok && typed.value !== t : !(typed.ok && typed.value === t)) {
+    // Text with a problem stays as typed, marked, until the user fixes it.
+    const draft = number.getAttribute('aria-invalid') === 'true';
+    if (!draft && (focused ? typed.ok && typed.value !== t : !(typed.ok && typed.value === t))) {
       number.value = formatNumber(t).replace('-', MINUS);
       number.setAttribute('aria-invalid', 'false');
+      message.textContent = '';
     }
     play.textContent = playing ? '❚❚ Pause' : '▶ Play';
     play.setAttribute('aria-pressed', String(playing));

@@ -441,4 +441,66 @@ describe('bad input in the key table', () => {
     expect(await s.page.getAttribute(t, 'aria-invalid')).toBe('false');
     expect((await look(s.page)).trace.segment).toBe('0');
   });
+
+  it('the t field: a number too far from the keys stays as typed with a message, not clamped', async () => {
+    await s.page.goto(s.page.url().split('?')[0]!);
+    await ready(s.page);
+    const before = await look(s.page);
+    const t = 'input[data-control="t"]';
+    // Keys 0..5 span 5, so t may go 100 spans beyond them: up to 505.
+    await s.page.fill(t, '1e9');
+    expect(await s.page.getAttribute(t, 'aria-invalid')).toBe('true');
+    expect(await s.page.locator('.sl-time .sl-cell-error').textContent()).toBe(
+      't: 1000000000 is too far after the last key (allowed up to 505, 100 key spans after it)',
+    );
+    // Leaving the field, and a re-render from a step change, keep the text.
+    await s.page.click('[data-step="3"]');
+    expect(await s.page.inputValue(t)).toBe('1e9');
+    expect((await look(s.page)).trace).toEqual(before.trace);
+    await s.page.fill(t, '4');
+    expect(await s.page.getAttribute(t, 'aria-invalid')).toBe('false');
+    expect(await s.page.locator('.sl-time .sl-cell-error').textContent()).toBe('');
+    // Keys <2,2>, <5,−4> at t = 4: u = 2/3, p = 2·(1/3) − 4·(2/3) = −2.
+    expect((await look(s.page)).trace.p).toBe('-2');
+  });
+});
+
+describe('the key table keeps bad text while keys come and go', () => {
+  let s: Session;
+  beforeAll(async () => {
+    s = await openPage('index.html?keys=0:0,1:1,2:4,3:9&interpolation=linear&t=0.5');
+    await ready(s.page);
+  });
+  afterAll(() => s.close());
+
+  const cell = (key: number, field: 't' | 'p') => `input[data-key="${key}"][data-field="${field}"]`;
+
+  it('a draft below an added key moves down a row, and back up when a key above it is removed', async () => {
+    const { page } = s;
+    await page.fill(cell(3, 'p'), '9x');
+    expect(await page.getAttribute(cell(3, 'p'), 'aria-invalid')).toBe('true');
+    // t = 0.5 lies in segment 0, so the new key goes at its midpoint, t = 0.5: row 1.
+    await page.click('.sl-table button:has-text("Add key")');
+    expect(await page.inputValue(cell(1, 't'))).toBe('0.5');
+    expect(await page.inputValue(cell(4, 'p'))).toBe('9x');
+    expect(await page.getAttribute(cell(4, 'p'), 'aria-invalid')).toBe('true');
+    expect(await page.locator(`td:has(${cell(4, 'p')}) .sl-cell-error`).textContent()).toMatch(/^key 4: value "9x" is not a number/);
+    // Removing key 0 moves every row up by one.
+    await page.click('button[aria-label="Remove key 0"]');
+    expect(await page.inputValue(cell(3, 'p'))).toBe('9x');
+    expect(await page.getAttribute(cell(3, 'p'), 'aria-invalid')).toBe('true');
+    // Fixing it applies it: keys now 0.5:0.5, 1:1, 2:4, 3:8.
+    await page.fill(cell(3, 'p'), '8');
+    expect(await page.getAttribute(cell(3, 'p'), 'aria-invalid')).toBe('false');
+    expect(new URL(page.url()).searchParams.get('keys')).toBe('0.5:0.5,1:1,2:4,3:8');
+    expect(s.problems).toEqual([]);
+  });
+
+  it('a draft on a removed key goes with it', async () => {
+    const { page } = s;
+    await page.fill(cell(2, 't'), 'oops');
+    await page.click('button[aria-label="Remove key 2"]');
+    expect(await page.locator('input[aria-invalid="true"]').count()).toBe(0);
+    expect(new URL(page.url()).searchParams.get('keys')).toBe('0.5:0.5,1:1,3:8');
+  });
 });
