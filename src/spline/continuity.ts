@@ -13,21 +13,21 @@ function negligible(jump: number, scale: number): boolean {
   return Math.abs(jump) <= 1e-9 * Math.max(1, scale);
 }
 
-/** `c` holds the power-form coefficients of each segment (see segments.ts). */
+/** `coefficients(i)` gives segment i's power-form coefficients c0..c3 (see segments.ts). */
 export function continuityReport(
-  c: Float64Array,
+  coefficients: (segment: number) => ArrayLike<number>,
   duration: (segment: number) => number,
   time: (key: number) => number,
   keyCount: number,
 ): ContinuityJoin[] {
   const joins: ContinuityJoin[] = [];
   for (let key = 1; key < keyCount - 1; key++) {
-    const l = 4 * (key - 1);
-    const r = 4 * key;
+    const l = coefficients(key - 1);
+    const r = coefficients(key);
     const hl = duration(key - 1);
     const hr = duration(key);
-    const [l0, l1, l2, l3] = [c[l] as number, c[l + 1] as number, c[l + 2] as number, c[l + 3] as number];
-    const [r0, r1, r2, r3] = [c[r] as number, c[r + 1] as number, c[r + 2] as number, c[r + 3] as number];
+    const [l0, l1, l2, l3] = [l[0] as number, l[1] as number, l[2] as number, l[3] as number];
+    const [r0, r1, r2, r3] = [r[0] as number, r[1] as number, r[2] as number, r[3] as number];
     const leftValue = l0 + l1 + l2 + l3;
     const leftSlope = (l1 + 2 * l2 + 3 * l3) / hl;
     const leftCurvature = (2 * l2 + 6 * l3) / (hl * hl);

@@ -27,18 +27,36 @@ export function segmentControls(
  * Each segment in power form p(u) = c0 + u(c1 + u(c2 + u·c3)), for Horner evaluation:
  *   c0 = b0, c1 = 3(b1 − b0), c2 = 3(b0 − 2b1 + b2), c3 = b3 − b0 + 3(b1 − b2).
  * Linear is the degree-1 case: c1 = b1 − b0, c2 = c3 = 0.
+ * Explicit times are packed beside the coefficients, [t_i, t_{i+1}, c0, c1, c2, c3] per segment,
+ * so a lookup that lands in the guessed segment reads one cache line, not two arrays.
  */
+export interface SegmentTable {
+  readonly data: Float64Array;
+  /** Numbers per segment (4, or 6 with the times packed in). */
+  readonly stride: number;
+  /** Where c0 sits in a segment's record. */
+  readonly offset: number;
+}
+
 export function powerCoefficients(
   table: KeyTable,
   interpolation: Interpolation,
   tangents: Tangents,
-): Float64Array {
+): SegmentTable {
   const segments = Math.max(1, table.count - 1);
-  const c = new Float64Array(4 * segments);
+  const times = table.times;
+  const stride = times ? 6 : 4;
+  const offset = times ? 2 : 0;
+  const c = new Float64Array(stride * segments);
   const keys = floatKeys(table);
   for (let i = 0; i < segments; i++) {
     const b = segmentControls(table, interpolation, tangents, i, keys);
-    const j = 4 * i;
+    const r = stride * i;
+    if (times) {
+      c[r] = times[i] as number;
+      c[r + 1] = times[Math.min(i + 1, table.count - 1)] as number;
+    }
+    const j = r + offset;
     const b0 = b[0] as number;
     if (b.length === 2) {
       c[j] = b0;
@@ -53,5 +71,5 @@ export function powerCoefficients(
       c[j + 3] = b3 - b0 + 3 * (b1 - b2);
     }
   }
-  return c;
+  return { data: c, stride, offset };
 }

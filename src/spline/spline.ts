@@ -41,7 +41,10 @@ class KeyedSpline implements Spline {
   readonly start: number;
   readonly end: number;
   private readonly table: KeyTable;
+  /** Per segment: the power-form coefficients (see segments.ts), with the times if explicit. */
   private readonly coefficients: Float64Array;
+  private readonly stride: number;
+  private readonly offset: number;
   // The key table's fields again, one property load away on the hot path.
   private readonly times: Float64Array | null;
   private readonly t0: number;
@@ -71,7 +74,10 @@ class KeyedSpline implements Spline {
     this.t0 = table.t0;
     this.dt = table.dt;
     this.guessScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
-    this.coefficients = powerCoefficients(table, this.options.interpolation, this.options.tangents);
+    const segments = powerCoefficients(table, this.options.interpolation, this.options.tangents);
+    this.coefficients = segments.data;
+    this.stride = segments.stride;
+    this.offset = segments.offset;
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
     this.extrapolates = this.options.extrapolation === 'extrapolate';
@@ -97,30 +103,33 @@ class KeyedSpline implements Spline {
     if (t > this.start && t < this.end) {
       const c = this.coefficients;
       const times = this.times;
-      let i: number;
+      let j: number;
       let u: number;
       if (times === null) {
         const q = (t - this.t0) / this.dt;
-        i = Math.floor(q);
+        const i = Math.floor(q);
         u = q - i;
         if (u <= q * SNAP || 1 - u <= q * SNAP || i >= this.segmentCount) {
           return this.evaluateAt(this.locateInside(t), this.u);
         }
+        j = 4 * i;
       } else {
         // Keyframe times are usually nearly even: try the segment an even spacing gives.
-        i = Math.floor((t - this.start) * this.guessScale);
+        let i = Math.floor((t - this.start) * this.guessScale);
         if (i >= this.segmentCount) i = this.segmentCount - 1;
-        let a = times[i] as number;
-        let b = times[i + 1] as number;
+        let r = 6 * i;
+        let a = c[r] as number;
+        let b = c[r + 1] as number;
         if (a > t || t >= b) {
           i = findSegment(times, t, i, this.hint);
           this.hint = i;
-          a = times[i] as number;
-          b = times[i + 1] as number;
+          r = 6 * i;
+          a = c[r] as number;
+          b = c[r + 1] as number;
         }
         u = (t - a) / (b - a);
+        j = r + 2;
       }
-      const j = 4 * i;
       return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
     }
     return this.evaluateOutside(t);
@@ -212,7 +221,12 @@ class KeyedSpline implements Spline {
   }
 
   continuity(): ContinuityJoin[] {
-    return continuityReport(this.coefficients, (i) => this.duration(i), (i) => timeOf(this.table, i), this.table.count);
+    return continuityReport(
+      (i) => this.coefficients.subarray(this.stride * i + this.offset, this.stride * i + this.offset + 4),
+      (i) => this.duration(i),
+      (i) => timeOf(this.table, i),
+      this.table.count,
+    );
   }
 
   private regionOf(t: number): Region {
@@ -226,7 +240,7 @@ class KeyedSpline implements Spline {
 
   private evaluateAt(i: number, u: number): number {
     const c = this.coefficients;
-    const j = 4 * i;
+    const j = this.stride * i + this.offset;
     return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
   }
 
@@ -286,7 +300,7 @@ class KeyedSpline implements Spline {
   /** d/dt or d²/dt² of segment i at u: the power form differentiated, over the duration. */
   private segmentDerivative(order: 1 | 2, i: number, u: number): number {
     const c = this.coefficients;
-    const j = 4 * i;
+    const j = this.stride * i + this.offset;
     const h = this.duration(i);
     if (order === 1) {
       return ((c[j + 1] as number) + u * (2 * (c[j + 2] as number) + 3 * u * (c[j + 3] as number))) / h;

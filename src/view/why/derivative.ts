@@ -93,7 +93,9 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
           : '.'
       : spline.options.interpolation === 'linear'
         ? '.'
-        : ' — Catmull-Rom is C1, not C2.';
+        : joins.every((j) => j.order === 'C1' || j.order === 'C2')
+          ? ' — Catmull-Rom is C1, not C2.'
+          : ' — and here even dp/dt jumps: on these key times the curve is not C1 in t.';
   out.push(`${why}`);
   return out;
 }
