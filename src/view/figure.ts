@@ -214,7 +214,11 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   root.append(main, why.panel);
   if (table) root.append(table.root);
   root.append(keymap.root, live);
-  container.append(root);
+  // The layout answers to the figure's own width (a text column, a phone, a hall screen).
+  const frameElement = document.createElement('div');
+  frameElement.className = 'sl-figure-frame';
+  frameElement.append(root);
+  container.append(frameElement);
 
   function togglePlay(): void {
     if (!player.playing) gesture = 'off';
@@ -408,7 +412,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
       win.removeEventListener('resize', onWindowResize);
       win.cancelAnimationFrame(fitting);
       win.clearTimeout(liveTimer);
-      root.remove();
+      frameElement.remove();
     },
     undo,
     redo,

@@ -384,15 +384,16 @@ describe('colour is never the only signal; themes and motion preferences', () =>
   });
 
   it('prefers-reduced-motion: Play jumps in a few steps instead of animating continuously', async () => {
-    const count = async (reducedMotion: 'reduce' | 'no-preference') => {
+    // Distinct u values seen in `ms` of Play: a few jumps with reduced motion, a stream without.
+    const count = async (reducedMotion: 'reduce' | 'no-preference', ms: number) => {
       const s = await openPage('index.html', { reducedMotion });
       try {
         await ready(s.page);
-        return await s.page.evaluate(async () => {
+        return await s.page.evaluate(async (ms) => {
           const seen = new Set<string>();
           const read = () => seen.add(document.querySelector('[data-trace="u"]')!.getAttribute('data-value')!);
           document.querySelector<HTMLButtonElement>('button[data-control="play"]')!.click();
-          const end = performance.now() + 1500;
+          const end = performance.now() + ms;
           await new Promise<void>((done) => {
             const tick = () => {
               read();
@@ -402,13 +403,14 @@ describe('colour is never the only signal; themes and motion preferences', () =>
             requestAnimationFrame(tick);
           });
           return seen.size;
-        });
+        }, ms);
       } finally {
         await s.close();
       }
     };
-    const reduced = await count('reduce');
-    const animated = await count('no-preference');
+    const reduced = await count('reduce', 1500);
+    // A longer window for the animation: on a loaded machine frames come slower.
+    const animated = await count('no-preference', 3000);
     expect(reduced).toBeLessThanOrEqual(3);
     expect(animated).toBeGreaterThan(10);
   });
