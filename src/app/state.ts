@@ -36,6 +36,18 @@ export const DEFAULT_STATE: AppState = Object.freeze({
   views: Object.freeze([]),
 } as AppState);
 
+/** How many keys the state has. */
+export function keyCount(state: AppState): number {
+  const k = state.keys;
+  return k.kind === 'explicit' ? k.keys.length : k.values.length;
+}
+
+/** Key i with its time, in O(1): a uniform key is at t0 + i·dt, as uniformTimes puts it. */
+export function keyAt(state: AppState, i: number): Key {
+  const k = state.keys;
+  return k.kind === 'explicit' ? k.keys[i]! : { t: k.t0 + i * k.dt, p: k.values[i]! };
+}
+
 /** The keys with their times, materialising uniform ones at t0 + i·dt. */
 export function keysOf(state: AppState): Key[] {
   const k = state.keys;
@@ -233,7 +245,7 @@ function checked(state: AppState, keys: KeySource): AppState {
  */
 export function removeKey(state: AppState, index: number): AppState {
   const k = state.keys;
-  const n = k.kind === 'explicit' ? k.keys.length : k.values.length;
+  const n = keyCount(state);
   if (n <= 1 || !Number.isInteger(index) || index < 0 || index >= n) return state;
   if (k.kind === 'explicit') return withKeys(state, { kind: 'explicit', keys: k.keys.filter((_, i) => i !== index) });
   const values = k.values.filter((_, i) => i !== index);

@@ -1,5 +1,5 @@
 import { formatNumber, parseNumber } from '../app/number';
-import { editKey, type AppState } from '../app/state';
+import { editKey, keyAt, keyCount, type AppState } from '../app/state';
 import { formatDecimal, MINUS } from './format';
 
 export interface KeyTableHandlers {
@@ -26,19 +26,11 @@ type Field = 't' | 'p';
  */
 export const ROW_LIMIT = 100;
 
-/** Key i of the state without materialising all keys (O(1)). */
-function keyAt(state: AppState, i: number): { t: number; p: number } {
-  const k = state.keys;
-  // The same formula as uniformTimes: t0 + i·dt.
-  return k.kind === 'explicit' ? k.keys[i]! : { t: k.t0 + i * k.dt, p: k.values[i]! };
-}
-
 const sameKey = (a: { t: number; p: number }, b: { t: number; p: number }) => a.t === b.t && a.p === b.p;
 
 /** A draft's message names its key: "key 3: …" becomes "key 4: …" when the row moves. */
 const renumber = (message: string, from: number, to: number) => message.replace(`key ${from}`, `key ${to}`);
 
-const countOf = (state: AppState) => (state.keys.kind === 'explicit' ? state.keys.keys.length : state.keys.values.length);
 
 /**
  * The keys as a table of text fields, typed exactly. A bad entry keeps the user's text, is
@@ -86,7 +78,8 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   const drafts = new Map<string, { text: string; message: string }>();
   let current: AppState | null = null;
   let rowCount = -1;
-  let keyCount = -1;
+  /** How many keys the table was last built for. */
+  let builtFor = -1;
   let showAll = false;
   /** The text fields of the rows shown, by row. */
   let cells: { t: HTMLInputElement; p: HTMLInputElement }[] = [];
@@ -182,8 +175,8 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
    * a draft on a removed key goes with it, and drafts below it move by one row.
    */
   function moveDrafts(before: AppState, after: AppState): void {
-    const shift = countOf(after) - countOf(before);
-    const limit = Math.min(countOf(before), countOf(after));
+    const shift = keyCount(after) - keyCount(before);
+    const limit = Math.min(keyCount(before), keyCount(after));
     let at = 0;
     while (at < limit && sameKey(keyAt(before, at), keyAt(after, at))) at++;
     const moved = new Map<string, { text: string; message: string }>();
@@ -200,13 +193,13 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   function render(state: AppState): void {
     const previous = current;
     current = state;
-    const count = countOf(state);
+    const count = keyCount(state);
     const uniform = state.keys.kind === 'uniform';
     const shown = showAll ? count : Math.min(count, ROW_LIMIT);
-    if (count !== keyCount || shown !== rowCount || body.dataset.uniform !== String(uniform)) {
+    if (count !== builtFor || shown !== rowCount || body.dataset.uniform !== String(uniform)) {
       // Row indices shift when keys come or go: move the drafts with their keys.
-      if (previous && keyCount !== -1 && count !== keyCount) moveDrafts(previous, state);
-      keyCount = count;
+      if (previous && builtFor !== -1 && count !== builtFor) moveDrafts(previous, state);
+      builtFor = count;
       rowCount = shown;
       body.dataset.uniform = String(uniform);
       build(shown, uniform);
@@ -227,7 +220,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   }
 
   function renderRows(state: AppState, indices: readonly number[]): void {
-    if (countOf(state) !== keyCount || (state.keys.kind === 'uniform') !== (body.dataset.uniform === 'true')) return render(state);
+    if (keyCount(state) !== builtFor || (state.keys.kind === 'uniform') !== (body.dataset.uniform === 'true')) return render(state);
     current = state;
     for (const i of indices) {
       const row = cells[i];
