@@ -48,6 +48,12 @@ export function keyAt(state: AppState, i: number): Key {
   return k.kind === 'explicit' ? k.keys[i]! : { t: k.t0 + i * k.dt, p: k.values[i]! };
 }
 
+/** The first and last keys (what tRange and clampT read), without materialising the others: O(1). */
+export function endKeys(state: AppState): Key[] {
+  const n = keyCount(state);
+  return n === 0 ? [] : [keyAt(state, 0), keyAt(state, n - 1)];
+}
+
 /** The keys with their times, materialising uniform ones at t0 + i·dt. */
 export function keysOf(state: AppState): Key[] {
   const k = state.keys;
@@ -114,7 +120,7 @@ export function snap(x: number, grid = 0.1): number {
 /** t is clamped to the range the parser accepts, so the state stays valid. */
 export function setT(state: AppState, t: number): AppState {
   if (!Number.isFinite(t)) return state;
-  return { ...state, t: clampT(t, keysOf(state)) };
+  return { ...state, t: clampT(t, endKeys(state)) };
 }
 
 export function setStep(state: AppState, step: number): AppState {
@@ -142,7 +148,7 @@ export function toggleView(state: AppState, view: View): AppState {
 /** New keys, with t pulled back into its allowed range if the keys moved away from it. */
 export function withKeys(state: AppState, keys: KeySource): AppState {
   const next = { ...state, keys };
-  return { ...next, t: clampT(state.t, keysOf(next)) };
+  return { ...next, t: clampT(state.t, endKeys(next)) };
 }
 
 /** Uniform keys given as explicit keys, so their times can be edited. */

@@ -1,5 +1,6 @@
 import { Rational } from '../spline';
 import { mfrac, mn, mo, mrow, paren } from './mathml';
+import type { VElement } from './vnode';
 
 /** Typeset numbers use the Unicode minus, as printed notes do. */
 export const MINUS = '\u2212';
@@ -71,11 +72,11 @@ export function formatDecimal(x: number): string {
 }
 
 /** The number as MathML; `wrap` puts negatives in parentheses, for products like (−4)·(1/3). */
-export function mathNumber(x: Num, wrap = false): Element {
+export function mathNumber(x: Num, wrap = false): VElement {
   const s = shapeOf(x);
   const body = s.kind === 'fraction' ? mfrac(mn(s.num), mn(s.den)) : mn(s.text);
   const approx = s.kind === 'decimal' && s.approx;
-  let out: Element = s.negative ? mrow(mo(MINUS), body) : body;
+  let out: VElement = s.negative ? mrow(mo(MINUS), body) : body;
   if (approx) out = mrow(mo('≈'), out);
   return wrap && (s.negative || approx) ? paren(out) : out;
 }

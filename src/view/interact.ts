@@ -90,33 +90,52 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     return at.map((i) => ({ k: list[i]!, i }));
   }
 
+  /** Handles that left the screen, kept for the next ones past KEY_NODE_LIMIT (made once, with their listeners). */
+  const spare: SVGCircleElement[] = [];
+  function makeHandle(): SVGCircleElement {
+    return select(document.createElementNS(SVG_NS, 'circle') as SVGCircleElement)
+      .datum(null as unknown as Item)
+      .attr('class', 'sl-key-handle')
+      .attr('r', 22)
+      .attr('tabindex', 0)
+      .attr('role', 'button')
+      .on('focus', (_e, d: Item) => handlers.select(d.i))
+      .on('keydown', (e: KeyboardEvent, d: Item) => handlers.keyKeydown(d.i, e))
+      .call(
+        drag<SVGCircleElement, Item>()
+          .container(() => el)
+          .subject((_e, d) => (model ? { x: model.frame.x(d.k.t), y: model.frame.y(d.k.p) } : { x: 0, y: 0 }))
+          .on('start', (_e, d) => {
+            handlers.gesture(true);
+            handlers.select(d.i);
+          })
+          .on('drag', (e: PointerDrag, d) => {
+            if (!model) return;
+            handlers.moveKey(d.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e));
+          })
+          .on('end', () => handlers.gesture(false)),
+      )
+      .node()!;
+  }
+
+  /** What joinKeys last drew: past the limit a t change inside the same segment draws nothing. */
+  let drawn: { items: Item[]; frame: PlotModel['frame']; selected: number | null } | null = null;
+  const sameAsDrawn = (items: Item[], next: PlotModel) =>
+    drawn !== null && drawn.frame === next.frame && drawn.selected === next.selected && drawn.items.length === items.length &&
+    drawn.items.every((d, k) => d.i === items[k]!.i && d.k === items[k]!.k);
+
   function joinKeys(next: PlotModel): void {
+    const items = shownKeys(next);
+    drawn = { items, frame: next.frame, selected: next.selected };
     const handles = keyLayer
       .selectAll<SVGCircleElement, Item>('circle.sl-key-handle')
-      .data(shownKeys(next), (d) => d.i)
-      .join((enter) =>
-        enter
-          .append('circle')
-          .attr('class', 'sl-key-handle')
-          .attr('r', 22)
-          .attr('tabindex', 0)
-          .attr('role', 'button')
-          .on('focus', (_e, d) => handlers.select(d.i))
-          .on('keydown', (e: KeyboardEvent, d) => handlers.keyKeydown(d.i, e))
-          .call(
-            drag<SVGCircleElement, Item>()
-              .container(() => el)
-              .subject((_e, d) => (model ? { x: model.frame.x(d.k.t), y: model.frame.y(d.k.p) } : { x: 0, y: 0 }))
-              .on('start', (_e, d) => {
-                handlers.gesture(true);
-                handlers.select(d.i);
-              })
-              .on('drag', (e: PointerDrag, d) => {
-                if (!model) return;
-                handlers.moveKey(d.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e));
-              })
-              .on('end', () => handlers.gesture(false)),
-          ),
+      .data(items, (d) => d.i)
+      .join(
+        (enter) => enter.append(() => spare.pop() ?? makeHandle()),
+        (update) => update,
+        (exit) => exit.each(function keep() {
+          if (spare.length < 4) spare.push(this);
+        }).remove(),
       );
     paint(handles, next);
   }
@@ -149,7 +168,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     const { x, margin, height } = next.frame;
     tHandle.attr('x', x(next.lookup.t) - 18).attr('y', margin.top).attr('height', Math.max(0, height - margin.top - margin.bottom));
     // Past the limit the handles follow t: at most three, so O(1).
-    if (next.spline.keys.length > KEY_NODE_LIMIT) joinKeys(next);
+    if (next.spline.keys.length > KEY_NODE_LIMIT && !sameAsDrawn(shownKeys(next), next)) joinKeys(next);
   }
 
   function focusKey(index: number): void {

@@ -1,48 +1,37 @@
 /**
  * A tiny MathML Core builder. Chromium renders MathML natively, so formulas cost no bytes of
  * typesetting library and stay real, selectable, screen-reader-readable math.
- * Text goes in through textContent only, never as markup.
+ * It builds descriptions (vnode.ts), drawn with toNode or patch; text goes in as text nodes
+ * only, never as markup.
  */
+import { h, type VElement } from './vnode';
+
 export const MATHML_NS = 'http://www.w3.org/1998/Math/MathML';
 
-export type MathChild = Element | string;
+export type MathChild = VElement | string;
 
-function append(el: Element, children: readonly MathChild[]): Element {
-  for (const c of children) el.append(typeof c === 'string' ? mo(c) : c);
-  return el;
-}
-
-export function mathEl(tag: string, text?: string): Element {
-  const el = document.createElementNS(MATHML_NS, tag);
-  if (text !== undefined) el.textContent = text;
-  return el;
-}
-
-export const mi = (name: string): Element => mathEl('mi', name);
-export const mn = (value: string): Element => mathEl('mn', value);
 /** Bare strings among children become operators: '=', '+', '−', '(', ')'. */
-export const mo = (op: string): Element => mathEl('mo', op);
-export const mtext = (text: string): Element => mathEl('mtext', text);
-export const mrow = (...children: MathChild[]): Element => append(mathEl('mrow'), children);
-export const mfrac = (num: MathChild, den: MathChild): Element =>
-  append(mathEl('mfrac'), [typeof num === 'string' ? mi(num) : num, typeof den === 'string' ? mi(den) : den]);
-export const msub = (base: MathChild, sub: MathChild): Element =>
-  append(mathEl('msub'), [typeof base === 'string' ? mi(base) : base, typeof sub === 'string' ? mn(sub) : sub]);
-export const msup = (base: MathChild, sup: MathChild): Element =>
-  append(mathEl('msup'), [typeof base === 'string' ? mi(base) : base, typeof sup === 'string' ? mn(sup) : sup]);
+const el = (tag: string, children: readonly MathChild[], attrs: Record<string, string> | null = null): VElement =>
+  h(MATHML_NS, tag, attrs, children.map((c) => (typeof c === 'string' ? mo(c) : c)));
+const leaf = (tag: string, text: string): VElement => h(MATHML_NS, tag, null, [text]);
+
+export const mi = (name: string): VElement => leaf('mi', name);
+export const mn = (value: string): VElement => leaf('mn', value);
+export const mo = (op: string): VElement => leaf('mo', op);
+export const mtext = (text: string): VElement => leaf('mtext', text);
+export const mrow = (...children: MathChild[]): VElement => el('mrow', children);
+export const mfrac = (num: MathChild, den: MathChild): VElement =>
+  el('mfrac', [typeof num === 'string' ? mi(num) : num, typeof den === 'string' ? mi(den) : den]);
+export const msub = (base: MathChild, sub: MathChild): VElement =>
+  el('msub', [typeof base === 'string' ? mi(base) : base, typeof sub === 'string' ? mn(sub) : sub]);
+export const msup = (base: MathChild, sup: MathChild): VElement =>
+  el('msup', [typeof base === 'string' ? mi(base) : base, typeof sup === 'string' ? mn(sup) : sup]);
 /** A symbol with an index: sub('t', 1) is t₁, sub('b', 0) is b₀. */
-export const sub = (name: string, index: number): Element => msub(mi(name), mn(String(index)));
+export const sub = (name: string, index: number): VElement => msub(mi(name), mn(String(index)));
 /** Parenthesised group. */
-export const paren = (...children: MathChild[]): Element => mrow('(', ...children, ')');
-export const space = (): Element => {
-  const s = mathEl('mspace');
-  s.setAttribute('width', '0.5em');
-  return s;
-};
+export const paren = (...children: MathChild[]): VElement => mrow('(', ...children, ')');
+export const space = (): VElement => el('mspace', [], { width: '0.5em' });
 
 /** A complete <math> element; `label` becomes its aria-label when a plainer reading helps. */
-export function math(children: readonly MathChild[], label?: string): Element {
-  const el = append(mathEl('math'), children);
-  if (label) el.setAttribute('aria-label', label);
-  return el;
-}
+export const math = (children: readonly MathChild[], label?: string): VElement =>
+  el('math', children, label ? { 'aria-label': label } : null);

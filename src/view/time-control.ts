@@ -45,6 +45,7 @@ export function createTimeControl(uid: string, h: TimeControlHandlers): TimeCont
   message.id = `${uid}-t-err`;
   number.setAttribute('aria-describedby', message.id);
   let keys: readonly Key[] = [];
+  let shownPlaying: boolean | null = null;
   number.addEventListener('input', () => {
     const r = parseNumber(number.value);
     // A number too far from the keys keeps its text, marked, rather than being clamped quietly.
@@ -59,9 +60,11 @@ export function createTimeControl(uid: string, h: TimeControlHandlers): TimeCont
     keys = spline.keys;
     const [lo, hi] = xDomain(spline, t);
     const step = Number(((hi - lo) / 200).toPrecision(1));
-    range.step = String(Math.min(0.1, step));
-    range.min = String(lo);
-    range.max = String(hi);
+    // Written only when they change: each write makes the slider re-check its value.
+    const bounds = [String(Math.min(0.1, step)), String(lo), String(hi)] as const;
+    if (range.step !== bounds[0]) range.step = bounds[0];
+    if (range.min !== bounds[1]) range.min = bounds[1];
+    if (range.max !== bounds[2]) range.max = bounds[2];
     range.value = String(t);
     range.setAttribute('aria-valuetext', `t = ${formatNumber(t)}`);
     const typed = parseNumber(number.value);
@@ -74,8 +77,11 @@ export function createTimeControl(uid: string, h: TimeControlHandlers): TimeCont
       number.setAttribute('aria-invalid', 'false');
       message.textContent = '';
     }
-    play.textContent = playing ? '❚❚ Pause' : '▶ Play';
-    play.setAttribute('aria-pressed', String(playing));
+    if (playing !== shownPlaying) {
+      shownPlaying = playing;
+      play.textContent = playing ? '❚❚ Pause' : '▶ Play';
+      play.setAttribute('aria-pressed', String(playing));
+    }
   }
 
   return { root, render };

@@ -67,9 +67,10 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   root.append(interp.wrap, extra.wrap, tang.wrap, history);
 
   function render(state: AppState, canUndo: boolean, canRedo: boolean): void {
-    interp.select.value = state.interpolation;
-    extra.select.value = state.extrapolation;
-    tang.select.value = state.tangents;
+    // A select's value setter searches its options even when nothing changes.
+    for (const [c, v] of [[interp, state.interpolation], [extra, state.extrapolation], [tang, state.tangents]] as const) {
+      if (c.select.value !== v) c.select.value = v;
+    }
     tang.wrap.hidden = state.interpolation !== 'catmull-rom';
     undo.setAttribute('aria-disabled', String(!canUndo));
     redo.setAttribute('aria-disabled', String(!canRedo));

@@ -63,14 +63,16 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const gStep4 = layer('sl-layer sl-step-layer').attr('data-layer-step', '4');
   const stepGroups = [gStep1, gStep2, gStep3, gStep4];
 
+  let shownStep = 0;
   function renderTrace(model: PlotModel): void {
     const step = model.state.step;
     stepGroups.forEach((g, k) => {
       // Steps up to the current one are shown (the story so far); the current one is emphasised.
       const n = k + 1;
-      g.classed('is-shown', n <= step).classed('is-current', n === step);
+      if (step !== shownStep) g.classed('is-shown', n <= step).classed('is-current', n === step);
       if (n <= step) STEP_LAYERS[k]!(g, model);
     });
+    shownStep = step;
     currentTangent(gCurrent, model);
     timeLayer(gTime, model);
     desc.text(describe(model));

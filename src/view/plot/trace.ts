@@ -7,8 +7,10 @@ const SUB = '₀₁₂₃₄₅₆₇₈₉';
 export const subscript = (name: string, i: number): string =>
   name + String(i).replace(/\d/g, (d) => SUB[Number(d)]!).replace('-', '₋');
 
+/** The layer's single `tag.cls` element, made the first time: a t change looks it up, no data join. */
 function one<E extends SVGElement>(g: Group, tag: string, cls: string) {
-  return g.selectAll<E, null>(`${tag}.${cls}`).data([null]).join(tag).attr('class', cls);
+  const found = g.select<E>(`${tag}.${cls}`);
+  return found.empty() ? g.append<E>(tag).attr('class', cls) : found;
 }
 
 /** Step 1: the interval that contains t (or the outside region and its rule). */

@@ -2,34 +2,26 @@ import type { Num } from '../format';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import type { TraceNumbers } from '../model';
+import { h, toNode, type VChild } from '../vnode';
 
 /** One line of a card: <math> chunks and words; chunks wrap between each other on narrow screens. */
-export type Row = (Element | string)[];
+export type Row = VChild[];
 
 /** What a step card shows: formula rows, a plain result line with the test hooks, and words to narrate. */
 export interface StepContent {
   rows: Row[];
-  result: (Node | string)[];
+  result: VChild[];
   spoken: string;
 }
 
 export type StepBuilder = (model: PlotModel, n: TraceNumbers) => StepContent;
 
 /** A traced quantity: its shown text, and its value as a plain decimal in data-value (test hook). */
-export function trace(name: string, value: string, text: string): HTMLElement {
-  const el = document.createElement('span');
-  el.className = 'sl-trace';
-  el.dataset.trace = name;
-  el.dataset.value = value;
-  el.textContent = text;
-  return el;
-}
+export const traceHook = (name: string, value: string, text: string) =>
+  h(null, 'span', { class: 'sl-trace', 'data-trace': name, 'data-value': value }, [text]);
 
-export function strong(text: string): HTMLElement {
-  const el = document.createElement('strong');
-  el.textContent = text;
-  return el;
-}
+/** The same, as a DOM element, for views drawn once per change rather than patched. */
+export const trace = (name: string, value: string, text: string): HTMLElement => toNode(traceHook(name, value, text)) as HTMLElement;
 
 /** "2, 4/3, −3, −4" */
 export const listText = (xs: readonly Num[]): string => xs.map(formatText).join(', ');

@@ -1,14 +1,15 @@
 import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
 import { math, mfrac, mi, mn, mrow, msup, paren, sub } from '../mathml';
 import { traceValues } from '../model';
-import { listText, trace, type Row, type StepBuilder } from './content';
+import type { VElement } from '../vnode';
+import { listText, traceHook, type Row, type StepBuilder } from './content';
 
 const dot = '·';
 
 /** Rows b_k = formula = value for Catmull-Rom, the end rules where a neighbour is missing. */
 function catmullRomRows(i: number, last: number, timeScaled: boolean, c: readonly Num[]): Row[] {
   const p = (j: number) => sub('p', Math.min(Math.max(j, 0), last));
-  const t = (j: number): Element => {
+  const t = (j: number): VElement => {
     if (j < 0) return paren(mn('2'), sub('t', 0), '−', sub('t', 1));
     if (j > last) return paren(mn('2'), sub('t', last), '−', sub('t', last - 1));
     return sub('t', j);
@@ -35,7 +36,7 @@ export const controlsStep: StepBuilder = (model, n) => {
   const i = l.segment;
   const last = spline.keys.length - 1;
   const c = n.controls;
-  const result = ['control points ', trace('controls', v.controls, listText(c))];
+  const result = ['control points ', traceHook('controls', v.controls, listText(c))];
   if (state.interpolation === 'linear' || last === 0) {
     const single = last === 0;
     return {
@@ -62,7 +63,7 @@ export const controlsStep: StepBuilder = (model, n) => {
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
 
 /** The Bernstein form of the cubic, with the weights' symbols, one term per piece so it wraps. */
-function bernsteinSymbols(): Element[] {
+function bernsteinSymbols(): VElement[] {
   return [
     math([mi('p'), '=', msup(oneMinusU(), mn('3')), sub('b', 0)]),
     math(['+', mn('3'), mi('u'), msup(oneMinusU(), mn('2')), sub('b', 1)]),
@@ -77,7 +78,7 @@ export const interpolateStep: StepBuilder = (model, n) => {
   const v = traceValues(model);
   const last = spline.keys.length - 1;
   const i = l.segment;
-  const result = [`p(${formatText(n.t)}) = `, trace('p', v.p, formatText(n.p))];
+  const result = [`p(${formatText(n.t)}) = `, traceHook('p', v.p, formatText(n.p))];
   const c = n.controls;
   const w = n.weights;
   const spokenEnd = `which is ${say(n.p)}.`;

@@ -1,7 +1,8 @@
 import { mathNumber as N, spokenNumber as say } from '../format';
 import { math, mfrac, mi, mrow, sub } from '../mathml';
 import { traceValues } from '../model';
-import { trace, type StepBuilder } from './content';
+import type { VElement } from '../vnode';
+import { traceHook, type StepBuilder } from './content';
 import { formatText } from '../format';
 
 /** Step 1: which interval contains t, or which side of the keys and the rule that applies. */
@@ -10,8 +11,8 @@ export const findStep: StepBuilder = (model, n) => {
   const v = traceValues(model);
   const i = l.segment;
   const result = [
-    'segment ', trace('segment', v.segment, String(i)),
-    ' on [', trace('t0', v.t0, formatText(n.t0)), ', ', trace('t1', v.t1, formatText(n.t1)), ']',
+    'segment ', traceHook('segment', v.segment, String(i)),
+    ' on [', traceHook('t0', v.t0, formatText(n.t0)), ', ', traceHook('t1', v.t1, formatText(n.t1)), ']',
   ];
   if (l.region === 'inside') {
     return {
@@ -44,9 +45,9 @@ export const parameterStep: StepBuilder = (model, n) => {
   const i = l.segment;
   const shown = formatText(n.u);
   const approx = shown.includes('/') ? ` ≈ ${Number(l.u.toPrecision(6))}` : '';
-  const result = ['u = ', trace('u', v.u, shown), approx];
+  const result = ['u = ', traceHook('u', v.u, shown), approx];
   if (l.region === 'inside' && l.t1 > l.t0) {
-    const minus = (a: Element, b: Element) => mrow(a, '−', b);
+    const minus = (a: VElement, b: VElement) => mrow(a, '−', b);
     return {
       rows: [
         [

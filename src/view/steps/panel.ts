@@ -3,6 +3,7 @@ import { traceNumbers } from '../model';
 import type { StepBuilder, StepContent } from './content';
 import { controlsStep, interpolateStep } from './evaluate';
 import { findStep, parameterStep } from './find';
+import { h, patch, type VNode } from '../vnode';
 
 const STEPS: { title: string; build: StepBuilder }[] = [
   { title: 'Find the interval', build: findStep },
@@ -83,22 +84,16 @@ export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPan
   });
   root.append(head, list);
 
-  function fill(card: (typeof cards)[number], content: StepContent): void {
-    const rows = content.rows.map((row) => {
-      const div = document.createElement('div');
-      div.className = 'sl-formula-row';
-      for (const item of row) {
-        if (typeof item === 'string') {
-          const span = document.createElement('span');
-          span.className = 'sl-words';
-          span.textContent = item;
-          div.append(span);
-        } else div.append(item);
-      }
-      return div;
-    });
-    card.formula.replaceChildren(...rows);
-    card.result.replaceChildren(...content.result);
+  /** What each card's formula and result were last drawn from: the next fill writes only the differences. */
+  const drawn = cards.map(() => ({ formula: null as VNode[] | null, result: null as VNode[] | null }));
+
+  function fill(k: number, content: StepContent): void {
+    const card = cards[k]!;
+    const rows = content.rows.map((row) =>
+      h(null, 'div', { class: 'sl-formula-row' }, row.map((item) => (typeof item === 'string' ? h(null, 'span', { class: 'sl-words' }, [item]) : item))),
+    );
+    drawn[k]!.formula = patch(card.formula, drawn[k]!.formula, rows);
+    drawn[k]!.result = patch(card.result, drawn[k]!.result, content.result);
   }
 
   /**
@@ -118,7 +113,7 @@ export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPan
       if (k === 2 && kept && kept.spline === spline && kept.segment === lookup.segment && kept.region === lookup.region) content = kept.content;
       else {
         content = s.build(model, numbers);
-        fill(card, content);
+        fill(k, content);
         if (k === 2) kept = { spline, segment: lookup.segment, region: lookup.region, content };
       }
       if (k + 1 === step) {

@@ -33,6 +33,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement): WhyViews {
   const casteljau = createCasteljauView(mainPlot);
   add('casteljau', casteljau, panel);
   add('arm', createArmView(), panel);
+  let overlayDrawn = false;
 
   function each(model: PlotModel, full: boolean): void {
     // Containers first, so a view shown now measures its real width.
@@ -45,8 +46,10 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement): WhyViews {
       if (on && (full || !shown)) view.render(model);
       else if (on) view.renderTrace(model);
     }
-    // The overlay on the main plot clears itself when its view is off.
-    if (!model.state.views.includes('casteljau')) casteljau.renderTrace(model);
+    // The overlay on the main plot clears itself when its view is turned off: once, not on every t change.
+    const overlay = model.state.views.includes('casteljau');
+    if (!overlay && overlayDrawn) casteljau.renderTrace(model);
+    overlayDrawn = overlay;
   }
 
   return { under, panel, render: (m) => each(m, true), renderTrace: (m) => each(m, false) };

@@ -5,13 +5,14 @@ import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub } from '../mathml';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
 import { trace } from '../steps/content';
+import { toNode, type VChild } from '../vnode';
 import { html, makeSvg, r2, type WhyView } from './common';
 
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
 const prime = (name: string) => msup(mi(name), mo('′'));
 
 /** The lines of notes §6 at key i, numbers substituted; each a row of MathML and words. */
-function derivationLines(keys: readonly Key[], s: KeySlope): { rows: (Element | string)[]; spoken: string }[] {
+function derivationLines(keys: readonly Key[], s: KeySlope): { rows: VChild[]; spoken: string }[] {
   const i = s.key;
   const last = keys.length - 1;
   const pv = (j: number) => Rational.from(keys[Math.min(Math.max(j, 0), last)]!.p);
@@ -186,7 +187,7 @@ export function createSlopeView(uid: string): SlopeView {
         li.dataset.line = String(k + 1);
         li.hidden = k + 1 > line;
         if (k + 1 === line) li.setAttribute('aria-current', 'step');
-        for (const item of l.rows) li.append(typeof item === 'string' ? html('span', 'sl-words', ` ${item}`) : item);
+        for (const item of l.rows) li.append(typeof item === 'string' ? html('span', 'sl-words', ` ${item}`) : toNode(item));
         return li;
       }),
     );
