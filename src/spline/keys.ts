@@ -76,3 +76,27 @@ export function keyTable(input: readonly Key[] | UniformKeys): KeyTable {
 export function timeOf(table: KeyTable, i: number): number {
   return table.times ? (table.times[i] as number) : table.t0 + i * table.dt;
 }
+
+/** A copy of table with key `index` replaced, checked as keyTable checks it: finite, in time order. */
+export function replaceKey(table: KeyTable, index: number, key: Key): KeyTable {
+  if (!Number.isInteger(index) || index < 0 || index >= table.count) {
+    throw new SplineError(`withKey: index ${String(index)} is not a key of this spline (0 to ${table.count - 1})`);
+  }
+  if (key === null || typeof key !== 'object') throw new SplineError(`key ${index}: expected an object { t, p }, got ${String(key)}`, index);
+  const t = key.t;
+  if (typeof t !== 'number' || !Number.isFinite(t)) throw new SplineError(`key ${index}: time ${String(t)} is not a finite number`, index);
+  const values = table.values.slice();
+  values[index] = checkValue(index, key.p);
+  if (!table.times) {
+    const at = timeOf(table, index);
+    if (t !== at) throw new SplineError(`key ${index}: uniform keys keep their times: t must be ${at}, got ${t}`, index);
+    return { ...table, values };
+  }
+  const times = table.times.slice();
+  times[index] = t;
+  const before = index > 0 ? (times[index - 1] as number) : -Infinity;
+  const after = index < table.count - 1 ? (times[index + 1] as number) : Infinity;
+  if (!(t > before)) throw new SplineError(`key ${index}: time ${t} is not after key ${index - 1} (time ${before})`, index);
+  if (!(after > t)) throw new SplineError(`key ${index + 1}: time ${after} is not after key ${index} (time ${t})`, index + 1);
+  return { ...table, values, times, t0: times[0] as number };
+}

@@ -44,12 +44,25 @@ export function powerCoefficients(
   tangents: Tangents,
 ): SegmentTable {
   const segments = Math.max(1, table.count - 1);
+  const stride = table.times ? 6 : 4;
+  const out = { data: new Float64Array(stride * segments), stride, offset: table.times ? 2 : 0 };
+  fillSegments(out, table, interpolation, tangents, 0, segments - 1);
+  return out;
+}
+
+/** (Re)compute the records of segments first..last in place, from the keys in table. */
+export function fillSegments(
+  into: SegmentTable,
+  table: KeyTable,
+  interpolation: Interpolation,
+  tangents: Tangents,
+  first: number,
+  last: number,
+): void {
+  const { data: c, stride, offset } = into;
   const times = table.times;
-  const stride = times ? 6 : 4;
-  const offset = times ? 2 : 0;
-  const c = new Float64Array(stride * segments);
   const keys = floatKeys(table);
-  for (let i = 0; i < segments; i++) {
+  for (let i = first; i <= last; i++) {
     const b = segmentControls(table, interpolation, tangents, i, keys);
     const r = stride * i;
     if (times) {
@@ -71,5 +84,13 @@ export function powerCoefficients(
       c[j + 3] = b3 - b0 + 3 * (b1 - b2);
     }
   }
-  return { data: c, stride, offset };
+}
+
+/**
+ * The segments whose records depend on key k: a Catmull-Rom segment i reads keys i − 1 … i + 2
+ * (and its times, which explicit records also hold), a linear one keys i and i + 1.
+ */
+export function segmentsOfKey(k: number, count: number): [number, number] {
+  const segments = Math.max(1, count - 1);
+  return [Math.max(0, k - 2), Math.min(segments - 1, k + 1)];
 }

@@ -2,10 +2,10 @@ import { bernsteinWeights } from './bezier.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
 import { SplineError, requireFinite } from './errors.ts';
 import { type ExactLookup, exactLookup } from './exact-lookup.ts';
-import { type KeyTable, keyTable, timeOf } from './keys.ts';
+import { type KeyTable, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
 import { findSegment } from './segment-search.ts';
-import { powerCoefficients, segmentControls } from './segments.ts';
+import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentsOfKey } from './segments.ts';
 import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
 
 export interface Spline {
@@ -26,6 +26,12 @@ export interface Spline {
   /** The same trace in exact fractions, reading every input as the decimal it prints as. */
   lookupExact(t: number): ExactLookup;
   controls(segment: number): readonly number[];
+  /**
+   * A copy with key `index` set to `key` (the same count, still in time order; a uniform key
+   * keeps its time): the segments that depend on that key are recomputed and the rest copied,
+   * for dragging one key of a long spline. Throws SplineError as createSpline would.
+   */
+  withKey(index: number, key: Key): Spline;
   sample(times: ArrayLike<number>, out?: Float64Array): Float64Array;
   sampleRange(tStart: number, tEnd: number, count: number, out?: Float64Array): Float64Array;
   continuity(): ContinuityJoin[];
@@ -51,20 +57,21 @@ class KeyedSpline implements Spline {
   private readonly dt: number;
   /** Segments per unit of time: turns t into the segment an even spacing would give. */
   private readonly guessScale: number;
+  /** An upper bound of q·SNAP over the keys' range, for the uniform hot path's snap test. */
+  private readonly snapU: number;
   private readonly startValue: number;
   private readonly endValue: number;
   private readonly startSlope: number;
   private readonly endSlope: number;
   private readonly extrapolates: boolean;
-  private keyList: readonly Key[] | null = null;
+  private keyList: readonly Key[] | null;
   /** Segment of the last lookup, where a sweep's next lookup most likely is. */
   private hint = 0;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
 
-  constructor(input: readonly Key[] | UniformKeys, options: SplineOptions | undefined) {
-    this.options = resolveOptions(options);
-    const table = keyTable(input);
+  constructor(options: Readonly<Required<SplineOptions>>, table: KeyTable, segments: SegmentTable, keyList: readonly Key[] | null) {
+    this.options = options;
     this.table = table;
     this.uniform = table.times ? null : Object.freeze({ t0: table.t0, dt: table.dt });
     this.segmentCount = Math.max(1, table.count - 1);
@@ -73,17 +80,34 @@ class KeyedSpline implements Spline {
     this.times = table.times;
     this.t0 = table.t0;
     this.dt = table.dt;
+    this.snapU = this.segmentCount * SNAP;
     this.guessScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
-    const segments = powerCoefficients(table, this.options.interpolation, this.options.tangents);
     this.coefficients = segments.data;
     this.stride = segments.stride;
     this.offset = segments.offset;
+    this.keyList = keyList;
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
     this.extrapolates = this.options.extrapolation === 'extrapolate';
     // The curve's own slope at its ends, in time units (p'(0) = 3(b1 − b0) over the duration).
     this.startSlope = table.count > 1 ? this.segmentDerivative(1, 0, 0) : 0;
     this.endSlope = table.count > 1 ? this.segmentDerivative(1, this.segmentCount - 1, 1) : 0;
+  }
+
+  withKey(index: number, key: Key): Spline {
+    const table = replaceKey(this.table, index, key);
+    const { interpolation, tangents } = this.options;
+    // The other segments' records are the same numbers: copied, and only key index's own recomputed.
+    const segments = { data: this.coefficients.slice(), stride: this.stride, offset: this.offset };
+    const [first, last] = segmentsOfKey(index, table.count);
+    fillSegments(segments, table, interpolation, tangents, first, last);
+    let keyList: Key[] | null = null;
+    if (this.keyList) {
+      keyList = this.keyList.slice();
+      keyList[index] = Object.freeze({ t: timeOf(table, index), p: table.values[index] as number });
+      Object.freeze(keyList);
+    }
+    return new KeyedSpline(this.options, table, segments, keyList);
   }
 
   get keys(): readonly Key[] {
@@ -107,15 +131,18 @@ class KeyedSpline implements Spline {
       let u: number;
       if (times === null) {
         const q = (t - this.t0) / this.dt;
-        const i = Math.floor(q);
+        // q ≥ 0 inside the keys and below 2³¹ for any spline that fits in memory: | 0 is ⌊q⌋, faster.
+        const i = q | 0;
         u = q - i;
-        if (u <= q * SNAP || 1 - u <= q * SNAP || i >= this.segmentCount) {
-          return this.evaluateAt(this.locateInside(t), this.u);
+        // Within rounding of a key (a t typed as a key time): locateInside snaps it onto the key.
+        // snapU = segmentCount·SNAP ≥ q·SNAP, so this catches every such t with two comparisons.
+        if (u <= this.snapU || u >= 1 - this.snapU || i >= this.segmentCount) {
+          return this.evaluateSlow(t);
         }
         j = 4 * i;
       } else {
         // Keyframe times are usually nearly even: try the segment an even spacing gives.
-        let i = Math.floor((t - this.start) * this.guessScale);
+        let i = ((t - this.start) * this.guessScale) | 0;
         if (i >= this.segmentCount) i = this.segmentCount - 1;
         let r = 6 * i;
         let a = c[r] as number;
@@ -132,11 +159,16 @@ class KeyedSpline implements Spline {
       }
       return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
     }
-    return this.evaluateOutside(t);
+    return this.evaluateSlow(t);
   }
 
-  /** Off the hot path: at or beyond the end keys, or not a finite t at all. */
-  private evaluateOutside(t: number): number {
+  /**
+   * Off the hot path: within rounding of a uniform key, at or beyond the end keys, or not a finite
+   * t at all. One call site for all of them: a sweep meets t = start first and a key time later,
+   * and a second site seen only then would make V8 throw away and rebuild the optimised caller.
+   */
+  private evaluateSlow(t: number): number {
+    if (t > this.start && t < this.end) return this.evaluateAt(this.locateInside(t), this.u);
     if (t - t !== 0) throw new SplineError(`t must be a finite number, got ${String(t)}`);
     if (t <= this.start) {
       if (t === this.start) return this.startValue;
@@ -314,5 +346,7 @@ class KeyedSpline implements Spline {
  * times. Throws SplineError naming the key when the keys are not usable.
  */
 export function createSpline(keys: readonly Key[] | UniformKeys, options?: SplineOptions): Spline {
-  return new KeyedSpline(keys, options);
+  const resolved = resolveOptions(options);
+  const table = keyTable(keys);
+  return new KeyedSpline(resolved, table, powerCoefficients(table, resolved.interpolation, resolved.tangents), null);
 }

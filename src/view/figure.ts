@@ -1,6 +1,6 @@
 import { History } from '../app/history';
 import {
-  addKey, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setStep, setT, setTangents,
+  addKey, keyAt, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setStep, setT, setTangents,
   snap, splineOf, statesEqual, toggleView, type AppState,
 } from '../app/state';
 import type { Spline } from '../spline';
@@ -25,6 +25,11 @@ export interface FigureOptions {
   editable: boolean;
   height?: number;
   onChange?: (state: AppState) => void;
+  /**
+   * Build the figure but draw it only at resize(): a page mounting several figures measures
+   * them all (measure()) and then draws them all, one layout instead of one per figure.
+   */
+  deferDraw?: boolean;
 }
 
 export interface Figure {
@@ -34,7 +39,10 @@ export interface Figure {
   getState(): AppState;
   setState(state: AppState): void;
   showErrors(errors: readonly { param: string; message: string }[]): void;
+  /** Redraw at the current size (after a layout change, or the first draw of a deferred figure). */
   resize(): void;
+  /** Read the plot's size now (a layout read, no writes), for the next resize() to draw at. */
+  measure(): void;
   destroy(): void;
   undo(): void;
   redo(): void;
@@ -252,8 +260,12 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     );
   }
 
+  /** A width read by measure(), used once by the next full draw instead of reading layout then. */
+  let measuredWidth: number | null = null;
   function size(): { width: number; height: number } {
-    const width = Math.max(240, Math.floor(plotWrap.clientWidth || 640));
+    const read = measuredWidth ?? plotWrap.clientWidth;
+    measuredWidth = null;
+    const width = Math.max(240, Math.floor(read || 640));
     const fit = Math.max(240, win.innerHeight - (has('toolbar') ? 300 : 170));
     const height = options.height ?? Math.round(width < 560 ? Math.min(width * 0.9, 420) : Math.min(width * 0.62, 520, fit));
     return { width, height };
@@ -272,12 +284,14 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     let moved: number[] | null = null;
     if (!sameSpline(prev, next)) {
       const before = spline;
+      const inPlace = movedKeys(prev, next);
       try {
-        spline = splineOf(next);
+        // A drag or a nudge moves a key or two: recompute their segments only (O(1) arithmetic, not O(n)).
+        spline = inPlace && inPlace.length <= 2 ? inPlace.reduce((s, i) => s.withKey(i, keyAt(next, i)), before) : splineOf(next);
       } catch {
         // keep the last good spline drawn
       }
-      if (!full && spline !== before) moved = movedKeys(prev, next);
+      if (!full && spline !== before) moved = inPlace;
       if (moved === null) full = true;
     }
     if (full && selected !== null && selected >= spline.keys.length) selected = null;
@@ -389,7 +403,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     if (width !== frame.width || height !== frame.height) show(state, true);
   };
   win.addEventListener('resize', onWindowResize);
-  show(state, true);
+  if (!options.deferDraw) show(state, true);
 
   return {
     root,
@@ -406,6 +420,9 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
       renderAlert();
     },
     resize: () => show(state, true),
+    measure() {
+      measuredWidth = plotWrap.clientWidth;
+    },
     destroy() {
       player.stop();
       observer.disconnect();

@@ -92,6 +92,20 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
 
   /** Handles that left the screen, kept for the next ones past KEY_NODE_LIMIT (made once, with their listeners). */
   const spare: SVGCircleElement[] = [];
+  /** One drag behaviour for every key handle (each handle's datum says which key it moves). */
+  const keyDrag = drag<SVGCircleElement, Item>()
+    .container(() => el)
+    .subject((_e, d) => (model ? { x: model.frame.x(d.k.t), y: model.frame.y(d.k.p) } : { x: 0, y: 0 }))
+    .on('start', (_e, d) => {
+      handlers.gesture(true);
+      handlers.select(d.i);
+    })
+    .on('drag', (e: PointerDrag, d) => {
+      if (!model) return;
+      handlers.moveKey(d.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e));
+    })
+    .on('end', () => handlers.gesture(false));
+
   function makeHandle(): SVGCircleElement {
     return select(document.createElementNS(SVG_NS, 'circle') as SVGCircleElement)
       .datum(null as unknown as Item)
@@ -101,20 +115,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
       .attr('role', 'button')
       .on('focus', (_e, d: Item) => handlers.select(d.i))
       .on('keydown', (e: KeyboardEvent, d: Item) => handlers.keyKeydown(d.i, e))
-      .call(
-        drag<SVGCircleElement, Item>()
-          .container(() => el)
-          .subject((_e, d) => (model ? { x: model.frame.x(d.k.t), y: model.frame.y(d.k.p) } : { x: 0, y: 0 }))
-          .on('start', (_e, d) => {
-            handlers.gesture(true);
-            handlers.select(d.i);
-          })
-          .on('drag', (e: PointerDrag, d) => {
-            if (!model) return;
-            handlers.moveKey(d.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e));
-          })
-          .on('end', () => handlers.gesture(false)),
-      )
+      .call(keyDrag)
       .node()!;
   }
 

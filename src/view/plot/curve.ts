@@ -58,40 +58,60 @@ export function curvePath(spline: Spline, { x, y }: Pick<Frame, 'x' | 'y'>): str
   return curveParts(spline, x, y).join('');
 }
 
-/** What the curve layer last drew, so a drag rebuilds only the commands of the segments it moved. */
-const drawn = new WeakMap<Element, { frame: Frame; interpolation: string; parts: string[] }>();
+/**
+ * The curve is drawn as paths of CHUNK segments each (round caps join them seamlessly): a drag
+ * rewrites the one or two paths around the moved key, O(CHUNK) characters for Chromium to parse,
+ * where one path of 10,000 segments would be 400 KB of path data parsed on every pointer move.
+ */
+export const CHUNK = 128;
+
+/** Path data of segments c·CHUNK … (c + 1)·CHUNK − 1, from the `M` at their first key. */
+function chunkPath(spline: Spline, c: number, X: (v: number) => number, Y: (v: number) => number): string {
+  const keys = spline.keys;
+  const first = keys[c * CHUNK]!;
+  const start = `M${r(X(first.t))},${r(Y(first.p))}`;
+  if (keys.length === 1) return `${start}H${r(X(first.t) + 0.01)}`;
+  const parts = [start];
+  const end = Math.min(spline.segmentCount, (c + 1) * CHUNK);
+  for (let i = c * CHUNK; i < end; i++) parts.push(segmentCommand(spline, i, X, Y));
+  return parts.join('');
+}
+
+const chunkCount = (spline: Spline) => Math.ceil(spline.segmentCount / CHUNK);
+
+/** What the curve layer last drew, so a drag redraws only the chunks of the segments it moved. */
+const drawn = new WeakMap<Element, { frame: Frame; interpolation: string; chunks: number }>();
 
 /** The spline between its first and last key. */
 export const curve: Layer = (g, { spline, frame }) => {
-  const parts = curveParts(spline, frame.x, frame.y);
-  const path = g.selectAll<SVGPathElement, null>('path.sl-curve')
-    .data([null])
+  const X = linearMap(frame.x);
+  const Y = linearMap(frame.y);
+  const chunks = Array.from({ length: chunkCount(spline) }, (_, c) => c);
+  g.selectAll<SVGPathElement, number>('path.sl-curve')
+    .data(chunks)
     .join('path')
     .attr('class', 'sl-curve')
-    .attr('d', parts.join(''));
-  drawn.set(path.node()!, { frame, interpolation: spline.options.interpolation, parts });
+    .attr('d', (c) => chunkPath(spline, c, X, Y));
+  drawn.set(g.node()!, { frame, interpolation: spline.options.interpolation, chunks: chunks.length });
 };
 
 /**
- * After the keys at `indices` moved (same count, same frame): the commands of the segments that
- * depend on them (i − 3 … i + 2, as for the handles) are rebuilt and the path string is joined
- * again, O(n) in string length but O(changed) in arithmetic.
+ * After the keys at `indices` moved (same count, same frame): the chunks holding the segments
+ * that depend on them (i − 3 … i + 2, as for the handles) are drawn again, the others stay.
  */
 export function updateCurve(g: Group, model: PlotModel, indices: readonly number[]): void {
   const { spline, frame } = model;
-  const node = g.select<SVGPathElement>('path.sl-curve').node();
-  const last = node ? drawn.get(node) : undefined;
-  if (!node || !last || last.frame !== frame || last.interpolation !== spline.options.interpolation ||
-      spline.keys.length < 2 || last.parts.length !== spline.segmentCount + 1) return curve(g, model);
+  const last = drawn.get(g.node()!);
+  const paths = g.node()!.querySelectorAll<SVGPathElement>('path.sl-curve');
+  if (!last || last.frame !== frame || last.interpolation !== spline.options.interpolation ||
+      spline.keys.length < 2 || last.chunks !== chunkCount(spline) || paths.length !== last.chunks) return curve(g, model);
   const X = linearMap(frame.x);
   const Y = linearMap(frame.y);
-  const parts = last.parts;
-  const first = spline.keys[0]!;
+  const touched = new Set<number>();
   for (const i of indices) {
-    if (i === 0) parts[0] = `M${r(X(first.t))},${r(Y(first.p))}`;
-    for (let s = Math.max(0, i - 3); s <= Math.min(spline.segmentCount - 1, i + 2); s++) parts[s + 1] = segmentCommand(spline, s, X, Y);
+    for (let s = Math.max(0, i - 3); s <= Math.min(spline.segmentCount - 1, i + 2); s++) touched.add(Math.floor(s / CHUNK));
   }
-  node.setAttribute('d', parts.join(''));
+  for (const c of touched) paths[c]!.setAttribute('d', chunkPath(spline, c, X, Y));
 }
 
 /**

@@ -61,34 +61,35 @@ const r = (v: number) => Math.round(v * 10) / 10;
 
 const dot = (k: Key, X: (v: number) => number, Y: (v: number) => number) => `M${r(X(k.t))},${r(Y(k.p))}h0`;
 
-/** What the dots path last drew, so a drag rewrites only the moved keys' commands. */
-const drawnDots = new WeakMap<Element, { frame: PlotModel['frame']; parts: string[] }>();
+/** Dots per path: a drag rewrites the path of the moved key only, not all n dots (see CHUNK in curve.ts). */
+const DOT_CHUNK = 512;
 
-/** All keys as dots: one `M x,y h0` per key, O(n) characters. */
-function drawDots(path: SVGPathElement, { spline, frame }: PlotModel): void {
-  const keys = spline.keys;
-  const X = linearMap(frame.x);
-  const Y = linearMap(frame.y);
-  const parts = new Array<string>(keys.length);
-  for (let i = 0; i < keys.length; i++) parts[i] = dot(keys[i]!, X, Y);
-  path.setAttribute('d', parts.join(''));
-  drawnDots.set(path, { frame, parts });
+function dotsPath(list: readonly Key[], c: number, X: (v: number) => number, Y: (v: number) => number): string {
+  const end = Math.min(list.length, (c + 1) * DOT_CHUNK);
+  const parts: string[] = [];
+  for (let i = c * DOT_CHUNK; i < end; i++) parts.push(dot(list[i]!, X, Y));
+  return parts.join('');
 }
+
+/** The frame the dots were last drawn in, so a drag can redraw only the moved keys' paths. */
+const drawnDots = new WeakMap<Element, PlotModel['frame']>();
 
 /** The keys as points labelled ⟨t_i, p_i⟩. */
 export const keys: Layer = (g, model) => {
   const list = model.spline.keys;
   const many = list.length > KEY_NODE_LIMIT;
-  const { selected } = model;
+  const { selected, frame } = model;
   const items = many
     ? selected !== null && selected < list.length ? [{ k: list[selected]!, i: selected }] : []
     : list.map((k, i) => ({ k, i }));
-  g.selectAll<SVGPathElement, null>('path.sl-key-dots')
-    .data(many ? [null] : [])
-    .join((enter) => enter.insert('path', ':first-child').attr('class', 'sl-key-dots'))
-    .each(function () {
-      drawDots(this, model);
-    });
+  const X = linearMap(frame.x);
+  const Y = linearMap(frame.y);
+  const chunks = many ? Array.from({ length: Math.ceil(list.length / DOT_CHUNK) }, (_, c) => c) : [];
+  g.selectAll<SVGPathElement, number>('path.sl-key-dots')
+    .data(chunks)
+    .join((enter) => enter.insert('path', 'g').attr('class', 'sl-key-dots'))
+    .attr('d', (c) => dotsPath(list, c, X, Y));
+  drawnDots.set(g.node()!, frame);
   selectedNode(g, model, items);
 };
 
@@ -113,14 +114,14 @@ export function updateKeys(g: Group, model: PlotModel, indices: readonly number[
   const list = model.spline.keys;
   const nodes = g.node()!.children;
   if (list.length > KEY_NODE_LIMIT) {
-    // Many keys: the moved keys' dots (the path string is joined again, O(n) characters) and the selected node.
-    const path = g.select<SVGPathElement>('path.sl-key-dots').node();
-    const last = path ? drawnDots.get(path) : undefined;
-    if (!path || !last || last.frame !== model.frame || last.parts.length !== list.length) return keys(g, model);
+    // Many keys: the paths holding the moved keys' dots, and the selected node.
+    const paths = g.node()!.querySelectorAll<SVGPathElement>('path.sl-key-dots');
+    if (drawnDots.get(g.node()!) !== model.frame || paths.length !== Math.ceil(list.length / DOT_CHUNK)) return keys(g, model);
     const X = linearMap(model.frame.x);
     const Y = linearMap(model.frame.y);
-    for (const i of indices) if (i >= 0 && i < list.length) last.parts[i] = dot(list[i]!, X, Y);
-    path.setAttribute('d', last.parts.join(''));
+    for (const c of new Set(indices.filter((i) => i >= 0 && i < list.length).map((i) => Math.floor(i / DOT_CHUNK)))) {
+      paths[c]!.setAttribute('d', dotsPath(list, c, X, Y));
+    }
     const { selected } = model;
     return selectedNode(g, model, selected !== null && selected < list.length ? [{ k: list[selected]!, i: selected }] : []);
   }

@@ -93,7 +93,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
 
   function renderKeys(model: PlotModel, indices: readonly number[]): void {
     outside(gOutside, model);
-    updateTangents(gTangents, model, indices);
+    updateTangents(gTangents, model);
     updateCurve(gCurve, model, indices);
     updateKeys(gKeys, model, indices);
     renderTrace(model);

@@ -1,6 +1,6 @@
 import type { Spline } from '../../spline';
 import type { Frame } from './frame';
-import { selectAll, type BaseType, type Selection } from 'd3-selection';
+import type { BaseType, Selection } from 'd3-selection';
 import type { PlotModel } from '../model';
 import type { Group, Layer } from './layer';
 
@@ -47,30 +47,37 @@ function draw(g: Group, handles: Handle[], frame: Frame, cls: string): void {
   paint(seg, frame);
 }
 
-/** Catmull-Rom: every segment's b1, b2 and their handles to b0, b3, faint. */
+/** A handle's two lines (b0–b1, b2–b3) and its two squares, as path data. */
+function handlePaths({ pts }: Handle, { x, y }: Frame): { lines: string; squares: string } {
+  const [b0, b1, b2, b3] = pts.map(([t, p]) => [Math.round(x(t) * 100) / 100, Math.round(y(p) * 100) / 100]) as [number, number][];
+  const square = ([px, py]: [number, number]) => `M${px - 6},${py - 6}h12v12h-12z`;
+  return { lines: `M${b0![0]},${b0![1]}L${b1![0]},${b1![1]}M${b2![0]},${b2![1]}L${b3![0]},${b3![1]}`, squares: square(b1!) + square(b2!) };
+}
+
+/**
+ * Catmull-Rom: every segment's b1, b2 and their handles to b0, b3, faint: two paths (the lines,
+ * the squares), not four nodes per segment, so a first render of 100 keys makes 2 nodes here, not 400.
+ */
 export const tangents: Layer = (g, { spline, frame }) => {
-  const list = drawn(spline) ? Array.from({ length: spline.segmentCount }, (_, i) => handlesOf(spline, i)) : [];
-  draw(g, list, frame, 'sl-tangent');
+  const on = drawn(spline);
+  const all = on ? Array.from({ length: spline.segmentCount }, (_, i) => handlePaths(handlesOf(spline, i), frame)) : [];
+  const group = g.selectAll<SVGGElement, null>('g.sl-tangent')
+    .data(on ? [null] : [])
+    .join((enter) => {
+      const e = enter.append('g').attr('class', 'sl-tangent');
+      e.append('path').attr('class', 'sl-handle-line');
+      e.append('path').attr('class', 'sl-ctrl');
+      return e;
+    });
+  group.select('path.sl-handle-line').attr('d', all.map((h) => h.lines).join(''));
+  group.select('path.sl-ctrl').attr('d', all.map((h) => h.squares).join(''));
 };
 
 const drawn = (spline: Spline) =>
   spline.options.interpolation === 'catmull-rom' && spline.keys.length > 1 && spline.segmentCount <= HANDLE_LIMIT;
 
-/**
- * After keys at `indices` moved (same key count, same frame): only the segments whose control
- * points depend on them, i − 2 … i + 1 (Catmull-Rom's b1, b2 use the neighbours' keys; one more
- * on each side for end conditions), are redrawn; the other segments' handles are left as they are.
- */
-export function updateTangents(g: Group, model: PlotModel, indices: readonly number[]): void {
-  const { spline, frame } = model;
-  const nodes = g.node()!.children;
-  const count = drawn(spline) ? spline.segmentCount : 0;
-  if (nodes.length !== count) return tangents(g, model);
-  const touched = new Set<number>();
-  for (const i of indices) for (let s = i - 3; s <= i + 2; s++) if (s >= 0 && s < count) touched.add(s);
-  const at = [...touched];
-  paint(selectAll<SVGGElement, Handle>(at.map((s) => nodes[s] as SVGGElement)).data(at.map((s) => handlesOf(spline, s))), frame);
-}
+/** After keys moved in place (a drag): the two paths again, O(segments) ≤ HANDLE_LIMIT. */
+export const updateTangents = (g: Group, model: PlotModel): void => tangents(g, model);
 
 /** The same handles, strong, for the segment in use; redrawn on every t change (O(1)). */
 export const currentTangent: Layer = (g, { spline, frame, lookup }) => {

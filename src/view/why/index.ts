@@ -20,35 +20,52 @@ export interface WhyViews {
 export function createWhyViews(uid: string, mainPlot: SVGSVGElement): WhyViews {
   const under = html('div', 'sl-why-under');
   const panel = html('div', 'sl-why-panel');
-  const views: [View, WhyView<PlotModel>, HTMLElement][] = [];
-  const add = (v: View, view: WhyView<PlotModel>, parent: HTMLElement) => {
-    view.root.hidden = true;
-    parent.append(view.root);
-    views.push([v, view, parent]);
-  };
-  add('derivative', createDerivativePlot(1), under);
-  add('second-derivative', createDerivativePlot(2), under);
-  add('continuity', createContinuityGallery(), panel);
-  add('slope', createSlopeView(uid), panel);
-  const casteljau = createCasteljauView(mainPlot);
-  add('casteljau', casteljau, panel);
-  add('arm', createArmView(), panel);
-  let overlayDrawn = false;
+  // Each view is made the first time it is turned on: most pages show none, and a first render
+  // should not pay for six hidden figures.
+  interface Slot {
+    v: View;
+    make: () => WhyView<PlotModel>;
+    parent: HTMLElement;
+    view: WhyView<PlotModel> | null;
+  }
+  const slots: Slot[] = [
+    { v: 'derivative', make: () => createDerivativePlot(1), parent: under, view: null },
+    { v: 'second-derivative', make: () => createDerivativePlot(2), parent: under, view: null },
+    { v: 'continuity', make: () => createContinuityGallery(), parent: panel, view: null },
+    { v: 'slope', make: () => createSlopeView(uid), parent: panel, view: null },
+    { v: 'casteljau', make: () => createCasteljauView(mainPlot), parent: panel, view: null },
+    { v: 'arm', make: () => createArmView(), parent: panel, view: null },
+  ];
+  under.hidden = true;
+  panel.hidden = true;
 
+  function viewOf(slot: Slot): WhyView<PlotModel> {
+    if (slot.view) return slot.view;
+    const view = slot.make();
+    view.root.hidden = true;
+    // In the order of `slots`, whichever were made first.
+    const after = slots.slice(slots.indexOf(slot) + 1).find((s) => s.view && s.parent === slot.parent);
+    slot.parent.insertBefore(view.root, after?.view?.root ?? null);
+    return (slot.view = view);
+  }
+
+  let overlayDrawn = false;
   function each(model: PlotModel, full: boolean): void {
+    const on = (v: View) => model.state.views.includes(v);
     // Containers first, so a view shown now measures its real width.
-    under.hidden = !views.some(([v, , p]) => p === under && model.state.views.includes(v));
-    panel.hidden = !views.some(([v, , p]) => p === panel && model.state.views.includes(v));
-    for (const [v, view] of views) {
-      const on = model.state.views.includes(v);
+    under.hidden = !slots.some((s) => s.parent === under && on(s.v));
+    panel.hidden = !slots.some((s) => s.parent === panel && on(s.v));
+    for (const slot of slots) {
+      if (!on(slot.v) && !slot.view) continue;
+      const view = viewOf(slot);
       const shown = !view.root.hidden;
-      view.root.hidden = !on;
-      if (on && (full || !shown)) view.render(model);
-      else if (on) view.renderTrace(model);
+      view.root.hidden = !on(slot.v);
+      if (on(slot.v) && (full || !shown)) view.render(model);
+      else if (on(slot.v)) view.renderTrace(model);
     }
     // The overlay on the main plot clears itself when its view is turned off: once, not on every t change.
-    const overlay = model.state.views.includes('casteljau');
-    if (!overlay && overlayDrawn) casteljau.renderTrace(model);
+    const overlay = on('casteljau');
+    if (!overlay && overlayDrawn) slots.find((s) => s.v === 'casteljau')?.view?.renderTrace(model);
     overlayDrawn = overlay;
   }
 
