@@ -171,7 +171,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
           selected = null;
           change(removeKey(state, i));
         } else if (e.key === 'Escape') {
-          (e.currentTarget as SVGElement | null)?.blur();
+          (e.target as SVGElement | null)?.blur();
           deselect();
         } else return;
         e.preventDefault();

@@ -92,30 +92,53 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
 
   /** Handles that left the screen, kept for the next ones past KEY_NODE_LIMIT (made once, with their listeners). */
   const spare: SVGCircleElement[] = [];
-  /** One drag behaviour for every key handle (each handle's datum says which key it moves). */
-  const keyDrag = drag<SVGCircleElement, Item>()
-    .container(() => el)
-    .subject((_e, d) => (model ? { x: model.frame.x(d.k.t), y: model.frame.y(d.k.p) } : { x: 0, y: 0 }))
-    .on('start', (_e, d) => {
-      handlers.gesture(true);
-      handlers.select(d.i);
-    })
-    .on('drag', (e: PointerDrag, d) => {
-      if (!model) return;
-      handlers.moveKey(d.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e));
-    })
-    .on('end', () => handlers.gesture(false));
+  /** The key handle an event happened on, and its item. */
+  const itemOf = (target: EventTarget | null): Item | null => {
+    const handle = (target as Element | null)?.closest?.('circle.sl-key-handle');
+    return handle ? (select(handle).datum() as Item) : null;
+  };
+
+  /**
+   * The handles' listeners sit on their layer, once, not on every handle: a first render of 100
+   * keys adds no listeners, and a handle is a bare circle (made by makeHandle, reused by joinKeys).
+   */
+  keyLayer
+    .call(
+      drag<SVGGElement, unknown, { x: number; y: number; item: Item } | null>()
+        .container(() => el)
+        .filter((e: MouseEvent) => !e.ctrlKey && !e.button && itemOf(e.target) !== null)
+        .subject((e: PointerDrag) => {
+          const item = itemOf((e.sourceEvent as Event | undefined)?.target ?? null);
+          return item && model ? { x: model.frame.x(item.k.t), y: model.frame.y(item.k.p), item } : null;
+        })
+        .on('start', (e) => {
+          handlers.gesture(true);
+          if (e.subject) handlers.select(e.subject.item.i);
+        })
+        .on('drag', (e) => {
+          if (!model || !e.subject) return;
+          handlers.moveKey(e.subject.item.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e as unknown as PointerDrag));
+        })
+        .on('end', () => handlers.gesture(false)),
+    )
+    .on('keydown', (e: KeyboardEvent) => {
+      const item = itemOf(e.target);
+      if (item) handlers.keyKeydown(item.i, e);
+    });
+
+  // On the HTML container, not on an SVG element: Chromium makes an SVG element with a focus
+  // listener focusable itself, which would put the layer in the tab order.
+  container.addEventListener('focusin', (e) => {
+    const item = itemOf(e.target);
+    if (item) handlers.select(item.i);
+  });
 
   function makeHandle(): SVGCircleElement {
     return select(document.createElementNS(SVG_NS, 'circle') as SVGCircleElement)
-      .datum(null as unknown as Item)
       .attr('class', 'sl-key-handle')
       .attr('r', 22)
       .attr('tabindex', 0)
       .attr('role', 'button')
-      .on('focus', (_e, d: Item) => handlers.select(d.i))
-      .on('keydown', (e: KeyboardEvent, d: Item) => handlers.keyKeydown(d.i, e))
-      .call(keyDrag)
       .node()!;
   }
 

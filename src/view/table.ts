@@ -25,6 +25,8 @@ type Field = 't' | 'p';
  * rows of text fields take long to build and lay out, and nobody types them one by one.
  */
 export const ROW_LIMIT = 100;
+/** Rows built at the first drawing: more than a screen shows; the rest come a frame later. */
+const FIRST_ROWS = 24;
 
 const sameKey = (a: { t: number; p: number }, b: { t: number; p: number }) => a.t === b.t && a.p === b.p;
 
@@ -81,6 +83,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   /** How many keys the table was last built for. */
   let builtFor = -1;
   let showAll = false;
+  let firstDraw = true;
   /** The text fields of the rows shown, by row. */
   let cells: { t: HTMLInputElement; p: HTMLInputElement }[] = [];
   let removes: HTMLButtonElement[] = [];
@@ -106,51 +109,80 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
     if (msg) msg.textContent = error ?? '';
   }
 
-  function cell(row: HTMLTableRowElement, i: number, field: Field, readOnly: boolean): HTMLInputElement {
-    const td = row.insertCell();
-    const input = document.createElement('input');
-    input.type = 'text';
-    input.inputMode = 'decimal';
-    input.autocomplete = 'off';
-    input.spellcheck = false;
-    input.className = 'sl-cell';
-    input.dataset.key = String(i);
-    input.dataset.field = field;
-    input.readOnly = readOnly || !editable;
-    const msgId = `${uid}-k${i}${field}-err`;
-    input.setAttribute('aria-describedby', msgId);
-    input.setAttribute('aria-label', `key ${i} ${field === 't' ? 'time' : 'value'}`);
-    input.addEventListener('input', () => onInput(input, i, field));
-    const msg = document.createElement('span');
-    msg.className = 'sl-cell-error';
-    msg.id = msgId;
-    td.append(input, msg);
-    return input;
+  /**
+   * One row as a template, cloned per key (a clone is ~3× cheaper than building the row), with
+   * the listeners on the table body rather than on every field: a first render of 100 keys
+   * makes 100 clones and no listeners.
+   */
+  const template = document.createElement('tr');
+  {
+    const th = document.createElement('th');
+    th.scope = 'row';
+    template.append(th);
+    for (const field of ['t', 'p'] as const) {
+      const td = document.createElement('td');
+      const input = document.createElement('input');
+      input.type = 'text';
+      input.inputMode = 'decimal';
+      input.autocomplete = 'off';
+      input.spellcheck = false;
+      input.className = 'sl-cell';
+      input.dataset.field = field;
+      const msg = document.createElement('span');
+      msg.className = 'sl-cell-error';
+      td.append(input, msg);
+      template.append(td);
+    }
+    const td = document.createElement('td');
+    if (editable) {
+      const rm = document.createElement('button');
+      rm.type = 'button';
+      rm.className = 'sl-button sl-remove';
+      rm.textContent = '×';
+      td.append(rm);
+    }
+    template.append(td);
   }
+  body.addEventListener('input', (e) => {
+    const input = e.target as HTMLInputElement;
+    if (input.classList?.contains('sl-cell')) onInput(input, Number(input.dataset.key), input.dataset.field as Field);
+  });
+  body.addEventListener('click', (e) => {
+    const rm = (e.target as Element).closest?.<HTMLButtonElement>('button.sl-remove');
+    if (rm && !rm.disabled) handlers.remove(Number(rm.dataset.key));
+  });
 
-  function build(count: number, uniform: boolean): void {
-    body.replaceChildren();
-    cells = [];
-    removes = [];
-    for (let i = 0; i < count; i++) {
-      const row = body.insertRow();
-      const th = document.createElement('th');
-      th.scope = 'row';
-      th.textContent = String(i);
-      row.append(th);
-      cells.push({ t: cell(row, i, 't', uniform), p: cell(row, i, 'p', false) });
-      const td = row.insertCell();
-      if (editable) {
-        const rm = document.createElement('button');
-        rm.type = 'button';
-        rm.className = 'sl-button sl-remove';
-        rm.textContent = '×';
+  /** Rows from..count − 1 (from 0: the body is emptied first; else they are appended). */
+  function build(count: number, uniform: boolean, from = 0): void {
+    if (from === 0) {
+      body.replaceChildren();
+      cells = [];
+      removes = [];
+    }
+    const rows = document.createDocumentFragment();
+    for (let i = from; i < count; i++) {
+      const row = template.cloneNode(true) as HTMLTableRowElement;
+      (row.firstChild as HTMLElement).textContent = String(i);
+      const fields = row.querySelectorAll<HTMLInputElement>('input');
+      for (const input of fields) {
+        const field = input.dataset.field as Field;
+        const msgId = `${uid}-k${i}${field}-err`;
+        input.dataset.key = String(i);
+        input.readOnly = (field === 't' && uniform) || !editable;
+        input.setAttribute('aria-describedby', msgId);
+        input.setAttribute('aria-label', `key ${i} ${field === 't' ? 'time' : 'value'}`);
+        (input.nextSibling as HTMLElement).id = msgId;
+      }
+      cells.push({ t: fields[0]!, p: fields[1]! });
+      const rm = row.querySelector<HTMLButtonElement>('button.sl-remove');
+      if (rm) {
+        rm.dataset.key = String(i);
         rm.setAttribute('aria-label', `Remove key ${i}`);
-        rm.addEventListener('click', () => handlers.remove(i));
-        td.append(rm);
         removes.push(rm);
       }
+      rows.append(row);
     }
+    body.append(rows);
   }
 
   /** Show the state's value in one field, unless the user's text there is a draft or means the same number. */
@@ -195,8 +227,19 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
     current = state;
     const count = keyCount(state);
     const uniform = state.keys.kind === 'uniform';
-    const shown = showAll ? count : Math.min(count, ROW_LIMIT);
-    if (count !== builtFor || shown !== rowCount || body.dataset.uniform !== String(uniform)) {
+    const limit = showAll ? count : Math.min(count, ROW_LIMIT);
+    // The first drawing of a long table builds the rows a screen can show; the rest follow once
+    // the figure is on screen (the table sits below the plot), so they do not delay its first frame.
+    const shown = firstDraw && limit > FIRST_ROWS ? FIRST_ROWS : limit;
+    if (firstDraw && shown < limit) {
+      const win = root.ownerDocument.defaultView ?? window;
+      win.requestAnimationFrame(() => win.setTimeout(() => current && render(current)));
+    }
+    firstDraw = false;
+    if (count === builtFor && shown > rowCount && body.dataset.uniform === String(uniform)) {
+      build(shown, uniform, rowCount);
+      rowCount = shown;
+    } else if (count !== builtFor || shown !== rowCount || body.dataset.uniform !== String(uniform)) {
       // Row indices shift when keys come or go: move the drafts with their keys.
       if (previous && builtFor !== -1 && count !== builtFor) moveDrafts(previous, state);
       builtFor = count;

@@ -1,4 +1,4 @@
-import { scaleLinear } from 'd3-scale';
+import { linearScale } from '../../src/view/plot/scale';
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/spline';
 import { curvePath } from '../../src/view/plot/curve';
@@ -16,8 +16,8 @@ describe('curvePath with extreme scales', () => {
   for (const interpolation of ['linear', 'catmull-rom'] as const) {
     it(`${interpolation}: every coordinate is a plain finite number within ±1e7 px`, () => {
       const spline = createSpline(keys, { interpolation });
-      const x = scaleLinear().domain([-1e-18, 1e-18]).range([0, 500]);
-      const y = scaleLinear().domain([0, 1e-300]).range([300, 0]);
+      const x = linearScale([-1e-18, 1e-18], [0, 500]);
+      const y = linearScale([0, 1e-300], [300, 0]);
       const d = curvePath(spline, { x, y });
       expect(d).not.toMatch(/e|NaN|Infinity/);
       for (const n of d.split(/[MLCH ,]/).filter(Boolean).map(Number)) {
@@ -28,8 +28,8 @@ describe('curvePath with extreme scales', () => {
   }
   it('leaves ordinary coordinates exact to 0.01 px', () => {
     const spline = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'linear' });
-    const x = scaleLinear().domain([0, 5]).range([0, 500]);
-    const y = scaleLinear().domain([-4, 2]).range([300, 0]);
+    const x = linearScale([0, 5], [0, 500]);
+    const y = linearScale([-4, 2], [300, 0]);
     expect(curvePath(spline, { x, y })).toBe('M0,100L200,0L500,300');
   });
 });

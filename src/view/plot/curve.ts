@@ -12,14 +12,14 @@ const LIMIT = 1e7;
 const r = (v: number) => Math.round(Math.min(LIMIT, Math.max(-LIMIT, v)) * 100) / 100;
 
 /**
- * A d3 linear scale's mapping without the call overhead (same formula as d3's normalize and
- * interpolateNumber, so the same numbers): the curve maps 3n + 1 points per redraw.
+ * The scale's mapping without a call through the scale (the same formula as scale.ts, so the
+ * same numbers): the curve maps 3n + 1 points per redraw.
  */
 export function linearMap(scale: Frame['x']): (v: number) => number {
-  const [a, b] = scale.domain() as [number, number];
-  const [r0, r1] = scale.range() as [number, number];
+  const [a, b] = scale.domain();
+  const [r0, r1] = scale.range();
   const span = b - a;
-  if (scale.domain().length !== 2 || scale.range().length !== 2 || !(span !== 0) || scale.clamp()) return (v) => scale(v);
+  if (!(span > 0)) return (v) => scale(v);
   return (v) => {
     const t = (v - a) / span;
     return r0 * (1 - t) + r1 * t;

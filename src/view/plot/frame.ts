@@ -1,12 +1,12 @@
-import { scaleLinear, type ScaleLinear } from 'd3-scale';
+import { linearScale, niceDomain, type LinearScale } from './scale';
 import type { Spline } from '../../spline';
 
 export interface Frame {
   readonly width: number;
   readonly height: number;
   readonly margin: { readonly top: number; readonly right: number; readonly bottom: number; readonly left: number };
-  readonly x: ScaleLinear<number, number>;
-  readonly y: ScaleLinear<number, number>;
+  readonly x: LinearScale;
+  readonly y: LinearScale;
 }
 
 /** Room beyond the keys on each side, as a fraction of their span, so clamp/extrapolate show. */
@@ -50,8 +50,8 @@ function yDomain(spline: Spline, [lo, hi]: [number, number]): [number, number] {
 export function makeFrame(width: number, height: number, spline: Spline, t: number): Frame {
   const narrow = width < 560;
   const margin = { top: 34, right: narrow ? 16 : 28, bottom: 48, left: narrow ? 58 : 72 };
-  const x = scaleLinear().domain(xDomain(spline, t)).range([margin.left, width - margin.right]);
-  const y = scaleLinear().domain(yDomain(spline, x.domain() as [number, number])).range([height - margin.bottom, margin.top]).nice();
+  const x = linearScale(xDomain(spline, t), [margin.left, width - margin.right]);
+  const y = linearScale(niceDomain(yDomain(spline, x.domain())), [height - margin.bottom, margin.top]);
   return { width, height, margin, x, y };
 }
 

@@ -1,10 +1,10 @@
 import { select } from 'd3-selection';
-import { scaleLinear } from 'd3-scale';
 import { deCasteljau } from '../../spline';
 import { formatText, toNumber } from '../format';
 import { traceNumbers, type PlotModel } from '../model';
 import { trace } from '../steps/content';
 import { html, makeSvg, r2, type WhyView } from './common';
+import { linearScale } from '../plot/scale';
 
 /** The construction's points: level j has n − j + 1 points, each [t, p]. */
 export function casteljauPoints(model: PlotModel): [number, number][][] {
@@ -36,8 +36,8 @@ export function createCasteljauView(mainPlot: SVGSVGElement): WhyView<PlotModel>
   const W = 420;
   const H = 250;
   const m = { top: 20, right: 20, bottom: 40, left: 52 };
-  const x = scaleLinear().domain([0, 1]).range([m.left, W - m.right]);
-  const y = scaleLinear().domain([0, 1]).range([H - m.bottom, m.top]);
+  const x = linearScale([0, 1], [m.left, W - m.right]);
+  const y = linearScale([0, 1], [H - m.bottom, m.top]);
   svg.attr('viewBox', `0 0 ${W} ${H}`).attr('width', W).attr('height', H);
   const axes = svg.append('g').attr('class', 'sl-basis-axes');
   axes.append('path').attr('class', 'sl-basis-frame').attr('d', `M${x(0)},${y(1)}V${y(0)}H${x(1)}`);

@@ -1,10 +1,10 @@
-import { scaleLinear } from 'd3-scale';
 import { createSpline, holdContinuity, type ContinuityJoin, type Key, type Spline } from '../../spline';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
 import { trace } from '../steps/content';
 import { html, jumpText, jumpValue, makeSvg, negligible, r2, type Svg, type WhyView } from './common';
+import { linearScale } from '../plot/scale';
 
 type Kind = 'hold' | 'linear' | 'catmull-rom';
 
@@ -95,8 +95,8 @@ export function createContinuityGallery(): WhyView<PlotModel> {
     const width = Math.max(200, Math.min(420, Math.floor((row.clientWidth || 900) / (row.clientWidth > 620 ? 3 : 1)) - 12));
     const height = 190;
     const m = { top: 16, right: 14, bottom: 16, left: 14 };
-    const x = scaleLinear().domain([start - 0.04 * tSpan, end + 0.04 * tSpan]).range([m.left, width - m.right]);
-    const y = scaleLinear().domain([lo - 0.1 * span, hi + 0.1 * span]).range([height - m.bottom, m.top]);
+    const x = linearScale([start - 0.04 * tSpan, end + 0.04 * tSpan], [m.left, width - m.right]);
+    const y = linearScale([lo - 0.1 * span, hi + 0.1 * span], [height - m.bottom, m.top]);
 
     panels.forEach((panel, k) => {
       const d = drawn[k]!;

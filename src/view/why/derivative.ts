@@ -1,10 +1,10 @@
 import { axisBottom, axisLeft } from 'd3-axis';
-import { scaleLinear, type ScaleLinear } from 'd3-scale';
 import type { ContinuityJoin, Spline } from '../../spline';
 import { trace } from '../steps/content';
 import { formatDecimal, formatText } from '../format';
 import type { PlotModel } from '../model';
 import { html, jumpText, jumpValue, makeSvg, negligible, r2, type WhyView } from './common';
+import { linearScale, niceDomain, type LinearScale } from '../plot/scale';
 
 type Order = 1 | 2;
 
@@ -45,7 +45,7 @@ export function piecesOf(spline: Spline, order: Order): Piece[] {
   return pieces;
 }
 
-function pathOf(pieces: readonly Piece[], x: ScaleLinear<number, number>, y: ScaleLinear<number, number>): string {
+function pathOf(pieces: readonly Piece[], x: LinearScale, y: LinearScale): string {
   return pieces
     .map((s) =>
       s.vc === null
@@ -116,7 +116,7 @@ export function createDerivativePlot(order: Order): WhyView<PlotModel> {
   const gAxes = svg.append('g').attr('class', 'sl-d-axes');
   const gCurve = svg.append('g').attr('class', 'sl-d-curve');
   const gTime = svg.append('g').attr('class', 'sl-d-time');
-  let y = scaleLinear();
+  let y = linearScale([0, 1], [0, 1]);
   let height = 0;
   let scale = 1;
 
@@ -136,7 +136,7 @@ export function createDerivativePlot(order: Order): WhyView<PlotModel> {
     let max = Math.max(...values);
     if (!(max > min)) [min, max] = [min - 1, max + 1];
     const pad = (max - min) * 0.15;
-    y = scaleLinear().domain([min - pad, max + pad]).range([height - bottom, top]).nice();
+    y = linearScale(niceDomain([min - pad, max + pad]), [height - bottom, top]);
     scale = Math.max(Math.abs(min), Math.abs(max));
     svg.attr('width', width).attr('height', height);
 

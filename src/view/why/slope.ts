@@ -1,4 +1,3 @@
-import { scaleLinear } from 'd3-scale';
 import { createSpline, keySlope, Rational, type Key, type KeySlope } from '../../spline';
 import { formatText, mathNumber as N } from '../format';
 import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub } from '../mathml';
@@ -7,6 +6,7 @@ import { curvePath } from '../plot/curve';
 import { trace } from '../steps/content';
 import { toNode, type VChild } from '../vnode';
 import { html, makeSvg, r2, type WhyView } from './common';
+import { linearScale } from '../plot/scale';
 
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
 const prime = (name: string) => msup(mi(name), mo('′'));
@@ -219,8 +219,8 @@ export function createSlopeView(uid: string): SlopeView {
     let pLo = Math.min(...ps);
     let pHi = Math.max(...ps);
     if (!(pHi > pLo)) [pLo, pHi] = [pLo - 1, pHi + 1];
-    const x = scaleLinear().domain([lo - 0.08 * tSpan, hi + 0.08 * tSpan]).range([m.left, width - m.right]);
-    const y = scaleLinear().domain([pLo - 0.15 * (pHi - pLo), pHi + 0.15 * (pHi - pLo)]).range([height - m.bottom, m.top]);
+    const x = linearScale([lo - 0.08 * tSpan, hi + 0.08 * tSpan], [m.left, width - m.right]);
+    const y = linearScale([pLo - 0.15 * (pHi - pLo), pHi + 0.15 * (pHi - pLo)], [height - m.bottom, m.top]);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     svg.selectAll('clipPath').remove();
     svg.selectAll('path.sl-slope-curve').data([null]).join('path').attr('class', 'sl-slope-curve').attr('d', curvePath(lecture, { x, y }));
