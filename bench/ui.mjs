@@ -151,6 +151,7 @@ async function coursePage(browser, url) {
   page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
   const first = [];
   for (let i = 0; i < LOADS; i++) {
+    await page.goto('about:blank');
     await page.goto(`${url}/bench-course.html`, { waitUntil: 'load' });
     first.push(await page.evaluate(async (count) => {
       const marks = () => performance.getEntriesByName('spline-lookup-ready');
@@ -197,6 +198,9 @@ async function main() {
       const address = `${url}/index.html${query(c.n)}`;
       const first = [];
       for (let i = 0; i < LOADS; i++) {
+        // From a blank tab, as a student opens the page: the previous load's page is torn down
+        // before the timed navigation starts, not during it.
+        await page.goto('about:blank');
         await page.goto(address, { waitUntil: 'load' });
         const ms = await page.evaluate(async () => {
           const wait = () => new Promise((ok) => setTimeout(ok, 20));
