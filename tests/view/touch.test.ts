@@ -1,0 +1,81 @@
+import type { CDPSession, Page } from 'playwright-core';
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, openPage, type Session } from '../support/browser';
+
+/*
+ * A student on a phone drags with a finger: real touch events (CDP Input.dispatchTouchEvent, as
+ * the touchscreen sends them) on a 390 × 844 touch viewport, against the worked example.
+ */
+
+afterAll(closeBrowser);
+
+const value = (page: Page, name: string) => page.getAttribute(`[data-trace="${name}"]`, 'data-value');
+
+async function tick(page: Page, axis: 'x' | 'y', label: string): Promise<number> {
+  const pos = await page.evaluate(
+    ({ axis, label }) => {
+      const t = [...document.querySelectorAll(`svg[data-plot="main"] g.sl-axis-${axis} g.tick`)].find((g) => g.textContent === label);
+      if (!t) return null;
+      const r = t.querySelector('line')!.getBoundingClientRect();
+      return axis === 'x' ? r.left + r.width / 2 : r.top + r.height / 2;
+    },
+    { axis, label },
+  );
+  if (pos === null) throw new Error(`no ${axis} tick ${label}`);
+  return pos;
+}
+
+/** A finger put down at `from`, moved in steps to `to`, lifted. */
+async function swipe(cdp: CDPSession, from: [number, number], to: [number, number], steps = 6): Promise<void> {
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from[0], y: from[1] }] });
+  for (let k = 1; k <= steps; k++) {
+    const x = from[0] + ((to[0] - from[0]) * k) / steps;
+    const y = from[1] + ((to[1] - from[1]) * k) / steps;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+async function phone(query = ''): Promise<Session & { cdp: CDPSession }> {
+  const s = await openPage(`index.html${query}`, { width: 390, height: 844, touch: true });
+  await s.page.waitForSelector('svg[data-plot="main"] path.sl-curve');
+  return { ...s, cdp: await s.context.newCDPSession(s.page) };
+}
+
+describe('touch on a phone', () => {
+  it('a finger on key 2 ⟨5, −4⟩ moved up to p = −2 gives p(3) = 2 + (−2 − 2)/3 = 2/3; the page does not scroll', async () => {
+    const s = await phone();
+    try {
+      const { page, cdp } = s;
+      const box = (await page.locator('circle.sl-key-handle').nth(2).boundingBox())!;
+      const from: [number, number] = [box.x + box.width / 2, box.y + box.height / 2];
+      const target = await tick(page, 'y', '−2');
+      const scrolled = await page.evaluate(() => window.scrollY);
+      await swipe(cdp, from, [from[0], target]);
+      expect(await value(page, 'controls')).toBe('2,-2');
+      expect(await value(page, 'p')).toBe(String(2 / 3));
+      expect(await page.evaluate(() => window.scrollY)).toBe(scrolled);
+      await expect.poll(() => page.url()).toContain('keys=0:0,2:2,5:-2');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('a finger on the plot moved from t = 3 to t = 4 gives u = (4 − 2)/(5 − 2) = 2/3, p = −2', async () => {
+    const s = await phone();
+    try {
+      const { page, cdp } = s;
+      const y = (await tick(page, 'y', '0')) - 30;
+      // A phone's axis has ticks 0, 2, 4: t = 3 is halfway between 2 and 4.
+      const x2 = await tick(page, 'x', '2');
+      const x4 = await tick(page, 'x', '4');
+      await swipe(cdp, [(x2 + x4) / 2, y], [x4, y]);
+      expect(await value(page, 'u')).toBe(String(2 / 3));
+      expect(await value(page, 'p')).toBe('-2');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
