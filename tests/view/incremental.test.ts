@@ -40,6 +40,27 @@ async function freshCopy(from: Session, check: (fresh: Session) => Promise<void>
   }
 }
 
+describe('what is drawn later is drawn', () => {
+  it('a 100-key table, built in two parts (a first screen, then the rest), has all 100 rows, each with its key', async () => {
+    const keys = Array.from({ length: 100 }, (_, i) => `${i}:${(i % 7) - 3}`).join(',');
+    const s = await open(`?keys=${keys}&interpolation=catmull-rom&t=50.5`);
+    try {
+      const { page } = s;
+      await expect.poll(() => page.locator('.sl-table tbody tr').count()).toBe(100);
+      // Key 99 is ⟨99, (99 mod 7) − 3 = 1 − 3 = −2⟩; its remove button and its fields name it.
+      expect(await page.inputValue('input[data-key="99"][data-field="t"]')).toBe('99');
+      expect(await page.inputValue('input[data-key="99"][data-field="p"]')).toBe('−2');
+      expect(await page.getAttribute('button.sl-remove[data-key="99"]', 'aria-label')).toBe('Remove key 99');
+      // Typing in a late row edits that key: p₉₉ = 2.5 moves the curve's last key.
+      await page.fill('input[data-key="99"][data-field="p"]', '2.5');
+      await expect.poll(() => page.url()).toContain('99:2.5');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
 describe('what is redrawn in part equals a fresh drawing', () => {
   it('the step cards after t moves through segments, both ends and both rules equal a fresh page’s', async () => {
     const s = await open('?keys=0:0,1:3,2.5:-1,4:2,5:0.5&interpolation=catmull-rom&t=0.5&step=4');
