@@ -1,13 +1,13 @@
 import type { Extrapolation, Interpolation, Key, Tangents } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
-import { DEFAULT_STATE, keysOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
+import { DEFAULT_STATE, keysOf, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
 
 export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
 export type { Parsed } from './number';
 
 /** Every parameter name, in the order serializeState writes them. */
-export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 't', 'step', 'views'] as const;
+export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 't', 'step', 'views', 'slope-key', 'slope-line'] as const;
 export type Param = (typeof PARAMS)[number];
 
 export interface ParseError {
@@ -119,6 +119,17 @@ export function parseStep(text: string): Parsed<Step> {
   return ok(n.value as Step);
 }
 
+/** A whole number from lo to hi, e.g. the slope view's key index or line. */
+function wholeIn(lo: number, hi: number, what: string): (text: string) => Parsed<number> {
+  return (text) => {
+    const n = parseLimitedNumber(text);
+    const expected = `expected a whole number from ${lo} to ${hi} (${what})`;
+    if (!n.ok) return fail(`${n.message}; ${expected}`);
+    if (!Number.isInteger(n.value) || n.value < lo || n.value > hi) return fail(`${formatNumber(n.value)} is not allowed; ${expected}`);
+    return ok(n.value);
+  };
+}
+
 /** t, checked against the keys: within 100 key spans of them and |t| ≤ 1e15. */
 export function parseT(text: string, keys: readonly Key[]): Parsed<number> {
   const t = parseLimitedNumber(text);
@@ -157,6 +168,11 @@ export function stateProblems(state: AppState): string[] {
   if (![1, 2, 3, 4].includes(state.step)) problems.push('step: not 1..4');
   const views = parseViews(state.views.join(','));
   if (!views.ok || views.value.join() !== state.views.join()) problems.push('views: unknown or out of order');
+  if (state.slope) {
+    const { key, line } = state.slope;
+    const normal = setSlope(state, key, line).slope;
+    if (!normal || normal.key !== key || normal.line !== line) problems.push('slope: key or line out of range, or the default stored');
+  }
   return problems;
 }
 
@@ -215,6 +231,13 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
     step: read('step', parseStep) ?? DEFAULT_STATE.step,
     views: read('views', parseViews) ?? DEFAULT_STATE.views,
   };
+  const last = materialised.length - 1;
+  const slopeKey = read('slope-key', wholeIn(0, last, `the keys are 0 to ${last}`));
+  const slopeLine = read('slope-line', wholeIn(1, SLOPE_LINES, 'the lines of the derivation'));
+  if (slopeKey !== undefined || slopeLine !== undefined) {
+    const fallback = slopeOf(state);
+    return { state: setSlope(state, slopeKey ?? fallback.key, slopeLine ?? fallback.line), errors };
+  }
   return { state, errors };
 }
 
@@ -246,5 +269,6 @@ export function serializeState(state: AppState): string {
   if (state.tangents !== 'uniform') parts.push(['tangents', state.tangents]);
   parts.push(['t', f(state.t)], ['step', String(state.step)]);
   if (state.views.length > 0) parts.push(['views', state.views.join(',')]);
+  if (state.slope) parts.push(['slope-key', String(state.slope.key)], ['slope-line', String(state.slope.line)]);
   return [keyParams(state.keys), ...parts.map(([name, value]) => param(name, value))].join('&');
 }

@@ -23,6 +23,30 @@ export interface AppState {
   /** Which of the four lookup steps is shown. */
   readonly step: Step;
   readonly views: readonly View[];
+  /**
+   * The slope view's key i and how many of its 7 derivation lines are shown (notes §6). Absent:
+   * key 1 (or 0 for one key) and all 7 lines. Kept within the keys when keys come and go.
+   */
+  readonly slope?: { readonly key: number; readonly line: number };
+}
+
+/** The slope view's derivation has these many lines. */
+export const SLOPE_LINES = 7;
+
+/** The slope view's key and line for this state, defaults filled in and the key within the keys. */
+export function slopeOf(state: AppState): { key: number; line: number } {
+  const last = Math.max(0, keyCount(state) - 1);
+  return { key: Math.min(state.slope?.key ?? 1, last), line: state.slope?.line ?? SLOPE_LINES };
+}
+
+/** The slope view at key i, its first `line` lines shown; the defaults (key 1, all lines) are stored as absent. */
+export function setSlope(state: AppState, key: number, line: number): AppState {
+  const last = Math.max(0, keyCount(state) - 1);
+  const k = Math.min(Math.max(0, Math.round(key)), last);
+  const l = Math.min(Math.max(1, Math.round(line)), SLOPE_LINES);
+  if (!Number.isFinite(k) || !Number.isFinite(l)) return state;
+  const { slope: _drop, ...rest } = state;
+  return k === Math.min(1, last) && l === SLOPE_LINES ? rest : { ...rest, slope: { key: k, line: l } };
 }
 
 /** The lecture's worked example: linear through <0,0>, <2,2>, <5,−4>, value at t = 3 (which is 0). */
@@ -99,7 +123,9 @@ export function statesEqual(a: AppState, b: AppState): boolean {
     a.t === b.t &&
     a.step === b.step &&
     a.views.length === b.views.length &&
-    a.views.every((v, i) => v === b.views[i])
+    a.views.every((v, i) => v === b.views[i]) &&
+    slopeOf(a).key === slopeOf(b).key &&
+    slopeOf(a).line === slopeOf(b).line
   );
 }
 
@@ -148,7 +174,9 @@ export function toggleView(state: AppState, view: View): AppState {
 /** New keys, with t pulled back into its allowed range if the keys moved away from it. */
 export function withKeys(state: AppState, keys: KeySource): AppState {
   const next = { ...state, keys };
-  return { ...next, t: clampT(state.t, endKeys(next)) };
+  const moved = { ...next, t: clampT(state.t, endKeys(next)) };
+  // The slope view's key stays a key of the new list.
+  return state.slope ? setSlope(moved, state.slope.key, state.slope.line) : moved;
 }
 
 /** Uniform keys given as explicit keys, so their times can be edited. */

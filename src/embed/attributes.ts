@@ -1,5 +1,5 @@
 import { parseState, PARAMS, serializeState, stateProblems, type Param } from '../app/parse';
-import { DEFAULT_STATE, setT, withKeys, type AppState } from '../app/state';
+import { DEFAULT_STATE, setSlope, setT, slopeOf, withKeys, type AppState } from '../app/state';
 import { formatNumber, parseNumber } from '../app/number';
 
 /**
@@ -42,6 +42,11 @@ export function readState(get: Get, lastGood: AppState | null): { state: AppStat
   if (bad.has('tangents')) state = { ...state, tangents: lastGood.tangents };
   if (bad.has('step')) state = { ...state, step: lastGood.step };
   if (bad.has('views')) state = { ...state, views: lastGood.views };
+  if (bad.has('slope-key') || bad.has('slope-line')) {
+    const good = slopeOf(lastGood);
+    const now = slopeOf(state);
+    state = setSlope(state, bad.has('slope-key') ? good.key : now.key, bad.has('slope-line') ? good.line : now.line);
+  }
   // t is checked against the keys, so after swapping keys it may need pulling back into range.
   state = setT(state, bad.has('t') || (keysBad && get('t') === null) ? lastGood.t : state.t);
   return { state: stateProblems(state).length === 0 ? state : lastGood, errors };

@@ -1,6 +1,6 @@
 import { History } from '../app/history';
 import {
-  addKey, keyAt, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setStep, setT, setTangents,
+  addKey, keyAt, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setSlope, setStep, setT, setTangents,
   snap, splineOf, statesEqual, toggleView, type AppState,
 } from '../app/state';
 import type { Spline } from '../spline';
@@ -141,7 +141,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   const plot = createPlot(plotWrap, uid);
   // The why views (issue 5): derivatives right under the plot, the rest below the steps.
-  const why = createWhyViews(uid, plot.svg);
+  const why = createWhyViews(uid, plot.svg, (key, line) => change(setSlope(state, key, line)));
   plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,
@@ -324,7 +324,9 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     } else {
       plot.renderTrace(model);
       interaction.renderTrace(model);
-      why.renderTrace(model);
+      // The slope view's key or line (a click in it) redraws the views; t and the step only their traces.
+      if (prev.slope !== next.slope) why.render(model);
+      else why.renderTrace(model);
     }
     root.dataset.currentStep = String(next.step);
     time.render(next.t, spline, player.playing);

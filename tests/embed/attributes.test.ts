@@ -52,6 +52,14 @@ describe('attributesFor: a user change written back', () => {
   it('writes the keys always, other attributes when present or not the default, and removes the other key form', () => {
     const state: AppState = { ...DEFAULT_STATE, t: 4 };
     const out = attributesFor(state, (n) => n === 'values' || n === 'step');
-    expect(Object.fromEntries(out)).toEqual({ keys: '0:0,2:2,5:-4', values: null, t0: null, dt: null, tangents: null, t: '4', step: '1', views: null });
+    expect(Object.fromEntries(out)).toEqual({
+      keys: '0:0,2:2,5:-4', values: null, t0: null, dt: null, tangents: null, t: '4', step: '1', views: null, 'slope-key': null, 'slope-line': null,
+    });
+  });
+
+  it('writes the slope view’s key and line when they are not the defaults (key 1, line 7)', () => {
+    const state: AppState = { ...DEFAULT_STATE, views: ['slope'], slope: { key: 2, line: 3 } };
+    const out = attributesFor(state, () => false);
+    expect([out.get('views'), out.get('slope-key'), out.get('slope-line')]).toEqual(['slope', '2', '3']);
   });
 });

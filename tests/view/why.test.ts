@@ -148,6 +148,29 @@ describe('the slope derivation', () => {
       await page.locator('[data-plot="slope"]').screenshot({ path: screenshotPath('why-desktop-slope') });
     }));
 
+  it('the chosen key and line are in the URL: slope-key=2&slope-line=3 opens there, and clicks write it back', () =>
+    withPage('?views=slope&slope-key=2&slope-line=3', async ({ page }) => {
+      // Key 2 is the last of 0:0, 2:2, 5:−4: secants −4 − 2 = −6 and (end rule) 0, tangent −3.
+      expect(await page.inputValue('select[data-control="slope-key"]')).toBe('2');
+      expect(await num(page, hook('secant-left'))).toBe(-6);
+      expect(await num(page, hook('tangent'))).toBe(-3);
+      expect(await page.locator('.sl-derivation-line:not([hidden])').count()).toBe(3);
+      expect(await page.locator('.sl-derivation-line[aria-current="step"]').getAttribute('data-line')).toBe('3');
+      await page.click('button[data-control="derivation-next"]');
+      await expect.poll(() => page.url()).toContain('slope-key=2&slope-line=4');
+      expect(await page.locator('.sl-derivation-line:not([hidden])').count()).toBe(4);
+      await page.selectOption('select[data-control="slope-key"]', '0');
+      await expect.poll(() => page.url()).toContain('slope-key=0&slope-line=4');
+      expect(await num(page, hook('tangent'))).toBe(1);
+      // Undo goes back to key 2; the defaults (key 1, all lines) leave the URL.
+      await page.keyboard.press('Control+z');
+      await expect.poll(() => page.inputValue('select[data-control="slope-key"]')).toBe('2');
+      await page.selectOption('select[data-control="slope-key"]', '1');
+      for (let k = 0; k < 3; k++) await page.click('button[data-control="derivation-next"]');
+      await expect.poll(() => page.url()).not.toContain('slope-');
+      expect(await page.locator('.sl-derivation-line:not([hidden])').count()).toBe(7);
+    }));
+
   it('follows the keys: p2 = −10 gives tangent (−10 − 0)/2 = −5 and b1 = 2 − 10/6 = 1/3', () =>
     withPage('?views=slope', async ({ page }) => {
       await page.fill('input[data-key="2"][data-field="p"]', '-10');

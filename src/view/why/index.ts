@@ -17,7 +17,8 @@ export interface WhyViews {
 }
 
 /** The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in state.views. */
-export function createWhyViews(uid: string, mainPlot: SVGSVGElement): WhyViews {
+/** `chooseSlope(key, line)`: the slope view asks for another key or derivation line. */
+export function createWhyViews(uid: string, mainPlot: SVGSVGElement, chooseSlope: (key: number, line: number) => void): WhyViews {
   const under = html('div', 'sl-why-under');
   const panel = html('div', 'sl-why-panel');
   // Each view is made the first time it is turned on: most pages show none, and a first render
@@ -32,7 +33,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement): WhyViews {
     { v: 'derivative', make: () => createDerivativePlot(1), parent: under, view: null },
     { v: 'second-derivative', make: () => createDerivativePlot(2), parent: under, view: null },
     { v: 'continuity', make: () => createContinuityGallery(), parent: panel, view: null },
-    { v: 'slope', make: () => createSlopeView(uid), parent: panel, view: null },
+    { v: 'slope', make: () => createSlopeView(uid, chooseSlope), parent: panel, view: null },
     { v: 'casteljau', make: () => createCasteljauView(mainPlot), parent: panel, view: null },
     { v: 'arm', make: () => createArmView(), parent: panel, view: null },
   ];

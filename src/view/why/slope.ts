@@ -7,6 +7,7 @@ import { trace } from '../steps/content';
 import { toNode, type VChild } from '../vnode';
 import { html, makeSvg, r2, type WhyView } from './common';
 import { linearScale } from '../plot/scale';
+import { SLOPE_LINES, slopeOf } from '../../app/state';
 
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
 const prime = (name: string) => msup(mi(name), mo('′'));
@@ -93,7 +94,11 @@ export interface SlopeView extends WhyView<PlotModel> {
  * along it, drawn on the lecture's (uniform-tangent) Catmull-Rom curve; and the derivation's
  * lines, stepped through with Previous/Next, every number exact.
  */
-export function createSlopeView(uid: string): SlopeView {
+/**
+ * `choose(key, line)` asks for another key or derivation line: the figure keeps them in its
+ * state (the URL's slope-key and slope-line), and the next render shows them.
+ */
+export function createSlopeView(uid: string, choose: (key: number, line: number) => void): SlopeView {
   const root = html('section', 'sl-why sl-slope');
   const head = html('div', 'sl-why-head');
   const title = html('h3', 'sl-why-title', 'Why b1 and b2: the slope at key i');
@@ -128,21 +133,17 @@ export function createSlopeView(uid: string): SlopeView {
   root.append(head, body);
 
   let key = 1;
-  let line = 7;
-  let last: PlotModel | null = null;
-  select.addEventListener('change', () => {
-    key = Number(select.value);
-    if (last) render(last);
-  });
+  let line = SLOPE_LINES;
+  select.addEventListener('change', () => choose(Number(select.value), line));
   const go = (d: number) => {
-    line = Math.min(7, Math.max(1, line + d));
-    if (last) render(last);
+    const to = Math.min(SLOPE_LINES, Math.max(1, line + d));
+    if (to !== line) choose(key, to);
   };
   prev.addEventListener('click', () => go(-1));
   next.addEventListener('click', () => go(1));
 
   function render(model: PlotModel): void {
-    last = model;
+    ({ key, line } = slopeOf(model.state));
     const keys = model.spline.keys;
     const n = keys.length;
     if (n < 2) {
@@ -150,7 +151,6 @@ export function createSlopeView(uid: string): SlopeView {
       list.replaceChildren();
       return;
     }
-    if (key >= n) key = Math.min(1, n - 1);
     if (select.options.length !== n) {
       select.replaceChildren(
         ...keys.map((_, i) => {
@@ -192,7 +192,7 @@ export function createSlopeView(uid: string): SlopeView {
       }),
     );
     prev.setAttribute('aria-disabled', String(line <= 1));
-    next.setAttribute('aria-disabled', String(line >= 7));
+    next.setAttribute('aria-disabled', String(line >= SLOPE_LINES));
     desc.text(lines[line - 1]!.spoken);
   }
 
