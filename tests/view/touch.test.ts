@@ -79,3 +79,25 @@ describe('touch on a phone', () => {
     }
   });
 });
+
+describe('the plot on a phone', () => {
+  it('names b1 and b2 of the segment in use, not b0 and b3, which sit on keys already labelled; a desktop names all four', async () => {
+    const query = '?keys=0:0,1:3,2.5:-1,4:2,5:0.5&interpolation=catmull-rom&t=2&step=3';
+    const names = (page: Page) => page.$$eval('svg[data-plot="main"] g.sl-control text', (ts) => ts.map((t) => t.textContent));
+    const s = await phone(query);
+    try {
+      expect(await names(s.page)).toEqual(['', 'b₁', 'b₂', '']);
+      // The step 3 card still names all four.
+      expect(await s.page.locator('[data-step="3"] .sl-formula math').count()).toBe(4);
+    } finally {
+      await s.close();
+    }
+    const desk = await openPage(`index.html${query}`);
+    try {
+      await desk.page.waitForSelector('svg[data-plot="main"] g.sl-control text');
+      expect(await names(desk.page)).toEqual(['b₀', 'b₁', 'b₂', 'b₃']);
+    } finally {
+      await desk.close();
+    }
+  });
+});

@@ -111,10 +111,13 @@ export const controlsLayer: Layer = (g, { frame, lookup, spline }) => {
   const h = lookup.t1 - lookup.t0;
   const linear = c.length === 2;
   const i = lookup.segment;
+  // On a narrow plot b0 and b3 go unnamed: they sit on keys i and i + 1, whose ⟨t, p⟩ labels are
+  // already there, and four names crowd a phone's segment (the step 3 card names all four).
+  const narrow = frame.width < 560;
   const pts = c.map((v, k) => ({
     t: linear ? (k === 0 ? lookup.t0 : lookup.t1) : lookup.t0 + (h * k) / 3,
     v,
-    name: linear ? subscript('p', i + k) : subscript('b', k),
+    name: linear ? subscript('p', i + k) : narrow && (k === 0 || k === 3) ? '' : subscript('b', k),
   }));
   if (spline.keys.length === 1) pts.length = 1;
   one<SVGPathElement>(g, 'path', 'sl-polygon').attr('d', pts.map((p, k) => `${k ? 'L' : 'M'}${x(p.t)},${y(p.v)}`).join(''));
