@@ -1,15 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { SplineError, createSpline } from '../../src/spline/index.ts';
+import { createSpline } from '../../src/spline/index.ts';
+import { errorOf } from './error-of.ts';
 
-function errorOf(f: () => unknown): SplineError {
-  try {
-    f();
-  } catch (e) {
-    expect(e).toBeInstanceOf(SplineError);
-    return e as SplineError;
-  }
-  throw new Error('expected a SplineError');
-}
 
 describe('documented errors name the key and what is wrong', () => {
   it('zero keys', () => {

@@ -4,6 +4,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { parseState } from '../../src/app/parse';
 import { statesEqual } from '../../src/app/state';
 import { closeBrowser, openPage, type Session } from '../support/browser';
+import { tick } from '../support/plot';
 
 afterAll(closeBrowser);
 
@@ -17,21 +18,6 @@ async function open(query = ''): Promise<Session> {
   return s;
 }
 
-/** Page coordinates of an axis tick, read from the drawn axis (so tests follow the real scales). */
-async function tick(page: Page, axis: 'x' | 'y', label: string): Promise<number> {
-  const pos = await page.evaluate(
-    ({ axis, label }) => {
-      const ticks = [...document.querySelectorAll(`svg[data-plot="main"] g.sl-axis-${axis} g.tick`)];
-      const t = ticks.find((g) => g.textContent === label);
-      if (!t) return null;
-      const r = t.querySelector('line')!.getBoundingClientRect();
-      return axis === 'x' ? r.left + r.width / 2 : r.top + r.height / 2;
-    },
-    { axis, label },
-  );
-  if (pos === null) throw new Error(`no ${axis} tick ${label}`);
-  return pos;
-}
 
 async function withPage(query: string, body: (s: Session) => Promise<void>): Promise<void> {
   const s = await open(query);

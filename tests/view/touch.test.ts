@@ -1,6 +1,7 @@
 import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openPage, type Session } from '../support/browser';
+import { tick } from '../support/plot';
 
 /*
  * A student on a phone drags with a finger: real touch events (CDP Input.dispatchTouchEvent, as
@@ -11,19 +12,6 @@ afterAll(closeBrowser);
 
 const value = (page: Page, name: string) => page.getAttribute(`[data-trace="${name}"]`, 'data-value');
 
-async function tick(page: Page, axis: 'x' | 'y', label: string): Promise<number> {
-  const pos = await page.evaluate(
-    ({ axis, label }) => {
-      const t = [...document.querySelectorAll(`svg[data-plot="main"] g.sl-axis-${axis} g.tick`)].find((g) => g.textContent === label);
-      if (!t) return null;
-      const r = t.querySelector('line')!.getBoundingClientRect();
-      return axis === 'x' ? r.left + r.width / 2 : r.top + r.height / 2;
-    },
-    { axis, label },
-  );
-  if (pos === null) throw new Error(`no ${axis} tick ${label}`);
-  return pos;
-}
 
 /** A finger put down at `from`, moved in steps to `to`, lifted. */
 async function swipe(cdp: CDPSession, from: [number, number], to: [number, number], steps = 6): Promise<void> {
