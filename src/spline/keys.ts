@@ -24,19 +24,25 @@ function checkValue(i: number, p: unknown): number {
   return p;
 }
 
+/** Key i's time, after checking the key is an object with a finite time. */
+function checkTime(i: number, key: Key): number {
+  if (key === null || typeof key !== 'object') {
+    throw new SplineError(`key ${i}: expected an object { t, p }, got ${String(key)}`, i);
+  }
+  const t = key.t;
+  if (typeof t !== 'number' || !Number.isFinite(t)) {
+    throw new SplineError(`key ${i}: time ${String(t)} is not a finite number`, i);
+  }
+  return t;
+}
+
 function explicitTable(keys: readonly Key[]): KeyTable {
   const count = keys.length;
   const values = new Float64Array(count);
   const times = new Float64Array(count);
   for (let i = 0; i < count; i++) {
-    const key = keys[i];
-    if (key === null || typeof key !== 'object') {
-      throw new SplineError(`key ${i}: expected an object { t, p }, got ${String(key)}`, i);
-    }
-    const t = key.t;
-    if (typeof t !== 'number' || !Number.isFinite(t)) {
-      throw new SplineError(`key ${i}: time ${String(t)} is not a finite number`, i);
-    }
+    const key = keys[i] as Key;
+    const t = checkTime(i, key);
     values[i] = checkValue(i, key.p);
     times[i] = t;
     if (i > 0 && !(t > (times[i - 1] as number))) {
@@ -82,9 +88,7 @@ export function replaceKey(table: KeyTable, index: number, key: Key): KeyTable {
   if (!Number.isInteger(index) || index < 0 || index >= table.count) {
     throw new SplineError(`withKey: index ${String(index)} is not a key of this spline (0 to ${table.count - 1})`);
   }
-  if (key === null || typeof key !== 'object') throw new SplineError(`key ${index}: expected an object { t, p }, got ${String(key)}`, index);
-  const t = key.t;
-  if (typeof t !== 'number' || !Number.isFinite(t)) throw new SplineError(`key ${index}: time ${String(t)} is not a finite number`, index);
+  const t = checkTime(index, key);
   const values = table.values.slice();
   values[index] = checkValue(index, key.p);
   if (!table.times) {

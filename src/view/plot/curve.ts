@@ -37,16 +37,15 @@ function segmentCommand(spline: Spline, i: number, X: (v: number) => number, Y: 
   return `C${r(X(t0 + h / 3))},${r(Y(c[1]!))} ${r(X(t0 + (2 * h) / 3))},${r(Y(c[2]!))} ${r(X(t1))},${r(Y(c[3]!))}`;
 }
 
-/** The path's commands: the `M` to the first key, then one command per segment. */
-function curveParts(spline: Spline, x: Frame['x'], y: Frame['y']): string[] {
+/** Path data of segments from … to − 1: the `M` to key `from`, then one command per segment. */
+function segmentsPath(spline: Spline, from: number, to: number, X: (v: number) => number, Y: (v: number) => number): string {
   const keys = spline.keys;
-  const X = linearMap(x);
-  const Y = linearMap(y);
-  const first = keys[0]!;
-  const parts = [`M${r(X(first.t))},${r(Y(first.p))}`];
-  if (keys.length === 1) return [parts[0] + `H${r(X(first.t) + 0.01)}`];
-  for (let i = 0; i < spline.segmentCount; i++) parts.push(segmentCommand(spline, i, X, Y));
-  return parts;
+  const first = keys[from]!;
+  const start = `M${r(X(first.t))},${r(Y(first.p))}`;
+  if (keys.length === 1) return `${start}H${r(X(first.t) + 0.01)}`;
+  const parts = [start];
+  for (let i = from; i < to; i++) parts.push(segmentCommand(spline, i, X, Y));
+  return parts.join('');
 }
 
 /**
@@ -55,7 +54,7 @@ function curveParts(spline: Spline, x: Frame['x'], y: Frame['y']): string[] {
  * control points b0..b3 at times t_i, t_i + h/3, t_i + 2h/3, t_i + h (t is linear in u).
  */
 export function curvePath(spline: Spline, { x, y }: Pick<Frame, 'x' | 'y'>): string {
-  return curveParts(spline, x, y).join('');
+  return segmentsPath(spline, 0, spline.segmentCount, linearMap(x), linearMap(y));
 }
 
 /**
@@ -65,17 +64,9 @@ export function curvePath(spline: Spline, { x, y }: Pick<Frame, 'x' | 'y'>): str
  */
 export const CHUNK = 128;
 
-/** Path data of segments c·CHUNK … (c + 1)·CHUNK − 1, from the `M` at their first key. */
-function chunkPath(spline: Spline, c: number, X: (v: number) => number, Y: (v: number) => number): string {
-  const keys = spline.keys;
-  const first = keys[c * CHUNK]!;
-  const start = `M${r(X(first.t))},${r(Y(first.p))}`;
-  if (keys.length === 1) return `${start}H${r(X(first.t) + 0.01)}`;
-  const parts = [start];
-  const end = Math.min(spline.segmentCount, (c + 1) * CHUNK);
-  for (let i = c * CHUNK; i < end; i++) parts.push(segmentCommand(spline, i, X, Y));
-  return parts.join('');
-}
+/** Path data of chunk c: segments c·CHUNK … (c + 1)·CHUNK − 1. */
+const chunkPath = (spline: Spline, c: number, X: (v: number) => number, Y: (v: number) => number) =>
+  segmentsPath(spline, c * CHUNK, Math.min(spline.segmentCount, (c + 1) * CHUNK), X, Y);
 
 const chunkCount = (spline: Spline) => Math.ceil(spline.segmentCount / CHUNK);
 
