@@ -8,7 +8,8 @@ export default defineConfig({
       {
         test: {
           name: 'unit',
-          include: ['tests/spline/**/*.test.ts', 'tests/app/**/*.test.ts'],
+          include: ['tests/**/*.test.ts'],
+          exclude: ['tests/**/*.browser.test.ts'],
           environment: 'node',
           // The fuzz tests run 10,000 cases; beside browser tests on two cores that can take a while.
           testTimeout: 60_000,
@@ -17,7 +18,7 @@ export default defineConfig({
       {
         test: {
           name: 'browser',
-          include: ['tests/view/**/*.test.ts', 'tests/embed/**/*.test.ts', 'tests/e2e/**/*.test.ts', 'tests/budget/**/*.test.ts'],
+          include: ['tests/**/*.browser.test.ts'],
           environment: 'node',
           // Builds the site once and serves dist/ under the strict CSP.
           globalSetup: ['tests/support/global-setup.ts'],

@@ -1,6 +1,6 @@
-import { parseState, PARAMS, serializeState, stateProblems, type Param } from '../app/parse';
-import { DEFAULT_STATE, setSlope, setT, slopeOf, withKeys, type AppState } from '../app/state';
-import { formatNumber, parseNumber } from '../app/number';
+import { parseState, PARAMS, serializeState, stateProblems, type Param } from '../model/parse';
+import { DEFAULT_STATE, setSlope, setT, slopeOf, withKeys, type AppState } from '../model/state';
+import { formatNumber, parseNumber } from '../model/number';
 
 /**
  * How <spline-lookup> attributes become figure state. Pure, so the rules can be read (and

@@ -1,7 +1,7 @@
 /// <reference types="vite/client" />
 import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Tangents } from '../spline/index.ts';
-import { formatNumber } from '../app/number.ts';
-import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../app/state.ts';
+import { formatNumber } from '../model/number.ts';
+import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';

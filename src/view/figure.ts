@@ -1,8 +1,8 @@
-import { History } from '../app/history';
+import { History } from '../model/history';
 import {
   addKey, keyAt, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setSlope, setStep, setT, setTangents,
   snap, splineOf, statesEqual, toggleView, type AppState,
-} from '../app/state';
+} from '../model/state';
 import type { Spline } from '../spline';
 import { createInteraction } from './interact';
 import { figureKeydown, keyNudge } from './keyboard';

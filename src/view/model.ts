@@ -1,4 +1,4 @@
-import type { AppState } from '../app/state';
+import type { AppState } from '../model/state';
 import type { ExactLookup, Lookup, Spline } from '../spline';
 import type { Num } from './format';
 import type { Frame } from './plot/frame';

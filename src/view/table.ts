@@ -1,5 +1,5 @@
-import { formatNumber, parseNumber } from '../app/number';
-import { editKey, keyAt, keyCount, type AppState } from '../app/state';
+import { formatNumber, parseNumber } from '../model/number';
+import { editKey, keyAt, keyCount, type AppState } from '../model/state';
 import { formatDecimal, MINUS } from './format';
 
 export interface KeyTableHandlers {

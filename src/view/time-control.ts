@@ -1,6 +1,6 @@
-import { formatNumber, parseNumber } from '../app/number';
-import { snap } from '../app/state';
-import { tProblem } from '../app/rules';
+import { formatNumber, parseNumber } from '../model/number';
+import { snap } from '../model/state';
+import { tProblem } from '../model/rules';
 import type { Key, Spline } from '../spline';
 import { MINUS } from './format';
 import { xDomain } from './plot/frame';

@@ -1,4 +1,4 @@
-import type { AppState } from '../app/state';
+import type { AppState } from '../model/state';
 import type { Extrapolation, Interpolation, Tangents } from '../spline';
 
 export interface ToolbarHandlers {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_STATE, type AppState } from '../../src/app/state';
+import { DEFAULT_STATE, type AppState } from '../../src/model/state';
 import { attributesFor, readLayout, readState } from '../../src/embed/attributes';
 
 const get = (attrs: Record<string, string>) => (name: string) => attrs[name] ?? null;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/spline/index.ts';
-import { errorOf } from './error-of.ts';
+import { errorOf } from '../support/error-of.ts';
 
 
 describe('documented errors name the key and what is wrong', () => {

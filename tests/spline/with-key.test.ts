@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { type Key, type SplineOptions, createSpline } from '../../src/spline/index.ts';
-import { errorOf } from './error-of.ts';
+import { errorOf } from '../support/error-of.ts';
 
 const value = fc.double({ min: -100, max: 100, noNaN: true, noDefaultInfinity: true });
 const options = fc.record({

@@ -1,4 +1,4 @@
-import type { View } from '../../app/state';
+import type { View } from '../../model/state';
 import type { PlotModel } from '../model';
 import { createArmView } from './arm';
 import { createCasteljauView } from './casteljau';

@@ -7,7 +7,7 @@ import { trace } from '../steps/content';
 import { toNode, type VChild } from '../vnode';
 import { html, makeSvg, r2, type WhyView } from './common';
 import { linearScale } from '../plot/scale';
-import { SLOPE_LINES, slopeOf } from '../../app/state';
+import { SLOPE_LINES, slopeOf } from '../../model/state';
 
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
 const prime = (name: string) => msup(mi(name), mo('′'));

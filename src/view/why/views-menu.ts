@@ -1,4 +1,4 @@
-import { VIEWS, type AppState, type View } from '../../app/state';
+import { VIEWS, type AppState, type View } from '../../model/state';
 import { html } from './common';
 
 /** What each view's toggle says. */

@@ -1,8 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { PARAMS, parseState, serializeState, stateProblems } from '../../src/app/parse';
-import { PRESETS } from '../../src/app/presets';
-import { statesEqual } from '../../src/app/state';
+import { PARAMS, parseState, serializeState, stateProblems } from '../../src/model/parse';
+import { PRESETS } from '../../src/model/presets';
+import { statesEqual } from '../../src/model/state';
 import { readLayout, readState } from '../../src/embed/attributes';
 
 /**

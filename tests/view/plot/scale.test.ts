@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { linearScale, niceDomain } from '../../src/view/plot/scale';
+import { linearScale, niceDomain } from '../../../src/view/plot/scale';
 
 describe('the plots’ linear scale (d3-scale’s arithmetic, worked by hand)', () => {
   it('maps and inverts: [0, 5] → [0, 500] puts t = 3 at 300 px; 300 px is t = 3', () => {

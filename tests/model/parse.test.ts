@@ -13,8 +13,8 @@ import {
   parseTangents,
   parseValues,
   parseViews,
-} from '../../src/app/parse';
-import type { Parsed } from '../../src/app/number';
+} from '../../src/model/parse';
+import type { Parsed } from '../../src/model/number';
 
 function value<T>(r: Parsed<T>): T {
   if (!r.ok) throw new Error(`expected success, got: ${r.message}`);

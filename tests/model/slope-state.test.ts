@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { parseState, serializeState, stateProblems } from '../../src/app/parse';
-import { removeKey, setSlope, slopeOf, statesEqual } from '../../src/app/state';
+import { parseState, serializeState, stateProblems } from '../../src/model/parse';
+import { removeKey, setSlope, slopeOf, statesEqual } from '../../src/model/state';
 import { readState } from '../../src/embed/attributes';
 
 const get = (query: string) => {

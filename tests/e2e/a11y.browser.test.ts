@@ -2,11 +2,11 @@ import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Frame, Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { PRESETS } from '../../src/app/presets';
-import { parseState, serializeState } from '../../src/app/parse';
-import { splineOf } from '../../src/app/state';
+import { PRESETS } from '../../src/model/presets';
+import { parseState, serializeState } from '../../src/model/parse';
+import { splineOf } from '../../src/model/state';
 import { closeBrowser, openPage, url, type Session } from '../support/browser';
-import { look, ready } from './helpers';
+import { look, ready } from '../support/page';
 
 afterAll(closeBrowser);
 

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { embedSnippets } from '../../src/app/share';
-import { DEFAULT_STATE } from '../../src/app/state';
+import { embedSnippets } from '../../src/demo/share';
+import { DEFAULT_STATE } from '../../src/model/state';
 
 /** Issue 7: the share dialog's snippets are pasted into course pages; nothing in them may break out of an attribute. */
 describe('embed snippets escape what they quote', () => {

@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
-import { parseState, serializeState, stateProblems } from '../../src/app/parse';
-import { PRESETS, presetById } from '../../src/app/presets';
-import { DEFAULT_STATE, keysOf, splineOf } from '../../src/app/state';
+import { parseState, serializeState, stateProblems } from '../../src/model/parse';
+import { PRESETS, presetById } from '../../src/model/presets';
+import { DEFAULT_STATE, keysOf, splineOf } from '../../src/model/state';
 
 describe('PRESETS', () => {
   it('lists the presets in order with unique ids', () => {

@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openPage, screenshotPath, type Session } from '../support/browser';
-import { alertsOf, num, traceOf } from './trace';
+import { alertsOf, num, traceOf } from '../support/hooks';
 // For the HTMLElementTagNameMap entry: querySelector('spline-lookup') is typed as the element.
 import type { SplineLookupElement } from '../../src/embed/define';
 

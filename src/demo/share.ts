@@ -1,5 +1,5 @@
-import { serializeState } from './parse';
-import type { AppState } from './state';
+import { serializeState } from '../model/parse';
+import type { AppState } from '../model/state';
 import './share.css';
 
 export interface EmbedSnippets {

@@ -1,7 +1,7 @@
-import { linearScale } from '../../src/view/plot/scale';
+import { linearScale } from '../../../src/view/plot/scale';
 import { describe, expect, it } from 'vitest';
-import { createSpline } from '../../src/spline';
-import { curvePath } from '../../src/view/plot/curve';
+import { createSpline } from '../../../src/spline';
+import { curvePath } from '../../../src/view/plot/curve';
 
 /**
  * Found by the soak test (tests/e2e/soak.test.ts, seed 20240607, action 2612): a zoomed-in

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { History } from '../../src/app/history';
+import { History } from '../../src/model/history';
 
 describe('History', () => {
   it('undoes and redoes in order', () => {

@@ -1,8 +1,8 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { PARAMS, parseState, serializeState, stateProblems } from '../../src/app/parse';
-import { clampT, MAX_TIME, uniformProblem } from '../../src/app/rules';
-import { DEFAULT_STATE, keysOf, splineOf, statesEqual, VIEWS, type AppState, type KeySource } from '../../src/app/state';
+import { PARAMS, parseState, serializeState, stateProblems } from '../../src/model/parse';
+import { clampT, MAX_TIME, uniformProblem } from '../../src/model/rules';
+import { DEFAULT_STATE, keysOf, splineOf, statesEqual, VIEWS, type AppState, type KeySource } from '../../src/model/state';
 
 const fromQuery = (query: string) => {
   const search = new URLSearchParams(query);

@@ -20,7 +20,7 @@ import {
   toExplicit,
   toggleView,
   type AppState,
-} from '../../src/app/state';
+} from '../../src/model/state';
 
 const uniform = (values: number[], t0 = 0, dt = 1): AppState => ({ ...DEFAULT_STATE, keys: { kind: 'uniform', values, t0, dt } });
 const pairs = (s: AppState) => keysOf(s).map((k) => [k.t, k.p]);

@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { afterAll, describe, expect, it } from 'vitest';
-import { PRESETS } from '../../src/app/presets';
-import { serializeState } from '../../src/app/parse';
+import { PRESETS } from '../../src/model/presets';
+import { serializeState } from '../../src/model/parse';
 import { closeBrowser, openPage } from '../support/browser';
 
 afterAll(closeBrowser);

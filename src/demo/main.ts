@@ -2,10 +2,10 @@ import '../view/figure.css';
 import './demo.css';
 import { download, plotToPng, serializePlot } from '../view/export';
 import { mountFigure } from '../view/figure';
-import { parseState, serializeState } from './parse';
-import { PRESETS } from './presets';
+import { parseState, serializeState } from '../model/parse';
+import { PRESETS } from '../model/presets';
 import { mountShareDialog } from './share';
-import type { AppState } from './state';
+import type { AppState } from '../model/state';
 
 /** The lecture demo: the figure with every panel, the state mirrored in the URL. */
 const host = document.querySelector<HTMLElement>('#demo')!;

@@ -1,10 +1,10 @@
 import type { Browser, BrowserContext, Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { PARAMS, serializeState } from '../../src/app/parse';
-import { DEFAULT_STATE } from '../../src/app/state';
+import { PARAMS, serializeState } from '../../src/model/parse';
+import { DEFAULT_STATE } from '../../src/model/state';
 import { closeBrowser, openPage, url } from '../support/browser';
 import { STRICT_CSP } from '../support/server';
-import { ready } from './helpers';
+import { ready } from '../support/page';
 
 afterAll(closeBrowser);
 

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { formatNumber, parseNumber } from '../../src/app/number';
+import { formatNumber, parseNumber } from '../../src/model/number';
 
 const value = (text: string) => {
   const r = parseNumber(text);

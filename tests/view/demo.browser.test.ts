@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { parseState } from '../../src/app/parse';
-import { statesEqual } from '../../src/app/state';
+import { parseState } from '../../src/model/parse';
+import { statesEqual } from '../../src/model/state';
 import { closeBrowser, openPage, type Session } from '../support/browser';
 import { tick } from '../support/plot';
 

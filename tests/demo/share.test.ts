@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { parseState } from '../../src/app/parse';
-import { embedSnippets } from '../../src/app/share';
-import { DEFAULT_STATE, statesEqual } from '../../src/app/state';
+import { parseState } from '../../src/model/parse';
+import { embedSnippets } from '../../src/demo/share';
+import { DEFAULT_STATE, statesEqual } from '../../src/model/state';
 
 const PAGE = 'https://course.example/spline/index.html?old=1#x';
 

@@ -1,8 +1,8 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { MAX_INPUT_LENGTH, MAX_KEYS } from '../../src/app/parse';
+import { MAX_INPUT_LENGTH, MAX_KEYS } from '../../src/model/parse';
 import { closeBrowser, openPage, type Session } from '../support/browser';
-import { look, readableTicks, ready } from './helpers';
+import { look, readableTicks, ready } from '../support/page';
 
 afterAll(closeBrowser);
 

@@ -1,9 +1,9 @@
 import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { parseState } from '../../src/app/parse';
-import { keysOf, splineOf, type AppState } from '../../src/app/state';
+import { parseState } from '../../src/model/parse';
+import { keysOf, splineOf, type AppState } from '../../src/model/state';
 import { closeBrowser, openPage } from '../support/browser';
-import { prng, ready } from './helpers';
+import { prng, ready } from '../support/page';
 
 afterAll(closeBrowser);
 

@@ -1,6 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openPage } from '../support/browser';
-import { alertsOf, num, traceOf } from './trace';
+import { alertsOf, num, traceOf } from '../support/hooks';
 
 afterAll(closeBrowser);
 
