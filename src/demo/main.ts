@@ -2,6 +2,7 @@ import '../view/figure.css';
 import './demo.css';
 import { download, plotToPng, serializePlot } from '../view/export';
 import { mountFigure } from '../view/figure';
+import { button as kitButton } from '../view/kit/dom';
 import { parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
 import { mountShareDialog } from './share';
@@ -65,14 +66,7 @@ figure.showErrors(errors);
 // The first complete figure is drawn (mountFigure renders synchronously); npm run bench:ui reads this.
 performance.mark('figure-ready');
 
-function button(text: string, title: string, on: () => void): HTMLButtonElement {
-  const b = document.createElement('button');
-  b.type = 'button';
-  b.textContent = text;
-  b.title = title;
-  b.addEventListener('click', on);
-  return b;
-}
+const button = (text: string, title: string, on: () => void) => kitButton(text, title, on, '');
 
 // Presets
 const presetLabel = document.createElement('label');

@@ -1,6 +1,6 @@
 /**
  * The few operations the control-point formulas need, so one kernel serves both the fast
- * float path and the exact rational trace.
+ * float path and the exact rational lookup.
  */
 export interface Arithmetic<T> {
   add(a: T, b: T): T;

@@ -6,6 +6,17 @@
  * Degree 1 is linear interpolation, p(u) = b0(1−u) + b1·u.
  */
 
+/**
+ * The time of control point b_k of a degree-n segment on [t0, t1]. t is linear in u, so b_k sits
+ * at u = k/n: a cubic's b1 and b2 at a third and two thirds of the way. The ends are t0 and t1
+ * themselves, not t0 + (t1 − t0), which can round off t1.
+ */
+export function controlTime(t0: number, t1: number, k: number, degree: number): number {
+  if (k <= 0) return t0;
+  if (k >= degree) return t1;
+  return t0 + (k * (t1 - t0)) / degree;
+}
+
 function binomial(n: number, k: number): number {
   let c = 1;
   for (let j = 1; j <= k; j++) c = (c * (n - j + 1)) / j;

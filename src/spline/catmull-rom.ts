@@ -1,7 +1,7 @@
 import type { Arithmetic } from './arithmetic.ts';
 import type { Tangents } from './types.ts';
 
-/** Read access to the keys in some arithmetic (floats, or exact rationals for the trace). */
+/** Read access to the keys in some arithmetic (floats, or exact rationals for the exact lookup). */
 export interface KeyAccess<T> {
   readonly count: number;
   p(i: number): T;

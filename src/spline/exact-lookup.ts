@@ -4,7 +4,7 @@ import { linearControls } from './linear.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
 import type { Region, SplineOptions } from './types.ts';
 
-/** The four-step trace in exact fractions: what the lecture writes on the board. */
+/** The four-step lookup in exact fractions: what the lecture writes on the board. */
 export interface ExactLookup {
   t: Rational;
   region: Region;

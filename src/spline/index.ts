@@ -5,7 +5,7 @@ export type { ContinuityJoin } from './continuity.ts';
 export { createSpline } from './spline.ts';
 export { SplineError } from './errors.ts';
 export { Rational } from './rational.ts';
-export { bernsteinWeights, bezier, bezierDerivative, deCasteljau } from './bezier.ts';
+export { bernsteinWeights, bezier, bezierDerivative, controlTime, deCasteljau } from './bezier.ts';
 export { exactBernsteinWeights } from './exact-lookup.ts';
 export type { KeySlope } from './key-slope.ts';
 export { holdContinuity } from './hold.ts';

@@ -23,7 +23,7 @@ export interface Spline {
   derivative(t: number, side?: Side): number;
   secondDerivative(t: number, side?: Side): number;
   lookup(t: number): Lookup;
-  /** The same trace in exact fractions, reading every input as the decimal it prints as. */
+  /** The same lookup in exact fractions, reading every input as the decimal it prints as. */
   lookupExact(t: number): ExactLookup;
   controls(segment: number): readonly number[];
   /**
@@ -299,7 +299,7 @@ class KeyedSpline implements Spline {
     let i = Math.floor(q);
     let u = q - i;
     // A t typed as a key's time (0.3 with dt = 0.1) can land an ulp short of it: put it on the
-    // key, so the float trace names the same segment as the exact one.
+    // key, so the float lookup names the same segment as the exact one.
     if (1 - u <= q * SNAP) {
       i += 1;
       u = 0;

@@ -1,3 +1,5 @@
+import { el } from './kit/dom';
+import { isNarrow } from './kit/narrow';
 import { History } from '../model/history';
 import {
   addKey, keyAt, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setSlope, setStep, setT, setTangents,
@@ -7,7 +9,7 @@ import type { Spline } from '../spline';
 import { createInteraction } from './interact';
 import { figureKeydown, keyNudge } from './keyboard';
 import { createKeymapView } from './keymap';
-import { traceOf, type PlotModel } from './model';
+import { lookupOf, type PlotModel } from './model';
 import { createPlayer } from './play';
 import { fitsFrame, makeFrame, type Frame } from './plot/frame';
 import { createPlot } from './plot/plot';
@@ -92,12 +94,6 @@ function insideFrame(frame: Frame, spline: Spline, t: number): boolean {
 function sameFrame(a: Frame, b: Frame): boolean {
   const same = (u: number[], v: number[]) => u.length === v.length && u.every((x, i) => x === v[i]);
   return a.width === b.width && a.height === b.height && same(a.x.domain(), b.x.domain()) && same(a.y.domain(), b.y.domain());
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  e.className = cls;
-  return e;
 }
 
 /** Mount the lecture figure (plot, step panel, key table, controls) into container. */
@@ -243,7 +239,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     const was = selected;
     selected = i;
     if (!frame) return show(state, true);
-    const model: PlotModel = { state, spline, ...traceOf(spline, state.t), frame, selected };
+    const model: PlotModel = { state, spline, ...lookupOf(spline, state.t), frame, selected };
     const indices = [was, i].filter((k): k is number => k !== null && k < spline.keys.length);
     plot.renderSelection(model, indices);
     interaction.renderKeys(model, indices);
@@ -267,14 +263,14 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     measuredWidth = null;
     const width = Math.max(240, Math.floor(read || 640));
     const fit = Math.max(240, win.innerHeight - (has('toolbar') ? 300 : 170));
-    const height = options.height ?? Math.round(width < 560 ? Math.min(width * 0.9, 420) : Math.min(width * 0.62, 520, fit));
+    const height = options.height ?? Math.round(isNarrow(width) ? Math.min(width * 0.9, 420) : Math.min(width * 0.62, 520, fit));
     return { width, height };
   }
 
   /**
    * Redraw for `next`: everything when the frame or the key count changes; when some keys moved
    * in place (a drag, a nudge) and the scales stay, only those keys, their segments' handles,
-   * their table rows and the curve path; else (t, step) only the trace. No layout is read here
+   * their table rows and the curve path; else (t, step) only the lookup layers. No layout is read here
    * except the plot's size on a full redraw.
    */
   function show(next: AppState, forceFull = false): void {
@@ -310,7 +306,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
         full = true;
       }
     }
-    const model: PlotModel = { state: next, spline, ...traceOf(spline, next.t), frame, selected };
+    const model: PlotModel = { state: next, spline, ...lookupOf(spline, next.t), frame, selected };
     if (!full && moved) {
       plot.renderKeys(model, moved);
       interaction.renderKeys(model, moved);
@@ -322,11 +318,11 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
       table?.render(next);
       why.render(model);
     } else {
-      plot.renderTrace(model);
-      interaction.renderTrace(model);
+      plot.renderLookup(model);
+      interaction.renderLookup(model);
       // The slope view's key or line (a click in it) redraws the views; t and the step only their traces.
       if (prev.slope !== next.slope) why.render(model);
-      else why.renderTrace(model);
+      else why.renderLookup(model);
     }
     root.dataset.currentStep = String(next.step);
     time.render(next.t, spline, player.playing);

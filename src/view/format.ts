@@ -5,7 +5,7 @@ import type { VElement } from './vnode';
 /** Typeset numbers use the Unicode minus, as printed notes do. */
 export const MINUS = '\u2212';
 
-/** A number of the trace: exact when the math module could give it, a float otherwise. */
+/** A number of the lookup: exact when the math module could give it, a float otherwise. */
 export type Num = Rational | number;
 
 const MAX_DEN = 1_000_000n;

@@ -19,7 +19,7 @@ export interface InteractHandlers {
 export interface Interaction {
   readonly svg: SVGSVGElement;
   render(model: PlotModel): void;
-  renderTrace(model: PlotModel): void;
+  renderLookup(model: PlotModel): void;
   /** Only the handles of the keys at `indices` (same key count): a drag or a selection change. */
   renderKeys(model: PlotModel, indices: readonly number[]): void;
   focusKey(index: number): void;
@@ -72,7 +72,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
       .attr('width', Math.max(0, width - margin.left - margin.right))
       .attr('height', Math.max(0, height - margin.top - margin.bottom));
     joinKeys(next);
-    renderTrace(next);
+    renderLookup(next);
   }
 
   /**
@@ -179,15 +179,15 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     model = next;
     if (list.length > KEY_NODE_LIMIT) {
       joinKeys(next);
-      return renderTrace(next);
+      return renderLookup(next);
     }
     if (nodes.length !== (editable ? list.length : 0)) return render(next);
     const at = indices.filter((i) => i >= 0 && i < nodes.length);
     paint(selectAll<SVGCircleElement, Item>(at.map((i) => nodes[i] as SVGCircleElement)).data(at.map((i) => ({ k: list[i]!, i }))), next);
-    renderTrace(next);
+    renderLookup(next);
   }
 
-  function renderTrace(next: PlotModel): void {
+  function renderLookup(next: PlotModel): void {
     model = next;
     const { x, margin, height } = next.frame;
     tHandle.attr('x', x(next.lookup.t) - 18).attr('y', margin.top).attr('height', Math.max(0, height - margin.top - margin.bottom));
@@ -200,5 +200,5 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     node?.focus();
   }
 
-  return { svg: el, render, renderTrace, renderKeys, focusKey };
+  return { svg: el, render, renderLookup, renderKeys, focusKey };
 }

@@ -8,14 +8,14 @@ export interface PlotModel {
   readonly state: AppState;
   readonly spline: Spline;
   readonly lookup: Lookup;
-  /** The exact trace; null when the inputs have no exact form the math module accepts. */
+  /** The exact lookup; null when the inputs have no exact form the math module accepts. */
   readonly exact: ExactLookup | null;
   readonly frame: Frame;
   /** Index of the key selected with click or Tab, if any. */
   readonly selected: number | null;
 }
 
-export function traceOf(spline: Spline, t: number): { lookup: Lookup; exact: ExactLookup | null } {
+export function lookupOf(spline: Spline, t: number): { lookup: Lookup; exact: ExactLookup | null } {
   const lookup = spline.lookup(t);
   let exact: ExactLookup | null = null;
   try {
@@ -27,7 +27,7 @@ export function traceOf(spline: Spline, t: number): { lookup: Lookup; exact: Exa
 }
 
 /** The traced numbers, exact where possible. */
-export interface TraceNumbers {
+export interface LookupNumbers {
   t: Num;
   t0: Num;
   t1: Num;
@@ -38,7 +38,7 @@ export interface TraceNumbers {
   slope: Num | undefined;
 }
 
-export function traceNumbers(model: Pick<PlotModel, 'lookup' | 'exact'>): TraceNumbers {
+export function lookupNumbers(model: Pick<PlotModel, 'lookup' | 'exact'>): LookupNumbers {
   const { lookup: l, exact: e } = model;
   if (e) {
     return { t: e.t, t0: e.t0, t1: e.t1, u: e.u, p: e.p, controls: [...e.controls], weights: [...e.weights], slope: e.slope };
@@ -46,8 +46,8 @@ export function traceNumbers(model: Pick<PlotModel, 'lookup' | 'exact'>): TraceN
   return { t: l.t, t0: l.t0, t1: l.t1, u: l.u, p: l.p, controls: [...l.controls], weights: [...l.weights], slope: l.slope };
 }
 
-/** The test hooks' values: the exact value's nearest double when exact, else the float trace. */
-export function traceValues(model: Pick<PlotModel, 'lookup' | 'exact'>): Record<'segment' | 't0' | 't1' | 'u' | 'p' | 'controls', string> {
+/** The test hooks' values: the exact value's nearest double when exact, else the float lookup. */
+export function hookValues(model: Pick<PlotModel, 'lookup' | 'exact'>): Record<'segment' | 't0' | 't1' | 'u' | 'p' | 'controls', string> {
   const { lookup: l, exact: e } = model;
   const n = (x: { toNumber(): number } | undefined, f: number) => String(x ? x.toNumber() : f);
   return {

@@ -1,3 +1,4 @@
+import { button } from './kit/dom';
 import type { AppState } from '../model/state';
 import type { Extrapolation, Interpolation, Tangents } from '../spline';
 
@@ -32,16 +33,6 @@ function choice<T extends string>(uid: string, name: string, label: string, opti
   select.addEventListener('change', () => on(select.value as T));
   wrap.append(text, select);
   return { wrap, select };
-}
-
-function button(text: string, title: string, on: () => void): HTMLButtonElement {
-  const b = document.createElement('button');
-  b.type = 'button';
-  b.className = 'sl-button';
-  b.textContent = text;
-  b.title = title;
-  b.addEventListener('click', on);
-  return b;
 }
 
 /** Interpolation, out-of-range rule, tangents (Catmull-Rom only), undo/redo and the keymap. */

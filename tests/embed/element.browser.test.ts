@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openPage, screenshotPath, type Session } from '../support/browser';
-import { alertsOf, num, traceOf } from '../support/hooks';
+import { alertsOf, num, hooksOf } from '../support/hooks';
 // For the HTMLElementTagNameMap entry: querySelector('spline-lookup') is typed as the element.
 import type { SplineLookupElement } from '../../src/embed/define';
 
@@ -21,11 +21,11 @@ describe('<spline-lookup> in a hostile host page, under the strict CSP', () => {
   afterAll(() => s.close());
 
   it('each element shows its own worked example', async () => {
-    const a = await traceOf(s.page, '#a');
+    const a = await hooksOf(s.page, '#a');
     expect(num(a.segment)).toBe(1);
     expect(num(a.u)).toBeCloseTo(1 / 3, 12);
     expect(num(a.p)).toBeCloseTo(0, 12);
-    const b = await traceOf(s.page, '#b');
+    const b = await hooksOf(s.page, '#b');
     expect(num(b.segment)).toBe(0);
     expect(num(b.u)).toBe(0.25);
     expect(num(b.p)).toBe(2);
@@ -103,7 +103,7 @@ describe('<spline-lookup> attributes, properties and events', () => {
   it('updates live when an attribute changes, and fires spline-change with the new state', async () => {
     await s.page.evaluate(() => document.querySelector('#a')!.setAttribute('t', '4'));
     await s.page.waitForFunction(() => document.querySelector('#a')!.shadowRoot!.querySelector('[data-trace=u]')?.getAttribute('data-value')?.startsWith('0.66'));
-    const a = await traceOf(s.page, '#a');
+    const a = await hooksOf(s.page, '#a');
     expect(num(a.u)).toBeCloseTo(2 / 3, 12);
     expect(num(a.p)).toBeCloseTo(-2, 12);
     const events = await s.page.evaluate(() => (window as unknown as { splineEvents: unknown[] }).splineEvents);
@@ -120,7 +120,7 @@ describe('<spline-lookup> attributes, properties and events', () => {
       },
     ]);
     // The other figure did not move.
-    expect(num((await traceOf(s.page, '#b')).u)).toBe(0.25);
+    expect(num((await hooksOf(s.page, '#b')).u)).toBe(0.25);
   });
 
   it('coalesces several attribute changes into one update and one event', async () => {
@@ -134,7 +134,7 @@ describe('<spline-lookup> attributes, properties and events', () => {
       return w.splineEvents;
     });
     expect(result).toHaveLength(1);
-    const b = await traceOf(s.page, '#b');
+    const b = await hooksOf(s.page, '#b');
     expect(num(b.segment)).toBe(1);
     expect(num(b.u)).toBe(0.5);
     expect(num(b.p)).toBe(20);
@@ -172,7 +172,7 @@ describe('<spline-lookup> attributes, properties and events', () => {
     expect(r.tag).toBe(true);
     expect(r.readOnly).toBe(true);
     await s.page.waitForFunction(() => document.querySelector('#a')!.shadowRoot!.querySelector('[data-trace=p]')?.getAttribute('data-value')?.startsWith('0.37'));
-    expect(num((await traceOf(s.page, '#a')).p)).toBeCloseTo(10 / 27, 12);
+    expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(10 / 27, 12);
     // Back to the worked example for the next test.
     await s.page.evaluate(() => {
       document.querySelector<SplineLookupElement>('#a')!.interpolation = 'linear';
@@ -180,19 +180,19 @@ describe('<spline-lookup> attributes, properties and events', () => {
   });
 
   it('shows a bad attribute inside the element, keeps the last good figure and leaves the page alone', async () => {
-    const before = await traceOf(s.page, '#a');
+    const before = await hooksOf(s.page, '#a');
     const bodyBefore = await s.page.evaluate(() => document.body.children.length);
     await s.page.evaluate(() => document.querySelector('#a')!.setAttribute('keys', '2:,5'));
     await s.page.waitForFunction(() => document.querySelector('#a')!.shadowRoot!.querySelector('[role=alert]')?.textContent?.includes('keys'));
     const message = await alertsOf(s.page, '#a');
     expect(message).toMatch(/keys/);
     expect(message).toMatch(/missing|expected/);
-    expect(await traceOf(s.page, '#a')).toEqual(before);
+    expect(await hooksOf(s.page, '#a')).toEqual(before);
 
     await s.page.evaluate(() => document.querySelector('#a')!.setAttribute('interpolation', 'cubic'));
     await s.page.waitForFunction(() => document.querySelector('#a')!.shadowRoot!.querySelector('[role=alert]')?.textContent?.includes('interpolation'));
     expect(await alertsOf(s.page, '#a')).toMatch(/interpolation.*cubic/);
-    expect(await traceOf(s.page, '#a')).toEqual(before);
+    expect(await hooksOf(s.page, '#a')).toEqual(before);
     expect(await alertsOf(s.page, '#b')).toBe('');
 
     const host = await s.page.evaluate(() => ({
@@ -238,7 +238,7 @@ describe('<spline-lookup> keyboard', () => {
     const s = await openPage('fixtures/host.html');
     try {
       await ready(s);
-      const before = await traceOf(s.page, '#b');
+      const before = await hooksOf(s.page, '#b');
       // Tab from the page into the first figure.
       await s.page.keyboard.press('Tab');
       expect(await s.page.evaluate(() => document.activeElement?.id)).toBe('a');
@@ -246,7 +246,7 @@ describe('<spline-lookup> keyboard', () => {
       await s.page.keyboard.press('ArrowRight');
       await s.page.keyboard.press(']'); // t + 0.1
       await s.page.waitForFunction(() => document.querySelector('#a')!.getAttribute('t') === '3.1');
-      const a = await traceOf(s.page, '#a');
+      const a = await hooksOf(s.page, '#a');
       expect(num(a.u)).toBeCloseTo(1.1 / 3, 12);
       const attrs = await s.page.evaluate(() => ({
         a: [document.querySelector('#a')!.getAttribute('step'), document.querySelector('#a')!.getAttribute('t')],
@@ -254,7 +254,7 @@ describe('<spline-lookup> keyboard', () => {
         current: document.querySelector('#a')!.shadowRoot!.querySelector('[aria-current=step]')?.getAttribute('data-step'),
       }));
       expect(attrs).toEqual({ a: ['3', '3.1'], b: [null, '1'], current: '3' });
-      expect(await traceOf(s.page, '#b')).toEqual(before);
+      expect(await hooksOf(s.page, '#b')).toEqual(before);
       const events = await s.page.evaluate(() => (window as unknown as { splineEvents: { id: string; detail: { source: string; step: number; t: number } }[] }).splineEvents);
       expect(events.map((e) => [e.id, e.detail.source, e.detail.step, e.detail.t])).toEqual([
         ['a', 'user', 2, 3],

@@ -1,6 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openPage } from '../support/browser';
-import { alertsOf, num, traceOf } from '../support/hooks';
+import { alertsOf, num, hooksOf } from '../support/hooks';
 
 afterAll(closeBrowser);
 
@@ -15,7 +15,7 @@ describe('embed.html, for pages that allow only iframes', () => {
       const handle = await s.page.$('#figure');
       const content = (await handle!.contentFrame())!;
       await content.waitForFunction(shown);
-      const trace = await traceOf(content, 'spline-lookup');
+      const trace = await hooksOf(content, 'spline-lookup');
       expect(num(trace.segment)).toBe(0);
       expect(num(trace.u)).toBe(0.25);
       expect(num(trace.p)).toBe(2);
@@ -35,7 +35,7 @@ describe('embed.html, for pages that allow only iframes', () => {
         return Object.fromEntries(el.getAttributeNames().map((n) => [n, el.getAttribute(n)]));
       });
       expect(attrs).toEqual({ values: '1,3,2', t0: '0', dt: '2', interpolation: 'linear', t: '3', step: '2', controls: 'steps,bogus' });
-      const trace = await traceOf(s.page, 'spline-lookup');
+      const trace = await hooksOf(s.page, 'spline-lookup');
       // Keys <0,1>, <2,3>, <4,2>: t = 3 is in segment 1 with u = 1/2, p = 2.5.
       expect(num(trace.segment)).toBe(1);
       expect(num(trace.u)).toBe(0.5);
@@ -53,12 +53,12 @@ describe('the example course page', () => {
     const s = await openPage('example-course-page.html', { width: 800 });
     try {
       await s.page.waitForFunction(shown);
-      const a = await traceOf(s.page, 'spline-lookup');
+      const a = await hooksOf(s.page, 'spline-lookup');
       expect(num(a.u)).toBeCloseTo(1 / 3, 12);
       expect(num(a.p)).toBeCloseTo(0, 12);
       const frame = (await (await s.page.$('iframe'))!.contentFrame())!;
       await frame.waitForFunction(shown);
-      const b = await traceOf(frame, 'spline-lookup');
+      const b = await hooksOf(frame, 'spline-lookup');
       expect(num(b.segment)).toBe(1);
       expect(num(b.p)).toBeCloseTo(10 / 27, 12);
       expect(s.problems).toEqual([]);

@@ -9,6 +9,7 @@ describe('the public surface of src/spline', () => {
       'bernsteinWeights',
       'bezier',
       'bezierDerivative',
+      'controlTime',
       'createSpline',
       'deCasteljau',
       'exactBernsteinWeights',

@@ -47,23 +47,23 @@ describe('properties over random key sets', () => {
         keySet.chain((keys) => fc.tuple(fc.constant(keys), timeIn(keys), interpolation, extrapolation)),
         ([keys, t, interp, extra]) => {
           const s = createSpline(keys, { interpolation: interp, extrapolation: extra });
-          const trace = s.lookup(t);
-          expect(trace.u).toBeGreaterThanOrEqual(0);
-          expect(trace.u).toBeLessThanOrEqual(1);
-          if (trace.region === 'inside') {
-            expect(trace.t0).toBeLessThanOrEqual(t);
-            expect(t).toBeLessThanOrEqual(trace.t1);
-            expect(trace.t0).toBe(keys[trace.segment]?.t);
-            expect(trace.t1).toBe(keys[trace.segment + 1]?.t);
+          const lookup = s.lookup(t);
+          expect(lookup.u).toBeGreaterThanOrEqual(0);
+          expect(lookup.u).toBeLessThanOrEqual(1);
+          if (lookup.region === 'inside') {
+            expect(lookup.t0).toBeLessThanOrEqual(t);
+            expect(t).toBeLessThanOrEqual(lookup.t1);
+            expect(lookup.t0).toBe(keys[lookup.segment]?.t);
+            expect(lookup.t1).toBe(keys[lookup.segment + 1]?.t);
           } else {
-            expect(trace.region).toBe(t < (keys[0] as Key).t ? 'before' : 'after');
+            expect(lookup.region).toBe(t < (keys[0] as Key).t ? 'before' : 'after');
           }
-          expect(trace.p).toBe(s.evaluate(t));
+          expect(lookup.p).toBe(s.evaluate(t));
           // Step 4 is the Bernstein mix of step 3's controls (plus the end slope outside).
-          const mix = trace.controls.reduce((sum, b, k) => sum + b * (trace.weights[k] as number), 0);
-          const end = trace.region === 'before' ? trace.t0 : trace.t1;
-          const expected = mix + (trace.slope ?? 0) * (trace.region === 'inside' ? 0 : t - end);
-          expect(close(trace.p, expected, 100 + Math.abs(t) * 100)).toBe(true);
+          const mix = lookup.controls.reduce((sum, b, k) => sum + b * (lookup.weights[k] as number), 0);
+          const end = lookup.region === 'before' ? lookup.t0 : lookup.t1;
+          const expected = mix + (lookup.slope ?? 0) * (lookup.region === 'inside' ? 0 : t - end);
+          expect(close(lookup.p, expected, 100 + Math.abs(t) * 100)).toBe(true);
         },
       ),
     );

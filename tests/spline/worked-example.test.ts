@@ -11,19 +11,19 @@ describe("the lecture's worked example: keys <0,0>, <2,2>, <5,−4>, linear, t =
   const spline = createSpline(KEYS, { interpolation: 'linear' });
 
   it('finds segment 1, the interval [2, 5], u = 1/3, controls [2, −4], p = 0', () => {
-    const trace = spline.lookup(3);
-    expect(trace.region).toBe('inside');
-    expect(trace.segment).toBe(1);
-    expect([trace.t0, trace.t1]).toEqual([2, 5]);
-    expect(trace.u).toBeCloseTo(1 / 3, 15);
-    expect(trace.controls).toEqual([2, -4]);
-    expect(trace.weights[0]).toBeCloseTo(2 / 3, 15);
-    expect(trace.weights[1]).toBeCloseTo(1 / 3, 15);
-    expect(trace.p).toBe(0);
+    const lookup = spline.lookup(3);
+    expect(lookup.region).toBe('inside');
+    expect(lookup.segment).toBe(1);
+    expect([lookup.t0, lookup.t1]).toEqual([2, 5]);
+    expect(lookup.u).toBeCloseTo(1 / 3, 15);
+    expect(lookup.controls).toEqual([2, -4]);
+    expect(lookup.weights[0]).toBeCloseTo(2 / 3, 15);
+    expect(lookup.weights[1]).toBeCloseTo(1 / 3, 15);
+    expect(lookup.p).toBe(0);
     expect(spline.evaluate(3)).toBe(0);
   });
 
-  it('gives the same trace exactly: u is 1/3 and p is 0', () => {
+  it('gives the same lookup exactly: u is 1/3 and p is 0', () => {
     const exact = spline.lookupExact(3);
     expect(exact.segment).toBe(1);
     expect(exact.u.toString()).toBe('1/3');

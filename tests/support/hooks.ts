@@ -1,7 +1,7 @@
 import type { Frame, Page } from 'playwright-core';
 
 /** The data-trace hooks inside one <spline-lookup>'s shadow root, as numbers where they are numbers. */
-export async function traceOf(page: Page | Frame, selector: string): Promise<Record<string, string>> {
+export async function hooksOf(page: Page | Frame, selector: string): Promise<Record<string, string>> {
   return page.evaluate((sel) => {
     const host = document.querySelector(sel);
     const root = host?.shadowRoot;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Rational } from '../../src/spline';
 import { formatDecimal, formatText, shapeOf, spokenNumber } from '../../src/view/format';
-import { traceValues } from '../../src/view/model';
+import { hookValues } from '../../src/view/model';
 import { createSpline } from '../../src/spline';
 
 const q = (n: number, d = 1) => Rational.of(BigInt(n), BigInt(d));
@@ -39,13 +39,13 @@ describe('numbers as the step panel shows them', () => {
 describe('test hooks', () => {
   it('the worked example traces segment 1, u = 1/3, p = 0 as plain decimals', () => {
     const s = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'linear' });
-    const v = traceValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
+    const v = hookValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
     expect(v).toEqual({ segment: '1', t0: '2', t1: '5', u: '0.3333333333333333', p: '0', controls: '2,-4' });
   });
 
   it('Catmull-Rom segment 1 has the lecture’s control points 2, 4/3, −3, −4 and p(3) = 10/27', () => {
     const s = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'catmull-rom' });
-    const v = traceValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
+    const v = hookValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
     expect(v.controls).toBe(`2,${4 / 3},-3,-4`);
     expect(v.p).toBe(String(10 / 27));
   });

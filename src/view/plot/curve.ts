@@ -1,4 +1,4 @@
-import type { Spline } from '../../spline';
+import { controlTime, type Spline } from '../../spline';
 import type { Frame } from './frame';
 import type { PlotModel } from '../model';
 import type { Group, Layer } from './layer';
@@ -33,8 +33,7 @@ function segmentCommand(spline: Spline, i: number, X: (v: number) => number, Y: 
   const t1 = keys[i + 1]!.t;
   const c = spline.controls(i);
   if (spline.options.interpolation !== 'catmull-rom') return `L${r(X(t1))},${r(Y(c[1]!))}`;
-  const h = t1 - t0;
-  return `C${r(X(t0 + h / 3))},${r(Y(c[1]!))} ${r(X(t0 + (2 * h) / 3))},${r(Y(c[2]!))} ${r(X(t1))},${r(Y(c[3]!))}`;
+  return `C${r(X(controlTime(t0, t1, 1, 3)))},${r(Y(c[1]!))} ${r(X(controlTime(t0, t1, 2, 3)))},${r(Y(c[2]!))} ${r(X(t1))},${r(Y(c[3]!))}`;
 }
 
 /** Path data of segments from … to − 1: the `M` to key `from`, then one command per segment. */

@@ -1,3 +1,4 @@
+import { isNarrow } from '../kit/narrow';
 import { linearScale, niceDomain, type LinearScale } from './scale';
 import type { Spline } from '../../spline';
 
@@ -48,7 +49,7 @@ function yDomain(spline: Spline, [lo, hi]: [number, number]): [number, number] {
 
 /** Scales for a plot of this size; margins leave room for readable tick labels. */
 export function makeFrame(width: number, height: number, spline: Spline, t: number): Frame {
-  const narrow = width < 560;
+  const narrow = isNarrow(width);
   const margin = { top: 34, right: narrow ? 16 : 28, bottom: 48, left: narrow ? 58 : 72 };
   const x = linearScale(xDomain(spline, t), [margin.left, width - margin.right]);
   const y = linearScale(niceDomain(yDomain(spline, x.domain())), [height - margin.bottom, margin.top]);

@@ -6,18 +6,18 @@ import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
 import { SVG_NS, type Group } from './layer';
 import { currentTangent, tangents, updateTangents } from './tangents';
-import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './trace';
+import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
 
 export interface Plot {
   readonly svg: SVGSVGElement;
-  /** Everything: axes, curve, keys, handles, and the trace. */
+  /** Everything: axes, curve, keys, handles, and the lookup layers. */
   render(model: PlotModel): void;
   /** Only what depends on t and the step: O(1) per call. */
-  renderTrace(model: PlotModel): void;
+  renderLookup(model: PlotModel): void;
   /**
    * After the keys at `indices` changed in place (same count, options and frame: a drag): the
    * curve path (one string), the outside lines, those keys and the handles of the segments that
-   * depend on them, and the trace. Axes and every other key and handle stay as they are.
+   * depend on them, and the lookup layers. Axes and every other key and handle stay as they are.
    */
   renderKeys(model: PlotModel, indices: readonly number[]): void;
   /** The selected key changed from or to one of `indices`: only those keys are redrawn. */
@@ -64,7 +64,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const stepGroups = [gStep1, gStep2, gStep3, gStep4];
 
   let shownStep = 0;
-  function renderTrace(model: PlotModel): void {
+  function renderLookup(model: PlotModel): void {
     const step = model.state.step;
     stepGroups.forEach((g, k) => {
       // Steps up to the current one are shown (the story so far); the current one is emphasised.
@@ -88,7 +88,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     tangents(gTangents, model);
     curve(gCurve, model);
     keys(gKeys, model);
-    renderTrace(model);
+    renderLookup(model);
   }
 
   function renderKeys(model: PlotModel, indices: readonly number[]): void {
@@ -96,10 +96,10 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     updateTangents(gTangents, model);
     updateCurve(gCurve, model, indices);
     updateKeys(gKeys, model, indices);
-    renderTrace(model);
+    renderLookup(model);
   }
 
-  return { svg: svgEl, render, renderTrace, renderKeys, renderSelection: (model, indices) => updateKeys(gKeys, model, indices) };
+  return { svg: svgEl, render, renderLookup, renderKeys, renderSelection: (model, indices) => updateKeys(gKeys, model, indices) };
 }
 
 export type SvgSelection = Selection<SVGSVGElement, unknown, null, undefined>;

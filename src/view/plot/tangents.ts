@@ -1,4 +1,4 @@
-import type { Spline } from '../../spline';
+import { controlTime, type Spline } from '../../spline';
 import type { Frame } from './frame';
 import type { BaseType, Selection } from 'd3-selection';
 import type { PlotModel } from '../model';
@@ -17,9 +17,8 @@ export function handlesOf(spline: Spline, segment: number): Handle {
   const keys = spline.keys;
   const t0 = keys[segment]!.t;
   const t1 = keys[Math.min(segment + 1, keys.length - 1)]!.t;
-  const h = t1 - t0;
   const c = spline.controls(segment);
-  return { segment, pts: [[t0, c[0]!], [t0 + h / 3, c[1]!], [t0 + (2 * h) / 3, c[2]!], [t1, c[3]!]] };
+  return { segment, pts: c.map((v, k) => [controlTime(t0, t1, k, 3), v] as [number, number]) };
 }
 
 function paint<P extends BaseType, PD>(seg: Selection<SVGGElement, Handle, P, PD>, { x, y }: Frame): void {

@@ -1,7 +1,7 @@
 import type { Num } from '../format';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
-import type { TraceNumbers } from '../model';
+import type { LookupNumbers } from '../model';
 import { h, toNode, type VChild } from '../vnode';
 
 /** One line of a card: <math> chunks and words; chunks wrap between each other on narrow screens. */
@@ -14,14 +14,14 @@ export interface StepContent {
   spoken: string;
 }
 
-export type StepBuilder = (model: PlotModel, n: TraceNumbers) => StepContent;
+export type StepBuilder = (model: PlotModel, n: LookupNumbers) => StepContent;
 
 /** A traced quantity: its shown text, and its value as a plain decimal in data-value (test hook). */
-export const traceHook = (name: string, value: string, text: string) =>
-  h(null, 'span', { class: 'sl-trace', 'data-trace': name, 'data-value': value }, [text]);
+export const hook = (name: string, value: string, text: string) =>
+  h(null, 'span', { class: 'sl-hook', 'data-trace': name, 'data-value': value }, [text]);
 
 /** The same, as a DOM element, for views drawn once per change rather than patched. */
-export const trace = (name: string, value: string, text: string): HTMLElement => toNode(traceHook(name, value, text)) as HTMLElement;
+export const hookElement = (name: string, value: string, text: string): HTMLElement => toNode(hook(name, value, text)) as HTMLElement;
 
 /** "2, 4/3, −3, −4" */
 export const listText = (xs: readonly Num[]): string => xs.map(formatText).join(', ');

@@ -1,8 +1,8 @@
 import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
 import { math, mfrac, mi, mn, mrow, msup, paren, sub } from '../mathml';
-import { traceValues } from '../model';
+import { hookValues } from '../model';
 import type { VElement } from '../vnode';
-import { listText, traceHook, type Row, type StepBuilder } from './content';
+import { listText, hook, type Row, type StepBuilder } from './content';
 
 const dot = '·';
 
@@ -32,11 +32,11 @@ function catmullRomRows(i: number, last: number, timeScaled: boolean, c: readonl
 /** Step 3: the control points of segment i, each with the formula that made it. */
 export const controlsStep: StepBuilder = (model, n) => {
   const { lookup: l, spline, state } = model;
-  const v = traceValues(model);
+  const v = hookValues(model);
   const i = l.segment;
   const last = spline.keys.length - 1;
   const c = n.controls;
-  const result = ['control points ', traceHook('controls', v.controls, listText(c))];
+  const result = ['control points ', hook('controls', v.controls, listText(c))];
   if (state.interpolation === 'linear' || last === 0) {
     const single = last === 0;
     return {
@@ -75,10 +75,10 @@ function bernsteinSymbols(): VElement[] {
 /** Step 4: the interpolation with every number substituted, or the out-of-range rule. */
 export const interpolateStep: StepBuilder = (model, n) => {
   const { lookup: l, spline, state } = model;
-  const v = traceValues(model);
+  const v = hookValues(model);
   const last = spline.keys.length - 1;
   const i = l.segment;
-  const result = [`p(${formatText(n.t)}) = `, traceHook('p', v.p, formatText(n.p))];
+  const result = [`p(${formatText(n.t)}) = `, hook('p', v.p, formatText(n.p))];
   const c = n.controls;
   const w = n.weights;
   const spokenEnd = `which is ${say(n.p)}.`;

@@ -1,18 +1,18 @@
 import { mathNumber as N, spokenNumber as say } from '../format';
 import { math, mfrac, mi, mrow, sub } from '../mathml';
-import { traceValues } from '../model';
+import { hookValues } from '../model';
 import type { VElement } from '../vnode';
-import { traceHook, type StepBuilder } from './content';
+import { hook, type StepBuilder } from './content';
 import { formatText } from '../format';
 
 /** Step 1: which interval contains t, or which side of the keys and the rule that applies. */
 export const findStep: StepBuilder = (model, n) => {
   const { lookup: l, state } = model;
-  const v = traceValues(model);
+  const v = hookValues(model);
   const i = l.segment;
   const result = [
-    'segment ', traceHook('segment', v.segment, String(i)),
-    ' on [', traceHook('t0', v.t0, formatText(n.t0)), ', ', traceHook('t1', v.t1, formatText(n.t1)), ']',
+    'segment ', hook('segment', v.segment, String(i)),
+    ' on [', hook('t0', v.t0, formatText(n.t0)), ', ', hook('t1', v.t1, formatText(n.t1)), ']',
   ];
   if (l.region === 'inside') {
     return {
@@ -41,11 +41,11 @@ export const findStep: StepBuilder = (model, n) => {
 /** Step 2: the parameter u inside the segment. */
 export const parameterStep: StepBuilder = (model, n) => {
   const { lookup: l } = model;
-  const v = traceValues(model);
+  const v = hookValues(model);
   const i = l.segment;
   const shown = formatText(n.u);
   const approx = shown.includes('/') ? ` ≈ ${Number(l.u.toPrecision(6))}` : '';
-  const result = ['u = ', traceHook('u', v.u, shown), approx];
+  const result = ['u = ', hook('u', v.u, shown), approx];
   if (l.region === 'inside' && l.t1 > l.t0) {
     const minus = (a: VElement, b: VElement) => mrow(a, '−', b);
     return {

@@ -1,5 +1,5 @@
 import type { PlotModel } from '../model';
-import { traceNumbers } from '../model';
+import { lookupNumbers } from '../model';
 import type { StepBuilder, StepContent } from './content';
 import { controlsStep, interpolateStep } from './evaluate';
 import { findStep, parameterStep } from './find';
@@ -103,7 +103,7 @@ export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPan
   let kept: { spline: PlotModel['spline']; segment: number; region: string; content: StepContent } | null = null;
 
   function update(model: PlotModel): string {
-    const numbers = traceNumbers(model);
+    const numbers = lookupNumbers(model);
     const step = model.state.step;
     const { spline, lookup } = model;
     let spoken = '';

@@ -1,7 +1,8 @@
+import { el } from '../kit/dom';
 import { createSpline, type Interpolation, type Spline } from '../../spline';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
-import { html, makeSvg, type WhyView } from './common';
+import { makeSvg, type WhyView } from './common';
 
 const DIALS: { interpolation: Interpolation; name: string }[] = [
   { interpolation: 'linear', name: 'Linear' },
@@ -14,8 +15,8 @@ const DIALS: { interpolation: Interpolation; name: string }[] = [
  * change of speed at each key is felt beside the smooth one. The turning rate is printed too.
  */
 export function createArmView(): WhyView<PlotModel> {
-  const root = html('section', 'sl-why sl-arm-view');
-  root.append(html('h3', 'sl-why-title', 'Angle over time: the value turns an arm'));
+  const root = el('section', 'sl-why sl-arm-view');
+  root.append(el('h3', 'sl-why-title', 'Angle over time: the value turns an arm'));
   const { svg, desc } = makeSvg(root, 'arm', 'Two arms turned by p(t) degrees: linear and Catmull-Rom');
   svg.classed('sl-arm', true);
   const W = 520;
@@ -54,10 +55,10 @@ export function createArmView(): WhyView<PlotModel> {
         .attr('x2', (a) => R * Math.cos(a))
         .attr('y2', (a) => R * Math.sin(a));
     }
-    renderTrace(model);
+    renderLookup(model);
   }
 
-  function renderTrace(model: PlotModel): void {
+  function renderLookup(model: PlotModel): void {
     const t = model.lookup.t;
     const parts: string[] = [];
     dials.forEach((d, k) => {
@@ -73,5 +74,5 @@ export function createArmView(): WhyView<PlotModel> {
     desc.text(`At t = ${formatDecimal(t)}: ${parts.join('; ')}.`);
   }
 
-  return { root, render, renderTrace };
+  return { root, render, renderLookup };
 }

@@ -1,9 +1,10 @@
+import { el } from '../kit/dom';
 import { select } from 'd3-selection';
 import { deCasteljau } from '../../spline';
 import { formatText, toNumber } from '../format';
-import { traceNumbers, type PlotModel } from '../model';
-import { trace } from '../steps/content';
-import { html, makeSvg, r2, type WhyView } from './common';
+import { lookupNumbers, type PlotModel } from '../model';
+import { hookElement } from '../steps/content';
+import { makeSvg, r2, type WhyView } from './common';
 import { linearScale } from '../plot/scale';
 
 /** The construction's points: level j has n − j + 1 points, each [t, p]. */
@@ -25,12 +26,12 @@ export function casteljauPoints(model: PlotModel): [number, number][][] {
  */
 export function createCasteljauView(mainPlot: SVGSVGElement): WhyView<PlotModel> {
   const overlay = select(mainPlot).append('g').attr('class', 'sl-casteljau').attr('data-layer', 'casteljau');
-  const root = html('section', 'sl-why sl-casteljau-view');
-  root.append(html('h3', 'sl-why-title', 'Inside step 4: de Casteljau and the Bernstein weights'));
-  const figure = html('figure', 'sl-basis-figure');
+  const root = el('section', 'sl-why sl-casteljau-view');
+  root.append(el('h3', 'sl-why-title', 'Inside step 4: de Casteljau and the Bernstein weights'));
+  const figure = el('figure', 'sl-basis-figure');
   const { svg, desc } = makeSvg(figure, 'casteljau', 'The Bernstein basis on u from 0 to 1, with the weights at u');
-  const words = html('p', 'sl-why-words');
-  const weights = html('p', 'sl-why-numbers');
+  const words = el('p', 'sl-why-words');
+  const weights = el('p', 'sl-why-numbers');
   figure.append(weights, words);
   root.append(figure);
   const W = 420;
@@ -65,14 +66,14 @@ export function createCasteljauView(mainPlot: SVGSVGElement): WhyView<PlotModel>
   }
 
   function render(model: PlotModel): void {
-    renderTrace(model);
+    renderLookup(model);
   }
 
-  function renderTrace(model: PlotModel): void {
+  function renderLookup(model: PlotModel): void {
     const { lookup: l, frame } = model;
     const n = l.controls.length - 1;
     if (n !== degree) drawBasis(n);
-    const nums = traceNumbers(model);
+    const nums = lookupNumbers(model);
     const u = toNumber(nums.u);
     // Weights: the same (exact where possible) numbers step 4 prints.
     const ws = nums.weights.map(toNumber);
@@ -92,7 +93,7 @@ export function createCasteljauView(mainPlot: SVGSVGElement): WhyView<PlotModel>
     weights.replaceChildren(
       `u = ${formatText(nums.u)}: weights `,
       ...nums.weights.flatMap((w, k) => {
-        const el = trace('weight', String(toNumber(w)), formatText(w));
+        const el = hookElement('weight', String(toNumber(w)), formatText(w));
         el.dataset.index = String(k);
         return k === 0 ? [el] : [', ', el];
       }),
@@ -130,5 +131,5 @@ export function createCasteljauView(mainPlot: SVGSVGElement): WhyView<PlotModel>
       .attr('data-value', (d) => String(d.p));
   }
 
-  return { root, render, renderTrace };
+  return { root, render, renderLookup };
 }

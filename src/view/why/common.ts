@@ -6,7 +6,7 @@ import { SVG_NS } from '../plot/layer';
 export interface WhyView<M> {
   readonly root: HTMLElement;
   render(model: M): void;
-  renderTrace(model: M): void;
+  renderLookup(model: M): void;
 }
 
 export type Svg = Selection<SVGSVGElement, unknown, null, undefined>;
@@ -27,13 +27,6 @@ export function makeSvg(parent: HTMLElement, plot: string, title: string): { svg
   svg.append('title').attr('id', `${id}-title`).text(title);
   const desc = svg.append('desc').attr('id', `${id}-desc`);
   return { svg, desc };
-}
-
-export function html<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  e.className = cls;
-  if (text !== undefined) e.textContent = text;
-  return e;
 }
 
 /** A jump counts as none when it is rounding noise relative to the numbers around it. */

@@ -1,9 +1,10 @@
+import { el } from '../kit/dom';
 import { createSpline, holdContinuity, type ContinuityJoin, type Key, type Spline } from '../../spline';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
-import { trace } from '../steps/content';
-import { html, jumpText, jumpValue, makeSvg, negligible, r2, type Svg, type WhyView } from './common';
+import { hookElement } from '../steps/content';
+import { jumpText, jumpValue, makeSvg, negligible, r2, type Svg, type WhyView } from './common';
 import { linearScale } from '../plot/scale';
 
 type Kind = 'hold' | 'linear' | 'catmull-rom';
@@ -26,10 +27,10 @@ interface Drawn {
 
 /** One join in words, with the hooks: "key 1, t = 2: Δp = 0, Δp′ = −3". */
 function joinItem(kind: Kind, j: ContinuityJoin, scales: { p: number; d: number; dd: number }): HTMLLIElement {
-  const li = html('li', 'sl-join');
+  const li = el('li', 'sl-join');
   li.dataset.key = String(j.key);
   const hook = (name: string, v: number, s: number) => {
-    const el = trace(name, jumpValue(v, s), jumpText(v, s));
+    const el = hookElement(name, jumpValue(v, s), jumpText(v, s));
     el.dataset.key = String(j.key);
     return el;
   };
@@ -37,7 +38,7 @@ function joinItem(kind: Kind, j: ContinuityJoin, scales: { p: number; d: number;
   if (kind !== 'hold') li.append(', Δp′ = ', hook('slope-jump', j.slopeJump, scales.d));
   if (kind === 'catmull-rom') li.append(', Δp″ = ', hook('curvature-jump', j.curvatureJump, scales.dd));
   const rung = kind === 'hold' ? (j.order === 'none' ? 'jump' : 'meets') : j.order === 'none' ? 'jump' : j.order;
-  li.append(html('span', `sl-join-order is-${rung.toLowerCase()}`, rung === 'jump' ? ' ✗ no continuity' : ` ✓ ${rung}`));
+  li.append(el('span', `sl-join-order is-${rung.toLowerCase()}`, rung === 'jump' ? ' ✗ no continuity' : ` ✓ ${rung}`));
   return li;
 }
 
@@ -47,18 +48,18 @@ function joinItem(kind: Kind, j: ContinuityJoin, scales: { p: number; d: number;
  * marked and its jumps, right minus left, printed from the math module's continuity reports.
  */
 export function createContinuityGallery(): WhyView<PlotModel> {
-  const root = html('section', 'sl-why sl-continuity');
+  const root = el('section', 'sl-why sl-continuity');
   root.dataset.plot = 'continuity';
-  root.append(html('h3', 'sl-why-title', 'Continuity of curves: the same keys three ways'));
-  const row = html('div', 'sl-gallery');
+  root.append(el('h3', 'sl-why-title', 'Continuity of curves: the same keys three ways'));
+  const row = el('div', 'sl-gallery');
   root.append(row);
   const panels = PANELS.map((p) => {
-    const fig = html('figure', 'sl-gallery-panel');
+    const fig = el('figure', 'sl-gallery-panel');
     fig.dataset.kind = p.kind;
-    fig.append(html('h4', 'sl-gallery-title', p.title));
+    fig.append(el('h4', 'sl-gallery-title', p.title));
     const { svg } = makeSvg(fig, `continuity-${p.kind}`, p.title);
-    const words = html('p', 'sl-why-words', p.words);
-    const list = html('ul', 'sl-joins');
+    const words = el('p', 'sl-why-words', p.words);
+    const list = el('ul', 'sl-joins');
     fig.append(words, list);
     row.append(fig);
     return { ...p, fig, svg, words, list };
@@ -149,8 +150,8 @@ export function createContinuityGallery(): WhyView<PlotModel> {
         .attr('text-anchor', 'middle')
         .text((j) => String(j.key));
       const items = d.joins.slice(0, 12).map((j) => joinItem(d.kind, j, scales));
-      if (d.joins.length === 0) items.push(html('li', 'sl-join', 'no interior key: nothing to join'));
-      if (d.joins.length > 12) items.push(html('li', 'sl-join', `… and ${d.joins.length - 12} more joins`));
+      if (d.joins.length === 0) items.push(el('li', 'sl-join', 'no interior key: nothing to join'));
+      if (d.joins.length > 12) items.push(el('li', 'sl-join', `… and ${d.joins.length - 12} more joins`));
       panel.list.replaceChildren(...items);
       if (d.kind === 'catmull-rom') {
         const c1 = d.joins.every((j) => j.order === 'C1' || j.order === 'C2');
@@ -162,5 +163,5 @@ export function createContinuityGallery(): WhyView<PlotModel> {
     });
   }
 
-  return { root, render, renderTrace: () => undefined };
+  return { root, render, renderLookup: () => undefined };
 }

@@ -1,9 +1,11 @@
+import { el } from '../kit/dom';
+import { isNarrow } from '../kit/narrow';
 import { axisBottom, axisLeft } from 'd3-axis';
 import type { ContinuityJoin, Spline } from '../../spline';
-import { trace } from '../steps/content';
+import { hookElement } from '../steps/content';
 import { formatDecimal, formatText } from '../format';
 import type { PlotModel } from '../model';
-import { html, jumpText, jumpValue, makeSvg, negligible, r2, type WhyView } from './common';
+import { jumpText, jumpValue, makeSvg, negligible, r2, type WhyView } from './common';
 import { linearScale, niceDomain, type LinearScale } from '../plot/scale';
 
 type Order = 1 | 2;
@@ -63,14 +65,14 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
   const jumps = joins.filter((j) => !negligible(jumpOf(j, order), scale));
   const hooks = joins.map((j) => {
     const v = jumpOf(j, order);
-    const el = trace(order === 1 ? 'slope-jump' : 'curvature-jump', jumpValue(v, scale), jumpText(v, scale));
+    const el = hookElement(order === 1 ? 'slope-jump' : 'curvature-jump', jumpValue(v, scale), jumpText(v, scale));
     el.dataset.key = String(j.key);
     return el;
   });
   if (joins.length === 0) return [`${name}: there is no interior key, so nothing can jump.`];
   if (jumps.length === 0) {
     const rung = order === 1 ? 'C1: the slopes meet' : 'C2: the second derivatives meet too';
-    const hidden = html('span', 'sl-visually-hidden');
+    const hidden = el('span', 'sl-visually-hidden');
     hidden.append(...hooks);
     return [`${name} is continuous at every key (${rung}).`, hidden];
   }
@@ -81,7 +83,7 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
     out.push(out.length === 0 ? `${name} jumps by ` : ', by ', hooks[k]!, ` at t = ${formatText(j.t)}`);
   });
   if (jumps.length > 6) out.push(`, and at ${jumps.length - 6} more keys`);
-  const rest = html('span', 'sl-visually-hidden');
+  const rest = el('span', 'sl-visually-hidden');
   rest.append(...hooks.filter((_, k) => !shown.has(joins[k]!.key)));
   out.push(rest);
   const why =
@@ -106,10 +108,10 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
  * key, from the segment that starts there) and an open ring (the limit from the left).
  */
 export function createDerivativePlot(order: Order): WhyView<PlotModel> {
-  const root = html('figure', `sl-why sl-derivative sl-derivative-${order}`);
+  const root = el('figure', `sl-why sl-derivative sl-derivative-${order}`);
   const plot = order === 1 ? 'derivative' : 'second-derivative';
   const { svg, desc } = makeSvg(root, plot, `${NAMES[order]} over time t`);
-  const caption = html('figcaption', 'sl-why-caption');
+  const caption = el('figcaption', 'sl-why-caption');
   root.append(caption);
   const gGrid = svg.append('g').attr('class', 'sl-grid');
   const gKeys = svg.append('g').attr('class', 'sl-d-keys');
@@ -123,7 +125,7 @@ export function createDerivativePlot(order: Order): WhyView<PlotModel> {
   function render(model: PlotModel): void {
     const { spline, frame } = model;
     const { x, width, margin } = frame;
-    const narrow = width < 560;
+    const narrow = isNarrow(width);
     height = narrow ? 190 : 220;
     const top = 36;
     const bottom = 40;
@@ -232,10 +234,10 @@ export function createDerivativePlot(order: Order): WhyView<PlotModel> {
       .text((j) => `jump ${jumpText(jumpOf(j, order), scale)}`);
     caption.replaceChildren(...sentence(spline, order, joins, scale));
     desc.text(caption.textContent ?? '');
-    renderTrace(model);
+    renderLookup(model);
   }
 
-  function renderTrace(model: PlotModel): void {
+  function renderLookup(model: PlotModel): void {
     const { spline, frame, lookup } = model;
     const t = lookup.t;
     const v = at(spline, order, t);
@@ -257,5 +259,5 @@ export function createDerivativePlot(order: Order): WhyView<PlotModel> {
       .text(`${NAMES[order]} ${jumpText(v, scale).startsWith('≈') ? '' : '= '}${jumpText(v, scale)}`);
   }
 
-  return { root, render, renderTrace };
+  return { root, render, renderLookup };
 }

@@ -1,8 +1,9 @@
+import { el } from '../kit/dom';
 import type { View } from '../../model/state';
 import type { PlotModel } from '../model';
 import { createArmView } from './arm';
 import { createCasteljauView } from './casteljau';
-import { html, type WhyView } from './common';
+import { type WhyView } from './common';
 import { createContinuityGallery } from './continuity';
 import { createDerivativePlot } from './derivative';
 import { createSlopeView } from './slope';
@@ -13,14 +14,14 @@ export interface WhyViews {
   /** The other views, full width below the plot and the steps. */
   readonly panel: HTMLElement;
   render(model: PlotModel): void;
-  renderTrace(model: PlotModel): void;
+  renderLookup(model: PlotModel): void;
 }
 
 /** The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in state.views. */
 /** `chooseSlope(key, line)`: the slope view asks for another key or derivation line. */
 export function createWhyViews(uid: string, mainPlot: SVGSVGElement, chooseSlope: (key: number, line: number) => void): WhyViews {
-  const under = html('div', 'sl-why-under');
-  const panel = html('div', 'sl-why-panel');
+  const under = el('div', 'sl-why-under');
+  const panel = el('div', 'sl-why-panel');
   // Each view is made the first time it is turned on: most pages show none, and a first render
   // should not pay for six hidden figures.
   interface Slot {
@@ -62,13 +63,13 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, chooseSlope
       const shown = !view.root.hidden;
       view.root.hidden = !on(slot.v);
       if (on(slot.v) && (full || !shown)) view.render(model);
-      else if (on(slot.v)) view.renderTrace(model);
+      else if (on(slot.v)) view.renderLookup(model);
     }
     // The overlay on the main plot clears itself when its view is turned off: once, not on every t change.
     const overlay = on('casteljau');
-    if (!overlay && overlayDrawn) slots.find((s) => s.v === 'casteljau')?.view?.renderTrace(model);
+    if (!overlay && overlayDrawn) slots.find((s) => s.v === 'casteljau')?.view?.renderLookup(model);
     overlayDrawn = overlay;
   }
 
-  return { under, panel, render: (m) => each(m, true), renderTrace: (m) => each(m, false) };
+  return { under, panel, render: (m) => each(m, true), renderLookup: (m) => each(m, false) };
 }

@@ -1,11 +1,12 @@
-import { createSpline, keySlope, Rational, type Key, type KeySlope } from '../../spline';
+import { el } from '../kit/dom';
+import { controlTime, createSpline, keySlope, Rational, type Key, type KeySlope } from '../../spline';
 import { formatText, mathNumber as N } from '../format';
 import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub } from '../mathml';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
-import { trace } from '../steps/content';
+import { hookElement } from '../steps/content';
 import { toNode, type VChild } from '../vnode';
-import { html, makeSvg, r2, type WhyView } from './common';
+import { makeSvg, r2, type WhyView } from './common';
 import { linearScale } from '../plot/scale';
 import { SLOPE_LINES, slopeOf } from '../../model/state';
 
@@ -99,31 +100,31 @@ export interface SlopeView extends WhyView<PlotModel> {
  * state (the URL's slope-key and slope-line), and the next render shows them.
  */
 export function createSlopeView(uid: string, choose: (key: number, line: number) => void): SlopeView {
-  const root = html('section', 'sl-why sl-slope');
-  const head = html('div', 'sl-why-head');
-  const title = html('h3', 'sl-why-title', 'Why b1 and b2: the slope at key i');
-  const label = html('label', 'sl-field');
-  const select = html('select', 'sl-select');
+  const root = el('section', 'sl-why sl-slope');
+  const head = el('div', 'sl-why-head');
+  const title = el('h3', 'sl-why-title', 'Why b1 and b2: the slope at key i');
+  const label = el('label', 'sl-field');
+  const select = el('select', 'sl-select');
   select.name = `${uid}-slope-key`;
   select.dataset.control = 'slope-key';
-  label.append(html('span', '', 'Key'), select);
+  label.append(el('span', '', 'Key'), select);
   head.append(title, label);
-  const body = html('div', 'sl-slope-body');
-  const figure = html('figure', 'sl-slope-figure');
+  const body = el('div', 'sl-slope-body');
+  const figure = el('figure', 'sl-slope-figure');
   const { svg, desc } = makeSvg(figure, 'slope', 'The slope at a key: two secants and their average');
-  const numbers = html('p', 'sl-why-numbers');
+  const numbers = el('p', 'sl-why-numbers');
   figure.append(numbers);
-  const steps = html('div', 'sl-derivation');
-  const nav = html('div', 'sl-steps-nav');
-  const prev = html('button', 'sl-button', '◀ Previous');
-  const next = html('button', 'sl-button', 'Next ▶');
+  const steps = el('div', 'sl-derivation');
+  const nav = el('div', 'sl-steps-nav');
+  const prev = el('button', 'sl-button', '◀ Previous');
+  const next = el('button', 'sl-button', 'Next ▶');
   prev.type = next.type = 'button';
   prev.dataset.control = 'derivation-prev';
   next.dataset.control = 'derivation-next';
   prev.setAttribute('aria-label', 'Previous line of the derivation');
   next.setAttribute('aria-label', 'Next line of the derivation');
   nav.append(prev, next);
-  const list = html('ol', 'sl-derivation-lines');
+  const list = el('ol', 'sl-derivation-lines');
   // Long MathML lines cannot wrap, so the list scrolls sideways in a narrow column; a scroll
   // region must be reachable from the keyboard.
   list.tabIndex = 0;
@@ -174,20 +175,20 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
     drawFigure(s, lecture);
     const v = (x: Rational) => String(x.toNumber());
     const items: (Node | string)[] = [
-      `secants `, trace('secant-left', v(s.secantLeft), formatText(s.secantLeft)), ' and ', trace('secant-right', v(s.secantRight), formatText(s.secantRight)),
-      ', tangent ', trace('tangent', v(s.tangent), formatText(s.tangent)), ' per segment',
+      `secants `, hookElement('secant-left', v(s.secantLeft), formatText(s.secantLeft)), ' and ', hookElement('secant-right', v(s.secantRight), formatText(s.secantRight)),
+      ', tangent ', hookElement('tangent', v(s.tangent), formatText(s.tangent)), ' per segment',
     ];
-    if (s.b2) items.push(`, b2 of segment ${key - 1} = `, trace('b2', v(s.b2), formatText(s.b2)));
-    if (s.b1) items.push(`, b1 of segment ${key} = `, trace('b1', v(s.b1), formatText(s.b1)));
+    if (s.b2) items.push(`, b2 of segment ${key - 1} = `, hookElement('b2', v(s.b2), formatText(s.b2)));
+    if (s.b1) items.push(`, b1 of segment ${key} = `, hookElement('b1', v(s.b1), formatText(s.b1)));
     numbers.replaceChildren(...items);
     const lines = derivationLines(keys, s);
     list.replaceChildren(
       ...lines.map((l, k) => {
-        const li = html('li', 'sl-derivation-line');
+        const li = el('li', 'sl-derivation-line');
         li.dataset.line = String(k + 1);
         li.hidden = k + 1 > line;
         if (k + 1 === line) li.setAttribute('aria-current', 'step');
-        for (const item of l.rows) li.append(typeof item === 'string' ? html('span', 'sl-words', ` ${item}`) : toNode(item));
+        for (const item of l.rows) li.append(typeof item === 'string' ? el('span', 'sl-words', ` ${item}`) : toNode(item));
         return li;
       }),
     );
@@ -208,8 +209,8 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
     const lo = k(i - 1).t;
     const hi = k(i + 1).t;
     const tSpan = hi > lo ? hi - lo : 1;
-    const b1t = i < last ? keys[i]!.t + (keys[i + 1]!.t - keys[i]!.t) / 3 : null;
-    const b2t = i > 0 ? keys[i]!.t - (keys[i]!.t - keys[i - 1]!.t) / 3 : null;
+    const b1t = i < last ? controlTime(keys[i]!.t, keys[i + 1]!.t, 1, 3) : null;
+    const b2t = i > 0 ? controlTime(keys[i - 1]!.t, keys[i]!.t, 2, 3) : null;
     const pts: [number, number][] = [
       [k(i - 1).t, k(i - 1).p], [keys[i]!.t, keys[i]!.p], [k(i + 1).t, k(i + 1).p],
       ...(s.b1 && b1t !== null ? [[b1t, s.b1.toNumber()] as [number, number]] : []),
@@ -261,6 +262,6 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
       return key;
     },
     render,
-    renderTrace: () => undefined,
+    renderLookup: () => undefined,
   };
 }

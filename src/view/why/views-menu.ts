@@ -1,5 +1,5 @@
+import { el } from '../kit/dom';
 import { VIEWS, type AppState, type View } from '../../model/state';
-import { html } from './common';
 
 /** What each view's toggle says. */
 export const VIEW_LABELS: Record<View, string> = {
@@ -18,14 +18,14 @@ export interface ViewsMenu {
 
 /** The "Views" group: one toggle button (aria-pressed) per optional view. */
 export function createViewsMenu(toggle: (view: View) => void): ViewsMenu {
-  const root = html('div', 'sl-views');
+  const root = el('div', 'sl-views');
   root.setAttribute('role', 'group');
-  const label = html('span', 'sl-views-label', 'Views');
+  const label = el('span', 'sl-views-label', 'Views');
   label.id = '';
   root.setAttribute('aria-label', 'Views');
   root.append(label);
   const buttons = VIEWS.map((v) => {
-    const b = html('button', 'sl-button sl-toggle', VIEW_LABELS[v]);
+    const b = el('button', 'sl-button sl-toggle', VIEW_LABELS[v]);
     b.type = 'button';
     b.dataset.control = `view-${v}`;
     b.addEventListener('click', () => toggle(v));

@@ -1,5 +1,7 @@
+import { controlTime } from '../../spline';
+import { isNarrow } from '../kit/narrow';
 import { formatDecimal, formatText } from '../format';
-import { traceNumbers } from '../model';
+import { lookupNumbers } from '../model';
 import type { Group, Layer } from './layer';
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
@@ -30,7 +32,7 @@ export const intervalLayer: Layer = (g, model) => {
     .attr('y', margin.top)
     .attr('height', height - margin.top - margin.bottom);
   // On a narrow plot the symbols go; the step card still has them.
-  if (frame.width < 560 && lookup.region === 'inside') label = `segment ${lookup.segment}`;
+  if (isNarrow(frame.width) && lookup.region === 'inside') label = `segment ${lookup.segment}`;
   const half = label.length * 4.8;
   const px = x(lookup.t);
   const w = frame.width;
@@ -101,21 +103,20 @@ export const rulerLayer: Layer = (g, model) => {
     .attr('x', at)
     .attr('y', y0 - 20)
     .attr('text-anchor', 'middle')
-    .text(`u = ${formatText(traceNumbers(model).u)}`);
+    .text(`u = ${formatText(lookupNumbers(model).u)}`);
 };
 
 /** Step 3: the control points of the segment in use, named as in the lecture. */
 export const controlsLayer: Layer = (g, { frame, lookup, spline }) => {
   const { x, y } = frame;
   const c = lookup.controls;
-  const h = lookup.t1 - lookup.t0;
   const linear = c.length === 2;
   const i = lookup.segment;
   // On a narrow plot b0 and b3 go unnamed: they sit on keys i and i + 1, whose ⟨t, p⟩ labels are
   // already there, and four names crowd a phone's segment (the step 3 card names all four).
-  const narrow = frame.width < 560;
+  const narrow = isNarrow(frame.width);
   const pts = c.map((v, k) => ({
-    t: linear ? (k === 0 ? lookup.t0 : lookup.t1) : lookup.t0 + (h * k) / 3,
+    t: controlTime(lookup.t0, lookup.t1, k, c.length - 1),
     v,
     name: linear ? subscript('p', i + k) : narrow && (k === 0 || k === 3) ? '' : subscript('b', k),
   }));
@@ -160,5 +161,5 @@ export const resultLayer: Layer = (g, model) => {
     .attr('x', px + (right ? 22 : -22))
     .attr('y', py + (py < margin.top + 40 ? 34 : -16))
     .attr('text-anchor', right ? 'start' : 'end')
-    .text(`p(${formatDecimal(lookup.t)}) = ${formatText(traceNumbers(model).p)}`);
+    .text(`p(${formatDecimal(lookup.t)}) = ${formatText(lookupNumbers(model).p)}`);
 };
