@@ -149,7 +149,7 @@ export class SplineLookupElement extends HTMLElement {
   }
   get t0(): number | null {
     const k = this.#current().keys;
-    return k.kind === 'uniform' ? k.t0 : null;
+    return k.kind === 'uniform' ? k.start : null;
   }
   set t0(value: number | null) {
     this.#set('t0', value === null ? null : formatNumber(value));

@@ -155,7 +155,7 @@ export function parseViews(text: string): Parsed<View[]> {
 export function stateProblems(state: AppState): string[] {
   const problems: string[] = [];
   const k = state.keys;
-  const keyProblem = k.kind === 'explicit' ? keysProblem(k.keys) : uniformProblem(k.values.length, k.t0, k.dt);
+  const keyProblem = k.kind === 'explicit' ? keysProblem(k.keys) : uniformProblem(k.values.length, k.start, k.dt);
   if (keyProblem) problems.push(`keys: ${keyProblem}`);
   if (k.kind === 'uniform' && !k.values.every(Number.isFinite)) problems.push('values: must be finite numbers');
   if (!keyProblem) {
@@ -208,7 +208,7 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
     if (values) {
       const problem = uniformProblem(values.length, t0, dt);
       if (problem) errors.push({ param: 'dt', message: `dt: ${problem}; using the default keys` });
-      else keys = { kind: 'uniform', values, t0, dt };
+      else keys = { kind: 'uniform', values, start: t0, dt };
     } else if (values === undefined && get('values') === null) {
       for (const param of ['t0', 'dt'] as const) {
         if (get(param) !== null && get(param) !== undefined) {
@@ -255,7 +255,7 @@ function keyParams(k: KeySource): string {
     const f = formatNumber;
     const parts: [Param, string][] = k.kind === 'explicit'
       ? [['keys', k.keys.map((key) => `${f(key.t)}:${f(key.p)}`).join(',')]]
-      : [['values', k.values.map(f).join(',')], ['t0', f(k.t0)], ['dt', f(k.dt)]];
+      : [['values', k.values.map(f).join(',')], ['t0', f(k.start)], ['dt', f(k.dt)]];
     text = parts.map(([name, value]) => param(name, value)).join('&');
     keyParamsCache.set(k, text);
   }

@@ -14,7 +14,7 @@ export const PRESETS: readonly Preset[] = [
   {
     id: 'catmull-rom-uniform',
     label: 'Catmull-Rom, uniform times',
-    state: { ...DEFAULT_STATE, keys: { kind: 'uniform', values: [1, 3, 2, 4, 3], t0: 0, dt: 1 }, interpolation: 'catmull-rom', t: 1.5, step: 3 },
+    state: { ...DEFAULT_STATE, keys: { kind: 'uniform', values: [1, 3, 2, 4, 3], start: 0, dt: 1 }, interpolation: 'catmull-rom', t: 1.5, step: 3 },
   },
   {
     id: 'angle',

@@ -10,9 +10,9 @@ export const MAX_TIME = 1e15;
 /** t may go this many key spans beyond the first or last key. */
 export const T_SPANS = 100;
 
-/** Key i of uniform keys sits at t0 + i·dt, as the math module places it. */
-export function uniformTimes(count: number, t0: number, dt: number): number[] {
-  return Array.from({ length: count }, (_, i) => t0 + i * dt);
+/** Key i of uniform keys sits at start + i·dt, as the math module places it. */
+export function uniformTimes(count: number, start: number, dt: number): number[] {
+  return Array.from({ length: count }, (_, i) => start + i * dt);
 }
 
 /** Why these keys cannot make a spline, or null. Key indices are 0-based, as in the lecture. */

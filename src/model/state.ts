@@ -12,7 +12,7 @@ export type View = (typeof VIEWS)[number];
 /** Keys as the user gave them: explicit <t, p> pairs, or values at uniform times whose times are not stored. */
 export type KeySource =
   | { readonly kind: 'explicit'; readonly keys: readonly Key[] }
-  | { readonly kind: 'uniform'; readonly values: readonly number[]; readonly t0: number; readonly dt: number };
+  | { readonly kind: 'uniform'; readonly values: readonly number[]; readonly start: number; readonly dt: number };
 
 export interface AppState {
   readonly keys: KeySource;
@@ -66,10 +66,10 @@ export function keyCount(state: AppState): number {
   return k.kind === 'explicit' ? k.keys.length : k.values.length;
 }
 
-/** Key i with its time, in O(1): a uniform key is at t0 + i·dt, as uniformTimes puts it. */
+/** Key i with its time, in O(1): a uniform key is at start + i·dt, as uniformTimes puts it. */
 export function keyAt(state: AppState, i: number): Key {
   const k = state.keys;
-  return k.kind === 'explicit' ? k.keys[i]! : { t: k.t0 + i * k.dt, p: k.values[i]! };
+  return k.kind === 'explicit' ? k.keys[i]! : { t: k.start + i * k.dt, p: k.values[i]! };
 }
 
 /** The first and last keys (what tRange and clampT read), without materialising the others: O(1). */
@@ -78,11 +78,11 @@ export function endKeys(state: AppState): Key[] {
   return n === 0 ? [] : [keyAt(state, 0), keyAt(state, n - 1)];
 }
 
-/** The keys with their times, materialising uniform ones at t0 + i·dt. */
+/** The keys with their times, materialising uniform ones at start + i·dt. */
 export function keysOf(state: AppState): Key[] {
   const k = state.keys;
   if (k.kind === 'explicit') return k.keys.slice();
-  const times = uniformTimes(k.values.length, k.t0, k.dt);
+  const times = uniformTimes(k.values.length, k.start, k.dt);
   return k.values.map((p, i) => ({ t: times[i]!, p }));
 }
 
@@ -90,7 +90,7 @@ export function keysOf(state: AppState): Key[] {
 export function splineInput(state: AppState): { keys: Key[] | UniformKeys; options: Required<SplineOptions> } {
   const k = state.keys;
   return {
-    keys: k.kind === 'explicit' ? k.keys.slice() : { values: k.values.slice(), t0: k.t0, dt: k.dt },
+    keys: k.kind === 'explicit' ? k.keys.slice() : { values: k.values.slice(), start: k.start, dt: k.dt },
     options: { interpolation: state.interpolation, extrapolation: state.extrapolation, tangents: state.tangents },
   };
 }
@@ -111,7 +111,7 @@ export function statesEqual(a: AppState, b: AppState): boolean {
   else if (ka.kind === 'explicit' && kb.kind === 'explicit') {
     sameKeys = ka.keys.length === kb.keys.length && ka.keys.every((k, i) => k.t === kb.keys[i]!.t && k.p === kb.keys[i]!.p);
   } else if (ka.kind === 'uniform' && kb.kind === 'uniform') {
-    sameKeys = ka.t0 === kb.t0 && ka.dt === kb.dt && sameNumbers(ka.values, kb.values);
+    sameKeys = ka.start === kb.start && ka.dt === kb.dt && sameNumbers(ka.values, kb.values);
   } else {
     sameKeys = false;
   }
@@ -227,7 +227,7 @@ const tidy = (x: number): number => Number(x.toPrecision(12)) + 0;
  * Add one key where the lecturer is looking: at the midpoint of the segment that contains t,
  * with the value the spline has there (so a linear curve does not change shape).
  * If t is before the first key or at/after the last one, the key goes one interval beyond that end.
- * Uniform keys keep their spacing: the new value is appended at t0 + n·dt.
+ * Uniform keys keep their spacing: the new value is appended at start + n·dt.
  * Beyond MAX_KEYS, or if no distinct time fits, the state is returned unchanged.
  */
 export function addKey(state: AppState): AppState {
@@ -236,7 +236,7 @@ export function addKey(state: AppState): AppState {
   const spline = splineOf(state);
   const k = state.keys;
   if (k.kind === 'uniform') {
-    const values = [...k.values, tidy(spline.evaluate(k.t0 + k.values.length * k.dt))];
+    const values = [...k.values, tidy(spline.evaluate(k.start + k.values.length * k.dt))];
     return checked(state, { ...k, values });
   }
   const n = keys.length;
@@ -274,7 +274,7 @@ function checked(state: AppState, keys: KeySource): AppState {
 
 /**
  * Remove key i. One key must remain (a one-key spline is a constant, which the math supports).
- * For uniform keys, removing key 0 moves t0 on by dt so the other keys keep their times;
+ * For uniform keys, removing key 0 moves the start on by dt so the other keys keep their times;
  * removing a later key shifts the keys after it one dt earlier, since their times follow from the index.
  */
 export function removeKey(state: AppState, index: number): AppState {
@@ -283,7 +283,7 @@ export function removeKey(state: AppState, index: number): AppState {
   if (n <= 1 || !Number.isInteger(index) || index < 0 || index >= n) return state;
   if (k.kind === 'explicit') return withKeys(state, { kind: 'explicit', keys: k.keys.filter((_, i) => i !== index) });
   const values = k.values.filter((_, i) => i !== index);
-  return checked(state, { ...k, values, t0: index === 0 ? k.t0 + k.dt : k.t0 });
+  return checked(state, { ...k, values, start: index === 0 ? k.start + k.dt : k.start });
 }
 
 /**

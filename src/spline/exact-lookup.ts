@@ -19,12 +19,12 @@ export interface ExactLookup {
 }
 
 function exactKeys(table: KeyTable): KeyAccess<Rational> {
-  const t0 = Rational.from(table.t0);
+  const start = Rational.from(table.start);
   const dt = table.times ? ZERO : Rational.from(table.dt);
   return {
     count: table.count,
     p: (i) => Rational.from(table.values[i] as number),
-    t: (i) => (table.times ? Rational.from(table.times[i] as number) : t0.add(dt.mul(Rational.of(BigInt(i))))),
+    t: (i) => (table.times ? Rational.from(table.times[i] as number) : start.add(dt.mul(Rational.of(BigInt(i))))),
   };
 }
 

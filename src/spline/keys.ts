@@ -3,13 +3,14 @@ import type { Key, UniformKeys } from './types.ts';
 
 /**
  * Validated keys in flat arrays: values always, times only when they are explicit
- * (uniform times follow from the index, as the lecture stores them: t_i = t0 + i·dt).
+ * (uniform times follow from the index, as the lecture stores them: t_i = start + i·dt).
  */
 export interface KeyTable {
   readonly count: number;
   readonly values: Float64Array;
   readonly times: Float64Array | null;
-  readonly t0: number;
+  /** The first key's time. */
+  readonly start: number;
   readonly dt: number;
 }
 
@@ -49,14 +50,14 @@ function explicitTable(keys: readonly Key[]): KeyTable {
       throw new SplineError(`key ${i}: time ${t} is not after key ${i - 1} (time ${times[i - 1]})`, i);
     }
   }
-  return { count, values, times, t0: times[0] as number, dt: 0 };
+  return { count, values, times, start: times[0] as number, dt: 0 };
 }
 
 function uniformTable(input: UniformKeys): KeyTable {
-  const { values: given, t0 = 0, dt = 1 } = input;
+  const { values: given, start = 0, dt = 1 } = input;
   if (!Array.isArray(given)) throw new SplineError('values must be an array of numbers');
-  if (typeof t0 !== 'number' || !Number.isFinite(t0)) {
-    throw new SplineError(`t0 must be a finite number, got ${String(t0)}`);
+  if (typeof start !== 'number' || !Number.isFinite(start)) {
+    throw new SplineError(`start must be a finite number, got ${String(start)}`);
   }
   if (typeof dt !== 'number' || !Number.isFinite(dt) || dt <= 0) {
     throw new SplineError(`dt must be a positive finite number, got ${String(dt)}`);
@@ -64,15 +65,15 @@ function uniformTable(input: UniformKeys): KeyTable {
   const count = given.length;
   const values = new Float64Array(count);
   for (let i = 0; i < count; i++) values[i] = checkValue(i, given[i]);
-  if (count > 1 && !Number.isFinite(t0 + (count - 1) * dt)) {
-    throw new SplineError(`key ${count - 1}: time t0 + ${count - 1}·dt is not a finite number`, count - 1);
+  if (count > 1 && !Number.isFinite(start + (count - 1) * dt)) {
+    throw new SplineError(`key ${count - 1}: time start + ${count - 1}·dt is not a finite number`, count - 1);
   }
-  return { count, values, times: null, t0, dt };
+  return { count, values, times: null, start, dt };
 }
 
 export function keyTable(input: readonly Key[] | UniformKeys): KeyTable {
   if (input === null || typeof input !== 'object') {
-    throw new SplineError('keys must be an array of { t, p } or { values, t0, dt }');
+    throw new SplineError('keys must be an array of { t, p } or { values, start, dt }');
   }
   const table = isUniformKeys(input) ? uniformTable(input) : explicitTable(input);
   if (table.count === 0) throw new SplineError('no keys: a spline needs at least one key');
@@ -80,7 +81,7 @@ export function keyTable(input: readonly Key[] | UniformKeys): KeyTable {
 }
 
 export function timeOf(table: KeyTable, i: number): number {
-  return table.times ? (table.times[i] as number) : table.t0 + i * table.dt;
+  return table.times ? (table.times[i] as number) : table.start + i * table.dt;
 }
 
 /** A copy of table with key `index` replaced, checked as keyTable checks it: finite, in time order. */
@@ -102,5 +103,5 @@ export function replaceKey(table: KeyTable, index: number, key: Key): KeyTable {
   const after = index < table.count - 1 ? (times[index + 1] as number) : Infinity;
   if (!(t > before)) throw new SplineError(`key ${index}: time ${t} is not after key ${index - 1} (time ${before})`, index);
   if (!(after > t)) throw new SplineError(`key ${index + 1}: time ${after} is not after key ${index} (time ${t})`, index + 1);
-  return { ...table, values, times, t0: times[0] as number };
+  return { ...table, values, times, start: times[0] as number };
 }

@@ -12,7 +12,7 @@ export interface Spline {
   readonly keys: readonly Key[];
   readonly options: Readonly<Required<SplineOptions>>;
   /** Set when the spline was built from values at uniform times. */
-  readonly uniform: { readonly t0: number; readonly dt: number } | null;
+  readonly uniform: { readonly start: number; readonly dt: number } | null;
   /** max(1, keys − 1): a one-key spline has one flat segment. */
   readonly segmentCount: number;
   /** Time of the first and of the last key. */
@@ -37,12 +37,12 @@ export interface Spline {
   continuity(): ContinuityJoin[];
 }
 
-/** How close (relative) q = (t − t0)/dt must come to a whole number to count as on the key. */
+/** How close (relative) q = (t − start)/dt must come to a whole number to count as on the key. */
 const SNAP = 4.5e-16;
 
 class KeyedSpline implements Spline {
   readonly options: Readonly<Required<SplineOptions>>;
-  readonly uniform: { readonly t0: number; readonly dt: number } | null;
+  readonly uniform: { readonly start: number; readonly dt: number } | null;
   readonly segmentCount: number;
   readonly start: number;
   readonly end: number;
@@ -53,7 +53,6 @@ class KeyedSpline implements Spline {
   private readonly offset: number;
   // The key table's fields again, one property load away on the hot path.
   private readonly times: Float64Array | null;
-  private readonly t0: number;
   private readonly dt: number;
   /** Segments per unit of time: turns t into the segment an even spacing would give. */
   private readonly guessScale: number;
@@ -73,12 +72,11 @@ class KeyedSpline implements Spline {
   constructor(options: Readonly<Required<SplineOptions>>, table: KeyTable, segments: SegmentTable, keyList: readonly Key[] | null) {
     this.options = options;
     this.table = table;
-    this.uniform = table.times ? null : Object.freeze({ t0: table.t0, dt: table.dt });
+    this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
     this.segmentCount = Math.max(1, table.count - 1);
     this.start = timeOf(table, 0);
     this.end = timeOf(table, table.count - 1);
     this.times = table.times;
-    this.t0 = table.t0;
     this.dt = table.dt;
     this.snapU = this.segmentCount * SNAP;
     this.guessScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
@@ -130,7 +128,7 @@ class KeyedSpline implements Spline {
       let j: number;
       let u: number;
       if (times === null) {
-        const q = (t - this.t0) / this.dt;
+        const q = (t - this.start) / this.dt;
         // q ≥ 0 inside the keys and below 2³¹ for any spline that fits in memory: | 0 is ⌊q⌋, faster.
         const i = q | 0;
         u = q - i;
@@ -295,7 +293,7 @@ class KeyedSpline implements Spline {
       this.u = (t - a) / ((times[i + 1] as number) - a);
       return i;
     }
-    const q = (t - this.t0) / this.dt;
+    const q = (t - this.start) / this.dt;
     let i = Math.floor(q);
     let u = q - i;
     // A t typed as a key's time (0.3 with dt = 0.1) can land an ulp short of it: put it on the

@@ -17,10 +17,10 @@ export interface Key {
   readonly p: number;
 }
 
-/** Keys at uniform times that are not stored: the time of key i is t0 + i·dt. */
+/** Keys at uniform times that are not stored: the time of key i is start + i·dt. */
 export interface UniformKeys {
   readonly values: readonly number[];
-  readonly t0?: number;
+  readonly start?: number;
   readonly dt?: number;
 }
 

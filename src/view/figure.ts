@@ -78,7 +78,7 @@ function movedKeys(a: AppState, b: AppState): number[] | null {
       if (x !== y && (x.t !== y.t || x.p !== y.p) && !add(i)) return null;
     }
   } else if (ka.kind === 'uniform' && kb.kind === 'uniform') {
-    if (ka.values.length !== kb.values.length || ka.t0 !== kb.t0 || ka.dt !== kb.dt) return null;
+    if (ka.values.length !== kb.values.length || ka.start !== kb.start || ka.dt !== kb.dt) return null;
     for (let i = 0; i < ka.values.length; i++) if (ka.values[i] !== kb.values[i] && !add(i)) return null;
   } else return null;
   return out;

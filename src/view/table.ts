@@ -249,7 +249,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       report();
     }
     note.textContent = uniform && state.keys.kind === 'uniform'
-      ? `Uniform times: tᵢ = ${formatDecimal(state.keys.t0)} + i·${formatDecimal(state.keys.dt)} (not stored).`
+      ? `Uniform times: tᵢ = ${formatDecimal(state.keys.start)} + i·${formatDecimal(state.keys.dt)} (not stored).`
       : 'Type times and values exactly; −4 and -4 both work.';
     more.hidden = count <= ROW_LIMIT;
     moreText.textContent = shown < count ? `Showing keys 0 to ${shown - 1} of ${count}.` : `Showing all ${count} keys.`;

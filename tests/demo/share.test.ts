@@ -20,7 +20,7 @@ describe('embedSnippets', () => {
   });
 
   it('round-trips: the snippet attributes parse back to the same state', () => {
-    const state = { ...DEFAULT_STATE, keys: { kind: 'uniform', values: [1, 3, 2], t0: 0.5, dt: 2 }, interpolation: 'catmull-rom', t: 2, step: 3 } as const;
+    const state = { ...DEFAULT_STATE, keys: { kind: 'uniform', values: [1, 3, 2], start: 0.5, dt: 2 }, interpolation: 'catmull-rom', t: 2, step: 3 } as const;
     const s = embedSnippets(state, PAGE);
     const attrs = new Map([...s.elementSnippet.matchAll(/ (\w+)="([^"]*)"/g)].filter((m) => m[1] !== 'src').map((m) => [m[1]!, m[2]!]));
     const back = parseState((n) => attrs.get(n) ?? null);

@@ -217,7 +217,7 @@ describe('parseState', () => {
   it('reads uniform keys', () => {
     const { state, errors } = parseState(params('values=1,3,2&t0=10&dt=0.5&t=10.75'));
     expect(errors).toEqual([]);
-    expect(state.keys).toEqual({ kind: 'uniform', values: [1, 3, 2], t0: 10, dt: 0.5 });
+    expect(state.keys).toEqual({ kind: 'uniform', values: [1, 3, 2], start: 10, dt: 0.5 });
     expect(state.t).toBe(10.75);
   });
 
@@ -261,7 +261,7 @@ describe('parseState', () => {
   it('rejects non-positive dt, keeping the values with dt = 1', () => {
     for (const dt of ['0', '-1']) {
       const { state, errors } = parseState(params(`values=1,2,3&dt=${dt}`));
-      expect(state.keys).toEqual({ kind: 'uniform', values: [1, 2, 3], t0: 0, dt: 1 });
+      expect(state.keys).toEqual({ kind: 'uniform', values: [1, 2, 3], start: 0, dt: 1 });
       expect(errors).toEqual([{ param: 'dt', message: `dt: ${dt} must be greater than 0 (the time from one key to the next)` }]);
     }
   });

@@ -28,7 +28,7 @@ describe('PRESETS', () => {
 
   it('has the Catmull-Rom uniform preset at t = 1.5 with its lecture control points', () => {
     const s = presetById('catmull-rom-uniform')!.state;
-    expect(s.keys).toEqual({ kind: 'uniform', values: [1, 3, 2, 4, 3], t0: 0, dt: 1 });
+    expect(s.keys).toEqual({ kind: 'uniform', values: [1, 3, 2, 4, 3], start: 0, dt: 1 });
     expect(s.step).toBe(3);
     // segment 1: b1 = 3 + (2 − 1)/6 = 19/6, b2 = 2 − (4 − 3)/6 = 11/6
     const c = splineOf(s).controls(1);

@@ -25,10 +25,10 @@ const explicitKeys: fc.Arbitrary<KeySource> = fc
 const uniformKeys: fc.Arbitrary<KeySource> = fc
   .record({
     values: fc.array(value, { minLength: 1, maxLength: 8 }),
-    t0: fc.oneof(awkward, fc.double({ min: -1e6, max: 1e6, noNaN: true })),
+    start: fc.oneof(awkward, fc.double({ min: -1e6, max: 1e6, noNaN: true })),
     dt: fc.oneof(fc.constantFrom(0.1, 1e-300, 1, 0.1 + 0.2), fc.double({ min: 1e-6, max: 1e6, noNaN: true })),
   })
-  .filter(({ values, t0, dt }) => uniformProblem(values.length, t0, dt) === null)
+  .filter(({ values, start, dt }) => uniformProblem(values.length, start, dt) === null)
   .map((k) => ({ kind: 'uniform' as const, ...k }));
 
 const validState: fc.Arbitrary<AppState> = fc
@@ -52,7 +52,7 @@ function canonical(s: AppState): AppState {
   const keys: KeySource =
     s.keys.kind === 'explicit'
       ? { kind: 'explicit', keys: s.keys.keys.map((k) => ({ t: z(k.t), p: z(k.p) })) }
-      : { kind: 'uniform', values: s.keys.values.map(z), t0: z(s.keys.t0), dt: s.keys.dt };
+      : { kind: 'uniform', values: s.keys.values.map(z), start: z(s.keys.start), dt: s.keys.dt };
   return { ...s, keys, t: z(s.t) };
 }
 
@@ -64,7 +64,7 @@ describe('serializeState', () => {
   it('writes uniform keys, tangents and views, and -0 as 0', () => {
     const s: AppState = {
       ...DEFAULT_STATE,
-      keys: { kind: 'uniform', values: [1, -0, 1e300], t0: -0, dt: 0.5 },
+      keys: { kind: 'uniform', values: [1, -0, 1e300], start: -0, dt: 0.5 },
       tangents: 'time-scaled',
       t: -0,
       views: ['derivative', 'arm'],

@@ -22,7 +22,7 @@ import {
   type AppState,
 } from '../../src/model/state';
 
-const uniform = (values: number[], t0 = 0, dt = 1): AppState => ({ ...DEFAULT_STATE, keys: { kind: 'uniform', values, t0, dt } });
+const uniform = (values: number[], t0 = 0, dt = 1): AppState => ({ ...DEFAULT_STATE, keys: { kind: 'uniform', values, start: t0, dt } });
 const pairs = (s: AppState) => keysOf(s).map((k) => [k.t, k.p]);
 
 describe('DEFAULT_STATE', () => {
@@ -40,7 +40,7 @@ describe('keysOf and splineInput', () => {
   it('materialise uniform keys at t0 + i·dt', () => {
     const s = uniform([1, 3, 2], 10, 0.5);
     expect(pairs(s)).toEqual([[10, 1], [10.5, 3], [11, 2]]);
-    expect(splineInput(s).keys).toEqual({ values: [1, 3, 2], t0: 10, dt: 0.5 });
+    expect(splineInput(s).keys).toEqual({ values: [1, 3, 2], start: 10, dt: 0.5 });
   });
 });
 
@@ -96,7 +96,7 @@ describe('moveKey', () => {
   });
   it('changes only the value of a uniform key', () => {
     const s = moveKey(uniform([1, 3, 2]), 1, 7, 5);
-    expect(s.keys).toEqual({ kind: 'uniform', values: [1, 5, 2], t0: 0, dt: 1 });
+    expect(s.keys).toEqual({ kind: 'uniform', values: [1, 5, 2], start: 0, dt: 1 });
   });
   it('ignores bad indices and non-finite values', () => {
     expect(moveKey(DEFAULT_STATE, 3, 1, 1)).toBe(DEFAULT_STATE);
@@ -126,7 +126,7 @@ describe('addKey', () => {
     expect(pairs(addKey(setExtrapolation(setT(DEFAULT_STATE, -1), 'extrapolate')))[0]).toEqual([-2, -2]);
   });
   it('appends to uniform keys, keeping their spacing', () => {
-    expect(addKey(uniform([1, 3, 2, 4, 3])).keys).toEqual({ kind: 'uniform', values: [1, 3, 2, 4, 3, 3], t0: 0, dt: 1 });
+    expect(addKey(uniform([1, 3, 2, 4, 3])).keys).toEqual({ kind: 'uniform', values: [1, 3, 2, 4, 3, 3], start: 0, dt: 1 });
   });
   it('writes the value to 12 significant digits', () => {
     // linear [0,0]–[3,2], midpoint 1.5 → p = 1 exactly; [0,0]-[3,1] → 0.5; [0,0]-[1,2/3] → 1/3 → 0.333333333333
@@ -144,8 +144,8 @@ describe('removeKey', () => {
     expect(removeKey(DEFAULT_STATE, 7)).toBe(DEFAULT_STATE);
   });
   it('keeps the other uniform keys in place when key 0 goes', () => {
-    expect(removeKey(uniform([1, 3, 2], 0, 2), 0).keys).toEqual({ kind: 'uniform', values: [3, 2], t0: 2, dt: 2 });
-    expect(removeKey(uniform([1, 3, 2], 0, 2), 1).keys).toEqual({ kind: 'uniform', values: [1, 2], t0: 0, dt: 2 });
+    expect(removeKey(uniform([1, 3, 2], 0, 2), 0).keys).toEqual({ kind: 'uniform', values: [3, 2], start: 2, dt: 2 });
+    expect(removeKey(uniform([1, 3, 2], 0, 2), 1).keys).toEqual({ kind: 'uniform', values: [1, 2], start: 0, dt: 2 });
   });
 });
 

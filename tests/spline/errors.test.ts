@@ -48,7 +48,7 @@ describe('documented errors name the key and what is wrong', () => {
     expect(errorOf(() => createSpline({ values: [1, 2], dt: 0 })).message).toBe('dt must be a positive finite number, got 0');
     expect(errorOf(() => createSpline({ values: [1, 2], dt: -1 })).message).toMatch(/dt must be a positive finite number, got -1/);
     expect(errorOf(() => createSpline({ values: [1, 2], dt: Number.POSITIVE_INFINITY })).message).toMatch(/got Infinity/);
-    expect(errorOf(() => createSpline({ values: [1, 2], t0: Number.NaN })).message).toBe('t0 must be a finite number, got NaN');
+    expect(errorOf(() => createSpline({ values: [1, 2], start: Number.NaN })).message).toBe('start must be a finite number, got NaN');
   });
 
   it('a non-finite t in evaluate, derivative and lookup', () => {

@@ -137,7 +137,7 @@ describe('properties over random key sets', () => {
         interpolation,
         fc.double({ min: -0.5, max: 1.5, noNaN: true }),
         (values, t0, dt, interp, f) => {
-          const uniform = createSpline({ values, t0, dt }, { interpolation: interp });
+          const uniform = createSpline({ values, start: t0, dt }, { interpolation: interp });
           const explicit = createSpline(values.map((p, i) => ({ t: t0 + i * dt, p })), { interpolation: interp });
           const t = t0 + f * (values.length - 1) * dt;
           expect(close(uniform.evaluate(t), explicit.evaluate(t), 1000)).toBe(true);
@@ -229,8 +229,8 @@ describe('time-scaled tangents', () => {
   it("equal the lecture's formula, ends included, when times are uniform", () => {
     fc.assert(
       fc.property(fc.array(value, { minLength: 2, maxLength: 12 }), fc.integer({ min: -5, max: 5 }), fc.integer({ min: 1, max: 5 }), (values, t0, dt) => {
-        const lecture = createSpline({ values, t0, dt });
-        const scaled = createSpline({ values, t0, dt }, { tangents: 'time-scaled' });
+        const lecture = createSpline({ values, start: t0, dt });
+        const scaled = createSpline({ values, start: t0, dt }, { tangents: 'time-scaled' });
         for (let i = 0; i < lecture.segmentCount; i++) {
           const a = lecture.controls(i);
           const b = scaled.controls(i);

@@ -92,11 +92,11 @@ describe('spline.withKey: one key replaced, the same spline as built from scratc
     fc.assert(
       fc.property(fc.array(value, { minLength: 1, maxLength: 14 }), fc.nat(), value, options, (values, n, p, opts) => {
         const i = n % values.length;
-        const uniform = { values, t0: 0.5, dt: 0.25 };
+        const uniform = { values, start: 0.5, dt: 0.25 };
         const changed = values.slice();
         changed[i] = p;
         const moved = createSpline(uniform, opts).withKey(i, { t: 0.5 + i * 0.25, p });
-        expect(moved.uniform).toEqual({ t0: 0.5, dt: 0.25 });
+        expect(moved.uniform).toEqual({ start: 0.5, dt: 0.25 });
         expectSame(moved, createSpline({ ...uniform, values: changed }, opts));
       }),
       { numRuns: 200 },
