@@ -100,21 +100,49 @@ export function splineOf(state: AppState): Spline {
   return createSpline(keys, options);
 }
 
+/**
+ * The keys that differ between two key sources of the same shape (kind, count, uniform spacing),
+ * in order; null when the shapes differ or more than `limit` keys differ. Numbers compare with
+ * ===, so 0 equals -0. O(n), no allocation per key.
+ */
+export function differingKeys(a: KeySource, b: KeySource, limit = Infinity): number[] | null {
+  const out: number[] = [];
+  const differ = (i: number) => out.push(i) <= limit;
+  if (a.kind === 'explicit' && b.kind === 'explicit') {
+    if (a.keys.length !== b.keys.length) return null;
+    for (let i = 0; i < a.keys.length; i++) {
+      const x = a.keys[i]!;
+      const y = b.keys[i]!;
+      if (x !== y && (x.t !== y.t || x.p !== y.p) && !differ(i)) return null;
+    }
+  } else if (a.kind === 'uniform' && b.kind === 'uniform') {
+    if (a.values.length !== b.values.length || a.start !== b.start || a.dt !== b.dt) return null;
+    for (let i = 0; i < a.values.length; i++) if (a.values[i] !== b.values[i] && !differ(i)) return null;
+  } else return null;
+  return out;
+}
+
+const sameOptions = (a: AppState, b: AppState) =>
+  a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && a.tangents === b.tangents;
+
+/** The same key source object and options: the same spline, without comparing n keys (a t or step change). */
+export const sameSplineInput = (a: AppState, b: AppState): boolean => a.keys === b.keys && sameOptions(a, b);
+
+/** Past this many changed keys a redraw of everything is as cheap as a partial one. */
+export const IN_PLACE_LIMIT = 8;
+
+/**
+ * The keys that moved in place from a to b (same count and options: a drag, a nudge, a typed
+ * value), or null when anything else about the spline changed or more than IN_PLACE_LIMIT moved.
+ */
+export function keysMovedInPlace(a: AppState, b: AppState): number[] | null {
+  return sameOptions(a, b) ? differingKeys(a.keys, b.keys, IN_PLACE_LIMIT) : null;
+}
+
 /** Structural equality; numbers compare with ===, so 0 equals -0. */
 export function statesEqual(a: AppState, b: AppState): boolean {
-  const sameNumbers = (x: readonly number[], y: readonly number[]) => x.length === y.length && x.every((v, i) => v === y[i]);
-  const ka = a.keys;
-  const kb = b.keys;
-  let sameKeys: boolean;
   // The same key source (a t or step change): no need to compare n keys.
-  if (ka === kb) sameKeys = true;
-  else if (ka.kind === 'explicit' && kb.kind === 'explicit') {
-    sameKeys = ka.keys.length === kb.keys.length && ka.keys.every((k, i) => k.t === kb.keys[i]!.t && k.p === kb.keys[i]!.p);
-  } else if (ka.kind === 'uniform' && kb.kind === 'uniform') {
-    sameKeys = ka.start === kb.start && ka.dt === kb.dt && sameNumbers(ka.values, kb.values);
-  } else {
-    sameKeys = false;
-  }
+  const sameKeys = a.keys === b.keys || differingKeys(a.keys, b.keys, 0) !== null;
   return (
     sameKeys &&
     a.interpolation === b.interpolation &&

@@ -3,13 +3,14 @@ import { isNarrow } from './kit/narrow';
 import { History } from '../model/history';
 import {
   addKey, keyAt, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setSlope, setStep, setT, setTangents,
-  snap, splineOf, statesEqual, toggleView, type AppState,
+  sameSplineInput, snap, statesEqual, toggleView, type AppState,
 } from '../model/state';
 import type { Spline } from '../spline';
 import { createInteraction } from './interact';
 import { figureKeydown, keyNudge } from './keyboard';
 import { createKeymapView } from './keymap';
-import { lookupOf, type PlotModel } from './model';
+import { buildScene, type Scene } from '../model/scene';
+import type { PlotModel } from './model';
 import { createPlayer } from './play';
 import { fitsFrame, makeFrame, type Frame } from './plot/frame';
 import { createPlot } from './plot/plot';
@@ -54,36 +55,6 @@ export interface Figure {
 
 let figures = 0;
 
-const sameSpline = (a: AppState, b: AppState) =>
-  a.keys === b.keys && a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && a.tangents === b.tangents;
-
-/** Past this many changed keys a redraw of everything is as cheap as a partial one. */
-const PARTIAL_LIMIT = 8;
-
-/**
- * The indices of the keys that differ between a and b when only some keys moved in place (same
- * count, same options: a drag or a nudge), else null. O(n) comparisons, no allocation per key.
- */
-function movedKeys(a: AppState, b: AppState): number[] | null {
-  if (a.interpolation !== b.interpolation || a.extrapolation !== b.extrapolation || a.tangents !== b.tangents) return null;
-  const ka = a.keys;
-  const kb = b.keys;
-  const out: number[] = [];
-  const add = (i: number) => out.push(i) <= PARTIAL_LIMIT;
-  if (ka.kind === 'explicit' && kb.kind === 'explicit') {
-    if (ka.keys.length !== kb.keys.length) return null;
-    for (let i = 0; i < ka.keys.length; i++) {
-      const x = ka.keys[i]!;
-      const y = kb.keys[i]!;
-      if (x !== y && (x.t !== y.t || x.p !== y.p) && !add(i)) return null;
-    }
-  } else if (ka.kind === 'uniform' && kb.kind === 'uniform') {
-    if (ka.values.length !== kb.values.length || ka.start !== kb.start || ka.dt !== kb.dt) return null;
-    for (let i = 0; i < ka.values.length; i++) if (ka.values[i] !== kb.values[i] && !add(i)) return null;
-  } else return null;
-  return out;
-}
-
 /** The keys and t lie inside the frame's time range (it may be wider than a fresh frame's). */
 function insideFrame(frame: Frame, spline: Spline, t: number): boolean {
   const [lo, hi] = frame.x.domain() as [number, number];
@@ -114,7 +85,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   let state = initial;
   let history = new History<AppState>(initial, { equals: statesEqual });
-  let spline: Spline = splineOf(initial);
+  let scene: Scene = buildScene(initial);
+  let spline: Spline = scene.spline;
   let selected: number | null = null;
   let frame: Frame | null = null;
   let gesture: 'off' | 'waiting' | 'recording' = 'off';
@@ -239,7 +211,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     const was = selected;
     selected = i;
     if (!frame) return show(state, true);
-    const model: PlotModel = { state, spline, ...lookupOf(spline, state.t), frame, selected };
+    const model: PlotModel = { ...scene, frame, selected };
     const indices = [was, i].filter((k): k is number => k !== null && k < spline.keys.length);
     plot.renderSelection(model, indices);
     interaction.renderKeys(model, indices);
@@ -277,19 +249,10 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     const prev = state;
     state = next;
     let full = forceFull || frame === null || prev.views !== next.views;
-    let moved: number[] | null = null;
-    if (!sameSpline(prev, next)) {
-      const before = spline;
-      const inPlace = movedKeys(prev, next);
-      try {
-        // A drag or a nudge moves a key or two: recompute their segments only (O(1) arithmetic, not O(n)).
-        spline = inPlace && inPlace.length <= 2 ? inPlace.reduce((s, i) => s.withKey(i, keyAt(next, i)), before) : splineOf(next);
-      } catch {
-        // keep the last good spline drawn
-      }
-      if (!full && spline !== before) moved = inPlace;
-      if (moved === null) full = true;
-    }
+    scene = buildScene(next, scene);
+    spline = scene.spline;
+    const moved = full || sameSplineInput(prev, next) ? null : scene.moved;
+    if (!sameSplineInput(prev, next) && moved === null) full = true;
     if (full && selected !== null && selected >= spline.keys.length) selected = null;
     // The size only changes with the layout (the ResizeObserver and window resize redraw fully).
     const { width, height } = full || !frame ? size() : frame;
@@ -306,7 +269,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
         full = true;
       }
     }
-    const model: PlotModel = { state: next, spline, ...lookupOf(spline, next.t), frame, selected };
+    const model: PlotModel = { ...scene, frame, selected };
     if (!full && moved) {
       plot.renderKeys(model, moved);
       interaction.renderKeys(model, moved);

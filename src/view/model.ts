@@ -1,29 +1,12 @@
-import type { AppState } from '../model/state';
-import type { ExactLookup, Lookup, Spline } from '../spline';
+import type { Scene } from '../model/scene';
 import type { Num } from './format';
 import type { Frame } from './plot/frame';
 
-/** Everything a view layer draws from: the state, the math's answer for it, and the frame. */
-export interface PlotModel {
-  readonly state: AppState;
-  readonly spline: Spline;
-  readonly lookup: Lookup;
-  /** The exact lookup; null when the inputs have no exact form the math module accepts. */
-  readonly exact: ExactLookup | null;
+/** Everything a view layer draws from: the scene (state, spline, lookup, comparisons), and where it is drawn. */
+export interface PlotModel extends Scene {
   readonly frame: Frame;
   /** Index of the key selected with click or Tab, if any. */
   readonly selected: number | null;
-}
-
-export function lookupOf(spline: Spline, t: number): { lookup: Lookup; exact: ExactLookup | null } {
-  const lookup = spline.lookup(t);
-  let exact: ExactLookup | null = null;
-  try {
-    exact = spline.lookupExact(t);
-  } catch {
-    exact = null;
-  }
-  return { lookup, exact };
 }
 
 /** The traced numbers, exact where possible. */

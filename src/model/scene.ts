@@ -1,0 +1,120 @@
+import { createSpline, keySlope, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline';
+import { keyAt, keysMovedInPlace, sameSplineInput, slopeOf, splineOf, type AppState } from './state';
+
+/**
+ * Everything the figure draws from, for one state: the spline, its lookup at t (in floats and,
+ * where the inputs allow, exact), and what the why-views set beside it: the same keys linear
+ * and Catmull-Rom, the lecture's Catmull-Rom, and the slope derivation at the chosen key.
+ * Views read these; none builds a spline of its own.
+ */
+export interface Scene {
+  readonly state: AppState;
+  readonly spline: Spline;
+  /**
+   * The keys that moved in place since the previous scene (a drag or a nudge: same count and
+   * options), or null when the spline changed otherwise or was built afresh.
+   */
+  readonly moved: readonly number[] | null;
+  readonly lookup: Lookup;
+  /** The exact lookup; null when the inputs have no exact form the math module accepts. */
+  readonly exact: ExactLookup | null;
+  /** What the why-views set beside the spline, each made the first time it is read. */
+  readonly compare: Comparisons;
+}
+
+/** The spline's companions in the why-views, each built on first read (a getter) and then kept. */
+export interface Comparisons {
+  /** The keys with linear segments (C0), the figure's rule outside them. */
+  readonly linear: Spline;
+  /** The keys as Catmull-Rom with the figure's tangents and rule outside them. */
+  readonly catmullRom: Spline;
+  /** The lecture's Catmull-Rom: its uniform tangents, the figure's rule outside the keys. */
+  readonly lecture: Spline;
+  /** The slope view's derivation at its key (notes §6); null with fewer than two keys or no exact form. */
+  readonly slope: KeySlope | null;
+}
+
+/** A drag moves a key or two: past this many, recomputing every segment is as cheap. */
+const WITH_KEY_LIMIT = 2;
+
+/** Comparison splines, built on first use and kept per spline: most figures show no why-view. */
+const comparisons = new WeakMap<Spline, Map<string, Spline>>();
+
+function variant(spline: Spline, options: Required<SplineOptions>): Spline {
+  const o = spline.options;
+  if (o.interpolation === options.interpolation && o.extrapolation === options.extrapolation &&
+      (o.tangents === options.tangents || options.interpolation === 'linear')) return spline;
+  let cache = comparisons.get(spline);
+  if (!cache) comparisons.set(spline, (cache = new Map()));
+  const id = `${options.interpolation} ${options.extrapolation} ${options.tangents}`;
+  let made = cache.get(id);
+  if (!made) cache.set(id, (made = createSpline(spline.keys, options)));
+  return made;
+}
+
+function lookupAt(spline: Spline, t: number): { lookup: Lookup; exact: ExactLookup | null } {
+  const lookup = spline.lookup(t);
+  let exact: ExactLookup | null = null;
+  try {
+    exact = spline.lookupExact(t);
+  } catch {
+    exact = null;
+  }
+  return { lookup, exact };
+}
+
+/**
+ * The scene for `state`. Given the previous scene, its spline is kept when the keys and options
+ * are the same (a t or step change), and when a key or two moved in place only their segments
+ * are recomputed (Spline.withKey). Keys the math rejects keep the previous spline: the last good
+ * curve stays drawn.
+ */
+export function buildScene(state: AppState, previous: Scene | null = null): Scene {
+  let spline: Spline;
+  let moved: readonly number[] | null = null;
+  if (previous && sameSplineInput(previous.state, state)) {
+    spline = previous.spline;
+  } else {
+    const inPlace = previous ? keysMovedInPlace(previous.state, state) : null;
+    try {
+      spline = previous && inPlace && inPlace.length <= WITH_KEY_LIMIT
+        ? inPlace.reduce((s, i) => s.withKey(i, keyAt(state, i)), previous.spline)
+        : splineOf(state);
+      moved = inPlace;
+    } catch (e) {
+      if (!previous) throw e;
+      spline = previous.spline;
+    }
+  }
+  const { lookup, exact } = lookupAt(spline, state.t);
+  const { extrapolation, tangents } = spline.options;
+  let slope: KeySlope | null | undefined;
+  return {
+    state,
+    spline,
+    moved,
+    lookup,
+    exact,
+    compare: {
+    get linear() {
+      return variant(spline, { interpolation: 'linear', extrapolation, tangents });
+    },
+    get catmullRom() {
+      return variant(spline, { interpolation: 'catmull-rom', extrapolation, tangents });
+    },
+    get lecture() {
+      return variant(spline, { interpolation: 'catmull-rom', extrapolation, tangents: 'uniform' });
+    },
+    get slope() {
+      if (slope === undefined) {
+        try {
+          slope = spline.keys.length < 2 ? null : keySlope(spline.keys, slopeOf(state).key);
+        } catch {
+          slope = null;
+        }
+      }
+      return slope;
+    },
+    },
+  };
+}
