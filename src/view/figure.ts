@@ -2,7 +2,7 @@ import { el } from './kit/dom';
 import { isNarrow } from './kit/narrow';
 import { History } from '../model/history';
 import {
-  addKey, keyAt, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setSlope, setStep, setT, setTangents,
+  addKey, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setSlope, setStep, setT, setTangents,
   sameSplineInput, snap, statesEqual, toggleView, type AppState,
 } from '../model/state';
 import type { Spline } from '../spline';
