@@ -11,7 +11,8 @@
 // First render: navigationStart → performance.mark('figure-ready') (set by main.ts after the
 // first complete render), median over several loads.
 //
-// Usage: node bench/ui.mjs [--strict] [--moves=120] [--loads=15] [--n=3,100,1000,10000,0] (0: the course page)
+// Usage: node bench/ui.mjs [--strict] [--moves=120] [--loads=15] [--n=3,100,1000,10000,0] (0: the course page) [--dist=DIR]
+// --dist measures another build (e.g. an older commit's dist/, to compare two builds run after run).
 // --strict exits with status 1 when a target is missed.
 
 import { createReadStream, existsSync, statSync } from 'node:fs';
@@ -29,7 +30,7 @@ const LOADS = Math.max(1, opt('loads', 15));
 // --n=100,10000 runs only those sizes (of 3, 100, 1000, 10000).
 const ONLY = args.find((a) => a.startsWith('--n='))?.slice(4).split(',').map(Number);
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-const DIST = resolve(import.meta.dirname, '../dist');
+const DIST = resolve(args.find((a) => a.startsWith('--dist='))?.slice(7) ?? resolve(import.meta.dirname, '../dist'));
 
 const CSP = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:";
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8', '.svg': 'image/svg+xml', '.png': 'image/png' };
