@@ -1,5 +1,3 @@
-import type { Num } from '../format';
-import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import type { LookupNumbers } from '../model';
 import { h, toNode, type VChild } from '../vnode';
@@ -23,5 +21,5 @@ export const hook = (name: string, value: string, text: string) =>
 /** The same, as a DOM element, for views drawn once per change rather than patched. */
 export const hookElement = (name: string, value: string, text: string): HTMLElement => toNode(hook(name, value, text)) as HTMLElement;
 
-/** "2, 4/3, −3, −4" */
-export const listText = (xs: readonly Num[]): string => xs.map(formatText).join(', ');
+/** The multiplication sign of the cards' formulas (steps 3 and 4). */
+export const dot = '·';

@@ -1,8 +1,10 @@
 import type { PlotModel } from '../model';
 import { lookupNumbers } from '../model';
 import type { StepBuilder, StepContent } from './content';
-import { controlsStep, interpolateStep } from './evaluate';
-import { findStep, parameterStep } from './find';
+import { findStep } from './find-interval';
+import { parameterStep } from './compute-u';
+import { controlsStep } from './control-points';
+import { interpolateStep } from './interpolate';
 import { h, patch, type VNode } from '../vnode';
 
 const STEPS: { title: string; build: StepBuilder }[] = [
