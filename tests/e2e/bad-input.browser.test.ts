@@ -2,6 +2,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { MAX_INPUT_LENGTH, MAX_KEYS } from '../../src/model/parse';
 import { closeBrowser, openPage, type Session } from '../support/browser';
+import { WORKED_PARAMS } from '../support/lecture';
 import { look, readableTicks, ready } from '../support/page';
 
 afterAll(closeBrowser);
@@ -65,7 +66,7 @@ const CASES: Case[] = [
 ];
 
 /** The worked example the cases start from: its curve must stay drawn. */
-const GOOD: Record<string, string> = { keys: '0:0,2:2,5:-4', interpolation: 'linear', t: '3' };
+const GOOD: Record<string, string> = WORKED_PARAMS;
 
 function query(params: Record<string, string | null>): string {
   const q = new URLSearchParams();

@@ -3,6 +3,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PARAMS, serializeState } from '../../src/model/parse';
 import { DEFAULT_STATE } from '../../src/model/state';
 import { closeBrowser, openPage, url } from '../support/browser';
+import { WORKED_QUERY } from '../support/lecture';
 import { STRICT_CSP } from '../support/server';
 import { ready } from '../support/page';
 
@@ -268,7 +269,7 @@ describe('the pages run under the strict CSP with zero violations', () => {
   });
 
   it('embed.html, used: every panel, keys and a table edit', async () => {
-    const s = await openPage('embed.html?keys=0:0,2:2,5:-4&t=3&editable&controls=toolbar,steps,table&views=arm,derivative');
+    const s = await openPage(`embed.html?${WORKED_QUERY}&editable&controls=toolbar,steps,table&views=arm,derivative`);
     try {
       const { page } = s;
       await ready(page, 'spline-lookup');

@@ -15,6 +15,7 @@ import {
   parseViews,
 } from '../../src/model/parse';
 import type { Parsed } from '../../src/model/number';
+import { WORKED_KEYS } from '../support/lecture';
 
 function value<T>(r: Parsed<T>): T {
   if (!r.ok) throw new Error(`expected success, got: ${r.message}`);
@@ -24,7 +25,6 @@ function message<T>(r: Parsed<T>): string {
   if (r.ok) throw new Error(`expected an error, got ${JSON.stringify(r.value)}`);
   return r.message;
 }
-const WORKED = [{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }];
 const params = (query: string) => {
   const search = new URLSearchParams(query);
   return (name: string) => search.get(name);
@@ -32,11 +32,11 @@ const params = (query: string) => {
 
 describe('parseKeys', () => {
   it('reads the worked example', () => {
-    expect(value(parseKeys('0:0,2:2,5:-4'))).toEqual(WORKED);
+    expect(value(parseKeys('0:0,2:2,5:-4'))).toEqual(WORKED_KEYS);
   });
 
   it('allows spaces around tokens and the Unicode minus', () => {
-    expect(value(parseKeys(' 0 : 0 , 2:2 , 5 : −4 '))).toEqual(WORKED);
+    expect(value(parseKeys(' 0 : 0 , 2:2 , 5 : −4 '))).toEqual(WORKED_KEYS);
   });
 
   it('accepts a single key', () => {
@@ -167,14 +167,14 @@ describe('enumerated parameters', () => {
 describe('parseT', () => {
   // Worked example keys span [0, 5], so t may go 100 · 5 = 500 beyond either end.
   it('accepts t up to 100 spans beyond the keys', () => {
-    expect(value(parseT('3', WORKED))).toBe(3);
-    expect(value(parseT('505', WORKED))).toBe(505);
-    expect(value(parseT('-500', WORKED))).toBe(-500);
+    expect(value(parseT('3', WORKED_KEYS))).toBe(3);
+    expect(value(parseT('505', WORKED_KEYS))).toBe(505);
+    expect(value(parseT('-500', WORKED_KEYS))).toBe(-500);
   });
   it('says which side t is out of range', () => {
-    expect(message(parseT('505.5', WORKED))).toBe('505.5 is too far after the last key (allowed up to 505, 100 key spans after it)');
-    expect(message(parseT('-501', WORKED))).toBe('-501 is too far before the first key (allowed from -500, 100 key spans before it)');
-    expect(message(parseT('1e16', WORKED))).toBe('10000000000000000 is too large (|t| must be at most 1000000000000000)');
+    expect(message(parseT('505.5', WORKED_KEYS))).toBe('505.5 is too far after the last key (allowed up to 505, 100 key spans after it)');
+    expect(message(parseT('-501', WORKED_KEYS))).toBe('-501 is too far before the first key (allowed from -500, 100 key spans before it)');
+    expect(message(parseT('1e16', WORKED_KEYS))).toBe('10000000000000000 is too large (|t| must be at most 1000000000000000)');
   });
   it('counts a single key as span 1', () => {
     const one = [{ t: 2, p: 1 }];
@@ -188,7 +188,7 @@ describe('parseState', () => {
     const { state, errors } = parseState(() => null);
     expect(errors).toEqual([]);
     expect(state).toEqual({
-      keys: { kind: 'explicit', keys: WORKED },
+      keys: { kind: 'explicit', keys: WORKED_KEYS },
       interpolation: 'linear',
       extrapolation: 'clamp',
       tangents: 'uniform',
@@ -231,7 +231,7 @@ describe('parseState', () => {
 
   it('falls back to the worked example keys when keys are bad, keeping the rest', () => {
     const { state, errors } = parseState(params('keys=0:0,2:&interpolation=catmull-rom&t=4'));
-    expect(state.keys).toEqual({ kind: 'explicit', keys: WORKED });
+    expect(state.keys).toEqual({ kind: 'explicit', keys: WORKED_KEYS });
     expect(state.interpolation).toBe('catmull-rom');
     expect(state.t).toBe(4);
     expect(errors).toEqual([{ param: 'keys', message: 'keys: key 1 ("2:"): the value after ":" is missing' }]);
@@ -269,7 +269,7 @@ describe('parseState', () => {
   it('rejects uniform times that collide and falls back to the default keys', () => {
     // Near 1e15 the spacing of doubles is 0.125, so t0 + 0.01 rounds back to t0.
     const { state, errors } = parseState(params('values=1,2&t0=1e15&dt=0.01'));
-    expect(state.keys).toEqual({ kind: 'explicit', keys: WORKED });
+    expect(state.keys).toEqual({ kind: 'explicit', keys: WORKED_KEYS });
     expect(errors.map((e) => e.param)).toEqual(['dt']);
   });
 

@@ -2,12 +2,13 @@ import { describe, expect, it } from 'vitest';
 import { parseState, serializeState, stateProblems } from '../../src/model/parse';
 import { removeKey, setSlope, slopeOf, statesEqual } from '../../src/model/state';
 import { readState } from '../../src/embed/attributes';
+import { WORKED_PARAMS } from '../support/lecture';
 
 const get = (query: string) => {
   const search = new URLSearchParams(query);
   return (name: string) => search.get(name);
 };
-const KEYS = 'keys=0:0,2:2,5:-4&interpolation=catmull-rom&views=slope';
+const KEYS = `keys=${WORKED_PARAMS.keys}&interpolation=catmull-rom&views=slope`;
 
 describe('the slope view’s key and line live in the state (and the URL)', () => {
   it('slope-key=2&slope-line=3: key 2, its first 3 lines; written back the same', () => {

@@ -1,14 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/spline/index.ts';
-
-const KEYS = [
-  { t: 0, p: 0 },
-  { t: 2, p: 2 },
-  { t: 5, p: -4 },
-];
+import { WORKED_KEYS } from '../support/lecture';
 
 describe('clamp', () => {
-  const spline = createSpline(KEYS, { interpolation: 'linear' });
+  const spline = createSpline(WORKED_KEYS, { interpolation: 'linear' });
 
   it('holds the first value before the keys, at u = 0 of segment 0', () => {
     const trace = spline.lookup(-3);
@@ -32,7 +27,7 @@ describe('clamp', () => {
 
 describe('extrapolate', () => {
   it('continues linear along (p1 − p0)/(t1 − t0) and (p_n − p_{n−1})/(t_n − t_{n−1})', () => {
-    const spline = createSpline(KEYS, { interpolation: 'linear', extrapolation: 'extrapolate' });
+    const spline = createSpline(WORKED_KEYS, { interpolation: 'linear', extrapolation: 'extrapolate' });
     // before: slope (2 − 0)/2 = 1, so p(−3) = 0 + 1·(−3) = −3.
     expect(spline.lookup(-3)).toMatchObject({ region: 'before', slope: 1, p: -3 });
     // after: slope (−4 − 2)/3 = −2, so p(7) = −4 − 2·2 = −8.
@@ -42,7 +37,7 @@ describe('extrapolate', () => {
   });
 
   it('continues Catmull-Rom along 3(b1 − b0)/(t1 − t0) and 3(b3 − b2)/(t_n − t_{n−1})', () => {
-    const spline = createSpline(KEYS, { extrapolation: 'extrapolate' });
+    const spline = createSpline(WORKED_KEYS, { extrapolation: 'extrapolate' });
     // segment 0: b1 = 0 + (2 − 0)/6 = 1/3, slope 3·(1/3)/2 = 1/2.
     // segment 1: b2 = −3, slope 3·(−4 + 3)/3 = −1.
     const before = spline.lookupExact(-2);

@@ -1,15 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/spline/index.ts';
+import { WORKED_KEYS } from '../support/lecture';
 
 describe('bulk evaluation', () => {
-  const spline = createSpline(
-    [
-      { t: 0, p: 0 },
-      { t: 2, p: 2 },
-      { t: 5, p: -4 },
-    ],
-    { interpolation: 'linear' },
-  );
+  const spline = createSpline(WORKED_KEYS, { interpolation: 'linear' });
 
   it('sample fills a Float64Array with the values at the given times', () => {
     expect(Array.from(spline.sample([0, 1, 3, 4, 6]))).toEqual([0, 1, 0, -2, -4]);
@@ -28,14 +22,7 @@ describe('bulk evaluation', () => {
 
 describe('continuity report, against jumps worked by hand', () => {
   it('linear keys <0,0>, <2,2>, <5,−4>: C0 at key 1, slope jump −2 − 1 = −3', () => {
-    const [join] = createSpline(
-      [
-        { t: 0, p: 0 },
-        { t: 2, p: 2 },
-        { t: 5, p: -4 },
-      ],
-      { interpolation: 'linear' },
-    ).continuity();
+    const [join] = createSpline(WORKED_KEYS, { interpolation: 'linear' }).continuity();
     expect(join).toMatchObject({ key: 1, t: 2, order: 'C0' });
     expect(join?.valueJump).toBe(0);
     expect(join?.slopeJump).toBe(-3);

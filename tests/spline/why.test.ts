@@ -1,18 +1,11 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { createSpline, deCasteljau, holdContinuity, keySlope, Rational, type Key } from '../../src/spline/index.ts';
-
-const LECTURE: Key[] = [
-  { t: 0, p: 0 },
-  { t: 2, p: 2 },
-  { t: 5, p: -4 },
-];
-/** '4/3' → the exact fraction. */
-const q = (text: string) => Rational.of(BigInt(text.split('/')[0]!), BigInt(text.split('/')[1] ?? '1'));
+import { createSpline, deCasteljau, holdContinuity, keySlope, Rational } from '../../src/spline/index.ts';
+import { q, WORKED_KEYS } from '../support/lecture';
 
 describe('hold keys: the "no continuity" rung', () => {
   it('the lecture keys jump by 2 − 0 = 2 at key 1; slopes are flat on both sides', () => {
-    expect(holdContinuity(LECTURE)).toEqual([{ key: 1, t: 2, valueJump: 2, slopeJump: 0, curvatureJump: 0, order: 'none' }]);
+    expect(holdContinuity(WORKED_KEYS)).toEqual([{ key: 1, t: 2, valueJump: 2, slopeJump: 0, curvatureJump: 0, order: 'none' }]);
   });
 
   it('keys 1, 3, 2, 4, 3 at t = 0..4: jumps 2, −1, 2 at keys 1..3', () => {
@@ -28,7 +21,7 @@ describe('hold keys: the "no continuity" rung', () => {
 
 describe('the slope at key i (notes §6), exact', () => {
   it('lecture keys at key 1: secants 2 and −6, tangent (−4 − 0)/2 = −2, b1 = 2 + (−4 − 0)/6 = 4/3, b2 = 2 − (−4)/6 = 8/3', () => {
-    const s = keySlope(LECTURE, 1);
+    const s = keySlope(WORKED_KEYS, 1);
     expect(s.secantLeft.toString()).toBe('2');
     expect(s.secantRight.toString()).toBe('-6');
     expect(s.tangent.toString()).toBe('-2');
@@ -37,12 +30,12 @@ describe('the slope at key i (notes §6), exact', () => {
   });
 
   it('at the ends the missing neighbour is the end key: key 0 has secants 0 and 2, tangent 1, b1 = 1/3 and no b2', () => {
-    const s = keySlope(LECTURE, 0);
+    const s = keySlope(WORKED_KEYS, 0);
     expect([s.secantLeft, s.secantRight, s.tangent].map(String)).toEqual(['0', '2', '1']);
     expect(s.b1?.equals(q('1/3'))).toBe(true);
     expect(s.b2).toBeNull();
     // Key 2: secants −6 and 0, tangent −3, b2 = −4 + 3/3 = −3, no b1.
-    const e = keySlope(LECTURE, 2);
+    const e = keySlope(WORKED_KEYS, 2);
     expect([e.secantLeft, e.secantRight, e.tangent].map(String)).toEqual(['-6', '0', '-3']);
     expect(e.b2?.toString()).toBe('-3');
     expect(e.b1).toBeNull();
@@ -55,7 +48,7 @@ describe('the slope at key i (notes §6), exact', () => {
   });
 
   it('names the key that does not exist', () => {
-    expect(() => keySlope(LECTURE, 3)).toThrow('key 3 does not exist: there are keys 0 to 2');
+    expect(() => keySlope(WORKED_KEYS, 3)).toThrow('key 3 does not exist: there are keys 0 to 2');
   });
 
   it('b1 and b2 are the control points the (uniform-tangent) Catmull-Rom spline draws, on random keys', () => {
@@ -73,8 +66,8 @@ describe('the slope at key i (notes §6), exact', () => {
         if (s.b1) expect(s.b1.toNumber()).toBeCloseTo(spline.controls(i)[1]!, 9);
         if (s.b2) expect(s.b2.toNumber()).toBeCloseTo(spline.controls(i - 1)[2]!, 9);
         // The shared slope is the average of the two secants, and 3(b1 − p_i) equals it.
-        expect(s.tangent.equals(s.secantLeft.add(s.secantRight).div(Rational.of(2n)))).toBe(true);
-        if (s.b1) expect(s.b1.sub(Rational.from(keys[i]!.p)).mul(Rational.of(3n)).equals(s.tangent)).toBe(true);
+        expect(s.tangent.equals(s.secantLeft.add(s.secantRight).div(q(2)))).toBe(true);
+        if (s.b1) expect(s.b1.sub(Rational.from(keys[i]!.p)).mul(q(3)).equals(s.tangent)).toBe(true);
       }),
     );
   });
@@ -84,13 +77,13 @@ describe('more continuity joins worked by hand', () => {
   it('Catmull-Rom on the lecture keys (uneven times 0, 2, 5): the slope in t jumps at key 1', () => {
     // Slope per segment at key 1 is (−4 − 0)/2 = −2; in t: −2/2 = −1 on the left, −2/3 on the right.
     // Jump = −2/3 − (−1) = 1/3.
-    const [join] = createSpline(LECTURE).continuity();
+    const [join] = createSpline(WORKED_KEYS).continuity();
     expect(join?.order).toBe('C0');
     expect(join?.slopeJump).toBeCloseTo(1 / 3, 12);
   });
 
   it('the same keys with time-scaled tangents are C1 in t', () => {
-    const [join] = createSpline(LECTURE, { tangents: 'time-scaled' }).continuity();
+    const [join] = createSpline(WORKED_KEYS, { tangents: 'time-scaled' }).continuity();
     expect(join?.order).toBe('C1');
     expect(join?.slopeJump).toBeCloseTo(0, 12);
   });

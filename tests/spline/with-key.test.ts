@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { type Key, type SplineOptions, createSpline } from '../../src/spline/index.ts';
 import { errorOf } from '../support/error-of.ts';
+import { WORKED_KEYS } from '../support/lecture';
 
 const value = fc.double({ min: -100, max: 100, noNaN: true, noDefaultInfinity: true });
 const options = fc.record({
@@ -104,8 +105,7 @@ describe('spline.withKey: one key replaced, the same spline as built from scratc
   });
 
   it('refuses what createSpline refuses, naming the key; the spline stays as it was', () => {
-    const keys = [{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }];
-    const s = createSpline(keys);
+    const s = createSpline(WORKED_KEYS);
     expect(errorOf(() => s.withKey(1, { t: 0, p: 1 })).message).toBe('key 1: time 0 is not after key 0 (time 0)');
     const late = errorOf(() => s.withKey(1, { t: 6, p: 1 }));
     expect(late.message).toBe('key 2: time 5 is not after key 1 (time 6)');

@@ -1,14 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/spline/index.ts';
-
-const KEYS = [
-  { t: 0, p: 0 },
-  { t: 2, p: 2 },
-  { t: 5, p: -4 },
-];
+import { WORKED_KEYS } from '../support/lecture';
 
 describe("the lecture's worked example: keys <0,0>, <2,2>, <5,−4>, linear, t = 3", () => {
-  const spline = createSpline(KEYS, { interpolation: 'linear' });
+  const spline = createSpline(WORKED_KEYS, { interpolation: 'linear' });
 
   it('finds segment 1, the interval [2, 5], u = 1/3, controls [2, −4], p = 0', () => {
     const lookup = spline.lookup(3);
@@ -41,7 +36,7 @@ describe("the lecture's worked example: keys <0,0>, <2,2>, <5,−4>, linear, t =
 });
 
 describe('the same keys under Catmull-Rom', () => {
-  const spline = createSpline(KEYS);
+  const spline = createSpline(WORKED_KEYS);
 
   it('segment 1 has controls [2, 4/3, −3, −4] and p(3) = 10/27', () => {
     // b1 = p1 + (p2 − p0)/6 = 2 + (−4 − 0)/6 = 4/3; b2 = p2 − (p2 − p1)/6 = −4 + 1 = −3 (end rule).

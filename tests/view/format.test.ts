@@ -1,10 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { Rational } from '../../src/spline';
 import { formatDecimal, formatText, shapeOf, spokenNumber } from '../../src/view/format';
 import { hookValues } from '../../src/view/model';
 import { createSpline } from '../../src/spline';
-
-const q = (n: number, d = 1) => Rational.of(BigInt(n), BigInt(d));
+import { q, WORKED_KEYS } from '../support/lecture';
 
 describe('numbers as the step panel shows them', () => {
   it('writes exact values as the lecture does: integers, short decimals, fractions, Unicode minus', () => {
@@ -16,10 +14,10 @@ describe('numbers as the step panel shows them', () => {
   });
 
   it('falls back to ~6 significant digits when the denominator is huge', () => {
-    const r = Rational.of(1n, 10_000_019n);
+    const r = q(1, 10_000_019);
     expect(shapeOf(r).kind).toBe('decimal');
     expect(formatText(r)).toBe('≈ 9.99998×10^-8');
-    expect(formatText(Rational.of(22n, 7_000_001n))).toMatch(/^≈ /);
+    expect(formatText(q(22, 7_000_001))).toMatch(/^≈ /);
   });
 
   it('keeps huge and tiny floats readable, never NaN', () => {
@@ -38,13 +36,13 @@ describe('numbers as the step panel shows them', () => {
 
 describe('test hooks', () => {
   it('the worked example traces segment 1, u = 1/3, p = 0 as plain decimals', () => {
-    const s = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'linear' });
+    const s = createSpline(WORKED_KEYS, { interpolation: 'linear' });
     const v = hookValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
     expect(v).toEqual({ segment: '1', t0: '2', t1: '5', u: '0.3333333333333333', p: '0', controls: '2,-4' });
   });
 
   it('Catmull-Rom segment 1 has the lecture’s control points 2, 4/3, −3, −4 and p(3) = 10/27', () => {
-    const s = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'catmull-rom' });
+    const s = createSpline(WORKED_KEYS, { interpolation: 'catmull-rom' });
     const v = hookValues({ lookup: s.lookup(3), exact: s.lookupExact(3) });
     expect(v.controls).toBe(`2,${4 / 3},-3,-4`);
     expect(v.p).toBe(String(10 / 27));

@@ -2,6 +2,7 @@ import { linearScale } from '../../../src/view/plot/scale';
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../../src/spline';
 import { curvePath } from '../../../src/view/plot/curve';
+import { WORKED_KEYS } from '../../support/lecture';
 
 /**
  * Found by the soak test (tests/e2e/soak.test.ts, seed 20240607, action 2612): a zoomed-in
@@ -27,7 +28,7 @@ describe('curvePath with extreme scales', () => {
     });
   }
   it('leaves ordinary coordinates exact to 0.01 px', () => {
-    const spline = createSpline([{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }], { interpolation: 'linear' });
+    const spline = createSpline(WORKED_KEYS, { interpolation: 'linear' });
     const x = linearScale([0, 5], [0, 500]);
     const y = linearScale([-4, 2], [300, 0]);
     expect(curvePath(spline, { x, y })).toBe('M0,100L200,0L500,300');
