@@ -1,33 +1,12 @@
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import type { Frame, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../src/model/presets';
 import { parseState, serializeState } from '../../src/model/parse';
 import { splineOf } from '../../src/model/state';
-import { closeBrowser, openPage, url, type Session } from '../support/browser';
-import { look, ready } from '../support/page';
+import { seriousViolations } from '../support/axe';
+import { closeBrowser, look, openPage, ready, url, type Session } from '../support/page';
 
 afterAll(closeBrowser);
-
-const axeSource = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
-
-interface Violation {
-  id: string;
-  impact: string | null;
-  nodes: { target: unknown[] }[];
-}
-
-/** axe-core over the whole page, shadow roots included; only serious and critical findings. */
-async function axe(page: Page | Frame): Promise<{ id: string; impact: string | null; targets: unknown[] }[]> {
-  await page.evaluate(axeSource);
-  const violations = await page.evaluate(async () => {
-    const a = (window as unknown as { axe: { run(o: object): Promise<{ violations: Violation[] }> } }).axe;
-    const r = await a.run({ resultTypes: ['violations'] });
-    return r.violations.map((v) => ({ id: v.id, impact: v.impact, targets: v.nodes.slice(0, 3).map((n) => n.target) }));
-  });
-  return violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-}
 
 /** Attributes for a preset on an element that shows every panel. */
 const attributes = (query: string) => ({ ...Object.fromEntries(new URLSearchParams(query)), controls: 'toolbar,steps,table', editable: '' });
@@ -47,7 +26,7 @@ describe('axe-core on the embed: zero serious or critical violations', () => {
             document.querySelector('.column')!.append(el);
           }, attributes(serializeState(preset.state)));
           await ready(s.page, '#probe');
-          const bad = await axe(s.page);
+          const bad = await seriousViolations(s.page);
           expect(bad, `${preset.id}: ${JSON.stringify(bad)}`).toEqual([]);
         }
         expect(s.problems).toEqual([]);
@@ -63,7 +42,7 @@ describe('axe-core on the embed: zero serious or critical violations', () => {
           for (const extra of ['', '&controls=toolbar,steps,table&editable']) {
             await s.page.goto(url(`embed.html?${serializeState(preset.state)}${extra}`));
             await ready(s.page, 'spline-lookup');
-            const bad = await axe(s.page);
+            const bad = await seriousViolations(s.page);
             expect(bad, `${preset.id}${extra}: ${JSON.stringify(bad)}`).toEqual([]);
           }
         }

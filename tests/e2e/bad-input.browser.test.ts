@@ -1,9 +1,8 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { MAX_INPUT_LENGTH, MAX_KEYS } from '../../src/model/parse';
-import { closeBrowser, openPage, type Session } from '../support/browser';
 import { WORKED_PARAMS } from '../support/lecture';
-import { look, readableTicks, ready } from '../support/page';
+import { closeBrowser, look, openPage, readableTicks, ready, type Session } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -166,7 +165,7 @@ describe('bad input in the demo URL', () => {
     keys += '0:0';
     const started = Date.now();
     await s.page.goto(s.page.url().split('?')[0]! + `?keys=${keys}`, { timeout: 120_000 });
-    await s.page.waitForFunction(() => document.querySelector('path.sl-curve')?.getAttribute('d'), undefined, { timeout: 60_000 });
+    await ready(s.page, undefined, { timeout: 60_000 });
     const loaded = Date.now() - started;
     // Not timed: with a 2 MB address Chromium itself takes seconds before any script of ours runs
     // (the page's own files are requested ~8 s in on a busy 2-core machine). The 250 kB case below is timed.

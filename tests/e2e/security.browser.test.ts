@@ -2,10 +2,9 @@ import type { Browser, BrowserContext, Frame, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PARAMS, serializeState } from '../../src/model/parse';
 import { DEFAULT_STATE } from '../../src/model/state';
-import { closeBrowser, openPage, url } from '../support/browser';
 import { WORKED_QUERY } from '../support/lecture';
+import { closeBrowser, openPage, ready, url } from '../support/page';
 import { STRICT_CSP } from '../support/server';
-import { ready } from '../support/page';
 
 afterAll(closeBrowser);
 

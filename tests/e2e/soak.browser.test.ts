@@ -2,8 +2,8 @@ import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { parseState } from '../../src/model/parse';
 import { keysOf, splineOf, type AppState } from '../../src/model/state';
-import { closeBrowser, openPage } from '../support/browser';
-import { prng, ready } from '../support/page';
+import { closeBrowser, hooksOf, openPage, ready } from '../support/page';
+import { prng } from '../support/prng';
 
 afterAll(closeBrowser);
 
@@ -24,15 +24,7 @@ interface Shown {
   trace: Record<string, string>;
 }
 
-const shown = (page: Page): Promise<Shown> =>
-  page.evaluate(() => {
-    const trace: Record<string, string> = {};
-    for (const node of document.querySelectorAll<HTMLElement>('.sl-figure [data-trace]')) {
-      const name = node.dataset.trace!;
-      if (!(name in trace)) trace[name] = node.dataset.value ?? '';
-    }
-    return { search: location.search, trace };
-  });
+const shown = async (page: Page): Promise<Shown> => ({ search: await page.evaluate(() => location.search), trace: await hooksOf(page) });
 
 const close = (a: number, b: number) => a === b || Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
 

@@ -1,22 +1,15 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openPage, screenshotPath, type Session } from '../support/browser';
-import { alertsOf, num, hooksOf } from '../support/hooks';
+import { alertsOf, closeBrowser, hooksOf, num, openPage, ready, screenshotPath, type Session } from '../support/page';
 // For the HTMLElementTagNameMap entry: querySelector('spline-lookup') is typed as the element.
 import type { SplineLookupElement } from '../../src/embed/define';
 
 afterAll(closeBrowser);
 
-async function ready(s: Session): Promise<void> {
-  await s.page.waitForFunction(() =>
-    ['#a', '#b'].every((sel) => document.querySelector(sel)?.shadowRoot?.querySelector('[data-trace=p]')),
-  );
-}
-
 describe('<spline-lookup> in a hostile host page, under the strict CSP', () => {
   let s: Session;
   beforeAll(async () => {
     s = await openPage('fixtures/host.html');
-    await ready(s);
+    await ready(s.page, ['#a', '#b']);
   });
   afterAll(() => s.close());
 
@@ -96,7 +89,7 @@ describe('<spline-lookup> attributes, properties and events', () => {
   let s: Session;
   beforeAll(async () => {
     s = await openPage('fixtures/host.html');
-    await ready(s);
+    await ready(s.page, ['#a', '#b']);
   });
   afterAll(() => s.close());
 
@@ -237,7 +230,7 @@ describe('<spline-lookup> keyboard', () => {
   it('acts on the focused figure only, writes the change back to the attributes and reports it', async () => {
     const s = await openPage('fixtures/host.html');
     try {
-      await ready(s);
+      await ready(s.page, ['#a', '#b']);
       const before = await hooksOf(s.page, '#b');
       // Tab from the page into the first figure.
       await s.page.keyboard.press('Tab');

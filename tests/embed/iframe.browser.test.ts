@@ -1,10 +1,7 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openPage } from '../support/browser';
-import { alertsOf, num, hooksOf } from '../support/hooks';
+import { alertsOf, closeBrowser, hooksOf, num, openPage, ready } from '../support/page';
 
 afterAll(closeBrowser);
-
-const shown = () => document.querySelector('spline-lookup')?.shadowRoot?.querySelector('[data-trace=p]');
 
 describe('embed.html, for pages that allow only iframes', () => {
   it('shows the state from its URL inside an iframe of another page, under the strict CSP', async () => {
@@ -14,7 +11,7 @@ describe('embed.html, for pages that allow only iframes', () => {
       await frame.locator('spline-lookup').waitFor({ state: 'attached' });
       const handle = await s.page.$('#figure');
       const content = (await handle!.contentFrame())!;
-      await content.waitForFunction(shown);
+      await ready(content, 'spline-lookup');
       const trace = await hooksOf(content, 'spline-lookup');
       expect(num(trace.segment)).toBe(0);
       expect(num(trace.u)).toBe(0.25);
@@ -29,7 +26,7 @@ describe('embed.html, for pages that allow only iframes', () => {
   it('maps every URL parameter to the attribute of the same name, and reports a bad one inside the figure', async () => {
     const s = await openPage('embed.html?values=1,3,2&t0=0&dt=2&interpolation=linear&t=3&step=2&editable=0&controls=steps,bogus');
     try {
-      await s.page.waitForFunction(shown);
+      await ready(s.page, 'spline-lookup');
       const attrs = await s.page.evaluate(() => {
         const el = document.querySelector('spline-lookup')!;
         return Object.fromEntries(el.getAttributeNames().map((n) => [n, el.getAttribute(n)]));
@@ -52,12 +49,12 @@ describe('the example course page', () => {
   it('shows both figures, one element and one iframe, with no CSP violation', async () => {
     const s = await openPage('example-course-page.html', { width: 800 });
     try {
-      await s.page.waitForFunction(shown);
+      await ready(s.page, 'spline-lookup');
       const a = await hooksOf(s.page, 'spline-lookup');
       expect(num(a.u)).toBeCloseTo(1 / 3, 12);
       expect(num(a.p)).toBeCloseTo(0, 12);
       const frame = (await (await s.page.$('iframe'))!.contentFrame())!;
-      await frame.waitForFunction(shown);
+      await ready(frame, 'spline-lookup');
       const b = await hooksOf(frame, 'spline-lookup');
       expect(num(b.segment)).toBe(1);
       expect(num(b.p)).toBeCloseTo(10 / 27, 12);

@@ -3,41 +3,22 @@ import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { parseState } from '../../src/model/parse';
 import { statesEqual } from '../../src/model/state';
-import { closeBrowser, openPage, type Session } from '../support/browser';
-import { tick } from '../support/plot';
+import { closeBrowser, hookValue, openDemo, ready, tick, withDemo } from '../support/page';
 
 afterAll(closeBrowser);
 
-const value = (page: Page, name: string) => page.getAttribute(`[data-trace="${name}"]`, 'data-value');
 const current = (page: Page) => page.getAttribute('[aria-current="step"]', 'data-step');
 const curveD = (page: Page) => page.getAttribute('svg[data-plot="main"] path.sl-curve', 'd');
 
-async function open(query = ''): Promise<Session> {
-  const s = await openPage(`index.html${query}`);
-  await s.page.waitForSelector('svg[data-plot="main"] path.sl-curve');
-  return s;
-}
-
-
-async function withPage(query: string, body: (s: Session) => Promise<void>): Promise<void> {
-  const s = await open(query);
-  try {
-    await body(s);
-    expect(s.problems).toEqual([]);
-  } finally {
-    await s.close();
-  }
-}
-
 describe('the demo page', () => {
   it('first load shows the worked example: segment 1, u = 1/3, p = 0', () =>
-    withPage('', async ({ page }) => {
-      expect(await value(page, 'segment')).toBe('1');
-      expect(await value(page, 't0')).toBe('2');
-      expect(await value(page, 't1')).toBe('5');
-      expect(await value(page, 'u')).toBe('0.3333333333333333');
-      expect(await value(page, 'p')).toBe('0');
-      expect(await value(page, 'controls')).toBe('2,-4');
+    withDemo('', async ({ page }) => {
+      expect(await hookValue(page, 'segment')).toBe('1');
+      expect(await hookValue(page, 't0')).toBe('2');
+      expect(await hookValue(page, 't1')).toBe('5');
+      expect(await hookValue(page, 'u')).toBe('0.3333333333333333');
+      expect(await hookValue(page, 'p')).toBe('0');
+      expect(await hookValue(page, 'controls')).toBe('2,-4');
       expect(await page.locator('[data-step="2"]').innerText()).toContain('1/3');
       expect(await page.locator('[data-step="2"] math mfrac').count()).toBeGreaterThan(0);
       expect(await current(page)).toBe('1');
@@ -47,7 +28,7 @@ describe('the demo page', () => {
     }));
 
   it('←/→, Home/End and the buttons move aria-current; the narration follows', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.focus('.sl-cards');
       await page.keyboard.press('ArrowRight');
       expect(await current(page)).toBe('2');
@@ -68,7 +49,7 @@ describe('the demo page', () => {
     }));
 
   it('dragging t on the plot to 4 gives u = 2/3, p = −2; undo brings t = 3 back', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       const x3 = await tick(page, 'x', '3');
       const x4 = await tick(page, 'x', '4');
       const y = await tick(page, 'y', '0');
@@ -77,17 +58,17 @@ describe('the demo page', () => {
       await page.mouse.move((x3 + x4) / 2, y - 40, { steps: 4 });
       await page.mouse.move(x4, y - 40, { steps: 4 });
       await page.mouse.up();
-      expect(await value(page, 'u')).toBe(String(2 / 3));
-      expect(await value(page, 'p')).toBe('-2');
+      expect(await hookValue(page, 'u')).toBe(String(2 / 3));
+      expect(await hookValue(page, 'p')).toBe('-2');
       expect(page.url()).toContain('t=4');
       await page.keyboard.press('Control+z');
-      expect(await value(page, 'p')).toBe('0');
+      expect(await hookValue(page, 'p')).toBe('0');
       await page.keyboard.press('Control+Shift+z');
-      expect(await value(page, 'p')).toBe('-2');
+      expect(await hookValue(page, 'p')).toBe('-2');
     }));
 
   it('dragging key 2 from ⟨5, −4⟩ up to p = −2 gives p(3) = 2/3', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       const handle = page.locator('circle.sl-key-handle').nth(2);
       const box = (await handle.boundingBox())!;
       const cx = box.x + box.width / 2;
@@ -98,14 +79,14 @@ describe('the demo page', () => {
       await page.mouse.move(cx, (cy + target) / 2, { steps: 4 });
       await page.mouse.move(cx, target, { steps: 4 });
       await page.mouse.up();
-      expect(await value(page, 'controls')).toBe('2,-2');
-      expect(await value(page, 'p')).toBe(String(2 / 3));
+      expect(await hookValue(page, 'controls')).toBe('2,-2');
+      expect(await hookValue(page, 'p')).toBe(String(2 / 3));
       expect(page.url()).toContain('keys=0:0,2:2,5:-2');
       expect(await page.inputValue('input[data-key="2"][data-field="p"]')).toBe('−2');
     }));
 
   it('a t change redraws only the trace: axes, curve and keys are not touched', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.evaluate(() => {
         const w = window as unknown as { mutations: number };
         w.mutations = 0;
@@ -116,12 +97,12 @@ describe('the demo page', () => {
       });
       await page.focus('.sl-cards');
       for (let i = 0; i < 5; i++) await page.keyboard.press(']');
-      expect(await value(page, 'u')).toBe('0.5'); // t = 3.5
+      expect(await hookValue(page, 'u')).toBe('0.5'); // t = 3.5
       expect(await page.evaluate(() => (window as unknown as { mutations: number }).mutations)).toBe(0);
     }));
 
   it('a key moves with the arrow keys once selected with Tab', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.locator('circle.sl-key-handle').nth(1).focus();
       await page.keyboard.press('Shift+ArrowDown'); // p 2 → 1
       await page.keyboard.press('ArrowRight'); // t 2 → 2.1
@@ -130,14 +111,14 @@ describe('the demo page', () => {
     }));
 
   it('typing a key in the table updates the trace', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.fill('input[data-key="2"][data-field="p"]', '−1');
-      expect(await value(page, 'controls')).toBe('2,-1');
-      expect(await value(page, 'p')).toBe('1');
+      expect(await hookValue(page, 'controls')).toBe('2,-1');
+      expect(await hookValue(page, 'p')).toBe('1');
     }));
 
   it('a bad table entry keeps the text, says what is wrong, and the old curve stays drawn', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       const before = await curveD(page);
       const cell = 'input[data-key="1"][data-field="t"]';
       await page.fill(cell, '2x');
@@ -146,7 +127,7 @@ describe('the demo page', () => {
       expect(await page.locator('[role="alert"]').textContent()).toContain('key 1');
       expect(await page.locator('td:has(input[data-key="1"][data-field="t"]) .sl-cell-error').textContent()).toContain('key 1');
       expect(await curveD(page)).toBe(before);
-      expect(await value(page, 'p')).toBe('0');
+      expect(await hookValue(page, 'p')).toBe('0');
       await page.fill(cell, '6');
       expect(await page.inputValue(cell)).toBe('6');
       expect(await page.locator('[role="alert"]').textContent()).toContain('key 2');
@@ -158,10 +139,10 @@ describe('the demo page', () => {
     }));
 
   it('switching to Catmull-Rom shows the lecture’s control points 2, 4/3, −3, −4', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.selectOption('select[data-control="interpolation"]', 'catmull-rom');
-      expect(await value(page, 'controls')).toBe(`2,${4 / 3},-3,-4`);
-      expect(await value(page, 'p')).toBe(String(10 / 27));
+      expect(await hookValue(page, 'controls')).toBe(`2,${4 / 3},-3,-4`);
+      expect(await hookValue(page, 'p')).toBe(String(10 / 27));
       expect(await page.locator('[data-step="3"]').innerText()).toContain('4/3');
       // One exact cubic per segment: two segments, two C commands.
       expect((await curveD(page))!.match(/C/g)).toHaveLength(2);
@@ -171,13 +152,13 @@ describe('the demo page', () => {
   it('a URL round trip restores the state, and the URL written back parses to the same state', async () => {
     const query = '?keys=0:0,1:3,4:1&interpolation=catmull-rom&extrapolation=extrapolate&t=5&step=4';
     const names = ['segment', 't0', 't1', 'u', 'p', 'controls'];
-    await withPage(query, async ({ page }) => {
-      const first = await Promise.all(names.map((n) => value(page, n)));
+    await withDemo(query, async ({ page }) => {
+      const first = await Promise.all(names.map((n) => hookValue(page, n)));
       expect(first[0]).toBe('1');
       expect(await current(page)).toBe('4');
       await page.reload();
-      await page.waitForSelector('svg[data-plot="main"] path.sl-curve');
-      expect(await Promise.all(names.map((n) => value(page, n)))).toEqual(first);
+      await ready(page);
+      expect(await Promise.all(names.map((n) => hookValue(page, n)))).toEqual(first);
       await page.focus('.sl-cards');
       await page.keyboard.press('Home');
       await page.keyboard.press('End');
@@ -188,8 +169,8 @@ describe('the demo page', () => {
       expect(a.errors).toEqual([]);
       expect(statesEqual(a.state, b.state)).toBe(true);
       await page.reload();
-      await page.waitForSelector('svg[data-plot="main"] path.sl-curve');
-      expect(await Promise.all(names.map((n) => value(page, n)))).toEqual(first);
+      await ready(page);
+      expect(await Promise.all(names.map((n) => hookValue(page, n)))).toEqual(first);
     });
   });
 
@@ -200,37 +181,37 @@ describe('the demo page', () => {
     ['?step=9&extrapolation=sideways', 'extrapolation'],
   ] as const) {
     it(`malformed ${query} shows an alert naming ${param} and still draws the plot`, () =>
-      withPage(query, async ({ page }) => {
+      withDemo(query, async ({ page }) => {
         const alert = await page.locator('[role="alert"]').textContent();
         expect(alert).toContain(param);
         expect((await curveD(page))!.length).toBeGreaterThan(5);
-        expect(await value(page, 'segment')).not.toBeNull();
+        expect(await hookValue(page, 'segment')).not.toBeNull();
       }));
   }
 
   it('huge and tiny values and many keys still draw readable axes and finite numbers', async () => {
     const many = Array.from({ length: 2000 }, (_, i) => (i % 7) - 3).join(',');
     for (const query of ['?keys=0:1e300,1:-1e300,2:1e-300&t=0.5&step=4', '?keys=0:1e-300,1:2e-300&interpolation=catmull-rom', `?values=${many}&t=1000.5`]) {
-      await withPage(query, async ({ page }) => {
+      await withDemo(query, async ({ page }) => {
         expect(await page.locator('[role="alert"]').textContent()).toBe('');
         expect(await curveD(page)).not.toMatch(/NaN|Infinity/);
         const ticks = await page.locator('svg[data-plot="main"] g.sl-axis-y g.tick text').allTextContents();
         expect(ticks.length).toBeGreaterThan(1);
         expect(ticks.join(' ')).not.toMatch(/NaN|Infinity/);
-        const p = Number(await value(page, 'p'));
+        const p = Number(await hookValue(page, 'p'));
         expect(Number.isFinite(p)).toBe(true);
       });
     }
   });
 
   it('hostile text in the URL is shown as text, never run', () =>
-    withPage('?keys=%3Cimg%20src=x%20onerror=alert(1)%3E&t=%22%3E%3Cscript%3Ealert(2)%3C/script%3E', async ({ page }) => {
+    withDemo('?keys=%3Cimg%20src=x%20onerror=alert(1)%3E&t=%22%3E%3Cscript%3Ealert(2)%3C/script%3E', async ({ page }) => {
       expect(await page.locator('[role="alert"] img, [role="alert"] script').count()).toBe(0);
       expect(await page.locator('[role="alert"]').textContent()).toContain('<img');
     }));
 
   it('? shows the keymap; presets load; the theme toggles', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.focus('.sl-cards');
       await page.keyboard.press('?');
       expect(await page.locator('.sl-keymap').isVisible()).toBe(true);
@@ -246,7 +227,7 @@ describe('the demo page', () => {
     }));
 
   it('exports the plot as SVG with its colours inlined, and as PNG', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       const [svg] = await Promise.all([page.waitForEvent('download'), page.click('button[data-control="export-svg"]')]);
       const text = readFileSync((await svg.path())!, 'utf8');
       expect(text).toContain('<svg');
@@ -258,13 +239,12 @@ describe('the demo page', () => {
     }));
 
   it('Play sweeps t past both ends; with reduced motion it jumps', async () => {
-    const s = await openPage('index.html', { reducedMotion: 'reduce' });
+    const s = await openDemo('', { reducedMotion: 'reduce' });
     try {
       const { page } = s;
-      await page.waitForSelector('svg[data-plot="main"] path.sl-curve');
       await page.click('button[data-control="play"]');
       // From t = 3 it jumps to the last key, then past it (clamped: p stays −4), then stops.
-      await expect.poll(() => value(page, 'p'), { timeout: 4000 }).toBe('-4');
+      await expect.poll(() => hookValue(page, 'p'), { timeout: 4000 }).toBe('-4');
       await expect.poll(() => page.getAttribute('button[data-control="play"]', 'aria-pressed'), { timeout: 4000 }).toBe('false');
       expect(Number(new URL(page.url()).searchParams.get('t'))).toBeGreaterThan(5);
       expect(s.problems).toEqual([]);

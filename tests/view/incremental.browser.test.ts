@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openPage, type Session } from '../support/browser';
+import { closeBrowser, hookValue, openDemo, openPage, ready, type Session } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -9,12 +9,6 @@ afterAll(closeBrowser);
  * drawn that way must be exactly what a fresh page draws for the same state: the URL holds the
  * whole state, so a second page opened at the first page's URL is the independent reference.
  */
-
-async function open(query: string): Promise<Session> {
-  const s = await openPage(`index.html${query}`);
-  await s.page.waitForSelector('svg[data-plot="main"] path.sl-curve');
-  return s;
-}
 
 const cards = (page: Page) => page.evaluate(() => document.querySelector('.sl-cards')!.innerHTML);
 const curve = (page: Page) =>
@@ -32,7 +26,7 @@ async function freshCopy(from: Session, check: (fresh: Session) => Promise<void>
   const address = await settledUrl(from.page);
   const fresh = await openPage(address.slice(address.indexOf('index.html')));
   try {
-    await fresh.page.waitForSelector('svg[data-plot="main"] path.sl-curve');
+    await ready(fresh.page);
     await check(fresh);
     expect(fresh.problems).toEqual([]);
   } finally {
@@ -43,7 +37,7 @@ async function freshCopy(from: Session, check: (fresh: Session) => Promise<void>
 describe('what is drawn later is drawn', () => {
   it('a 100-key table, built in two parts (a first screen, then the rest), has all 100 rows, each with its key', async () => {
     const keys = Array.from({ length: 100 }, (_, i) => `${i}:${(i % 7) - 3}`).join(',');
-    const s = await open(`?keys=${keys}&interpolation=catmull-rom&t=50.5`);
+    const s = await openDemo(`?keys=${keys}&interpolation=catmull-rom&t=50.5`);
     try {
       const { page } = s;
       await expect.poll(() => page.locator('.sl-table tbody tr').count()).toBe(100);
@@ -63,7 +57,7 @@ describe('what is drawn later is drawn', () => {
 
 describe('what is redrawn in part equals a fresh drawing', () => {
   it('the step cards after t moves through segments, both ends and both rules equal a fresh page’s', async () => {
-    const s = await open('?keys=0:0,1:3,2.5:-1,4:2,5:0.5&interpolation=catmull-rom&t=0.5&step=4');
+    const s = await openDemo('?keys=0:0,1:3,2.5:-1,4:2,5:0.5&interpolation=catmull-rom&t=0.5&step=4');
     try {
       const { page } = s;
       for (const [t, rule] of [['1.25', 'clamp'], ['2.2', 'clamp'], ['-1', 'clamp'], ['4.75', 'extrapolate'], ['7', 'extrapolate'], ['3', 'extrapolate']] as const) {
@@ -75,7 +69,7 @@ describe('what is redrawn in part equals a fresh drawing', () => {
         });
       }
       // The last value, t = 3 in segment 2: u = (3 − 2.5)/(4 − 2.5) = 1/3.
-      expect(await page.getAttribute('[data-trace="u"]', 'data-value')).toBe(String(1 / 3));
+      expect(await hookValue(page, 'u')).toBe(String(1 / 3));
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();
@@ -83,7 +77,7 @@ describe('what is redrawn in part equals a fresh drawing', () => {
   });
 
   it('a t move inside one segment keeps the cards’ MathML nodes and rewrites only their numbers', async () => {
-    const s = await open('?keys=0:0,1:3,2.5:-1,4:2&interpolation=catmull-rom&t=1.5&step=4');
+    const s = await openDemo('?keys=0:0,1:3,2.5:-1,4:2&interpolation=catmull-rom&t=1.5&step=4');
     try {
       const { page } = s;
       await page.evaluate(() => {
@@ -98,7 +92,7 @@ describe('what is redrawn in part equals a fresh drawing', () => {
       expect(total).toBeGreaterThan(5);
       expect(kept).toBe(total);
       // u = (2 − 1)/(2.5 − 1) = 2/3 now, typeset as a fraction in step 2.
-      expect(await page.getAttribute('[data-trace="u"]', 'data-value')).toBe(String(2 / 3));
+      expect(await hookValue(page, 'u')).toBe(String(2 / 3));
       expect(await page.textContent('[data-step="2"] .sl-card-result')).toContain('u = 2/3');
     } finally {
       await s.close();
@@ -107,7 +101,7 @@ describe('what is redrawn in part equals a fresh drawing', () => {
 
   it('1,000 keys: a nudged key redraws its chunk; the curve and dots equal a fresh page’s, one command per segment', async () => {
     const keys = Array.from({ length: 1000 }, (_, i) => `${i}:${Math.round(20 * Math.sin(i / 9)) / 10}`).join(',');
-    const s = await open(`?keys=${keys}&interpolation=catmull-rom&t=300.5`);
+    const s = await openDemo(`?keys=${keys}&interpolation=catmull-rom&t=300.5`);
     try {
       const { page } = s;
       const before = await curve(page);

@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openPage, screenshotPath } from '../support/browser';
+import { closeBrowser, openPage, ready, screenshotPath } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -15,10 +15,10 @@ describe('screenshots a lecturer would accept', () => {
         const s = await openPage('index.html', { width: size.width, height: size.height, colorScheme });
         try {
           const { page } = s;
-          await page.waitForSelector('svg[data-plot="main"] path.sl-curve');
+          await ready(page);
           await page.screenshot({ path: screenshotPath(`demo-${size.name}-${colorScheme}`) });
           await page.goto(page.url().split('?')[0] + '?keys=0:0,1:3,4:1,6:2&interpolation=catmull-rom&extrapolation=extrapolate&t=2&step=3');
-          await page.waitForSelector('svg[data-plot="main"] path.sl-curve');
+          await ready(page);
           await page.screenshot({ path: screenshotPath(`demo-${size.name}-${colorScheme}-catmull-rom`) });
           // No horizontal overflow of the page.
           const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);

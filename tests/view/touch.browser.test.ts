@@ -1,7 +1,6 @@
 import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openPage, type Session } from '../support/browser';
-import { tick } from '../support/plot';
+import { closeBrowser, hookValue, openDemo, tick, type Session } from '../support/page';
 
 /*
  * A student on a phone drags with a finger: real touch events (CDP Input.dispatchTouchEvent, as
@@ -9,9 +8,6 @@ import { tick } from '../support/plot';
  */
 
 afterAll(closeBrowser);
-
-const value = (page: Page, name: string) => page.getAttribute(`[data-trace="${name}"]`, 'data-value');
-
 
 /** A finger put down at `from`, moved in steps to `to`, lifted. */
 async function swipe(cdp: CDPSession, from: [number, number], to: [number, number], steps = 6): Promise<void> {
@@ -25,8 +21,7 @@ async function swipe(cdp: CDPSession, from: [number, number], to: [number, numbe
 }
 
 async function phone(query = ''): Promise<Session & { cdp: CDPSession }> {
-  const s = await openPage(`index.html${query}`, { width: 390, height: 844, touch: true });
-  await s.page.waitForSelector('svg[data-plot="main"] path.sl-curve');
+  const s = await openDemo(query, { width: 390, height: 844, touch: true });
   return { ...s, cdp: await s.context.newCDPSession(s.page) };
 }
 
@@ -40,8 +35,8 @@ describe('touch on a phone', () => {
       const target = await tick(page, 'y', '−2');
       const scrolled = await page.evaluate(() => window.scrollY);
       await swipe(cdp, from, [from[0], target]);
-      expect(await value(page, 'controls')).toBe('2,-2');
-      expect(await value(page, 'p')).toBe(String(2 / 3));
+      expect(await hookValue(page, 'controls')).toBe('2,-2');
+      expect(await hookValue(page, 'p')).toBe(String(2 / 3));
       expect(await page.evaluate(() => window.scrollY)).toBe(scrolled);
       await expect.poll(() => page.url()).toContain('keys=0:0,2:2,5:-2');
       expect(s.problems).toEqual([]);
@@ -59,8 +54,8 @@ describe('touch on a phone', () => {
       const x2 = await tick(page, 'x', '2');
       const x4 = await tick(page, 'x', '4');
       await swipe(cdp, [(x2 + x4) / 2, y], [x4, y]);
-      expect(await value(page, 'u')).toBe(String(2 / 3));
-      expect(await value(page, 'p')).toBe('-2');
+      expect(await hookValue(page, 'u')).toBe(String(2 / 3));
+      expect(await hookValue(page, 'p')).toBe('-2');
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();
@@ -80,9 +75,8 @@ describe('the plot on a phone', () => {
     } finally {
       await s.close();
     }
-    const desk = await openPage(`index.html${query}`);
+    const desk = await openDemo(query);
     try {
-      await desk.page.waitForSelector('svg[data-plot="main"] g.sl-control text');
       expect(await names(desk.page)).toEqual(['b₀', 'b₁', 'b₂', 'b₃']);
     } finally {
       await desk.close();

@@ -1,48 +1,33 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openPage, screenshotPath, type Session } from '../support/browser';
+import { closeBrowser, hookNumber, hookSelector, openPage, screenshotPath, withDemo } from '../support/page';
 
 afterAll(closeBrowser);
-
-/** The number in a hook; `scope` narrows to one view (the gallery has a slope-jump per panel). */
-const num = async (page: Page, selector: string) => Number(await page.getAttribute(selector, 'data-value'));
-const hook = (name: string, extra = '') => `[data-trace="${name}"]${extra}`;
-
-async function withPage(query: string, body: (s: Session) => Promise<void>, size?: { width: number; height: number }): Promise<void> {
-  const s = await openPage(`index.html${query}`, size);
-  try {
-    await s.page.waitForSelector('svg[data-plot="main"] path.sl-curve');
-    await body(s);
-    expect(s.problems).toEqual([]);
-  } finally {
-    await s.close();
-  }
-}
 
 const pathD = (page: Page, selector: string) => page.getAttribute(selector, 'd');
 
 describe('derivative plot', () => {
   it('linear keys 0:0, 2:2, 5:−4: dp/dt steps at key 1 by −2 − 1 = −3, and follows t and the keys', () =>
-    withPage('?views=derivative', async ({ page }) => {
+    withDemo('?views=derivative', async ({ page }) => {
       const d = (await pathD(page, 'svg[data-plot="derivative"] path.sl-d-line'))!;
       // Two flat pieces, each one straight L: slope 1 on [0, 2], (−4 − 2)/3 = −2 on [2, 5].
       expect(d.match(/L/g)?.length).toBe(2);
-      expect(await num(page, hook('slope-jump', '[data-key="1"]'))).toBe(-3);
+      expect(await hookNumber(page, hookSelector('slope-jump', '[data-key="1"]'))).toBe(-3);
       // The jump drawn as an open ring (left limit 1) and a closed dot (the value at the key, −2).
       expect(await page.locator('svg[data-plot="derivative"] circle.sl-d-open').count()).toBe(1);
       expect(await page.locator('svg[data-plot="derivative"] circle.sl-d-closed').count()).toBe(1);
       expect(await page.locator('[data-plot="derivative"] + figcaption, .sl-derivative-1 figcaption').first().innerText()).toContain('dp/dt jumps by −3 at t = 2');
       // t = 3 is on the second piece: dp/dt = −2; typed t = 1 is on the first: 1.
-      expect(await num(page, hook('dpdt'))).toBe(-2);
+      expect(await hookNumber(page, hookSelector('dpdt'))).toBe(-2);
       await page.fill('input[data-control="t"]', '1');
-      await expect.poll(() => num(page, hook('dpdt'))).toBe(1);
+      await expect.poll(() => hookNumber(page, hookSelector('dpdt'))).toBe(1);
       // Key 2 to p = −1: slopes 1 and (−1 − 2)/3 = −1, jump −2.
       await page.fill('input[data-key="2"][data-field="p"]', '-1');
-      await expect.poll(() => num(page, hook('slope-jump', '[data-key="1"]'))).toBe(-2);
+      await expect.poll(() => hookNumber(page, hookSelector('slope-jump', '[data-key="1"]'))).toBe(-2);
     }));
 
   it('the same x scale as the main plot: key 1 at t = 2 sits under the main plot’s tick 2', () =>
-    withPage('?views=derivative', async ({ page }) => {
+    withDemo('?views=derivative', async ({ page }) => {
       const xOf = (svg: string) =>
         page.evaluate((svg) => {
           const tick = [...document.querySelectorAll(`svg[data-plot="${svg}"] g.sl-axis-x g.tick`)].find((g) => g.textContent === '2')!;
@@ -52,27 +37,27 @@ describe('derivative plot', () => {
     }));
 
   it('uneven times under the lecture’s tangents jump; time-scaled tangents make dp/dt continuous', () =>
-    withPage('?keys=0:0,1:2,4:3,5:0&interpolation=catmull-rom&t=2.5&views=derivative', async ({ page }) => {
+    withDemo('?keys=0:0,1:2,4:3,5:0&interpolation=catmull-rom&t=2.5&views=derivative', async ({ page }) => {
       // Key 1: slope per segment (3 − 0)/2 = 3/2 → 3/2 in t on the left (h = 1), 1/2 on the right (h = 3): −1.
       // Key 2: (0 − 2)/2 = −1 → −1/3 on the left (h = 3), −1 on the right (h = 1): −2/3.
-      expect(await num(page, hook('slope-jump', '[data-key="1"]'))).toBeCloseTo(-1, 12);
-      expect(await num(page, hook('slope-jump', '[data-key="2"]'))).toBeCloseTo(-2 / 3, 12);
+      expect(await hookNumber(page, hookSelector('slope-jump', '[data-key="1"]'))).toBeCloseTo(-1, 12);
+      expect(await hookNumber(page, hookSelector('slope-jump', '[data-key="2"]'))).toBeCloseTo(-2 / 3, 12);
       const caption = page.locator('.sl-derivative-1 figcaption');
       expect(await caption.innerText()).toContain('dp/dt jumps by −1 at t = 1, by ≈ −0.667 at t = 4');
       // One exact quadratic Bezier per segment.
       expect((await pathD(page, 'svg[data-plot="derivative"] path.sl-d-line'))!.match(/Q/g)?.length).toBe(3);
       await page.selectOption('select[data-control="tangents"]', 'time-scaled');
       await expect.poll(() => caption.innerText()).toContain('dp/dt is continuous at every key');
-      expect(Math.abs(await num(page, hook('slope-jump', '[data-key="1"]')))).toBeLessThan(1e-12);
-      expect(Math.abs(await num(page, hook('slope-jump', '[data-key="2"]')))).toBeLessThan(1e-12);
+      expect(Math.abs(await hookNumber(page, hookSelector('slope-jump', '[data-key="1"]')))).toBeLessThan(1e-12);
+      expect(Math.abs(await hookNumber(page, hookSelector('slope-jump', '[data-key="2"]')))).toBeLessThan(1e-12);
       expect(page.url()).toContain('tangents=time-scaled');
     }));
 
   it('the preset makes the point in one click, and d²p/dt² can be turned on beside it', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.selectOption('select[data-control="preset"]', 'uneven-times');
       await page.waitForSelector('svg[data-plot="derivative"] path.sl-d-line');
-      expect(await num(page, hook('slope-jump', '[data-key="1"]'))).toBeCloseTo(-1, 12);
+      expect(await hookNumber(page, hookSelector('slope-jump', '[data-key="1"]'))).toBeCloseTo(-1, 12);
       await page.click('button[data-control="view-second-derivative"]');
       expect(await page.getAttribute('button[data-control="view-second-derivative"]', 'aria-pressed')).toBe('true');
       expect(page.url()).toContain('views=derivative,second-derivative');
@@ -80,7 +65,7 @@ describe('derivative plot', () => {
       // Segment 0 = [0, 0 + 2/6, 2 − 3/6, 2] = [0, 1/3, 3/2, 2] (h = 1): p'' at u = 1 is 6(2 − 3 + 1/3) = −4.
       // Segment 1 = [2, 2 + 3/6, 3 + 2/6, 3] = [2, 5/2, 10/3, 3] (h = 3): p'' at u = 0 is 6(10/3 − 5 + 2)/9 = 2/9.
       // Jump 2/9 − (−4) = 38/9.
-      expect(await num(page, hook('curvature-jump', '[data-key="1"]'))).toBeCloseTo(38 / 9, 12);
+      expect(await hookNumber(page, hookSelector('curvature-jump', '[data-key="1"]'))).toBeCloseTo(38 / 9, 12);
       await page.screenshot({ path: screenshotPath('why-desktop-uneven') });
       await page.locator('.sl-why-under').screenshot({ path: screenshotPath('why-desktop-derivatives') });
     }));
@@ -88,46 +73,46 @@ describe('derivative plot', () => {
 
 describe('continuity gallery', () => {
   it('the lecture keys three ways: hold jumps by 2, linear by slope −3, Catmull-Rom by slope 1/3', () =>
-    withPage('?views=continuity', async ({ page }) => {
+    withDemo('?views=continuity', async ({ page }) => {
       const panel = (kind: string) => `[data-plot="continuity"] [data-kind="${kind}"]`;
       for (const kind of ['hold', 'linear', 'catmull-rom']) {
         expect((await pathD(page, `${panel(kind)} path.sl-gallery-curve`))!.length).toBeGreaterThan(10);
       }
       // Hold: p = 0 on [0, 2), then 2: the value jumps by 2 − 0 = 2.
-      expect(await num(page, `${panel('hold')} ${hook('value-jump', '[data-key="1"]')}`)).toBe(2);
+      expect(await hookNumber(page, `${panel('hold')} ${hookSelector('value-jump', '[data-key="1"]')}`)).toBe(2);
       // Linear: meets (0), slope −2 − 1 = −3.
-      expect(await num(page, `${panel('linear')} ${hook('value-jump', '[data-key="1"]')}`)).toBe(0);
-      expect(await num(page, `${panel('linear')} ${hook('slope-jump', '[data-key="1"]')}`)).toBe(-3);
+      expect(await hookNumber(page, `${panel('linear')} ${hookSelector('value-jump', '[data-key="1"]')}`)).toBe(0);
+      expect(await hookNumber(page, `${panel('linear')} ${hookSelector('slope-jump', '[data-key="1"]')}`)).toBe(-3);
       // Catmull-Rom, lecture tangents, times 0, 2, 5: slope −2 per segment, −2/2 = −1 left, −2/3 right: jump 1/3.
-      expect(await num(page, `${panel('catmull-rom')} ${hook('slope-jump', '[data-key="1"]')}`)).toBeCloseTo(1 / 3, 12);
+      expect(await hookNumber(page, `${panel('catmull-rom')} ${hookSelector('slope-jump', '[data-key="1"]')}`)).toBeCloseTo(1 / 3, 12);
       expect(await page.locator(panel('catmull-rom')).innerText()).toContain('C1 in u, not in t');
       expect(await page.locator(panel('hold')).innerText()).toContain('Each segment its own polynomial');
       await page.selectOption('select[data-control="interpolation"]', 'catmull-rom');
       await page.selectOption('select[data-control="tangents"]', 'time-scaled');
-      await expect.poll(() => num(page, `${panel('catmull-rom')} ${hook('slope-jump', '[data-key="1"]')}`)).toBe(0);
+      await expect.poll(() => hookNumber(page, `${panel('catmull-rom')} ${hookSelector('slope-jump', '[data-key="1"]')}`)).toBe(0);
       expect(await page.locator(panel('catmull-rom')).innerText()).toContain('C1: Catmull-Rom');
       await page.locator('[data-plot="continuity"]').screenshot({ path: screenshotPath('why-desktop-continuity') });
     }));
 
   it('follows the keys: key 1 typed as p = 5 makes the hold jump 5', () =>
-    withPage('?views=continuity', async ({ page }) => {
+    withDemo('?views=continuity', async ({ page }) => {
       await page.fill('input[data-key="1"][data-field="p"]', '5');
-      await expect.poll(() => num(page, `[data-kind="hold"] ${hook('value-jump', '[data-key="1"]')}`)).toBe(5);
+      await expect.poll(() => hookNumber(page, `[data-kind="hold"] ${hookSelector('value-jump', '[data-key="1"]')}`)).toBe(5);
       // Linear: slopes 5/2 and (−4 − 5)/3 = −3: jump −11/2.
-      expect(await num(page, `[data-kind="linear"] ${hook('slope-jump', '[data-key="1"]')}`)).toBe(-5.5);
+      expect(await hookNumber(page, `[data-kind="linear"] ${hookSelector('slope-jump', '[data-key="1"]')}`)).toBe(-5.5);
     }));
 });
 
 describe('the slope derivation', () => {
   it('at key 1 of 0:0, 2:2, 5:−4: secants 2 and −6, tangent −2, b1 = 4/3, b2 = 8/3', () =>
-    withPage('?views=slope', async ({ page }) => {
-      expect(await num(page, hook('secant-left'))).toBe(2);
-      expect(await num(page, hook('secant-right'))).toBe(-6);
-      expect(await num(page, hook('tangent'))).toBe(-2);
+    withDemo('?views=slope', async ({ page }) => {
+      expect(await hookNumber(page, hookSelector('secant-left'))).toBe(2);
+      expect(await hookNumber(page, hookSelector('secant-right'))).toBe(-6);
+      expect(await hookNumber(page, hookSelector('tangent'))).toBe(-2);
       // b1 = 2 + (−4 − 0)/6 = 4/3; b2 = 2 − (−4 − 0)/6 = 8/3.
-      expect(await num(page, hook('b1'))).toBeCloseTo(4 / 3, 15);
-      expect(await page.locator(hook('b1')).innerText()).toBe('4/3');
-      expect(await page.locator(hook('b2')).innerText()).toBe('8/3');
+      expect(await hookNumber(page, hookSelector('b1'))).toBeCloseTo(4 / 3, 15);
+      expect(await page.locator(hookSelector('b1')).innerText()).toBe('4/3');
+      expect(await page.locator(hookSelector('b2')).innerText()).toBe('8/3');
       expect(await page.locator('svg[data-plot="slope"] path.sl-secant').count()).toBe(2);
       // The derivation: all seven lines shown, the last current; Previous steps back.
       const lines = page.locator('.sl-derivation-line:not([hidden])');
@@ -139,9 +124,9 @@ describe('the slope derivation', () => {
       expect(await page.locator('.sl-derivation-line[data-line="5"]').textContent()).toMatch(/=−2 one slope/);
       // Key 0 (end rule): secants 0 and 2, tangent 1, b1 = 0 + 2/6 = 1/3, no b2.
       await page.selectOption('select[data-control="slope-key"]', '0');
-      expect(await num(page, hook('tangent'))).toBe(1);
-      expect(await page.locator(hook('b1')).innerText()).toBe('1/3');
-      expect(await page.locator(hook('b2')).count()).toBe(0);
+      expect(await hookNumber(page, hookSelector('tangent'))).toBe(1);
+      expect(await page.locator(hookSelector('b1')).innerText()).toBe('1/3');
+      expect(await page.locator(hookSelector('b2')).count()).toBe(0);
       await page.click('button[data-control="derivation-next"]');
       await page.click('button[data-control="derivation-next"]');
       await page.selectOption('select[data-control="slope-key"]', '1');
@@ -149,11 +134,11 @@ describe('the slope derivation', () => {
     }));
 
   it('the chosen key and line are in the URL: slope-key=2&slope-line=3 opens there, and clicks write it back', () =>
-    withPage('?views=slope&slope-key=2&slope-line=3', async ({ page }) => {
+    withDemo('?views=slope&slope-key=2&slope-line=3', async ({ page }) => {
       // Key 2 is the last of 0:0, 2:2, 5:−4: secants −4 − 2 = −6 and (end rule) 0, tangent −3.
       expect(await page.inputValue('select[data-control="slope-key"]')).toBe('2');
-      expect(await num(page, hook('secant-left'))).toBe(-6);
-      expect(await num(page, hook('tangent'))).toBe(-3);
+      expect(await hookNumber(page, hookSelector('secant-left'))).toBe(-6);
+      expect(await hookNumber(page, hookSelector('tangent'))).toBe(-3);
       expect(await page.locator('.sl-derivation-line:not([hidden])').count()).toBe(3);
       expect(await page.locator('.sl-derivation-line[aria-current="step"]').getAttribute('data-line')).toBe('3');
       await page.click('button[data-control="derivation-next"]');
@@ -161,7 +146,7 @@ describe('the slope derivation', () => {
       expect(await page.locator('.sl-derivation-line:not([hidden])').count()).toBe(4);
       await page.selectOption('select[data-control="slope-key"]', '0');
       await expect.poll(() => page.url()).toContain('slope-key=0&slope-line=4');
-      expect(await num(page, hook('tangent'))).toBe(1);
+      expect(await hookNumber(page, hookSelector('tangent'))).toBe(1);
       // Undo goes back to key 2; the defaults (key 1, all lines) leave the URL.
       await page.keyboard.press('Control+z');
       await expect.poll(() => page.inputValue('select[data-control="slope-key"]')).toBe('2');
@@ -172,70 +157,70 @@ describe('the slope derivation', () => {
     }));
 
   it('follows the keys: p2 = −10 gives tangent (−10 − 0)/2 = −5 and b1 = 2 − 10/6 = 1/3', () =>
-    withPage('?views=slope', async ({ page }) => {
+    withDemo('?views=slope', async ({ page }) => {
       await page.fill('input[data-key="2"][data-field="p"]', '-10');
-      await expect.poll(() => num(page, hook('tangent'))).toBe(-5);
-      expect(await page.locator(hook('b1')).innerText()).toBe('1/3');
+      await expect.poll(() => hookNumber(page, hookSelector('tangent'))).toBe(-5);
+      expect(await page.locator(hookSelector('b1')).innerText()).toBe('1/3');
     }));
 });
 
 describe('inside step 4: de Casteljau and the Bernstein weights', () => {
   it('keys 1, 3, 2, 4, 3 at t = 1.5: u = 1/2, weights 1/8, 3/8, 3/8, 1/8, the numbers step 4 prints', () =>
-    withPage('?values=1,3,2,4,3&interpolation=catmull-rom&t=1.5&step=4&views=casteljau', async ({ page }) => {
-      const weights = async () => Promise.all([0, 1, 2, 3].map((k) => num(page, hook('weight', `[data-index="${k}"]`))));
+    withDemo('?values=1,3,2,4,3&interpolation=catmull-rom&t=1.5&step=4&views=casteljau', async ({ page }) => {
+      const weights = async () => Promise.all([0, 1, 2, 3].map((k) => hookNumber(page, hookSelector('weight', `[data-index="${k}"]`))));
       expect(await weights()).toEqual([1 / 8, 3 / 8, 3 / 8, 1 / 8]);
       const card = await page.locator('[data-step="4"]').innerText();
-      for (const k of [0, 1, 2, 3]) expect(card).toContain(await page.locator(hook('weight', `[data-index="${k}"]`)).innerText());
+      for (const k of [0, 1, 2, 3]) expect(card).toContain(await page.locator(hookSelector('weight', `[data-index="${k}"]`)).innerText());
       // Levels 1, 2, 3 of the construction: 3 + 2 + 1 points; the last is p itself.
       expect(await page.locator('svg[data-plot="main"] [data-trace="casteljau-point"]').count()).toBe(6);
-      const p = await num(page, hook('p'));
-      expect(await num(page, '[data-trace="casteljau-point"][data-level="3"]')).toBeCloseTo(p, 12);
+      const p = await hookNumber(page, hookSelector('p'));
+      expect(await hookNumber(page, '[data-trace="casteljau-point"][data-level="3"]')).toBeCloseTo(p, 12);
       // Segment 1 = [3, 19/6, 11/6, 2] at u = 1/2, level 1: (3 + 19/6)/2 = 37/12.
-      expect(await num(page, '[data-trace="casteljau-point"][data-level="1"][data-index="0"]')).toBeCloseTo(37 / 12, 12);
+      expect(await hookNumber(page, '[data-trace="casteljau-point"][data-level="1"][data-index="0"]')).toBeCloseTo(37 / 12, 12);
       expect(await page.locator('svg[data-plot="casteljau"] path.sl-basis-curve').count()).toBe(4);
       // t = 1.25: u = 1/4, weights (3/4)³ = 27/64, 3·(1/4)(3/4)² = 27/64, 3·(1/4)²(3/4) = 9/64, 1/64.
       await page.fill('input[data-control="t"]', '1.25');
       await expect.poll(weights).toEqual([27 / 64, 27 / 64, 9 / 64, 1 / 64]);
-      expect(await page.locator(hook('weight', '[data-index="2"]')).innerText()).toBe('9/64');
+      expect(await page.locator(hookSelector('weight', '[data-index="2"]')).innerText()).toBe('9/64');
       await page.screenshot({ path: screenshotPath('why-desktop-casteljau-plot') });
       await page.locator('[data-plot="casteljau"]').screenshot({ path: screenshotPath('why-desktop-basis') });
     }));
 
   it('linear is the degree-1 case: weights 1 − u and u (2/3 and 1/3 at t = 3)', () =>
-    withPage('?views=casteljau', async ({ page }) => {
-      expect(await num(page, hook('weight', '[data-index="0"]'))).toBeCloseTo(2 / 3, 15);
-      expect(await num(page, hook('weight', '[data-index="1"]'))).toBeCloseTo(1 / 3, 15);
+    withDemo('?views=casteljau', async ({ page }) => {
+      expect(await hookNumber(page, hookSelector('weight', '[data-index="0"]'))).toBeCloseTo(2 / 3, 15);
+      expect(await hookNumber(page, hookSelector('weight', '[data-index="1"]'))).toBeCloseTo(1 / 3, 15);
       expect(await page.locator('svg[data-plot="casteljau"] path.sl-basis-curve').count()).toBe(2);
     }));
 });
 
 describe('angle over time', () => {
   it('two arms at the same t: linear 135°, Catmull-Rom 136.5625° at t = 2.5; both turn as t moves', () =>
-    withPage('?keys=0:0,1:45,2:90,3:180,4:200&interpolation=catmull-rom&t=2.5&views=arm', async ({ page }) => {
+    withDemo('?keys=0:0,1:45,2:90,3:180,4:200&interpolation=catmull-rom&t=2.5&views=arm', async ({ page }) => {
       // Linear: halfway from 90 to 180 = 135. Catmull-Rom segment 2 = [90, 90 + (180 − 45)/6, 180 − (200 − 90)/6, 180]
       // = [90, 112.5, 161.67, 180]; at u = 1/2: (90 + 3·112.5 + 3·161.67 + 180)/8 = 1092.5/8 = 136.5625.
-      expect(await num(page, hook('angle-linear'))).toBe(135);
-      expect(await num(page, hook('angle-catmull-rom'))).toBeCloseTo(136.5625, 12);
+      expect(await hookNumber(page, hookSelector('angle-linear'))).toBe(135);
+      expect(await hookNumber(page, hookSelector('angle-catmull-rom'))).toBeCloseTo(136.5625, 12);
       const hand = () => page.getAttribute('svg[data-plot="arm"] .sl-arm-hand.is-linear', 'x2');
       const before = await hand();
       await page.fill('input[data-control="t"]', '3.5');
       // Linear: halfway from 180 to 200 = 190.
-      await expect.poll(() => num(page, hook('angle-linear'))).toBe(190);
+      await expect.poll(() => hookNumber(page, hookSelector('angle-linear'))).toBe(190);
       expect(await hand()).not.toBe(before);
       await page.locator('[data-plot="arm"]').screenshot({ path: screenshotPath('why-desktop-arm') });
     }));
 
   it('playing t turns the arms', () =>
-    withPage('?keys=0:0,1:45,2:90,3:180,4:200&t=0&views=arm', async ({ page }) => {
-      const first = await num(page, hook('angle-linear'));
+    withDemo('?keys=0:0,1:45,2:90,3:180,4:200&t=0&views=arm', async ({ page }) => {
+      const first = await hookNumber(page, hookSelector('angle-linear'));
       await page.click('button[data-control="play"]');
-      await expect.poll(() => num(page, hook('angle-linear')), { timeout: 4000 }).not.toBe(first);
+      await expect.poll(() => hookNumber(page, hookSelector('angle-linear')), { timeout: 4000 }).not.toBe(first);
     }));
 });
 
 describe('the views in the URL, the embed and on a phone', () => {
   it('toggles write views= in the URL', () =>
-    withPage('', async ({ page }) => {
+    withDemo('', async ({ page }) => {
       await page.click('button[data-control="view-continuity"]');
       await page.click('button[data-control="view-derivative"]');
       expect(page.url()).toContain('views=derivative,continuity');
@@ -269,7 +254,7 @@ describe('the views in the URL, the embed and on a phone', () => {
   });
 
   it('390 px phone: every view fits the width', () =>
-    withPage(
+    withDemo(
       '?keys=0:0,1:2,4:3,5:0&interpolation=catmull-rom&t=2.5&views=derivative,continuity,slope,casteljau,arm',
       async ({ page }) => {
         const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
