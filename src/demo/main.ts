@@ -19,6 +19,17 @@ function writeUrl(s: AppState): void {
 }
 
 /**
+ * <html data-url> says whether the address holds the state shown ("current") or a write of it
+ * is still to come ("pending": a held pointer, a long URL's pause). Whoever copies the address
+ * (a test opening it in a second page, a bookmarking script) waits for "current": a fixed wait
+ * races the pause, which a loaded machine stretches.
+ */
+function markUrl(url: 'current' | 'pending'): void {
+  document.documentElement.dataset.url = url;
+}
+markUrl('current');
+
+/**
  * The URL follows every change, but history.replaceState is not free: a few ms for a short URL,
  * tens to hundreds of ms for the ~100 KB URL of 10,000 keys, and Chromium throttles it. So:
  * during a pointer gesture (a drag on the plot or the slider) it is written once, when the
@@ -35,9 +46,11 @@ function flushUrl(): void {
   urlTimer = 0;
   if (pending) writeUrl(pending);
   pending = null;
+  markUrl('current');
 }
 function syncUrl(s: AppState): void {
   pending = s;
+  markUrl('pending');
   window.clearTimeout(urlTimer);
   urlTimer = 0;
   // A held pointer whose release the page never sees (it left the window) still gets its URL after a pause.
@@ -63,7 +76,8 @@ const figure = mountFigure(host, state, {
   onChange: syncUrl,
 });
 figure.showErrors(errors);
-// The first complete figure is drawn (mountFigure renders synchronously); npm run bench:ui reads this.
+// The figure is drawn (mountFigure renders synchronously; a long key table's later rows follow, aria-busy
+// until then); npm run bench:ui reads this.
 performance.mark('figure-ready');
 
 const button = (text: string, title: string, on: () => void) => kitButton(text, title, on, '');

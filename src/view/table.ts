@@ -236,6 +236,9 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       win.requestAnimationFrame(() => win.setTimeout(() => current && render(current)));
     }
     firstDraw = false;
+    // Busy until those rows are there: a reader of the table (a screen reader, a test) waits for them.
+    if (shown < limit) root.setAttribute('aria-busy', 'true');
+    else root.removeAttribute('aria-busy');
     if (count === builtFor && shown > rowCount && body.dataset.uniform === String(uniform)) {
       build(shown, uniform, rowCount);
       rowCount = shown;

@@ -4,7 +4,11 @@ import { join, resolve } from 'node:path';
 import { type Browser, type BrowserContext, type Frame, type Page, chromium } from 'playwright-core';
 import { expect, inject } from 'vitest';
 
-/* The built pages in Chromium, as the browser tests open and read them. */
+/*
+ * The built pages in Chromium, as the browser tests open and read them. A test waits for what
+ * the page itself signals (a drawn figure with nothing aria-busy in it, <html data-url="current">)
+ * or polls the condition it needs; it never sleeps for a guessed time.
+ */
 
 export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 export const SCREENSHOTS = resolve(import.meta.dirname, '../screenshots');
@@ -103,13 +107,17 @@ export function screenshotPath(name: string): string {
 /** A selector for a <spline-lookup> (its shadow root is searched), or undefined for the demo page's document. */
 export type Where = string | undefined;
 
-/** The figure (in the document, or in each host's shadow root) is drawn: its curve has a path. */
+/**
+ * The figure (in the document, or in each host's shadow root) is completely drawn: its curve has
+ * a path, and nothing in it is aria-busy (a long key table builds its later rows a frame after).
+ */
 export async function ready(page: Page | Frame, hosts: Where | string[] = undefined, options: { timeout?: number } = {}): Promise<void> {
   for (const host of Array.isArray(hosts) ? hosts : [hosts]) {
     await page.waitForFunction(
       (h) => {
         const figure = (h ? document.querySelector(h)?.shadowRoot : document)?.querySelector('.sl-figure');
-        return Boolean(figure?.querySelector('svg[data-plot="main"] path.sl-curve')?.getAttribute('d'));
+        const drawn = Boolean(figure?.querySelector('svg[data-plot="main"] path.sl-curve')?.getAttribute('d'));
+        return drawn && !figure!.querySelector('[aria-busy="true"]');
       },
       host,
       options,
@@ -133,6 +141,16 @@ export async function withDemo(query: string, body: (s: Session) => Promise<void
   } finally {
     await s.close();
   }
+}
+
+/**
+ * The demo's address once it holds the state shown. A long URL is written only after a pause
+ * (and a drag's at the release); the page says when by <html data-url="current">. Read from the
+ * page itself: Playwright's page.url() follows the writes through devtools events, a little late.
+ */
+export async function currentUrl(page: Page): Promise<string> {
+  await page.waitForSelector('html[data-url="current"]', { state: 'attached' });
+  return page.evaluate(() => location.href);
 }
 
 /** The test hook `name` (data-trace), narrowed by `extra`, e.g. hookSelector('slope-jump', '[data-key="1"]'). */

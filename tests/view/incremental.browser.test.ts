@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, hookValue, openDemo, openPage, ready, type Session } from '../support/page';
+import { closeBrowser, currentUrl, hookValue, openDemo, openPage, ready, type Session } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -16,14 +16,8 @@ const curve = (page: Page) =>
 const dots = (page: Page) =>
   page.evaluate(() => [...document.querySelectorAll('svg[data-plot="main"] path.sl-key-dots')].map((p) => p.getAttribute('d')));
 
-/** The state as the URL has it once the page has written it (on release, or after a pause for long URLs). */
-async function settledUrl(page: Page): Promise<string> {
-  await page.waitForTimeout(400);
-  return page.url();
-}
-
 async function freshCopy(from: Session, check: (fresh: Session) => Promise<void>): Promise<void> {
-  const address = await settledUrl(from.page);
+  const address = await currentUrl(from.page);
   const fresh = await openPage(address.slice(address.indexOf('index.html')));
   try {
     await ready(fresh.page);
