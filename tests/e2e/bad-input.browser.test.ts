@@ -197,28 +197,28 @@ describe('bad input in the demo URL', () => {
 
 /** Set attributes on a fresh editable element showing the worked example; report what it shows before and after. */
 async function attributeCase(page: Page, params: Record<string, string | null>) {
-  await page.evaluate(
-    async ({ good, params }) => {
-      document.querySelector('#probe')?.remove();
-      const el = document.createElement('spline-lookup');
-      el.id = 'probe';
-      for (const [k, v] of Object.entries(good)) el.setAttribute(k, v);
-      el.setAttribute('controls', 'toolbar,steps,table');
-      el.setAttribute('editable', '');
-      document.body.append(el);
-      await new Promise((r) => requestAnimationFrame(r));
-      const w = window as unknown as { before: string | null | undefined };
-      w.before = el.shadowRoot!.querySelector('path.sl-curve')?.getAttribute('d');
-      for (const [k, v] of Object.entries(params)) {
-        if (v === null) el.removeAttribute(k);
-        else el.setAttribute(k, v);
-      }
-      await new Promise((r) => setTimeout(r, 0));
-      await new Promise((r) => requestAnimationFrame(r));
-    },
-    { good: GOOD, params },
-  );
-  const before = await page.evaluate(() => (window as unknown as { before: string | null }).before);
+  await page.evaluate((good) => {
+    document.querySelector('#probe')?.remove();
+    const el = document.createElement('spline-lookup');
+    el.id = 'probe';
+    for (const [k, v] of Object.entries(good)) el.setAttribute(k, v);
+    el.setAttribute('controls', 'toolbar,steps,table');
+    el.setAttribute('editable', '');
+    document.body.append(el);
+  }, GOOD);
+  await ready(page, '#probe');
+  const before = await page.evaluate(async (params) => {
+    const el = document.querySelector('#probe')!;
+    const d = el.shadowRoot!.querySelector('path.sl-curve')?.getAttribute('d');
+    for (const [k, v] of Object.entries(params)) {
+      if (v === null) el.removeAttribute(k);
+      else el.setAttribute(k, v);
+    }
+    // The element takes the changes at the end of this task (a microtask).
+    await new Promise((r) => setTimeout(r, 0));
+    return d;
+  }, params);
+  await ready(page, '#probe');
   const after = await look(page, '#probe');
   const errors = await page.evaluate(() => (document.querySelector('#probe') as unknown as { errors: { param: string }[] }).errors.map((e) => e.param));
   return { before, after, errors };
@@ -252,11 +252,14 @@ describe('bad input in <spline-lookup> attributes', () => {
   it('a bad attribute after a good change keeps the changed curve, not the default one', async () => {
     const r = await s.page.evaluate(async () => {
       const el = document.querySelector('#probe')!;
+      const next = (event: string) => new Promise((r) => el.addEventListener(event, r, { once: true }));
+      const changed = next('spline-change');
       el.setAttribute('keys', '0:1,1:3,2:-2');
-      await new Promise((r) => setTimeout(r, 0));
+      await changed;
       const good = el.shadowRoot!.querySelector('path.sl-curve')!.getAttribute('d');
+      const rejected = next('spline-error');
       el.setAttribute('keys', '0:1,1:3,2:');
-      await new Promise((r) => setTimeout(r, 0));
+      await rejected;
       return { good, bad: el.shadowRoot!.querySelector('path.sl-curve')!.getAttribute('d'), keys: (el as unknown as { keys: string }).keys };
     });
     expect(r.bad).toBe(r.good);

@@ -3,7 +3,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PARAMS, serializeState } from '../../src/model/parse';
 import { DEFAULT_STATE } from '../../src/model/state';
 import { WORKED_QUERY } from '../support/lecture';
-import { closeBrowser, openPage, ready, url } from '../support/page';
+import { closeBrowser, hookValue, openPage, ready, url } from '../support/page';
 import { STRICT_CSP } from '../support/server';
 
 afterAll(closeBrowser);
@@ -12,6 +12,9 @@ afterAll(closeBrowser);
  * Issue 7, "Security". Each payload would set window.__xss (or open a dialog) if it ever ran.
  * The pages are tested twice: under the strict CSP the tests serve, and with CSP bypassed, so
  * the test shows the figure itself never runs them (not only that the policy would block them).
+ * What makes "it never ran" sure is audit(): no element or attribute that could run script exists
+ * anywhere. No test waits a while for a payload that might still run: page.goto returns after the
+ * load event, which waits for every image and frame in the page, shadow roots included.
  */
 const PAYLOADS = [
   '<img src=x onerror="window.__xss=1;alert(1)">',
@@ -101,7 +104,6 @@ for (const bypassCSP of [false, true]) {
           const q = new URLSearchParams(group.map((p) => [p, payload]));
           await b.page.goto(url(`index.html?${q}`));
           await ready(b.page);
-          await b.page.waitForTimeout(50);
           const r = await audit(b.page);
           expect(r.xss, payload).toBeUndefined();
           expect(r.found, payload).toEqual([]);
@@ -118,24 +120,31 @@ for (const bypassCSP of [false, true]) {
       await b.page.goto(url('fixtures/host.html'));
       await ready(b.page, '#a');
       for (const payload of PAYLOADS) {
+        const names = [...PARAMS, ...LAYOUT];
         await b.page.evaluate(
-          async ({ names, payload }) => {
+          ({ names, payload }) => {
             document.querySelector('#probe')?.remove();
             const el = document.createElement('spline-lookup');
             el.id = 'probe';
             for (const n of names) el.setAttribute(n, payload);
             document.body.append(el);
-            await new Promise((r) => setTimeout(r, 30));
-            // And as changes to a live element, one attribute at a time.
+          },
+          { names, payload },
+        );
+        await ready(b.page, '#probe');
+        // And as changes to a live element, one attribute at a time: each set in a task of its own,
+        // since the element takes all the changes of one task as one update.
+        await b.page.evaluate(
+          async ({ names, payload }) => {
             const live = document.querySelector('#a')!;
             for (const n of names) {
               live.setAttribute(n, payload);
               await new Promise((r) => setTimeout(r, 0));
             }
-            await new Promise((r) => requestAnimationFrame(r));
           },
-          { names: [...PARAMS, ...LAYOUT], payload },
+          { names, payload },
         );
+        await ready(b.page, '#a');
         const r = await audit(b.page);
         expect(r.xss, payload).toBeUndefined();
         expect(r.found, payload).toEqual([]);
@@ -150,7 +159,6 @@ for (const bypassCSP of [false, true]) {
         const q = new URLSearchParams([...PARAMS, ...LAYOUT].map((p) => [p, payload]));
         await b.page.goto(url(`embed.html?${q}`));
         await ready(b.page, 'spline-lookup');
-        await b.page.waitForTimeout(50);
         const r = await audit(b.page);
         expect(r.xss, payload).toBeUndefined();
         expect(r.found, payload).toEqual([]);
@@ -256,11 +264,14 @@ describe('the pages run under the strict CSP with zero violations', () => {
       await page.click('button[data-control="theme"]');
       await page.getByRole('button', { name: 'Share / embed' }).click();
       await page.keyboard.press('Escape');
+      const u = await hookValue(page, 'u');
       await page.click('button[data-control="play"]');
-      await page.waitForTimeout(400);
+      // Playing until t has moved (u with it), then stopped.
+      await page.waitForFunction((before) => document.querySelector('[data-trace="u"]')!.getAttribute('data-value') !== before, u);
       await page.click('button[data-control="play"]');
       await page.setViewportSize({ width: 420, height: 800 });
-      await page.waitForTimeout(100);
+      // Until the figure has redrawn for the narrow window.
+      await page.waitForFunction(() => Number(document.querySelector('svg[data-plot="main"]')!.getAttribute('width')) <= 420);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();

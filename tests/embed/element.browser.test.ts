@@ -121,9 +121,13 @@ describe('<spline-lookup> attributes, properties and events', () => {
       const el = document.querySelector('#b')!;
       const w = window as unknown as { splineEvents: unknown[] };
       w.splineEvents.length = 0;
+      // One update at the end of this task, announced by spline-change. The next task starts after
+      // every microtask of this one, so a second update, were there one, would be in by then.
+      const changed = new Promise((r) => el.addEventListener('spline-change', r, { once: true }));
       el.setAttribute('keys', '0:0,1:10,3:30');
       el.setAttribute('t', '2');
-      await new Promise((r) => setTimeout(r, 50));
+      await changed;
+      await new Promise((r) => setTimeout(r, 0));
       return w.splineEvents;
     });
     expect(result).toHaveLength(1);
@@ -208,9 +212,10 @@ describe('<spline-lookup> attributes, properties and events', () => {
   it('renders script-like attribute values as inert text', async () => {
     const r = await s.page.evaluate(async () => {
       const el = document.querySelector('#b')!;
+      const rejected = new Promise((r) => el.addEventListener('spline-error', r, { once: true }));
       el.setAttribute('keys', '"><img src=x onerror="window.pwned=1"><script>window.pwned=2</script>');
       el.setAttribute('controls', 'java' + 'script:window.pwned=3');
-      await new Promise((r) => setTimeout(r, 100));
+      await rejected;
       const root = el.shadowRoot!;
       return {
         pwned: (window as unknown as { pwned?: number }).pwned ?? null,
