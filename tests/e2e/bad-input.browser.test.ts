@@ -1,8 +1,8 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { MAX_INPUT_LENGTH, MAX_KEYS } from '../../src/model/parse';
-import { closeBrowser, openPage, type Session } from '../support/browser';
-import { look, readableTicks, ready } from '../support/page';
+import { WORKED_PARAMS } from '../support/lecture';
+import { closeBrowser, look, openPage, readableTicks, ready, type Session } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -65,7 +65,7 @@ const CASES: Case[] = [
 ];
 
 /** The worked example the cases start from: its curve must stay drawn. */
-const GOOD: Record<string, string> = { keys: '0:0,2:2,5:-4', interpolation: 'linear', t: '3' };
+const GOOD: Record<string, string> = WORKED_PARAMS;
 
 function query(params: Record<string, string | null>): string {
   const q = new URLSearchParams();
@@ -165,7 +165,7 @@ describe('bad input in the demo URL', () => {
     keys += '0:0';
     const started = Date.now();
     await s.page.goto(s.page.url().split('?')[0]! + `?keys=${keys}`, { timeout: 120_000 });
-    await s.page.waitForFunction(() => document.querySelector('path.sl-curve')?.getAttribute('d'), undefined, { timeout: 60_000 });
+    await ready(s.page, undefined, { timeout: 60_000 });
     const loaded = Date.now() - started;
     // Not timed: with a 2 MB address Chromium itself takes seconds before any script of ours runs
     // (the page's own files are requested ~8 s in on a busy 2-core machine). The 250 kB case below is timed.
@@ -197,28 +197,28 @@ describe('bad input in the demo URL', () => {
 
 /** Set attributes on a fresh editable element showing the worked example; report what it shows before and after. */
 async function attributeCase(page: Page, params: Record<string, string | null>) {
-  await page.evaluate(
-    async ({ good, params }) => {
-      document.querySelector('#probe')?.remove();
-      const el = document.createElement('spline-lookup');
-      el.id = 'probe';
-      for (const [k, v] of Object.entries(good)) el.setAttribute(k, v);
-      el.setAttribute('controls', 'toolbar,steps,table');
-      el.setAttribute('editable', '');
-      document.body.append(el);
-      await new Promise((r) => requestAnimationFrame(r));
-      const w = window as unknown as { before: string | null | undefined };
-      w.before = el.shadowRoot!.querySelector('path.sl-curve')?.getAttribute('d');
-      for (const [k, v] of Object.entries(params)) {
-        if (v === null) el.removeAttribute(k);
-        else el.setAttribute(k, v);
-      }
-      await new Promise((r) => setTimeout(r, 0));
-      await new Promise((r) => requestAnimationFrame(r));
-    },
-    { good: GOOD, params },
-  );
-  const before = await page.evaluate(() => (window as unknown as { before: string | null }).before);
+  await page.evaluate((good) => {
+    document.querySelector('#probe')?.remove();
+    const el = document.createElement('spline-lookup');
+    el.id = 'probe';
+    for (const [k, v] of Object.entries(good)) el.setAttribute(k, v);
+    el.setAttribute('controls', 'toolbar,steps,table');
+    el.setAttribute('editable', '');
+    document.body.append(el);
+  }, GOOD);
+  await ready(page, '#probe');
+  const before = await page.evaluate(async (params) => {
+    const el = document.querySelector('#probe')!;
+    const d = el.shadowRoot!.querySelector('path.sl-curve')?.getAttribute('d');
+    for (const [k, v] of Object.entries(params)) {
+      if (v === null) el.removeAttribute(k);
+      else el.setAttribute(k, v);
+    }
+    // The element takes the changes at the end of this task (a microtask).
+    await new Promise((r) => setTimeout(r, 0));
+    return d;
+  }, params);
+  await ready(page, '#probe');
   const after = await look(page, '#probe');
   const errors = await page.evaluate(() => (document.querySelector('#probe') as unknown as { errors: { param: string }[] }).errors.map((e) => e.param));
   return { before, after, errors };
@@ -252,11 +252,14 @@ describe('bad input in <spline-lookup> attributes', () => {
   it('a bad attribute after a good change keeps the changed curve, not the default one', async () => {
     const r = await s.page.evaluate(async () => {
       const el = document.querySelector('#probe')!;
+      const next = (event: string) => new Promise((r) => el.addEventListener(event, r, { once: true }));
+      const changed = next('spline-change');
       el.setAttribute('keys', '0:1,1:3,2:-2');
-      await new Promise((r) => setTimeout(r, 0));
+      await changed;
       const good = el.shadowRoot!.querySelector('path.sl-curve')!.getAttribute('d');
+      const rejected = next('spline-error');
       el.setAttribute('keys', '0:1,1:3,2:');
-      await new Promise((r) => setTimeout(r, 0));
+      await rejected;
       return { good, bad: el.shadowRoot!.querySelector('path.sl-curve')!.getAttribute('d'), keys: (el as unknown as { keys: string }).keys };
     });
     expect(r.bad).toBe(r.good);

@@ -1,22 +1,15 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openPage, screenshotPath, type Session } from '../support/browser';
-import { alertsOf, num, hooksOf } from '../support/hooks';
+import { alertsOf, closeBrowser, hooksOf, num, openPage, ready, screenshotPath, type Session } from '../support/page';
 // For the HTMLElementTagNameMap entry: querySelector('spline-lookup') is typed as the element.
 import type { SplineLookupElement } from '../../src/embed/define';
 
 afterAll(closeBrowser);
 
-async function ready(s: Session): Promise<void> {
-  await s.page.waitForFunction(() =>
-    ['#a', '#b'].every((sel) => document.querySelector(sel)?.shadowRoot?.querySelector('[data-trace=p]')),
-  );
-}
-
 describe('<spline-lookup> in a hostile host page, under the strict CSP', () => {
   let s: Session;
   beforeAll(async () => {
     s = await openPage('fixtures/host.html');
-    await ready(s);
+    await ready(s.page, ['#a', '#b']);
   });
   afterAll(() => s.close());
 
@@ -96,7 +89,7 @@ describe('<spline-lookup> attributes, properties and events', () => {
   let s: Session;
   beforeAll(async () => {
     s = await openPage('fixtures/host.html');
-    await ready(s);
+    await ready(s.page, ['#a', '#b']);
   });
   afterAll(() => s.close());
 
@@ -128,9 +121,13 @@ describe('<spline-lookup> attributes, properties and events', () => {
       const el = document.querySelector('#b')!;
       const w = window as unknown as { splineEvents: unknown[] };
       w.splineEvents.length = 0;
+      // One update at the end of this task, announced by spline-change. The next task starts after
+      // every microtask of this one, so a second update, were there one, would be in by then.
+      const changed = new Promise((r) => el.addEventListener('spline-change', r, { once: true }));
       el.setAttribute('keys', '0:0,1:10,3:30');
       el.setAttribute('t', '2');
-      await new Promise((r) => setTimeout(r, 50));
+      await changed;
+      await new Promise((r) => setTimeout(r, 0));
       return w.splineEvents;
     });
     expect(result).toHaveLength(1);
@@ -215,9 +212,10 @@ describe('<spline-lookup> attributes, properties and events', () => {
   it('renders script-like attribute values as inert text', async () => {
     const r = await s.page.evaluate(async () => {
       const el = document.querySelector('#b')!;
+      const rejected = new Promise((r) => el.addEventListener('spline-error', r, { once: true }));
       el.setAttribute('keys', '"><img src=x onerror="window.pwned=1"><script>window.pwned=2</script>');
       el.setAttribute('controls', 'java' + 'script:window.pwned=3');
-      await new Promise((r) => setTimeout(r, 100));
+      await rejected;
       const root = el.shadowRoot!;
       return {
         pwned: (window as unknown as { pwned?: number }).pwned ?? null,
@@ -237,7 +235,7 @@ describe('<spline-lookup> keyboard', () => {
   it('acts on the focused figure only, writes the change back to the attributes and reports it', async () => {
     const s = await openPage('fixtures/host.html');
     try {
-      await ready(s);
+      await ready(s.page, ['#a', '#b']);
       const before = await hooksOf(s.page, '#b');
       // Tab from the page into the first figure.
       await s.page.keyboard.press('Tab');
