@@ -11,8 +11,8 @@ export interface Scene {
   readonly state: AppState;
   readonly spline: Spline;
   /**
-   * The keys that moved in place since the previous scene (a drag or a nudge: same count and
-   * options), or null when the spline changed otherwise or was built afresh.
+   * The keys that moved in place since the previous scene's spline (a drag or a nudge: same
+   * count and options), or null when the spline changed otherwise or was built afresh.
    */
   readonly moved: readonly number[] | null;
   readonly lookup: Lookup;
@@ -36,6 +36,12 @@ export interface Comparisons {
 
 /** A drag moves a key or two: past this many, recomputing every segment is as cheap. */
 const WITH_KEY_LIMIT = 2;
+
+/**
+ * The state each spline was built for. A scene whose keys the math rejected holds an older
+ * spline; the next scene must compare its keys with that spline's state, not the rejected one.
+ */
+const builtFor = new WeakMap<Spline, AppState>();
 
 /** Comparison splines, built on first use and kept per spline: most figures show no why-view. */
 const comparisons = new WeakMap<Spline, Map<string, Spline>>();
@@ -72,14 +78,16 @@ function lookupAt(spline: Spline, t: number): { lookup: Lookup; exact: ExactLook
 export function buildScene(state: AppState, previous: Scene | null = null): Scene {
   let spline: Spline;
   let moved: readonly number[] | null = null;
-  if (previous && sameSplineInput(previous.state, state)) {
+  const before = previous ? (builtFor.get(previous.spline) ?? previous.state) : null;
+  if (previous && before && sameSplineInput(before, state)) {
     spline = previous.spline;
   } else {
-    const inPlace = previous ? keysMovedInPlace(previous.state, state) : null;
+    const inPlace = before ? keysMovedInPlace(before, state) : null;
     try {
       spline = previous && inPlace && inPlace.length <= WITH_KEY_LIMIT
         ? inPlace.reduce((s, i) => s.withKey(i, keyAt(state, i)), previous.spline)
         : splineOf(state);
+      builtFor.set(spline, state);
       moved = inPlace;
     } catch (e) {
       if (!previous) throw e;
@@ -96,25 +104,25 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
     lookup,
     exact,
     compare: {
-    get linear() {
-      return variant(spline, { interpolation: 'linear', extrapolation, tangents });
-    },
-    get catmullRom() {
-      return variant(spline, { interpolation: 'catmull-rom', extrapolation, tangents });
-    },
-    get lecture() {
-      return variant(spline, { interpolation: 'catmull-rom', extrapolation, tangents: 'uniform' });
-    },
-    get slope() {
-      if (slope === undefined) {
-        try {
-          slope = spline.keys.length < 2 ? null : keySlope(spline.keys, slopeOf(state).key);
-        } catch {
-          slope = null;
+      get linear() {
+        return variant(spline, { interpolation: 'linear', extrapolation, tangents });
+      },
+      get catmullRom() {
+        return variant(spline, { interpolation: 'catmull-rom', extrapolation, tangents });
+      },
+      get lecture() {
+        return variant(spline, { interpolation: 'catmull-rom', extrapolation, tangents: 'uniform' });
+      },
+      get slope() {
+        if (slope === undefined) {
+          try {
+            slope = spline.keys.length < 2 ? null : keySlope(spline.keys, slopeOf(state).key);
+          } catch {
+            slope = null;
+          }
         }
-      }
-      return slope;
-    },
+        return slope;
+      },
     },
   };
 }
