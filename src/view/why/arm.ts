@@ -1,12 +1,13 @@
 import { el } from '../kit/dom';
-import { createSpline, type Interpolation, type Spline } from '../../spline';
+import type { Interpolation, Spline } from '../../spline';
+import type { Comparisons } from '../../model/scene';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
 import { makeSvg, type WhyView } from './common';
 
-const DIALS: { interpolation: Interpolation; name: string }[] = [
-  { interpolation: 'linear', name: 'Linear' },
-  { interpolation: 'catmull-rom', name: 'Catmull-Rom' },
+const DIALS: { interpolation: Interpolation; name: string; spline: (c: Comparisons) => Spline }[] = [
+  { interpolation: 'linear', name: 'Linear', spline: (c) => c.linear },
+  { interpolation: 'catmull-rom', name: 'Catmull-Rom', spline: (c) => c.catmullRom },
 ];
 
 /**
@@ -34,15 +35,9 @@ export function createArmView(): WhyView<PlotModel> {
     const value = g.append('text').attr('class', 'sl-arm-label').attr('y', R + 56).attr('text-anchor', 'middle');
     return { ...d, g, ticks, name, value };
   });
-  let splines: Spline[] = [];
 
   function render(model: PlotModel): void {
-    const { spline, state } = model;
-    try {
-      splines = DIALS.map((d) => createSpline(spline.keys, { interpolation: d.interpolation, extrapolation: state.extrapolation, tangents: state.tangents }));
-    } catch {
-      splines = [];
-    }
+    const { spline } = model;
     // A tick at each key's angle: where the linear arm changes speed.
     const angles = spline.keys.length <= 60 ? spline.keys.map((k) => (-k.p * Math.PI) / 180) : [];
     for (const d of dials) {
@@ -61,16 +56,15 @@ export function createArmView(): WhyView<PlotModel> {
   function renderLookup(model: PlotModel): void {
     const t = model.lookup.t;
     const parts: string[] = [];
-    dials.forEach((d, k) => {
-      const s = splines[k];
-      if (!s) return;
+    for (const d of dials) {
+      const s = d.spline(model.compare);
       const p = s.evaluate(t);
       const rate = s.derivative(t);
       const a = (-p * Math.PI) / 180;
       d.g.select('.sl-arm-hand').attr('x2', (R - 4) * Math.cos(a)).attr('y2', (R - 4) * Math.sin(a));
       d.value.attr('data-trace', `angle-${d.interpolation}`).attr('data-value', String(p)).text(`${formatDecimal(Number(p.toPrecision(4)))}°, turning ${formatDecimal(Number(rate.toPrecision(3)))}°/s`);
       parts.push(`${d.name}: ${formatDecimal(Number(p.toPrecision(4)))} degrees`);
-    });
+    }
     desc.text(`At t = ${formatDecimal(t)}: ${parts.join('; ')}.`);
   }
 

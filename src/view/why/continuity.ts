@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import { createSpline, holdContinuity, type ContinuityJoin, type Key, type Spline } from '../../spline';
+import { holdContinuity, type ContinuityJoin, type Key, type Spline } from '../../spline';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
@@ -68,15 +68,8 @@ export function createContinuityGallery(): WhyView<PlotModel> {
   function render(model: PlotModel): void {
     const keys: readonly Key[] = model.spline.keys;
     const tangents = model.state.tangents;
+    const { linear, catmullRom: cubic } = model.compare;
     const drawn: Drawn[] = [];
-    let linear: Spline | null = null;
-    let cubic: Spline | null = null;
-    try {
-      linear = createSpline(keys, { interpolation: 'linear' });
-      cubic = createSpline(keys, { interpolation: 'catmull-rom', tangents });
-    } catch {
-      return;
-    }
     drawn.push({ kind: 'hold', joins: holdContinuity(keys), spline: null });
     drawn.push({ kind: 'linear', joins: linear.continuity(), spline: linear });
     drawn.push({ kind: 'catmull-rom', joins: cubic.continuity(), spline: cubic });

@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import { controlTime, createSpline, keySlope, Rational, type Key, type KeySlope } from '../../spline';
+import { controlTime, Rational, type Key, type KeySlope, type Spline } from '../../spline';
 import { formatText, mathNumber as N } from '../format';
 import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub } from '../mathml';
 import type { PlotModel } from '../model';
@@ -163,16 +163,12 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
       );
     }
     select.value = String(key);
-    let s: KeySlope;
-    let lecture;
-    try {
-      s = keySlope(keys, key);
-      lecture = createSpline(keys, { interpolation: 'catmull-rom', tangents: 'uniform' });
-    } catch {
+    const s = model.compare.slope;
+    if (!s) {
       numbers.replaceChildren('These keys have no exact form for the derivation.');
       return;
     }
-    drawFigure(s, lecture);
+    drawFigure(s, model.compare.lecture);
     const v = (x: Rational) => String(x.toNumber());
     const items: (Node | string)[] = [
       `secants `, hookElement('secant-left', v(s.secantLeft), formatText(s.secantLeft)), ' and ', hookElement('secant-right', v(s.secantRight), formatText(s.secantRight)),
@@ -198,7 +194,7 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
   }
 
   /** Around key i: the lecture's curve, the secants, the neighbours' chord, the handles b2–p_i–b1. */
-  function drawFigure(s: KeySlope, lecture: ReturnType<typeof createSpline>): void {
+  function drawFigure(s: KeySlope, lecture: Spline): void {
     const keys = lecture.keys;
     const i = s.key;
     const last = keys.length - 1;
