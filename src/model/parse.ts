@@ -1,4 +1,4 @@
-import type { Extrapolation, Interpolation, Key, Tangents } from '../spline';
+import { optionValues, type Key } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, keysOf, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
@@ -107,9 +107,9 @@ function oneOf<T extends string>(allowed: readonly T[]): (text: string) => Parse
   };
 }
 
-export const parseInterpolation = oneOf<Interpolation>(['linear', 'catmull-rom']);
-export const parseExtrapolation = oneOf<Extrapolation>(['clamp', 'extrapolate']);
-export const parseTangents = oneOf<Tangents>(['uniform', 'time-scaled']);
+export const parseInterpolation = oneOf(optionValues('interpolation'));
+export const parseExtrapolation = oneOf(optionValues('extrapolation'));
+export const parseTangents = oneOf(optionValues('tangents'));
 
 export function parseStep(text: string): Parsed<Step> {
   const n = parseLimitedNumber(text);

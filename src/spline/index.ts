@@ -4,6 +4,8 @@ export type { ExactLookup } from './exact-lookup.ts';
 export type { ContinuityJoin } from './continuity.ts';
 export { createSpline } from './spline.ts';
 export { SplineError } from './errors.ts';
+export { OPTIONS, optionValues } from './options.ts';
+export type { OptionChoices, OptionName, OptionValue } from './options.ts';
 export { Rational } from './rational.ts';
 export { bernsteinWeights, bezier, bezierDerivative, controlTime, deCasteljau } from './bezier.ts';
 export { exactBernsteinWeights } from './exact-lookup.ts';

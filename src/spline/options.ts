@@ -1,23 +1,43 @@
 import { SplineError } from './errors.ts';
 import type { SplineOptions } from './types.ts';
 
-const CHOICES = {
-  interpolation: ['catmull-rom', 'linear'],
-  extrapolation: ['clamp', 'extrapolate'],
-  tangents: ['uniform', 'time-scaled'],
-} as const;
+export type OptionName = keyof SplineOptions;
+export type OptionValue<K extends OptionName> = Required<SplineOptions>[K];
 
-/** The options with their defaults filled in (the first choice of each), or a SplineError. */
+/** One option: each value with its label, in the order a menu lists them; the math's default. */
+export interface OptionChoices<V extends string> {
+  readonly labels: Readonly<Record<V, string>>;
+  readonly default: V;
+}
+
+/**
+ * Every option of createSpline, the one list the math, the parser and the toolbar read. A
+ * value without a label, or a label for no value, does not compile.
+ */
+export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>> } = {
+  interpolation: { labels: { linear: 'Linear', 'catmull-rom': 'Catmull-Rom' }, default: 'catmull-rom' },
+  extrapolation: { labels: { clamp: 'Clamp', extrapolate: 'Extrapolate' }, default: 'clamp' },
+  tangents: { labels: { uniform: 'Lecture', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
+};
+
+/** An option's values in menu order (an object keeps the order its string keys were written in). */
+export function optionValues<K extends OptionName>(name: K): readonly OptionValue<K>[] {
+  return Object.keys(OPTIONS[name].labels) as OptionValue<K>[];
+}
+
+/** The options with their defaults filled in, or a SplineError that lists the default first. */
 export function resolveOptions(options: SplineOptions | undefined): Readonly<Required<SplineOptions>> {
   if (options !== undefined && (options === null || typeof options !== 'object')) {
     throw new SplineError(`options must be an object, got ${String(options)}`);
   }
   const resolved: Record<string, string> = {};
-  for (const [name, allowed] of Object.entries(CHOICES)) {
-    const value: unknown = options?.[name as keyof SplineOptions];
+  for (const name of Object.keys(OPTIONS) as OptionName[]) {
+    const fallback = OPTIONS[name].default;
+    const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback)];
+    const value: unknown = options?.[name];
     if (value === undefined) {
-      resolved[name] = allowed[0];
-    } else if ((allowed as readonly unknown[]).includes(value)) {
+      resolved[name] = fallback;
+    } else if (allowed.includes(value as string)) {
       resolved[name] = value as string;
     } else {
       throw new SplineError(`${name} must be ${allowed.map((a) => `'${a}'`).join(' or ')}, got ${JSON.stringify(value) ?? String(value)}`);

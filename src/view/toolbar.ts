@@ -1,6 +1,6 @@
 import { button } from './kit/dom';
 import type { AppState } from '../model/state';
-import type { Extrapolation, Interpolation, Tangents } from '../spline';
+import { OPTIONS, optionValues, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type Tangents } from '../spline';
 
 export interface ToolbarHandlers {
   interpolation(v: Interpolation): void;
@@ -35,15 +35,19 @@ function choice<T extends string>(uid: string, name: string, label: string, opti
   return { wrap, select };
 }
 
+/** An option's values and labels, in menu order. */
+const menu = <K extends OptionName>(name: K): [OptionValue<K>, string][] =>
+  optionValues(name).map((v) => [v, OPTIONS[name].labels[v]]);
+
 /** Interpolation, out-of-range rule, tangents (Catmull-Rom only), undo/redo and the keymap. */
 export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   const root = document.createElement('div');
   root.className = 'sl-toolbar';
   root.setAttribute('role', 'group');
   root.setAttribute('aria-label', 'Spline options');
-  const interp = choice<Interpolation>(uid, 'interpolation', 'Interpolation', [['linear', 'Linear'], ['catmull-rom', 'Catmull-Rom']], h.interpolation);
-  const extra = choice<Extrapolation>(uid, 'extrapolation', 'Outside the keys', [['clamp', 'Clamp'], ['extrapolate', 'Extrapolate']], h.extrapolation);
-  const tang = choice<Tangents>(uid, 'tangents', 'Tangents', [['uniform', 'Lecture'], ['time-scaled', 'Time-scaled']], h.tangents);
+  const interp = choice<Interpolation>(uid, 'interpolation', 'Interpolation', menu('interpolation'), h.interpolation);
+  const extra = choice<Extrapolation>(uid, 'extrapolation', 'Outside the keys', menu('extrapolation'), h.extrapolation);
+  const tang = choice<Tangents>(uid, 'tangents', 'Tangents', menu('tangents'), h.tangents);
   const undo = button('↶ Undo', 'Undo (Ctrl+Z)', h.undo);
   const redo = button('↷ Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', h.redo);
   const help = button('?', 'Keyboard shortcuts (?)', h.help);

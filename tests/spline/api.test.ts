@@ -4,6 +4,7 @@ import * as api from '../../src/spline/index.ts';
 describe('the public surface of src/spline', () => {
   it('exports exactly these names', () => {
     expect(Object.keys(api).sort()).toEqual([
+      'OPTIONS',
       'Rational',
       'SplineError',
       'bernsteinWeights',
@@ -15,6 +16,7 @@ describe('the public surface of src/spline', () => {
       'exactBernsteinWeights',
       'holdContinuity',
       'keySlope',
+      'optionValues',
     ]);
   });
 

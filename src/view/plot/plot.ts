@@ -1,4 +1,5 @@
 import { select, type Selection } from 'd3-selection';
+import { OPTIONS } from '../../spline';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
 import { axes } from './axes';
@@ -32,8 +33,7 @@ function describe(model: PlotModel): string {
   const keysText = spline.keys.length <= 12
     ? spline.keys.map((k) => `(${formatDecimal(k.t)}, ${formatDecimal(k.p)})`).join(', ')
     : `${spline.keys.length} keys from t = ${formatDecimal(spline.start)} to ${formatDecimal(spline.end)}`;
-  const kind = state.interpolation === 'linear' ? 'Linear' : 'Catmull-Rom';
-  return `${kind} spline through the keys ${keysText}, ${state.extrapolation} outside them. ` +
+  return `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText}, ${state.extrapolation} outside them. ` +
     `The current point is t = ${formatDecimal(lookup.t)}, p = ${formatDecimal(lookup.p)}, in segment ${lookup.segment}.`;
 }
 

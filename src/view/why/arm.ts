@@ -1,13 +1,13 @@
 import { el } from '../kit/dom';
-import type { Interpolation, Spline } from '../../spline';
+import { OPTIONS, type Interpolation, type Spline } from '../../spline';
 import type { Comparisons } from '../../model/scene';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
 import { makeSvg, type WhyView } from './common';
 
 const DIALS: { interpolation: Interpolation; name: string; spline: (c: Comparisons) => Spline }[] = [
-  { interpolation: 'linear', name: 'Linear', spline: (c) => c.linear },
-  { interpolation: 'catmull-rom', name: 'Catmull-Rom', spline: (c) => c.catmullRom },
+  { interpolation: 'linear', name: OPTIONS.interpolation.labels.linear, spline: (c) => c.linear },
+  { interpolation: 'catmull-rom', name: OPTIONS.interpolation.labels['catmull-rom'], spline: (c) => c.catmullRom },
 ];
 
 /**

@@ -1,0 +1,28 @@
+import { describe, expect, it } from 'vitest';
+import { createSpline, OPTIONS, optionValues } from '../../src/spline/index.ts';
+import { errorOf } from '../support/error-of.ts';
+
+describe('the option table', () => {
+  it('lists each option’s values in menu order, with the labels the toolbar shows', () => {
+    expect(optionValues('interpolation')).toEqual(['linear', 'catmull-rom']);
+    expect(optionValues('extrapolation')).toEqual(['clamp', 'extrapolate']);
+    expect(optionValues('tangents')).toEqual(['uniform', 'time-scaled']);
+    expect(OPTIONS.interpolation.labels).toEqual({ linear: 'Linear', 'catmull-rom': 'Catmull-Rom' });
+    expect(OPTIONS.extrapolation.labels).toEqual({ clamp: 'Clamp', extrapolate: 'Extrapolate' });
+    expect(OPTIONS.tangents.labels).toEqual({ uniform: 'Lecture', 'time-scaled': 'Time-scaled' });
+  });
+
+  it('gives the math its defaults, and its messages list the default first', () => {
+    expect(createSpline({ values: [1, 2] }).options).toEqual({
+      interpolation: OPTIONS.interpolation.default,
+      extrapolation: OPTIONS.extrapolation.default,
+      tangents: OPTIONS.tangents.default,
+    });
+    // @ts-expect-error: testing a value outside the type
+    expect(errorOf(() => createSpline({ values: [1] }, { interpolation: 'cubic' })).message).toBe("interpolation must be 'catmull-rom' or 'linear', got \"cubic\"");
+    // @ts-expect-error: testing a value outside the type
+    expect(errorOf(() => createSpline({ values: [1] }, { extrapolation: 'wrap' })).message).toBe("extrapolation must be 'clamp' or 'extrapolate', got \"wrap\"");
+    // @ts-expect-error: testing a value outside the type
+    expect(errorOf(() => createSpline({ values: [1] }, { tangents: 7 })).message).toBe("tangents must be 'uniform' or 'time-scaled', got 7");
+  });
+});
