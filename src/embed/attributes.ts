@@ -1,22 +1,18 @@
 import { parseState, PARAMS, serializeState, stateProblems, type Param } from '../model/parse';
 import { DEFAULT_STATE, setSlope, setT, slopeOf, withKeys, type AppState } from '../model/state';
 import { formatNumber, parseNumber } from '../model/number';
+import type { Problem } from '../model/problem';
 
 /**
  * How <spline-lookup> attributes become figure state. Pure, so the rules can be read (and
  * tested) without a browser: the element only calls these and mounts the figure.
  */
 
-/** A message about one attribute, in the shape the figure's showErrors takes. */
-export interface AttributeError {
-  param: string;
-  message: string;
-}
-
 /** The attributes that describe the spline: exactly the demo's URL parameters. */
 export const STATE_ATTRIBUTES: readonly Param[] = PARAMS;
 /** The attributes that describe the figure around it. */
 export const LAYOUT_ATTRIBUTES = ['editable', 'controls', 'height'] as const;
+export type LayoutAttribute = (typeof LAYOUT_ATTRIBUTES)[number];
 
 /** The plot is at least this tall and at most this tall, in CSS pixels. */
 export const MIN_HEIGHT = 120;
@@ -29,7 +25,7 @@ type Get = (name: string) => string | null;
  * keeps the value it had in the last good state (rather than the demo default), so the figure
  * a course author saw does not jump to another curve because of one typo.
  */
-export function readState(get: Get, lastGood: AppState | null): { state: AppState; errors: AttributeError[] } {
+export function readState(get: Get, lastGood: AppState | null): { state: AppState; errors: Problem<Param>[] } {
   const { state: parsed, errors } = parseState(get);
   if (!lastGood || errors.length === 0) return { state: parsed, errors };
   const bad = new Set<string>(errors.map((e) => e.param));
@@ -67,8 +63,8 @@ export function readLayout<P extends string>(
   get: Get,
   known: readonly P[],
   defaults: readonly P[],
-): { layout: Layout<P>; errors: AttributeError[] } {
-  const errors: AttributeError[] = [];
+): { layout: Layout<P>; errors: Problem<LayoutAttribute>[] } {
+  const errors: Problem<LayoutAttribute>[] = [];
   const editable = get('editable') !== null;
   let panels: readonly P[] = editable && known.includes('table' as P) ? [...new Set([...defaults, 'table' as P])] : defaults;
   const controls = get('controls');

@@ -1,23 +1,19 @@
 /// <reference types="vite/client" />
 import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Tangents } from '../spline/index.ts';
+import type { Param } from '../model/parse.ts';
+import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
-import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout } from './attributes.ts';
+import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
 /** The panels `controls` may name, in the order the figure shows them. */
 export const PANELS = ['steps', 'table', 'toolbar', 'views'] as const satisfies readonly Panel[];
 export type PanelName = (typeof PANELS)[number];
 /** Without `controls`: the plot and the four step cards, which fit a text column. */
 export const DEFAULT_PANELS: readonly PanelName[] = ['steps'];
-
-/** A rejected attribute: its name, and a message that starts with it. */
-export interface AttributeMessage {
-  readonly param: string;
-  readonly message: string;
-}
 
 /** What `spline-change` carries: enough to rebuild the spline with createSpline(keys, options). */
 export interface SplineChangeDetail {
@@ -31,7 +27,7 @@ export interface SplineChangeDetail {
 
 /** What `spline-error` carries: every attribute that was rejected, with a readable message. */
 export interface SplineErrorDetail {
-  readonly errors: readonly AttributeMessage[];
+  readonly errors: readonly Problem[];
 }
 
 let sheets: CSSStyleSheet[] | null = null;
@@ -86,7 +82,7 @@ export class SplineLookupElement extends HTMLElement {
   #figure: Figure | null = null;
   #state: AppState | null = null;
   #layout: Layout<PanelName> | null = null;
-  #errors: readonly AttributeMessage[] = [];
+  #errors: readonly Problem[] = [];
   #pending = false;
   #writing = false;
 
@@ -126,7 +122,7 @@ export class SplineLookupElement extends HTMLElement {
     return splineOf(this.#current());
   }
   /** The attributes rejected at the last update (empty when all are fine). */
-  get errors(): readonly AttributeMessage[] {
+  get errors(): readonly Problem[] {
     this.#flush();
     return this.#errors;
   }
@@ -240,6 +236,7 @@ export class SplineLookupElement extends HTMLElement {
     const previous = this.#state;
     const parsed = readState(get, previous);
     const { layout, errors: layoutErrors } = this.#readLayout();
+    const errors: Problem<Param | LayoutAttribute>[] = [...parsed.errors, ...layoutErrors];
     const state = parsed.state;
     try {
       if (!this.#figure || !this.#layout || !layoutsEqual(layout, this.#layout)) {
@@ -250,10 +247,10 @@ export class SplineLookupElement extends HTMLElement {
       this.#state = state;
     } catch (error) {
       // The parser should have caught it; if not, keep the last good figure and say why.
-      layoutErrors.push({ param: 'keys', message: `keys: ${error instanceof Error ? error.message : String(error)}` });
+      errors.push({ param: 'keys', message: `keys: ${error instanceof Error ? error.message : String(error)}` });
       if (previous && this.#figure) this.#figure.setState(previous);
     }
-    this.#showErrors([...parsed.errors, ...layoutErrors]);
+    this.#showErrors(errors);
     if (previous && this.#state && !statesEqual(this.#state, previous)) this.#emit(this.#state, source);
   }
 
@@ -272,7 +269,7 @@ export class SplineLookupElement extends HTMLElement {
     this.#layout = layout;
   }
 
-  #showErrors(errors: readonly AttributeMessage[]): void {
+  #showErrors(errors: readonly Problem[]): void {
     const changed = errors.map((e) => e.message).join('\n') !== this.#errors.map((e) => e.message).join('\n');
     this.#errors = errors;
     this.#figure?.showErrors(errors);

@@ -1,5 +1,6 @@
 import { optionValues, type Key } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
+import type { Problem } from './problem';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, keysOf, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
 
@@ -9,12 +10,6 @@ export type { Parsed } from './number';
 /** Every parameter name, in the order serializeState writes them. */
 export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 't', 'step', 'views', 'slope-key', 'slope-line'] as const;
 export type Param = (typeof PARAMS)[number];
-
-export interface ParseError {
-  param: Param;
-  /** Starts with the parameter name: 'keys: key 1 ("2:"): the value after ":" is missing'. */
-  message: string;
-}
 
 const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
 const fail = <T>(message: string): Parsed<T> => ({ ok: false, message });
@@ -181,8 +176,8 @@ export function stateProblems(state: AppState): string[] {
  * A missing parameter takes its default silently; a malformed one takes its default and adds an error,
  * and the other parameters are kept. Given both keys and values, keys wins.
  */
-export function parseState(get: (name: string) => string | null): { state: AppState; errors: ParseError[] } {
-  const errors: ParseError[] = [];
+export function parseState(get: (name: string) => string | null): { state: AppState; errors: Problem<Param>[] } {
+  const errors: Problem<Param>[] = [];
   const read = <T>(param: Param, parse: (text: string) => Parsed<T>): T | undefined => {
     const text = get(param);
     if (text === null || text === undefined) return undefined;
