@@ -1,5 +1,5 @@
 /// <reference types="vite/client" />
-import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Tangents } from '../spline/index.ts';
+import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Step, Tangents } from '../spline/index.ts';
 import type { Param } from '../model/parse.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
@@ -20,7 +20,7 @@ export interface SplineChangeDetail {
   readonly keys: readonly Key[];
   readonly options: Readonly<Required<SplineOptions>>;
   readonly t: number;
-  readonly step: 1 | 2 | 3 | 4;
+  readonly step: Step;
   /** 'user' for a drag, key press or table edit; 'attribute' for a changed attribute or property. */
   readonly source: 'user' | 'attribute';
 }
@@ -181,10 +181,10 @@ export class SplineLookupElement extends HTMLElement {
   set t(value: number) {
     this.setAttribute('t', formatNumber(value));
   }
-  get step(): 1 | 2 | 3 | 4 {
+  get step(): Step {
     return this.#current().step;
   }
-  set step(value: 1 | 2 | 3 | 4) {
+  set step(value: Step) {
     this.setAttribute('step', String(value));
   }
   get editable(): boolean {

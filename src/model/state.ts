@@ -1,9 +1,10 @@
 import { createSpline } from '../spline';
-import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Tangents, UniformKeys } from '../spline';
+import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Step, Tangents, UniformKeys } from '../spline';
 import { parseNumber } from './number';
 import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 
-export type Step = 1 | 2 | 3 | 4;
+/** The step the figure shows is the lookup's own; here too for readers of the state. */
+export type { Step } from '../spline';
 
 /** Optional extra panels, in the order they are shown (and serialised). */
 export const VIEWS = ['derivative', 'second-derivative', 'continuity', 'slope', 'casteljau', 'arm'] as const;

@@ -1,4 +1,4 @@
-export type { Extrapolation, Interpolation, Key, Lookup, Region, Side, SplineOptions, Tangents, UniformKeys } from './types.ts';
+export type { Extrapolation, Interpolation, Key, Lookup, Region, Side, SplineOptions, Step, Tangents, UniformKeys } from './types.ts';
 export type { Spline } from './spline.ts';
 export type { ExactLookup } from './exact-lookup.ts';
 export type { ContinuityJoin } from './continuity.ts';

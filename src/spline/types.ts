@@ -36,6 +36,9 @@ export type Region = 'before' | 'inside' | 'after';
 /** Which side of a key a one-sided derivative is taken from. */
 export type Side = 'left' | 'right';
 
+/** One of the lookup's four steps: 1 find the interval, 2 compute u, 3 get the control points, 4 interpolate. */
+export type Step = 1 | 2 | 3 | 4;
+
 /** The four-step lookup, recorded in order. */
 export interface Lookup {
   t: number;
