@@ -1,5 +1,5 @@
 import { isNarrow } from '../kit/narrow';
-import { linearScale, niceDomain, type LinearScale } from './scale';
+import { linearScale, niceDomain, padDomain, type LinearScale } from './scale';
 import type { Spline } from '../../spline';
 
 export interface Frame {
@@ -14,9 +14,7 @@ export interface Frame {
 const OUTSIDE = 0.18;
 
 export function xDomain(spline: Spline, t: number): [number, number] {
-  const span = spline.end > spline.start ? spline.end - spline.start : 1;
-  let lo = spline.start - OUTSIDE * span;
-  let hi = spline.end + OUTSIDE * span;
+  let [lo, hi] = padDomain([spline.start, spline.end], OUTSIDE);
   if (t < lo) lo = t - 0.05 * (hi - t);
   if (t > hi) hi = t + 0.05 * (t - lo);
   return [lo, hi];
@@ -43,8 +41,8 @@ function yDomain(spline: Spline, [lo, hi]: [number, number]): [number, number] {
     const r = Math.max(1, Math.abs(c) * 0.1);
     return [c - r, c + r];
   }
-  const pad = (max - min) * 0.12;
-  return [min - pad * 1.5, max + pad * 2.4];
+  // More room above, where the point's label goes, than below.
+  return padDomain([min, max], 0.12, 1.5, 2.4);
 }
 
 /** Scales for a plot of this size; margins leave room for readable tick labels. */

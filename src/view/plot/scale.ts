@@ -63,3 +63,19 @@ export function niceDomain([a, b]: readonly [number, number], count = 10): [numb
   }
   return [a, b];
 }
+
+/**
+ * [lo, hi] widened by a fraction of its length (of 1 when it has none): by fraction·below under
+ * lo and fraction·above over hi, so what is drawn at the ends keeps clear of the plot's edges.
+ */
+export function padDomain([lo, hi]: readonly [number, number], fraction: number, below = 1, above = 1): [number, number] {
+  const pad = (hi > lo ? hi - lo : 1) * fraction;
+  return [lo - pad * below, hi + pad * above];
+}
+
+/** The least and the greatest of values; one apart, around them, when they are all the same. */
+export function valueExtent(values: readonly number[]): [number, number] {
+  const lo = Math.min(...values);
+  const hi = Math.max(...values);
+  return hi > lo ? [lo, hi] : [lo - 1, hi + 1];
+}

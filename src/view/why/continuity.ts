@@ -5,7 +5,7 @@ import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
 import { hookElement } from '../steps/content';
 import { jumpText, jumpValue, makeSvg, negligible, r2, type Svg, type WhyView } from './common';
-import { linearScale } from '../plot/scale';
+import { linearScale, padDomain, valueExtent } from '../plot/scale';
 
 type Kind = 'hold' | 'linear' | 'catmull-rom';
 
@@ -77,20 +77,16 @@ export function createContinuityGallery(): WhyView<PlotModel> {
     // Shared scales: the Bezier stays inside its control points, so they bound all three.
     const ps = keys.map((k) => k.p);
     for (let i = 0; i < cubic.segmentCount && i < 2000; i++) ps.push(...cubic.controls(i));
-    let lo = Math.min(...ps);
-    let hi = Math.max(...ps);
-    if (!(hi > lo)) [lo, hi] = [lo - 1, hi + 1];
-    const span = hi - lo;
+    const [lo, hi] = valueExtent(ps);
     const slopes = drawn.flatMap((d) => d.joins.map((j) => Math.abs(j.slopeJump)));
     const scales = { p: Math.max(Math.abs(lo), Math.abs(hi)), d: Math.max(1, ...slopes), dd: Math.max(1, ...drawn.flatMap((d) => d.joins.map((j) => Math.abs(j.curvatureJump)))) };
     const start = keys[0]!.t;
     const end = keys[keys.length - 1]!.t;
-    const tSpan = end > start ? end - start : 1;
     const width = Math.max(200, Math.min(420, Math.floor((row.clientWidth || 900) / (row.clientWidth > 620 ? 3 : 1)) - 12));
     const height = 190;
     const m = { top: 16, right: 14, bottom: 16, left: 14 };
-    const x = linearScale([start - 0.04 * tSpan, end + 0.04 * tSpan], [m.left, width - m.right]);
-    const y = linearScale([lo - 0.1 * span, hi + 0.1 * span], [height - m.bottom, m.top]);
+    const x = linearScale(padDomain([start, end], 0.04), [m.left, width - m.right]);
+    const y = linearScale(padDomain([lo, hi], 0.1), [height - m.bottom, m.top]);
 
     panels.forEach((panel, k) => {
       const d = drawn[k]!;

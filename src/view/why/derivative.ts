@@ -6,7 +6,7 @@ import { hookElement } from '../steps/content';
 import { formatDecimal, formatText } from '../format';
 import type { PlotModel } from '../model';
 import { jumpText, jumpValue, makeSvg, negligible, r2, type WhyView } from './common';
-import { linearScale, niceDomain, type LinearScale } from '../plot/scale';
+import { linearScale, niceDomain, padDomain, valueExtent, type LinearScale } from '../plot/scale';
 
 type Order = 1 | 2;
 
@@ -134,11 +134,8 @@ export function createDerivativePlot(order: Order): WhyView<PlotModel> {
     const before = at(spline, order, lo);
     const after = at(spline, order, hi);
     const values = [0, before, after, ...pieces.flatMap((s) => [s.v0, s.v1, ...(s.vc === null ? [] : [s.vc])])].filter(Number.isFinite);
-    let min = Math.min(...values);
-    let max = Math.max(...values);
-    if (!(max > min)) [min, max] = [min - 1, max + 1];
-    const pad = (max - min) * 0.15;
-    y = linearScale(niceDomain([min - pad, max + pad]), [height - bottom, top]);
+    const [min, max] = valueExtent(values);
+    y = linearScale(niceDomain(padDomain([min, max], 0.15)), [height - bottom, top]);
     scale = Math.max(Math.abs(min), Math.abs(max));
     svg.attr('width', width).attr('height', height);
 

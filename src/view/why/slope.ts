@@ -7,7 +7,7 @@ import { curvePath } from '../plot/curve';
 import { hookElement } from '../steps/content';
 import { toNode, type VChild } from '../vnode';
 import { makeSvg, r2, type WhyView } from './common';
-import { linearScale } from '../plot/scale';
+import { linearScale, padDomain, valueExtent } from '../plot/scale';
 import { SLOPE_LINES, slopeOf } from '../../model/state';
 
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
@@ -204,7 +204,6 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
     const m = { top: 24, right: 24, bottom: 24, left: 24 };
     const lo = k(i - 1).t;
     const hi = k(i + 1).t;
-    const tSpan = hi > lo ? hi - lo : 1;
     const b1t = i < last ? controlTime(keys[i]!.t, keys[i + 1]!.t, 1, 3) : null;
     const b2t = i > 0 ? controlTime(keys[i - 1]!.t, keys[i]!.t, 2, 3) : null;
     const pts: [number, number][] = [
@@ -212,12 +211,8 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
       ...(s.b1 && b1t !== null ? [[b1t, s.b1.toNumber()] as [number, number]] : []),
       ...(s.b2 && b2t !== null ? [[b2t, s.b2.toNumber()] as [number, number]] : []),
     ];
-    const ps = pts.map((p) => p[1]);
-    let pLo = Math.min(...ps);
-    let pHi = Math.max(...ps);
-    if (!(pHi > pLo)) [pLo, pHi] = [pLo - 1, pHi + 1];
-    const x = linearScale([lo - 0.08 * tSpan, hi + 0.08 * tSpan], [m.left, width - m.right]);
-    const y = linearScale([pLo - 0.15 * (pHi - pLo), pHi + 0.15 * (pHi - pLo)], [height - m.bottom, m.top]);
+    const x = linearScale(padDomain([lo, hi], 0.08), [m.left, width - m.right]);
+    const y = linearScale(padDomain(valueExtent(pts.map((p) => p[1])), 0.15), [height - m.bottom, m.top]);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     svg.selectAll('clipPath').remove();
     svg.selectAll('path.sl-slope-curve').data([null]).join('path').attr('class', 'sl-slope-curve').attr('d', curvePath(lecture, { x, y }));

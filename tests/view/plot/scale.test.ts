@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { linearScale, niceDomain } from '../../../src/view/plot/scale';
+import { linearScale, niceDomain, padDomain, valueExtent } from '../../../src/view/plot/scale';
 
 describe('the plots’ linear scale (d3-scale’s arithmetic, worked by hand)', () => {
   it('maps and inverts: [0, 5] → [0, 500] puts t = 3 at 300 px; 300 px is t = 3', () => {
@@ -54,5 +54,30 @@ describe('the plots’ linear scale (d3-scale’s arithmetic, worked by hand)', 
     const c = x.copy();
     expect(c).not.toBe(x);
     expect([c(2), c(5), c(3)]).toEqual([72, 1252, x(3)]);
+  });
+});
+
+describe('room around what a plot draws', () => {
+  it('pads [−4, 2] (length 6) by 0.15 on each side: 0.9 below and above', () => {
+    const [lo, hi] = padDomain([-4, 2], 0.15);
+    expect(lo).toBeCloseTo(-4.9, 12);
+    expect(hi).toBeCloseTo(2.9, 12);
+    // The same doubles as the inline arithmetic it replaced.
+    expect(padDomain([-4, 2], 0.15)).toEqual([-4 - 0.15 * 6, 2 + 0.15 * 6]);
+  });
+
+  it('pads unevenly: 0.12 of [0, 10] is 1.2, times 1.5 below and 2.4 above', () => {
+    const pad = (10 - 0) * 0.12;
+    expect(padDomain([0, 10], 0.12, 1.5, 2.4)).toEqual([0 - pad * 1.5, 10 + pad * 2.4]);
+    expect(padDomain([0, 10], 0.12, 1.5, 2.4)[0]).toBeCloseTo(-1.8, 12);
+  });
+
+  it('pads a single time as if it spanned 1: [3, 3] by 0.04 is [2.96, 3.04]', () => {
+    expect(padDomain([3, 3], 0.04)).toEqual([3 - 0.04, 3 + 0.04]);
+  });
+
+  it('takes the least and greatest value; all the same, one either side', () => {
+    expect(valueExtent([2, -4, 0])).toEqual([-4, 2]);
+    expect(valueExtent([2, 2])).toEqual([1, 3]);
   });
 });
