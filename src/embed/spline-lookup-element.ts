@@ -1,5 +1,5 @@
 /// <reference types="vite/client" />
-import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Step, Tangents } from '../spline/index.ts';
+import { OPTIONS, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
 import type { Param } from '../model/parse.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
@@ -157,23 +157,22 @@ export class SplineLookupElement extends HTMLElement {
   set dt(value: number | null) {
     this.#set('dt', value === null ? null : formatNumber(value));
   }
-  get interpolation(): Interpolation {
-    return this.#current().interpolation;
-  }
-  set interpolation(value: Interpolation) {
-    this.setAttribute('interpolation', value);
-  }
-  get extrapolation(): Extrapolation {
-    return this.#current().extrapolation;
-  }
-  set extrapolation(value: Extrapolation) {
-    this.setAttribute('extrapolation', value);
-  }
-  get tangents(): Tangents {
-    return this.#current().tangents;
-  }
-  set tangents(value: Tangents) {
-    this.setAttribute('tangents', value);
+  /** The options the figure shows; setting one sets its attribute (the accessors are made below). */
+  declare interpolation: Interpolation;
+  declare extrapolation: Extrapolation;
+  declare tangents: Tangents;
+  static {
+    for (const name of Object.keys(OPTIONS) as OptionName[]) {
+      Object.defineProperty(this.prototype, name, {
+        configurable: true,
+        get(this: SplineLookupElement) {
+          return this.#current()[name];
+        },
+        set(this: SplineLookupElement, value: string) {
+          this.setAttribute(name, value);
+        },
+      });
+    }
   }
   get t(): number {
     return this.#current().t;
