@@ -1,11 +1,13 @@
 /// <reference types="vite/client" />
-import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Tangents } from '../spline/index.ts';
+import { OPTIONS, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
+import type { Param } from '../model/parse.ts';
+import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
-import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout } from './attributes.ts';
+import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
 /** The panels `controls` may name, in the order the figure shows them. */
 export const PANELS = ['steps', 'table', 'toolbar', 'views'] as const satisfies readonly Panel[];
@@ -13,25 +15,19 @@ export type PanelName = (typeof PANELS)[number];
 /** Without `controls`: the plot and the four step cards, which fit a text column. */
 export const DEFAULT_PANELS: readonly PanelName[] = ['steps'];
 
-/** A rejected attribute: its name, and a message that starts with it. */
-export interface AttributeMessage {
-  readonly param: string;
-  readonly message: string;
-}
-
 /** What `spline-change` carries: enough to rebuild the spline with createSpline(keys, options). */
 export interface SplineChangeDetail {
   readonly keys: readonly Key[];
   readonly options: Readonly<Required<SplineOptions>>;
   readonly t: number;
-  readonly step: 1 | 2 | 3 | 4;
+  readonly step: Step;
   /** 'user' for a drag, key press or table edit; 'attribute' for a changed attribute or property. */
   readonly source: 'user' | 'attribute';
 }
 
 /** What `spline-error` carries: every attribute that was rejected, with a readable message. */
 export interface SplineErrorDetail {
-  readonly errors: readonly AttributeMessage[];
+  readonly errors: readonly Problem[];
 }
 
 let sheets: CSSStyleSheet[] | null = null;
@@ -86,7 +82,7 @@ export class SplineLookupElement extends HTMLElement {
   #figure: Figure | null = null;
   #state: AppState | null = null;
   #layout: Layout<PanelName> | null = null;
-  #errors: readonly AttributeMessage[] = [];
+  #errors: readonly Problem[] = [];
   #pending = false;
   #writing = false;
 
@@ -126,7 +122,7 @@ export class SplineLookupElement extends HTMLElement {
     return splineOf(this.#current());
   }
   /** The attributes rejected at the last update (empty when all are fine). */
-  get errors(): readonly AttributeMessage[] {
+  get errors(): readonly Problem[] {
     this.#flush();
     return this.#errors;
   }
@@ -161,23 +157,22 @@ export class SplineLookupElement extends HTMLElement {
   set dt(value: number | null) {
     this.#set('dt', value === null ? null : formatNumber(value));
   }
-  get interpolation(): Interpolation {
-    return this.#current().interpolation;
-  }
-  set interpolation(value: Interpolation) {
-    this.setAttribute('interpolation', value);
-  }
-  get extrapolation(): Extrapolation {
-    return this.#current().extrapolation;
-  }
-  set extrapolation(value: Extrapolation) {
-    this.setAttribute('extrapolation', value);
-  }
-  get tangents(): Tangents {
-    return this.#current().tangents;
-  }
-  set tangents(value: Tangents) {
-    this.setAttribute('tangents', value);
+  /** The options the figure shows; setting one sets its attribute (the accessors are made below). */
+  declare interpolation: Interpolation;
+  declare extrapolation: Extrapolation;
+  declare tangents: Tangents;
+  static {
+    for (const name of Object.keys(OPTIONS) as OptionName[]) {
+      Object.defineProperty(this.prototype, name, {
+        configurable: true,
+        get(this: SplineLookupElement) {
+          return this.#current()[name];
+        },
+        set(this: SplineLookupElement, value: string) {
+          this.setAttribute(name, value);
+        },
+      });
+    }
   }
   get t(): number {
     return this.#current().t;
@@ -185,10 +180,10 @@ export class SplineLookupElement extends HTMLElement {
   set t(value: number) {
     this.setAttribute('t', formatNumber(value));
   }
-  get step(): 1 | 2 | 3 | 4 {
+  get step(): Step {
     return this.#current().step;
   }
-  set step(value: 1 | 2 | 3 | 4) {
+  set step(value: Step) {
     this.setAttribute('step', String(value));
   }
   get editable(): boolean {
@@ -240,6 +235,7 @@ export class SplineLookupElement extends HTMLElement {
     const previous = this.#state;
     const parsed = readState(get, previous);
     const { layout, errors: layoutErrors } = this.#readLayout();
+    const errors: Problem<Param | LayoutAttribute>[] = [...parsed.errors, ...layoutErrors];
     const state = parsed.state;
     try {
       if (!this.#figure || !this.#layout || !layoutsEqual(layout, this.#layout)) {
@@ -250,10 +246,10 @@ export class SplineLookupElement extends HTMLElement {
       this.#state = state;
     } catch (error) {
       // The parser should have caught it; if not, keep the last good figure and say why.
-      layoutErrors.push({ param: 'keys', message: `keys: ${error instanceof Error ? error.message : String(error)}` });
+      errors.push({ param: 'keys', message: `keys: ${error instanceof Error ? error.message : String(error)}` });
       if (previous && this.#figure) this.#figure.setState(previous);
     }
-    this.#showErrors([...parsed.errors, ...layoutErrors]);
+    this.#showErrors(errors);
     if (previous && this.#state && !statesEqual(this.#state, previous)) this.#emit(this.#state, source);
   }
 
@@ -272,7 +268,7 @@ export class SplineLookupElement extends HTMLElement {
     this.#layout = layout;
   }
 
-  #showErrors(errors: readonly AttributeMessage[]): void {
+  #showErrors(errors: readonly Problem[]): void {
     const changed = errors.map((e) => e.message).join('\n') !== this.#errors.map((e) => e.message).join('\n');
     this.#errors = errors;
     this.#figure?.showErrors(errors);

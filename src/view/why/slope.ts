@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import { controlTime, createSpline, keySlope, Rational, type Key, type KeySlope } from '../../spline';
+import { controlTime, Rational, type Key, type KeySlope, type Spline } from '../../spline';
 import { formatText, mathNumber as N } from '../format';
 import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub } from '../mathml';
 import type { PlotModel } from '../model';
@@ -7,7 +7,7 @@ import { curvePath } from '../plot/curve';
 import { hookElement } from '../steps/content';
 import { toNode, type VChild } from '../vnode';
 import { makeSvg, r2, type WhyView } from './common';
-import { linearScale } from '../plot/scale';
+import { linearScale, padDomain, valueExtent } from '../plot/scale';
 import { SLOPE_LINES, slopeOf } from '../../model/state';
 
 const oneMinusU = () => paren(mn('1'), '−', mi('u'));
@@ -163,16 +163,12 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
       );
     }
     select.value = String(key);
-    let s: KeySlope;
-    let lecture;
-    try {
-      s = keySlope(keys, key);
-      lecture = createSpline(keys, { interpolation: 'catmull-rom', tangents: 'uniform' });
-    } catch {
+    const s = model.compare.slope;
+    if (!s) {
       numbers.replaceChildren('These keys have no exact form for the derivation.');
       return;
     }
-    drawFigure(s, lecture);
+    drawFigure(s, model.compare.lecture);
     const v = (x: Rational) => String(x.toNumber());
     const items: (Node | string)[] = [
       `secants `, hookElement('secant-left', v(s.secantLeft), formatText(s.secantLeft)), ' and ', hookElement('secant-right', v(s.secantRight), formatText(s.secantRight)),
@@ -198,7 +194,7 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
   }
 
   /** Around key i: the lecture's curve, the secants, the neighbours' chord, the handles b2–p_i–b1. */
-  function drawFigure(s: KeySlope, lecture: ReturnType<typeof createSpline>): void {
+  function drawFigure(s: KeySlope, lecture: Spline): void {
     const keys = lecture.keys;
     const i = s.key;
     const last = keys.length - 1;
@@ -208,7 +204,6 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
     const m = { top: 24, right: 24, bottom: 24, left: 24 };
     const lo = k(i - 1).t;
     const hi = k(i + 1).t;
-    const tSpan = hi > lo ? hi - lo : 1;
     const b1t = i < last ? controlTime(keys[i]!.t, keys[i + 1]!.t, 1, 3) : null;
     const b2t = i > 0 ? controlTime(keys[i - 1]!.t, keys[i]!.t, 2, 3) : null;
     const pts: [number, number][] = [
@@ -216,12 +211,8 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
       ...(s.b1 && b1t !== null ? [[b1t, s.b1.toNumber()] as [number, number]] : []),
       ...(s.b2 && b2t !== null ? [[b2t, s.b2.toNumber()] as [number, number]] : []),
     ];
-    const ps = pts.map((p) => p[1]);
-    let pLo = Math.min(...ps);
-    let pHi = Math.max(...ps);
-    if (!(pHi > pLo)) [pLo, pHi] = [pLo - 1, pHi + 1];
-    const x = linearScale([lo - 0.08 * tSpan, hi + 0.08 * tSpan], [m.left, width - m.right]);
-    const y = linearScale([pLo - 0.15 * (pHi - pLo), pHi + 0.15 * (pHi - pLo)], [height - m.bottom, m.top]);
+    const x = linearScale(padDomain([lo, hi], 0.08), [m.left, width - m.right]);
+    const y = linearScale(padDomain(valueExtent(pts.map((p) => p[1])), 0.15), [height - m.bottom, m.top]);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     svg.selectAll('clipPath').remove();
     svg.selectAll('path.sl-slope-curve').data([null]).join('path').attr('class', 'sl-slope-curve').attr('d', curvePath(lecture, { x, y }));
