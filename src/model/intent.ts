@@ -1,0 +1,102 @@
+import type { Extrapolation, Interpolation, Tangents } from '../spline';
+import { parseNumber } from './number';
+import { tProblem } from './rules';
+import {
+  addKey, editKey, endKeys, keyAt, keyCount, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation,
+  setSlope, setStep, setT, setTangents, snap, toggleView, type AppState, type View,
+} from './state';
+
+/**
+ * Where a pointed-at or slid-to number lands: on the lecture's 0.1 grid; free (6 significant
+ * digits: a pointer is no finer than that, and the URL stays short); or exactly as given.
+ */
+export type Placement = 'grid' | 'free' | 'exact';
+
+/** Everything a user can ask of the figure's state, in the words of the control that asks. */
+export type Intent =
+  /** The t line dragged (grid or free), the slider moved (grid, or exact on a fine slider), play. */
+  | { readonly kind: 'set-t'; readonly t: number; readonly place: Placement }
+  /** Text typed in the t field: applied only when it is a number t may take. */
+  | { readonly kind: 'type-t'; readonly text: string }
+  /** [ and ]: t by ±0.1 or ±1, onto the grid. */
+  | { readonly kind: 'nudge-t'; readonly by: number }
+  /** A key dragged on the plot to <t, p>. */
+  | { readonly kind: 'move-key'; readonly index: number; readonly t: number; readonly p: number; readonly place: Exclude<Placement, 'exact'> }
+  /** Arrow keys on a selected key: by dt in time and dp in value, onto the grid. */
+  | { readonly kind: 'nudge-key'; readonly index: number; readonly dt: number; readonly dp: number }
+  | { readonly kind: 'add-key' }
+  | { readonly kind: 'remove-key'; readonly index: number }
+  /** A key-table cell typed: time ('t') or value ('p') of key i, as text. */
+  | { readonly kind: 'edit-key'; readonly index: number; readonly field: 't' | 'p'; readonly text: string }
+  | { readonly kind: 'step'; readonly by: -1 | 1 }
+  | { readonly kind: 'goto-step'; readonly step: number }
+  | { readonly kind: 'interpolation'; readonly value: Interpolation }
+  | { readonly kind: 'extrapolation'; readonly value: Extrapolation }
+  | { readonly kind: 'tangents'; readonly value: Tangents }
+  | { readonly kind: 'toggle-view'; readonly view: View }
+  /** The slope view's key i and how many of its derivation lines show. */
+  | { readonly kind: 'slope'; readonly key: number; readonly line: number };
+
+/** The new state, and what is wrong with the request when it was refused (the state is then unchanged). */
+export interface Applied {
+  readonly state: AppState;
+  readonly problem: string | null;
+}
+
+export function place(x: number, how: Placement): number {
+  if (how === 'grid') return snap(x, 0.1);
+  return how === 'free' ? Number(x.toPrecision(6)) : x;
+}
+
+const ok = (state: AppState): Applied => ({ state, problem: null });
+
+/** Typed t is not clamped: text out of range stays in its field with the message, as a bad table cell does. */
+function typeT(state: AppState, text: string): Applied {
+  const typed = parseNumber(text);
+  const problem = typed.ok ? tProblem(typed.value, endKeys(state)) : typed.message;
+  return typed.ok && problem === null ? ok(setT(state, typed.value)) : { state, problem: `t: ${problem}` };
+}
+
+function nudgeKey(state: AppState, i: number, dt: number, dp: number): AppState {
+  if (!(Number.isInteger(i) && i >= 0 && i < keyCount(state))) return state;
+  const key = keyAt(state, i);
+  return moveKey(state, i, snap(key.t + dt, 0.1), snap(key.p + dp, 0.1));
+}
+
+/** The intent applied to state, by the pure updates of state.ts; O(1) in the key count for t and step. */
+export function applyIntent(state: AppState, intent: Intent): Applied {
+  switch (intent.kind) {
+    case 'set-t':
+      return ok(setT(state, place(intent.t, intent.place)));
+    case 'type-t':
+      return typeT(state, intent.text);
+    case 'nudge-t':
+      return ok(setT(state, snap(state.t + intent.by, 0.1)));
+    case 'move-key':
+      return ok(moveKey(state, intent.index, place(intent.t, intent.place), place(intent.p, intent.place)));
+    case 'nudge-key':
+      return ok(nudgeKey(state, intent.index, intent.dt, intent.dp));
+    case 'add-key':
+      return ok(addKey(state));
+    case 'remove-key':
+      return ok(removeKey(state, intent.index));
+    case 'edit-key': {
+      const { state: next, error } = editKey(state, intent.index, intent.field, intent.text);
+      return { state: next, problem: error };
+    }
+    case 'step':
+      return ok(intent.by > 0 ? nextStep(state) : prevStep(state));
+    case 'goto-step':
+      return ok(setStep(state, intent.step));
+    case 'interpolation':
+      return ok(setInterpolation(state, intent.value));
+    case 'extrapolation':
+      return ok(setExtrapolation(state, intent.value));
+    case 'tangents':
+      return ok(setTangents(state, intent.value));
+    case 'toggle-view':
+      return ok(toggleView(state, intent.view));
+    case 'slope':
+      return ok(setSlope(state, intent.key, intent.line));
+  }
+}
