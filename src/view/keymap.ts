@@ -1,3 +1,5 @@
+import { button, el, titledSection } from './kit/dom';
+
 /** The figure's keyboard shortcuts, shown on "?" and in the README. */
 export const KEYMAP: readonly [string, string][] = [
   ['← / →', 'previous / next step (when no key is selected)'],
@@ -21,29 +23,16 @@ export interface KeymapView {
 }
 
 export function createKeymapView(uid: string): KeymapView {
-  const root = document.createElement('section');
-  root.className = 'sl-keymap';
+  const root = titledSection('sl-keymap', `${uid}-keymap-title`, 'Keyboard');
   root.hidden = true;
-  root.setAttribute('aria-labelledby', `${uid}-keymap-title`);
-  const title = document.createElement('h2');
-  title.id = `${uid}-keymap-title`;
-  title.textContent = 'Keyboard';
-  const close = document.createElement('button');
-  close.type = 'button';
-  close.className = 'sl-button';
-  close.textContent = 'Close';
-  close.addEventListener('click', () => toggle(false));
-  const dl = document.createElement('dl');
+  const close = button('Close', '', () => toggle(false));
+  const dl = el('dl');
   for (const [k, what] of KEYMAP) {
-    const dt = document.createElement('dt');
-    const kbd = document.createElement('kbd');
-    kbd.textContent = k;
-    dt.append(kbd);
-    const dd = document.createElement('dd');
-    dd.textContent = what;
-    dl.append(dt, dd);
+    const dt = el('dt');
+    dt.append(el('kbd', '', k));
+    dl.append(dt, el('dd', '', what));
   }
-  root.append(title, dl, close);
+  root.append(dl, close);
   function toggle(show?: boolean): void {
     root.hidden = !(show ?? root.hidden);
     if (!root.hidden) close.focus();
