@@ -1,5 +1,5 @@
 import { el } from './kit/dom';
-import { isNarrow } from './kit/narrow';
+import { createAlert, createNarration } from './announce';
 import { History } from '../model/history';
 import {
   addKey, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation, setSlope, setStep, setT, setTangents,
@@ -9,6 +9,7 @@ import type { Spline } from '../spline';
 import { createInteraction } from './interact';
 import { figureKeydown, keyNudge } from './keyboard';
 import { createKeymapView } from './keymap';
+import { createLayout } from './layout';
 import { buildScene, type Scene } from '../model/scene';
 import type { PlotModel } from './model';
 import { createPlayer } from './play';
@@ -73,10 +74,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const has = (p: Panel) => options.panels.includes(p);
   const win = container.ownerDocument.defaultView ?? window;
   const root = el('div', 'sl-figure');
-  const alert = el('div', 'sl-alert');
-  alert.setAttribute('role', 'alert');
-  const live = el('div', 'sl-visually-hidden sl-live');
-  live.setAttribute('aria-live', 'polite');
+  const alert = createAlert();
+  const narration = createNarration(win);
   const main = el('div', 'sl-main');
   const plotCol = el('div', 'sl-plot-col');
   const plotWrap = el('div', 'sl-plot-wrap');
@@ -91,9 +90,6 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   let frame: Frame | null = null;
   let gesture: 'off' | 'waiting' | 'recording' = 'off';
   let keyDrag = false;
-  let externalErrors: string[] = [];
-  let tableErrors: string[] = [];
-  let liveTimer = 0;
 
   /** A user-made change: recorded for undo (one entry per pointer gesture) and reported. */
   function change(next: AppState): void {
@@ -176,25 +172,27 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
         change: (s) => change(s),
         add: () => change(addKey(state)),
         remove: (i) => change(removeKey(state, i)),
-        invalid(messages) {
-          tableErrors = messages;
-          renderAlert();
-        },
+        invalid: (messages) => alert.show('table', messages),
       })
     : null;
   const viewsMenu = has('views') ? createViewsMenu((v) => change(toggleView(state, v))) : null;
   const keymap = createKeymapView(uid);
-  root.append(alert);
+  root.append(alert.root);
   if (toolbar) root.append(toolbar.root);
   if (viewsMenu) root.append(viewsMenu.root);
   root.append(main, why.panel);
   if (table) root.append(table.root);
-  root.append(keymap.root, live);
+  root.append(keymap.root, narration.root);
   // The layout answers to the figure's own width (a text column, a phone, a hall screen).
   const frameElement = document.createElement('div');
   frameElement.className = 'sl-figure-frame';
   frameElement.append(root);
   container.append(frameElement);
+  const layout = createLayout({
+    win, plotCol, plotWrap, steps, height: options.height, toolbar: has('toolbar'),
+    drawn: () => frame,
+    resized: () => show(state, true),
+  });
 
   function togglePlay(): void {
     if (!player.playing) gesture = 'off';
@@ -217,28 +215,6 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     interaction.renderKeys(model, indices);
   }
 
-  function renderAlert(): void {
-    const all = [...externalErrors, ...tableErrors];
-    alert.replaceChildren(
-      ...all.map((m) => {
-        const p = document.createElement('p');
-        p.textContent = m;
-        return p;
-      }),
-    );
-  }
-
-  /** A width read by measure(), used once by the next full draw instead of reading layout then. */
-  let measuredWidth: number | null = null;
-  function size(): { width: number; height: number } {
-    const read = measuredWidth ?? plotWrap.clientWidth;
-    measuredWidth = null;
-    const width = Math.max(240, Math.floor(read || 640));
-    const fit = Math.max(240, win.innerHeight - (has('toolbar') ? 300 : 170));
-    const height = options.height ?? Math.round(isNarrow(width) ? Math.min(width * 0.9, 420) : Math.min(width * 0.62, 520, fit));
-    return { width, height };
-  }
-
   /**
    * Redraw for `next`: everything when the frame or the key count changes; when some keys moved
    * in place (a drag, a nudge) and the scales stay, only those keys, their segments' handles,
@@ -255,7 +231,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     if (!sameSplineInput(prev, next) && moved === null) full = true;
     if (full && selected !== null && selected >= spline.keys.length) selected = null;
     // The size only changes with the layout (the ResizeObserver and window resize redraw fully).
-    const { width, height } = full || !frame ? size() : frame;
+    const { width, height } = full || !frame ? layout.size() : frame;
     // While a key is dragged the scales stay put as long as the keys and t are inside them.
     const fits = frame && (keyDrag && !full ? insideFrame(frame, spline, next.t) : fitsFrame(frame, spline, next.t));
     if (!frame || frame.width !== width || frame.height !== height || !fits || (full && !keyDrag)) {
@@ -292,34 +268,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     toolbar?.render(next, history.canUndo, history.canRedo);
     viewsMenu?.render(next);
     const spoken = steps?.update(model);
-    if (steps && full) scheduleFit();
-    if (spoken !== undefined) {
-      win.clearTimeout(liveTimer);
-      liveTimer = win.setTimeout(() => (live.textContent = spoken), 350);
-    }
-  }
-
-  /** fitSteps reads layout: in the next frame, once, not right after the writes of a redraw. */
-  let fitting = 0;
-  function scheduleFit(): void {
-    if (!fitting) {
-      fitting = win.requestAnimationFrame(() => {
-        fitting = 0;
-        fitSteps();
-      });
-    }
-  }
-
-  /** Beside the plot the cards get the plot column's height or the rest of the window, whichever is more. */
-  function fitSteps(): void {
-    if (!steps) return;
-    const beside = steps.root.offsetLeft > plotCol.offsetLeft + 10;
-    if (!beside) return steps.fit(null);
-    const list = steps.root.querySelector<HTMLElement>('.sl-cards');
-    if (!list) return;
-    const head = list.offsetTop - steps.root.offsetTop;
-    const top = list.getBoundingClientRect().top + win.scrollY;
-    steps.fit(Math.max(plotCol.offsetHeight - head, win.innerHeight - top - 12, 240));
+    if (steps && full) layout.scheduleFit();
+    if (spoken !== undefined) narration.say(spoken);
   }
 
   function undo(): void {
@@ -353,17 +303,6 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   }
   root.addEventListener('keydown', (e) => handleKey(e));
 
-  const observer = new ResizeObserver(() => {
-    if (frame && Math.floor(plotWrap.clientWidth) !== frame.width) show(state, true);
-  });
-  observer.observe(plotWrap);
-  // The height follows the window's too; t changes no longer read the size, so a resize redraws.
-  const onWindowResize = () => {
-    if (!frame) return;
-    const { width, height } = size();
-    if (width !== frame.width || height !== frame.height) show(state, true);
-  };
-  win.addEventListener('resize', onWindowResize);
   if (!options.deferDraw) show(state, true);
 
   return {
@@ -376,20 +315,13 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
       history = new History<AppState>(next, { equals: statesEqual });
       show(next, true);
     },
-    showErrors(errors) {
-      externalErrors = errors.map((e) => e.message);
-      renderAlert();
-    },
+    showErrors: (errors) => alert.show('page', errors.map((e) => e.message)),
     resize: () => show(state, true),
-    measure() {
-      measuredWidth = plotWrap.clientWidth;
-    },
+    measure: () => layout.measure(),
     destroy() {
       player.stop();
-      observer.disconnect();
-      win.removeEventListener('resize', onWindowResize);
-      win.cancelAnimationFrame(fitting);
-      win.clearTimeout(liveTimer);
+      layout.destroy();
+      narration.destroy();
       frameElement.remove();
     },
     undo,
