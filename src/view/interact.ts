@@ -1,19 +1,21 @@
 import { drag, type D3DragEvent } from 'd3-drag';
 import { select, selectAll, type BaseType, type Selection } from 'd3-selection';
 import type { Key } from '../spline';
+import type { Emit } from './action';
 import { formatDecimal } from './format';
 import type { PlotModel } from './model';
 import { KEY_NODE_LIMIT } from './plot/keys';
 import { SVG_NS } from './plot/layer';
 
-/** What the interaction layer asks the figure to do; the figure owns state and history. */
+/** What the interaction layer tells the figure; the controller owns state, history and the selection. */
 export interface InteractHandlers {
+  /** The t line and keys dragged. */
+  emit: Emit;
   /** A pointer gesture starts or ends: one undo entry per gesture. */
   gesture(active: boolean): void;
-  setT(t: number, free: boolean): void;
-  moveKey(index: number, t: number, p: number, free: boolean): void;
   select(index: number | null): void;
-  keyKeydown(index: number, event: KeyboardEvent): void;
+  /** A key press on key i's handle, for the keyboard's reading. */
+  keydown(index: number, event: KeyboardEvent): void;
 }
 
 export interface Interaction {
@@ -31,9 +33,9 @@ interface Item {
   i: number;
 }
 /** Alt or Shift frees a drag from the 0.1 grid. */
-const free = (e: PointerDrag) => {
+const placement = (e: PointerDrag): 'grid' | 'free' => {
   const s = e.sourceEvent as MouseEvent | undefined;
-  return Boolean(s && (s.altKey || s.shiftKey));
+  return s && (s.altKey || s.shiftKey) ? 'free' : 'grid';
 };
 
 /**
@@ -51,15 +53,16 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
   const keyLayer = svg.append('g').attr('class', 'sl-key-handles');
   let model: PlotModel | null = null;
 
+  const setT = (e: PointerDrag) => {
+    if (model) handlers.emit({ kind: 'set-t', t: model.frame.x.invert(e.x), place: placement(e) });
+  };
   const tDrag = drag<SVGRectElement, unknown>()
     .container(() => el)
     .on('start', (e: PointerDrag) => {
       handlers.gesture(true);
-      if (model) handlers.setT(model.frame.x.invert(e.x), free(e));
+      setT(e);
     })
-    .on('drag', (e: PointerDrag) => {
-      if (model) handlers.setT(model.frame.x.invert(e.x), free(e));
-    })
+    .on('drag', setT)
     .on('end', () => handlers.gesture(false));
   background.call(tDrag);
   tHandle.call(tDrag);
@@ -117,13 +120,14 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
         })
         .on('drag', (e) => {
           if (!model || !e.subject) return;
-          handlers.moveKey(e.subject.item.i, model.frame.x.invert(e.x), model.frame.y.invert(e.y), free(e as unknown as PointerDrag));
+          const { x, y } = model.frame;
+          handlers.emit({ kind: 'move-key', index: e.subject.item.i, t: x.invert(e.x), p: y.invert(e.y), place: placement(e as unknown as PointerDrag) });
         })
         .on('end', () => handlers.gesture(false)),
     )
     .on('keydown', (e: KeyboardEvent) => {
       const item = itemOf(e.target);
-      if (item) handlers.keyKeydown(item.i, e);
+      if (item) handlers.keydown(item.i, e);
     });
 
   // On the HTML container, not on an SVG element: Chromium makes an SVG element with a focus

@@ -1,19 +1,16 @@
-/** What the figure's keys do; the figure supplies the actions (see keymap.ts for the list). */
-export interface KeyActions {
-  step(delta: -1 | 1): void;
-  goto(step: 1 | 4): void;
-  play(): void;
-  nudgeT(delta: number): void;
-  undo(): void;
-  redo(): void;
-  help(): void;
-  escape(): void;
-}
+import type { Intent } from '../model/intent';
+import type { Action } from './action';
+
+/** A key press, read: a change of state to ask for, or something for the figure to do (see keymap.ts for the list). */
+export type Command =
+  /** `release`: the selected key is let go first, because it is being removed. */
+  | { readonly intent: Intent; readonly release?: boolean }
+  | { readonly action: Action };
 
 const TYPING = new Set(['INPUT', 'TEXTAREA', 'SELECT']);
 
-/** Handles a keydown that reached the figure root; true when it was used. */
-export function figureKeydown(e: KeyboardEvent, a: KeyActions): boolean {
+/** A keydown that reached the figure root, as a command; null when the figure leaves it to the page. */
+export function figureCommand(e: KeyboardEvent): Command | null {
   const target = e.composedPath()[0] as HTMLElement | undefined;
   const tag = target?.tagName ?? '';
   const typing = TYPING.has(tag) || target?.isContentEditable === true;
@@ -21,52 +18,38 @@ export function figureKeydown(e: KeyboardEvent, a: KeyActions): boolean {
   const k = e.key.toLowerCase();
   if (mod && !e.altKey && (k === 'z' || k === 'y')) {
     // In a text field the browser's own undo edits the text.
-    if (typing) return false;
-    if (k === 'y' || e.shiftKey) a.redo();
-    else a.undo();
-    return true;
+    if (typing) return null;
+    return { action: k === 'y' || e.shiftKey ? 'redo' : 'undo' };
   }
-  if (e.key === 'Escape') {
-    a.escape();
-    return true;
-  }
-  if (typing || mod || e.altKey) return false;
+  if (e.key === 'Escape') return { action: 'escape' };
+  if (typing || mod || e.altKey) return null;
   const onButton = tag === 'BUTTON' || target?.getAttribute('role') === 'button';
   switch (e.key) {
     case 'ArrowLeft':
-      a.step(-1);
-      return true;
+      return { intent: { kind: 'step', by: -1 } };
     case 'ArrowRight':
-      a.step(1);
-      return true;
+      return { intent: { kind: 'step', by: 1 } };
     case 'Home':
-      a.goto(1);
-      return true;
+      return { intent: { kind: 'goto-step', step: 1 } };
     case 'End':
-      a.goto(4);
-      return true;
+      return { intent: { kind: 'goto-step', step: 4 } };
     case ' ':
-      if (onButton) return false;
-      a.play();
-      return true;
+      return onButton ? null : { action: 'play' };
     case '[':
     case '{':
-      a.nudgeT(e.shiftKey ? -1 : -0.1);
-      return true;
+      return { intent: { kind: 'nudge-t', by: e.shiftKey ? -1 : -0.1 } };
     case ']':
     case '}':
-      a.nudgeT(e.shiftKey ? 1 : 0.1);
-      return true;
+      return { intent: { kind: 'nudge-t', by: e.shiftKey ? 1 : 0.1 } };
     case '?':
-      a.help();
-      return true;
+      return { action: 'help' };
     default:
-      return false;
+      return null;
   }
 }
 
 /** Arrow keys on a selected key: [dt, dp] in grid steps, or null for other keys. */
-export function keyNudge(e: KeyboardEvent): [number, number] | null {
+function keyNudge(e: KeyboardEvent): [number, number] | null {
   const s = e.shiftKey ? 1 : 0.1;
   switch (e.key) {
     case 'ArrowLeft':
@@ -80,4 +63,16 @@ export function keyNudge(e: KeyboardEvent): [number, number] | null {
     default:
       return null;
   }
+}
+
+/**
+ * A keydown on key i's handle (of `count` keys): arrows move it, Delete removes it while another
+ * key remains, Esc lets it go; null for other keys, which go on to figureCommand.
+ */
+export function keyCommand(e: KeyboardEvent, index: number, count: number): Command | null {
+  const nudge = keyNudge(e);
+  if (nudge && index >= 0 && index < count) return { intent: { kind: 'nudge-key', index, dt: nudge[0], dp: nudge[1] } };
+  if ((e.key === 'Delete' || e.key === 'Backspace') && count > 1) return { intent: { kind: 'remove-key', index }, release: true };
+  if (e.key === 'Escape') return { action: 'release' };
+  return null;
 }

@@ -1,14 +1,14 @@
 import { formatNumber, parseNumber } from '../model/number';
-import { editKey, keyAt, keyCount, type AppState } from '../model/state';
+import { keyAt, keyCount, type AppState } from '../model/state';
+import type { Emit } from './action';
 import { formatDecimal, MINUS } from './format';
+import { button, el, titledSection } from './kit/dom';
 
 export interface KeyTableHandlers {
-  /** A valid edit: the new state (one undo entry). */
-  change(state: AppState): void;
-  add(): void;
-  remove(index: number): void;
-  /** Some cell holds text that is not a valid key (the plot keeps the last good spline). */
-  invalid(messages: string[]): void;
+  /** Cell edits (answered with what is wrong with the text, if anything), adding and removing keys. */
+  emit: Emit;
+  /** The messages of the cells whose text is not a valid key (the plot keeps the last good spline). */
+  problems(messages: string[]): void;
 }
 
 export interface KeyTable {
@@ -39,41 +39,26 @@ const renumber = (message: string, from: number, to: number) => message.replace(
  * marked aria-invalid with a message naming the key, and changes nothing else until fixed.
  */
 export function createKeyTable(uid: string, editable: boolean, handlers: KeyTableHandlers): KeyTable {
-  const root = document.createElement('section');
-  root.className = 'sl-table';
-  root.setAttribute('aria-labelledby', `${uid}-table-title`);
-  const title = document.createElement('h2');
-  title.id = `${uid}-table-title`;
-  title.textContent = 'Keys';
-  const note = document.createElement('p');
-  note.className = 'sl-table-note';
-  const table = document.createElement('table');
+  const root = titledSection('sl-table', `${uid}-table-title`, 'Keys');
+  const note = el('p', 'sl-table-note');
+  const table = el('table');
   const head = table.createTHead().insertRow();
   for (const h of ['key i', 'time tᵢ', 'value pᵢ', '']) {
-    const th = document.createElement('th');
+    const th = el('th', '', h);
     th.scope = 'col';
-    th.textContent = h;
     head.append(th);
   }
   const body = table.createTBody();
-  const add = document.createElement('button');
-  add.type = 'button';
-  add.className = 'sl-button';
-  add.textContent = '+ Add key';
-  add.addEventListener('click', () => handlers.add());
-  const more = document.createElement('p');
-  more.className = 'sl-table-more';
-  const moreText = document.createElement('span');
-  const moreButton = document.createElement('button');
-  moreButton.type = 'button';
-  moreButton.className = 'sl-button';
-  moreButton.dataset.control = 'table-all';
-  moreButton.addEventListener('click', () => {
+  const add = button('+ Add key', '', () => handlers.emit({ kind: 'add-key' }));
+  const more = el('p', 'sl-table-more');
+  const moreText = el('span');
+  const moreButton = button('', '', () => {
     showAll = !showAll;
     if (current) render(current);
   });
+  moreButton.dataset.control = 'table-all';
   more.append(moreText, ' ', moreButton);
-  root.append(title, note, table, more);
+  root.append(note, table, more);
   if (editable) root.append(add);
 
   /** Text the user typed that is not (yet) a valid key, per "row:field". */
@@ -89,18 +74,18 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   let removes: HTMLButtonElement[] = [];
 
   function report(): void {
-    handlers.invalid([...drafts.values()].map((d) => d.message));
+    handlers.problems([...drafts.values()].map((d) => d.message));
   }
 
   function onInput(input: HTMLInputElement, i: number, field: Field): void {
     if (!current) return;
-    const { state, error } = editKey(current, i, field, input.value);
     const id = `${i}:${field}`;
+    // The cell's old draft goes first: the redraw a good edit makes must not put the old text back.
+    drafts.delete(id);
+    const error = handlers.emit({ kind: 'edit-key', index: i, field, text: input.value });
     if (error) drafts.set(id, { text: input.value, message: error });
-    else drafts.delete(id);
     mark(input, error);
     report();
-    if (!error) handlers.change(state);
   }
 
   function mark(input: HTMLInputElement, error: string | null): void {
@@ -114,31 +99,27 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
    * the listeners on the table body rather than on every field: a first render of 100 keys
    * makes 100 clones and no listeners.
    */
-  const template = document.createElement('tr');
+  const template = el('tr');
   {
-    const th = document.createElement('th');
+    const th = el('th');
     th.scope = 'row';
     template.append(th);
     for (const field of ['t', 'p'] as const) {
-      const td = document.createElement('td');
-      const input = document.createElement('input');
+      const input = el('input', 'sl-cell');
       input.type = 'text';
       input.inputMode = 'decimal';
       input.autocomplete = 'off';
       input.spellcheck = false;
-      input.className = 'sl-cell';
       input.dataset.field = field;
-      const msg = document.createElement('span');
-      msg.className = 'sl-cell-error';
-      td.append(input, msg);
+      const td = el('td');
+      td.append(input, el('span', 'sl-cell-error'));
       template.append(td);
     }
-    const td = document.createElement('td');
+    const td = el('td');
     if (editable) {
-      const rm = document.createElement('button');
+      // No listener of its own: the body's click listener serves every row's button.
+      const rm = el('button', 'sl-button sl-remove', '×');
       rm.type = 'button';
-      rm.className = 'sl-button sl-remove';
-      rm.textContent = '×';
       td.append(rm);
     }
     template.append(td);
@@ -149,7 +130,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   });
   body.addEventListener('click', (e) => {
     const rm = (e.target as Element).closest?.<HTMLButtonElement>('button.sl-remove');
-    if (rm && !rm.disabled) handlers.remove(Number(rm.dataset.key));
+    if (rm && !rm.disabled) handlers.emit({ kind: 'remove-key', index: Number(rm.dataset.key) });
   });
 
   /** Rows from..count − 1 (from 0: the body is emptied first; else they are appended). */

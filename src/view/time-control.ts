@@ -1,13 +1,15 @@
 import { formatNumber, parseNumber } from '../model/number';
-import { snap } from '../model/state';
-import { tProblem } from '../model/rules';
-import type { Key, Spline } from '../spline';
+import type { Spline } from '../spline';
+import type { Action, Emit } from './action';
 import { MINUS } from './format';
+import { button, el } from './kit/dom';
 import { xDomain } from './plot/frame';
 
 export interface TimeControlHandlers {
-  setT(t: number): void;
-  play(): void;
+  /** The slider and the typed t; typed text is answered with what is wrong with it, if anything. */
+  emit: Emit;
+  /** Play / Pause. */
+  act(action: Action): void;
 }
 
 export interface TimeControl {
@@ -17,47 +19,39 @@ export interface TimeControl {
 
 /** t as a slider (0.1 steps over the plotted range), a typed number, and Play/Pause. */
 export function createTimeControl(uid: string, h: TimeControlHandlers): TimeControl {
-  const root = document.createElement('div');
-  root.className = 'sl-time';
-  const play = document.createElement('button');
-  play.type = 'button';
-  play.className = 'sl-button sl-play';
+  const root = el('div', 'sl-time');
+  const play = button('', '', () => h.act('play'), 'sl-button sl-play');
   play.dataset.control = 'play';
-  play.addEventListener('click', () => h.play());
-  const label = document.createElement('label');
-  label.className = 'sl-time-label';
+  const label = el('label', 'sl-time-label', 't');
   label.htmlFor = `${uid}-t-range`;
-  label.textContent = 't';
-  const range = document.createElement('input');
+  const range = el('input', 'sl-range');
   range.type = 'range';
   range.id = `${uid}-t-range`;
-  range.className = 'sl-range';
   range.step = '0.1';
-  range.addEventListener('input', () => h.setT(range.step === '0.1' ? snap(Number(range.value), 0.1) : Number(range.value)));
-  const number = document.createElement('input');
+  // On a range finer than 0.1 the slider's own step is the grid.
+  range.addEventListener('input', () => h.emit({ kind: 'set-t', t: Number(range.value), place: range.step === '0.1' ? 'grid' : 'exact' }));
+  const number = el('input', 'sl-cell sl-t-input');
   number.type = 'text';
   number.inputMode = 'decimal';
-  number.className = 'sl-cell sl-t-input';
   number.dataset.control = 't';
   number.setAttribute('aria-label', 't, typed exactly');
-  const message = document.createElement('span');
-  message.className = 'sl-cell-error';
+  const message = el('span', 'sl-cell-error');
   message.id = `${uid}-t-err`;
   number.setAttribute('aria-describedby', message.id);
-  let keys: readonly Key[] = [];
   let shownPlaying: boolean | null = null;
-  number.addEventListener('input', () => {
-    const r = parseNumber(number.value);
-    // A number too far from the keys keeps its text, marked, rather than being clamped quietly.
-    const problem = r.ok ? tProblem(r.value, keys) : r.message;
+  const mark = (problem: string | null) => {
     number.setAttribute('aria-invalid', String(problem !== null));
-    message.textContent = problem === null ? '' : `t: ${problem}`;
-    if (r.ok && problem === null) h.setT(r.value);
+    message.textContent = problem ?? '';
+  };
+  number.addEventListener('input', () => {
+    // Unmarked before t is applied, so the redraw shows it; a number too far from the keys keeps
+    // its text, marked, rather than being clamped quietly.
+    mark(null);
+    mark(h.emit({ kind: 'type-t', text: number.value }));
   });
   root.append(play, label, range, number, message);
 
   function render(t: number, spline: Spline, playing: boolean): void {
-    keys = spline.keys;
     const [lo, hi] = xDomain(spline, t);
     const step = Number(((hi - lo) / 200).toPrecision(1));
     // Written only when they change: each write makes the slider re-check its value.
@@ -74,8 +68,7 @@ export function createTimeControl(uid: string, h: TimeControlHandlers): TimeCont
     const draft = number.getAttribute('aria-invalid') === 'true';
     if (!draft && (focused ? typed.ok && typed.value !== t : !(typed.ok && typed.value === t))) {
       number.value = formatNumber(t).replace('-', MINUS);
-      number.setAttribute('aria-invalid', 'false');
-      message.textContent = '';
+      mark(null);
     }
     if (playing !== shownPlaying) {
       shownPlaying = playing;

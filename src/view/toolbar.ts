@@ -1,14 +1,13 @@
-import { button } from './kit/dom';
+import { button, el } from './kit/dom';
 import type { AppState } from '../model/state';
 import type { Extrapolation, Interpolation, Tangents } from '../spline';
+import type { Action, Emit } from './action';
 
 export interface ToolbarHandlers {
-  interpolation(v: Interpolation): void;
-  extrapolation(v: Extrapolation): void;
-  tangents(v: Tangents): void;
-  undo(): void;
-  redo(): void;
-  help(): void;
+  /** The options. */
+  emit: Emit;
+  /** Undo, redo and the keymap. */
+  act(action: Action): void;
 }
 
 export interface Toolbar {
@@ -17,43 +16,39 @@ export interface Toolbar {
 }
 
 function choice<T extends string>(uid: string, name: string, label: string, options: [T, string][], on: (v: T) => void) {
-  const wrap = document.createElement('label');
-  wrap.className = 'sl-field';
-  const text = document.createElement('span');
-  text.textContent = label;
-  const select = document.createElement('select');
-  select.className = 'sl-select';
+  const wrap = el('label', 'sl-field');
+  const select = el('select', 'sl-select');
   select.name = `${uid}-${name}`;
   for (const [value, shown] of options) {
-    const o = document.createElement('option');
+    const o = el('option', '', shown);
     o.value = value;
-    o.textContent = shown;
     select.append(o);
   }
   select.addEventListener('change', () => on(select.value as T));
-  wrap.append(text, select);
+  wrap.append(el('span', '', label), select);
   return { wrap, select };
 }
 
 /** Interpolation, out-of-range rule, tangents (Catmull-Rom only), undo/redo and the keymap. */
 export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
-  const root = document.createElement('div');
-  root.className = 'sl-toolbar';
+  const root = el('div', 'sl-toolbar');
   root.setAttribute('role', 'group');
   root.setAttribute('aria-label', 'Spline options');
-  const interp = choice<Interpolation>(uid, 'interpolation', 'Interpolation', [['linear', 'Linear'], ['catmull-rom', 'Catmull-Rom']], h.interpolation);
-  const extra = choice<Extrapolation>(uid, 'extrapolation', 'Outside the keys', [['clamp', 'Clamp'], ['extrapolate', 'Extrapolate']], h.extrapolation);
-  const tang = choice<Tangents>(uid, 'tangents', 'Tangents', [['uniform', 'Lecture'], ['time-scaled', 'Time-scaled']], h.tangents);
-  const undo = button('↶ Undo', 'Undo (Ctrl+Z)', h.undo);
-  const redo = button('↷ Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', h.redo);
-  const help = button('?', 'Keyboard shortcuts (?)', h.help);
+  const interp = choice<Interpolation>(uid, 'interpolation', 'Interpolation', [['linear', 'Linear'], ['catmull-rom', 'Catmull-Rom']],
+    (value) => h.emit({ kind: 'interpolation', value }));
+  const extra = choice<Extrapolation>(uid, 'extrapolation', 'Outside the keys', [['clamp', 'Clamp'], ['extrapolate', 'Extrapolate']],
+    (value) => h.emit({ kind: 'extrapolation', value }));
+  const tang = choice<Tangents>(uid, 'tangents', 'Tangents', [['uniform', 'Lecture'], ['time-scaled', 'Time-scaled']],
+    (value) => h.emit({ kind: 'tangents', value }));
+  const undo = button('↶ Undo', 'Undo (Ctrl+Z)', () => h.act('undo'));
+  const redo = button('↷ Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', () => h.act('redo'));
+  const help = button('?', 'Keyboard shortcuts (?)', () => h.act('help'));
   interp.select.dataset.control = 'interpolation';
   extra.select.dataset.control = 'extrapolation';
   tang.select.dataset.control = 'tangents';
   undo.dataset.control = 'undo';
   redo.dataset.control = 'redo';
-  const history = document.createElement('div');
-  history.className = 'sl-toolbar-buttons';
+  const history = el('div', 'sl-toolbar-buttons');
   history.append(undo, redo, help);
   root.append(interp.wrap, extra.wrap, tang.wrap, history);
 

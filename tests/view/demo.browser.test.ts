@@ -136,6 +136,16 @@ describe('the demo page', () => {
       expect(await value(page, 'p')).toBe('1');
     }));
 
+  it('a table edit after t moved keeps t: t = 4, then p₁ = 2.5 gives p(4) = 2.5 + (−4 − 2.5)·(2/3) = −11/6', () =>
+    withPage('', async ({ page }) => {
+      await page.fill('input[data-control="t"]', '4');
+      await page.fill('input[data-key="1"][data-field="p"]', '2.5');
+      expect(await page.inputValue('input[data-control="t"]')).toBe('4');
+      expect(await value(page, 'u')).toBe(String(2 / 3));
+      expect(await value(page, 'p')).toBe(String(-11 / 6));
+      expect(page.url()).toContain('t=4');
+    }));
+
   it('a bad table entry keeps the text, says what is wrong, and the old curve stays drawn', () =>
     withPage('', async ({ page }) => {
       const before = await curveD(page);

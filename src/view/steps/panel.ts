@@ -4,6 +4,7 @@ import type { StepBuilder, StepContent } from './content';
 import { controlsStep, interpolateStep } from './evaluate';
 import { findStep, parameterStep } from './find';
 import { h, patch, type VNode } from '../vnode';
+import type { Emit } from '../action';
 
 const STEPS: { title: string; build: StepBuilder }[] = [
   { title: 'Find the interval', build: findStep },
@@ -20,10 +21,6 @@ export interface StepsPanel {
   update(model: PlotModel): string;
 }
 
-export interface StepsHandlers {
-  step(delta: -1 | 1): void;
-  goto(step: number): void;
-}
 
 function button(text: string, label: string, onClick: () => void): HTMLButtonElement {
   const b = document.createElement('button');
@@ -35,8 +32,11 @@ function button(text: string, label: string, onClick: () => void): HTMLButtonEle
   return b;
 }
 
-/** The four-step panel: one card per step of the lookup, the current one marked aria-current="step". */
-export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPanel {
+/**
+ * The four-step panel: one card per step of the lookup, the current one marked aria-current="step".
+ * Previous / Next and a card's heading emit the step they ask for.
+ */
+export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
   const root = document.createElement('section');
   root.className = 'sl-steps';
   root.setAttribute('aria-labelledby', `${uid}-steps-title`);
@@ -45,8 +45,8 @@ export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPan
   const title = document.createElement('h2');
   title.id = `${uid}-steps-title`;
   title.textContent = 'The four steps';
-  const prev = button('◀ Previous', 'Previous step', () => handlers.step(-1));
-  const next = button('Next ▶', 'Next step', () => handlers.step(1));
+  const prev = button('◀ Previous', 'Previous step', () => emit({ kind: 'step', by: -1 }));
+  const next = button('Next ▶', 'Next step', () => emit({ kind: 'step', by: 1 }));
   const nav = document.createElement('div');
   nav.className = 'sl-steps-nav';
   nav.append(prev, next);
@@ -73,7 +73,7 @@ export function createStepsPanel(uid: string, handlers: StepsHandlers): StepsPan
     hidden.textContent = `Step ${k + 1}: `;
     h.append(num, hidden, name);
     // Clicking a card's heading shows that step.
-    h.addEventListener('click', () => handlers.goto(k + 1));
+    h.addEventListener('click', () => emit({ kind: 'goto-step', step: k + 1 }));
     const formula = document.createElement('div');
     formula.className = 'sl-formula';
     const result = document.createElement('p');

@@ -1,5 +1,6 @@
 import { el } from '../kit/dom';
 import type { View } from '../../model/state';
+import type { Emit } from '../action';
 import type { PlotModel } from '../model';
 import { createArmView } from './arm';
 import { createCasteljauView } from './casteljau';
@@ -17,9 +18,12 @@ export interface WhyViews {
   renderLookup(model: PlotModel): void;
 }
 
-/** The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in state.views. */
-/** `chooseSlope(key, line)`: the slope view asks for another key or derivation line. */
-export function createWhyViews(uid: string, mainPlot: SVGSVGElement, chooseSlope: (key: number, line: number) => void): WhyViews {
+/**
+ * The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in
+ * state.views. The slope view emits the key or derivation line it is asked for.
+ */
+export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit): WhyViews {
+  const chooseSlope = (key: number, line: number) => emit({ kind: 'slope', key, line });
   const under = el('div', 'sl-why-under');
   const panel = el('div', 'sl-why-panel');
   // Each view is made the first time it is turned on: most pages show none, and a first render

@@ -1,0 +1,158 @@
+import { History } from '../model/history';
+import { applyIntent, type Intent } from '../model/intent';
+import { buildScene, type Scene } from '../model/scene';
+import { statesEqual, type AppState } from '../model/state';
+import type { PlotModel } from './model';
+import { createPlayer } from './play';
+import type { Frame } from './plot/frame';
+import { planRedraw, type Redraw, type Size } from './redraw';
+
+/** What the toolbar and the t control show besides the state. */
+export interface Status {
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+  readonly playing: boolean;
+}
+
+/** How the controller's decisions reach the components. */
+export interface Drawing {
+  draw(model: PlotModel, redraw: Redraw, status: Status): void;
+  /** Only the keys at `indices` were selected or let go (two nodes, not all n). */
+  drawSelection(model: PlotModel, indices: readonly number[]): void;
+}
+
+export interface ControllerOptions {
+  readonly win: Window;
+  /** The plot's size, read only for a full redraw. */
+  readonly size: () => Size;
+  /** A change the user made (or play started or stopped): the URL or the element's attributes follow. */
+  readonly onChange?: (state: AppState) => void;
+}
+
+export interface Controller {
+  readonly state: AppState;
+  readonly scene: Scene;
+  /** The frame last drawn in; null before the first drawing. */
+  readonly frame: Frame | null;
+  readonly selected: number | null;
+  /** Apply a user's intent; returns what is wrong with it when it was refused. */
+  emit(intent: Intent): string | null;
+  /** A pointer gesture starts or ends: everything in between is one undo entry. */
+  gesture(active: boolean): void;
+  select(index: number | null): void;
+  togglePlay(): void;
+  undo(): void;
+  redo(): void;
+  /** A new starting point (preset, attribute change): no undo entry, a fresh history, all redrawn. */
+  reset(state: AppState): void;
+  /** Redraw everything at the current size. */
+  redraw(): void;
+  stop(): void;
+}
+
+const newHistory = (state: AppState) => new History<AppState>(state, { equals: statesEqual });
+
+/**
+ * The one owner of a figure's state: only here are intents applied, undo entries made, the scene
+ * built and the redraw decided. Components draw what it hands them and emit intents back.
+ */
+export function createController(initial: AppState, drawing: Drawing, options: ControllerOptions): Controller {
+  let state = initial;
+  let history = newHistory(initial);
+  let scene: Scene = buildScene(initial);
+  let selected: number | null = null;
+  let frame: Frame | null = null;
+  /** waiting: a gesture began and has changed nothing yet; recording: its first change made an undo entry. */
+  let gesture: 'off' | 'waiting' | 'recording' = 'off';
+  let keyDrag = false;
+
+  const status = (): Status => ({ canUndo: history.canUndo, canRedo: history.canRedo, playing: player.playing });
+
+  function show(next: AppState, force = false): void {
+    const prev = state;
+    state = next;
+    scene = buildScene(next, scene);
+    const redraw = planRedraw({ prev, next, frame, scene, size: options.size, dragging: keyDrag, force });
+    frame = redraw.frame;
+    if (redraw.kind === 'all' && selected !== null && selected >= scene.spline.keys.length) selected = null;
+    drawing.draw({ ...scene, frame, selected }, redraw, status());
+  }
+
+  /** A user-made change: recorded for undo (one entry per pointer gesture) and reported. */
+  function change(next: AppState): void {
+    if (statesEqual(next, state)) return;
+    if (gesture === 'recording') history.replace(next);
+    else if (!statesEqual(next, history.current)) {
+      history.push(next);
+      if (gesture === 'waiting') gesture = 'recording';
+    }
+    show(next);
+    options.onChange?.(state);
+  }
+
+  const player = createPlayer(options.win, (t) => show(applyIntent(state, { kind: 'set-t', t, place: 'exact' }).state), () => {
+    // Start and stop count as changes (the URL follows); the frames in between do not.
+    history.push(state);
+    show(state);
+    options.onChange?.(state);
+  });
+
+  function reselect(i: number | null): void {
+    const was = selected;
+    selected = i;
+    if (!frame) return show(state, true);
+    const indices = [was, i].filter((k): k is number => k !== null && k < scene.spline.keys.length);
+    drawing.drawSelection({ ...scene, frame, selected }, indices);
+  }
+
+  function travel(to: () => AppState): void {
+    player.stop();
+    show(to());
+    options.onChange?.(state);
+  }
+
+  return {
+    get state() {
+      return state;
+    },
+    get scene() {
+      return scene;
+    },
+    get frame() {
+      return frame;
+    },
+    get selected() {
+      return selected;
+    },
+    emit(intent) {
+      const { state: next, problem } = applyIntent(state, intent);
+      // Only a pointer drags a key; while it does, the scales stay put.
+      if (intent.kind === 'move-key') keyDrag = true;
+      change(next);
+      return problem;
+    },
+    gesture(active) {
+      gesture = active ? 'waiting' : 'off';
+      if (!active && keyDrag) {
+        keyDrag = false;
+        show(state, true);
+      }
+    },
+    select(i) {
+      if (selected !== i) reselect(i);
+    },
+    togglePlay() {
+      if (!player.playing) gesture = 'off';
+      player.toggle(scene.spline, state.t);
+    },
+    undo: () => travel(() => history.undo()),
+    redo: () => travel(() => history.redo()),
+    reset(next) {
+      player.stop();
+      history = newHistory(next);
+      show(next, true);
+    },
+    redraw: () => show(state, true),
+    stop: () => player.stop(),
+  };
+}
