@@ -1,5 +1,6 @@
 import { SplineLookupElement } from './spline-lookup-element';
 import './define';
+import { fitToViewport } from './fit-viewport';
 
 /**
  * embed.html?keys=0:0,4:8&t=1: one <spline-lookup> whose attributes are the URL parameters of
@@ -23,4 +24,6 @@ export function elementFromParams(params: URLSearchParams, doc: Document = docum
 }
 
 const main = document.querySelector('main') ?? document.body;
-main.append(elementFromParams(new URLSearchParams(location.search)));
+const element = elementFromParams(new URLSearchParams(location.search));
+main.append(element);
+fitToViewport(element);
