@@ -1,11 +1,11 @@
 import { el } from '../kit/dom';
 import { controlTime, Rational, type Key, type KeySlope, type Spline } from '../../spline';
 import { formatText, mathNumber as N } from '../format';
-import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub } from '../mathml';
+import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub, MATHML_NS, type MathChild } from '../mathml';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
 import { hookElement } from '../steps/content';
-import { toNode, type VChild } from '../vnode';
+import { h, toNode, type VChild } from '../vnode';
 import { makeSvg, r2, type WhyView } from './common';
 import { linearScale, padDomain, valueExtent } from '../plot/scale';
 import { SLOPE_LINES, slopeOf } from '../../model/state';
@@ -14,6 +14,23 @@ const oneMinusU = () => paren(mn('1'), '−', mi('u'));
 const prime = (name: string) => msup(mi(name), mo('′'));
 
 /** The lines of notes §6 at key i, numbers substituted; each a row of MathML and words. */
+/**
+ * MathML in browsers does not break lines, and a derivation line is wider than a phone. So each
+ * line is cut before its top-level relations and signs into several <math> pieces that wrap
+ * like words: p(u) = | (1 − u)³b₀ | + 3u(1 − u)²b₁ | + …
+ */
+function broken(children: readonly MathChild[]): VChild[] {
+  const pieces: MathChild[][] = [[]];
+  for (const c of children) {
+    if (typeof c === 'string' && BREAK_BEFORE.has(c) && pieces.at(-1)!.length > 0) {
+      // Alone at a piece's start the sign would be read as a prefix (−x) and lose its spacing.
+      pieces.push([h(MATHML_NS, 'mo', { form: 'infix' }, [c])]);
+    } else pieces.at(-1)!.push(c);
+  }
+  return pieces.map((piece) => math(piece));
+}
+const BREAK_BEFORE = new Set(['=', '⇒', '+', '−']);
+
 function derivationLines(keys: readonly Key[], s: KeySlope): { rows: VChild[]; spoken: string }[] {
   const i = s.key;
   const last = keys.length - 1;
@@ -24,7 +41,7 @@ function derivationLines(keys: readonly Key[], s: KeySlope): { rows: VChild[]; s
   return [
     {
       rows: [
-        math([mi('p'), paren(mi('u')), '=', msup(oneMinusU(), mn('3')), sub('b', 0), '+', mn('3'), mi('u'), msup(oneMinusU(), mn('2')), sub('b', 1), '+',
+        ...broken([mi('p'), paren(mi('u')), '=', msup(oneMinusU(), mn('3')), sub('b', 0), '+', mn('3'), mi('u'), msup(oneMinusU(), mn('2')), sub('b', 1), '+',
           mn('3'), msup(mi('u'), mn('2')), oneMinusU(), sub('b', 2), '+', msup(mi('u'), mn('3')), sub('b', 3)]),
         'the cubic Bezier segment',
       ],
@@ -32,7 +49,7 @@ function derivationLines(keys: readonly Key[], s: KeySlope): { rows: VChild[]; s
     },
     {
       rows: [
-        math([prime('p'), paren(mi('u')), '=', mn('3'), msup(oneMinusU(), mn('2')), paren(sub('b', 1), '−', sub('b', 0)), '+', mn('6'), mi('u'), oneMinusU(),
+        ...broken([prime('p'), paren(mi('u')), '=', mn('3'), msup(oneMinusU(), mn('2')), paren(sub('b', 1), '−', sub('b', 0)), '+', mn('6'), mi('u'), oneMinusU(),
           paren(sub('b', 2), '−', sub('b', 1)), '+', mn('3'), msup(mi('u'), mn('2')), paren(sub('b', 3), '−', sub('b', 2))]),
         'its derivative',
       ],
@@ -40,23 +57,23 @@ function derivationLines(keys: readonly Key[], s: KeySlope): { rows: VChild[]; s
     },
     {
       rows: [
-        math([prime('p'), paren(mn('0')), '=', mn('3'), paren(sub('b', 1), '−', sub('b', 0))]), ',',
-        math([prime('p'), paren(mn('1')), '=', mn('3'), paren(sub('b', 3), '−', sub('b', 2))]),
+        ...broken([prime('p'), paren(mn('0')), '=', mn('3'), paren(sub('b', 1), '−', sub('b', 0))]), ',',
+        ...broken([prime('p'), paren(mn('1')), '=', mn('3'), paren(sub('b', 3), '−', sub('b', 2))]),
         'the first two control points set the slope at the start, the last two at the end',
       ],
       spoken: 'At the ends, p prime of 0 is 3 times b1 minus b0, and p prime of 1 is 3 times b3 minus b2.',
     },
     {
       rows: [
-        math([f(i - 1), '=', P(i), '−', P(i - 1), '=', N(pv(i)), '−', N(pv(i - 1), true), '=', N(s.secantLeft)]), ',',
-        math([f(i), '=', P(i + 1), '−', P(i), '=', N(pv(i + 1)), '−', N(pv(i), true), '=', N(s.secantRight)]),
+        ...broken([f(i - 1), '=', P(i), '−', P(i - 1), '=', N(pv(i)), '−', N(pv(i - 1), true), '=', N(s.secantLeft)]), ',',
+        ...broken([f(i), '=', P(i + 1), '−', P(i), '=', N(pv(i + 1)), '−', N(pv(i), true), '=', N(s.secantRight)]),
         `the change over the segment on each side of key ${i}${endNote}`,
       ],
       spoken: `The secants: ${formatText(s.secantLeft)} before key ${i} and ${formatText(s.secantRight)} after it.`,
     },
     {
       rows: [
-        math([mfrac(mrow(f(i - 1), '+', f(i)), mn('2')), '=', mfrac(mrow(P(i + 1), '−', P(i - 1)), mn('2')), '=',
+        ...broken([mfrac(mrow(f(i - 1), '+', f(i)), mn('2')), '=', mfrac(mrow(P(i + 1), '−', P(i - 1)), mn('2')), '=',
           mfrac(mrow(N(pv(i + 1)), '−', N(pv(i - 1), true)), mn('2')), '=', N(s.tangent)]),
         'one slope for both sides: their average',
       ],
@@ -65,7 +82,7 @@ function derivationLines(keys: readonly Key[], s: KeySlope): { rows: VChild[]; s
     {
       rows: s.b1
         ? [
-            math([mn('3'), paren(sub('b', 1), '−', P(i)), '=', mfrac(mrow(P(i + 1), '−', P(i - 1)), mn('2')), mo('⇒'), sub('b', 1), '=', P(i), '+',
+            ...broken([mn('3'), paren(sub('b', 1), '−', P(i)), '=', mfrac(mrow(P(i + 1), '−', P(i - 1)), mn('2')), mo('⇒'), sub('b', 1), '=', P(i), '+',
               mfrac(mrow(P(i + 1), '−', P(i - 1)), mn('6')), '=', N(pv(i)), '+', mfrac(mrow(N(pv(i + 1)), '−', N(pv(i - 1), true)), mn('6')), '=', N(s.b1)]),
             `b1 of segment ${i}, a third of the slope after key ${i}`,
           ]
@@ -75,7 +92,7 @@ function derivationLines(keys: readonly Key[], s: KeySlope): { rows: VChild[]; s
     {
       rows: s.b2
         ? [
-            math([sub('b', 2), '=', P(i), '−', mfrac(mrow(P(i + 1), '−', P(i - 1)), mn('6')), '=', N(pv(i)), '−',
+            ...broken([sub('b', 2), '=', P(i), '−', mfrac(mrow(P(i + 1), '−', P(i - 1)), mn('6')), '=', N(pv(i)), '−',
               mfrac(mrow(N(pv(i + 1)), '−', N(pv(i - 1), true)), mn('6')), '=', N(s.b2)]),
             `likewise b2 of segment ${i - 1}, a third of the slope before key ${i}`,
           ]
