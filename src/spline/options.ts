@@ -17,7 +17,7 @@ export interface OptionChoices<V extends string> {
 export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>> } = {
   interpolation: { labels: { linear: 'Linear', 'catmull-rom': 'Catmull-Rom' }, default: 'catmull-rom' },
   extrapolation: { labels: { clamp: 'Clamp', extrapolate: 'Extrapolate' }, default: 'clamp' },
-  tangents: { labels: { uniform: 'Lecture', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
+  tangents: { labels: { uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
 };
 
 /** An option's values in menu order (an object keeps the order its string keys were written in). */

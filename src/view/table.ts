@@ -150,6 +150,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
         const msgId = `${uid}-k${i}${field}-err`;
         input.dataset.key = String(i);
         input.readOnly = (field === 't' && uniform) || !editable;
+        if (field === 't' && uniform) input.title = 'Set by the uniform times t₀ + i·Δt: not typed, not stored';
         input.setAttribute('aria-describedby', msgId);
         input.setAttribute('aria-label', `key ${i} ${field === 't' ? 'time' : 'value'}`);
         (input.nextSibling as HTMLElement).id = msgId;
@@ -233,7 +234,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       report();
     }
     note.textContent = uniform && state.keys.kind === 'uniform'
-      ? `Uniform times: tᵢ = ${formatDecimal(state.keys.start)} + i·${formatDecimal(state.keys.dt)} (not stored).`
+      ? `Uniform times: tᵢ = ${formatDecimal(state.keys.start)} + i·${formatDecimal(state.keys.dt)} (not stored, so the time column is read-only).`
       : 'Type times and values exactly; −4 and -4 both work.';
     more.hidden = count <= ROW_LIMIT;
     moreText.textContent = shown < count ? `Showing keys 0 to ${shown - 1} of ${count}.` : `Showing all ${count} keys.`;

@@ -9,7 +9,7 @@ describe('the option table', () => {
     expect(optionValues('tangents')).toEqual(['uniform', 'time-scaled']);
     expect(OPTIONS.interpolation.labels).toEqual({ linear: 'Linear', 'catmull-rom': 'Catmull-Rom' });
     expect(OPTIONS.extrapolation.labels).toEqual({ clamp: 'Clamp', extrapolate: 'Extrapolate' });
-    expect(OPTIONS.tangents.labels).toEqual({ uniform: 'Lecture', 'time-scaled': 'Time-scaled' });
+    expect(OPTIONS.tangents.labels).toEqual({ uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' });
   });
 
   it('gives the math its defaults, and its messages list the default first', () => {

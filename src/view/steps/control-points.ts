@@ -1,5 +1,6 @@
 import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
 import { math, mfrac, mn, mrow, paren, sub } from '../mathml';
+import { subscript } from '../plot/step-layers';
 import { hookValues } from '../model';
 import type { VElement } from '../vnode';
 import { dot, hook, type Row, type StepBuilder } from './content';
@@ -21,11 +22,13 @@ function catmullRomRows(i: number, last: number, timeScaled: boolean, c: readonl
     timeScaled
       ? mrow(mfrac(mrow(sub('t', i + 1), '−', sub('t', i)), mn('3')), dot, mfrac(mrow(p(a), '−', p(b)), mrow(t(a), '−', t(b))))
       : mfrac(mrow(p(a), '−', p(b)), mn('6'));
-  const note = (on: boolean): string[] => (on ? [' (end rule)'] : []);
+  // The formula above already shows the stand-in (p₀ for p₋₁): the note says why it is there.
+  const note = (on: boolean, missing: string, stand: string): string[] =>
+    on ? [` (end rule: ${missing} does not exist; the end key ${stand} stands in)`] : [];
   return [
     [math([sub('b', 0), '=', sub('p', i), '=', N(c[0]!)])],
-    [math([sub('b', 1), '=', sub('p', i), '+', slopeTerm(i + 1, i - 1), '=', N(c[1]!)]), ...note(start)],
-    [math([sub('b', 2), '=', sub('p', i + 1), '−', slopeTerm(i + 2, i), '=', N(c[2]!)]), ...note(end)],
+    [math([sub('b', 1), '=', sub('p', i), '+', slopeTerm(i + 1, i - 1), '=', N(c[1]!)]), ...note(start, subscript('p', -1), subscript('p', 0))],
+    [math([sub('b', 2), '=', sub('p', i + 1), '−', slopeTerm(i + 2, i), '=', N(c[2]!)]), ...note(end, subscript('p', last + 1), subscript('p', last))],
     [math([sub('b', 3), '=', sub('p', i + 1), '=', N(c[3]!)])],
   ];
 }

@@ -100,7 +100,7 @@ export function createCasteljauView(mainPlot: SVGSVGElement): WhyView<PlotModel>
       ` (sum 1); p = ${formatText(nums.p)}`,
     );
     words.textContent = n === 3
-      ? 'On the plot: the control polygon b0–b3, then the points that split each of its sides at u (level 1), then the sides of those (level 2), then p(u) itself.'
+      ? 'On the plot: the control polygon b0–b3 (short dashes), then the points that split each of its sides at u (level 1: hollow rings, long dashes), then the sides of those (level 2: filled dots, solid line), then p(u) itself (the big dot).'
       : 'Linear is the degree-1 case: one blend of the two keys, weights 1 − u and u.';
     desc.text(weights.textContent ?? '');
     drawOverlay(model, frame);

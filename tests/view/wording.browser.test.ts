@@ -1,0 +1,60 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, withDemo } from '../support/page';
+
+afterAll(closeBrowser);
+
+describe('what the figure says and how it tells things apart', () => {
+  it('step 3 says which key stands in for the missing neighbour', () =>
+    withDemo('?keys=0:0,2:2,5:-4&interpolation=catmull-rom&t=3&step=3', async ({ page }) => {
+      // Segment 1 is the last: b2 = p2 − (p3 − p1)/6 needs p3, which keys 0..2 do not have.
+      const card = await page.locator('[data-step="3"]').innerText();
+      expect(card).toContain('p₃ does not exist; the end key p₂ stands in');
+      await page.fill('input.sl-t-input', '1');
+      await page.press('input.sl-t-input', 'Enter');
+      // Segment 0 is the first: b1 = p0 + (p1 − p−1)/6 needs p−1.
+      await expect.poll(() => page.locator('[data-step="3"]').innerText()).toContain('p₋₁ does not exist; the end key p₀ stands in');
+    }));
+
+  it('uniform keys’ times read as plain text, and say why they cannot be typed', () =>
+    withDemo('?values=1,3,2&t0=0&dt=2&editable=1', async ({ page }) => {
+      const cell = (field: string) => page.locator(`input[data-key="1"][data-field="${field}"]`);
+      const style = (field: string) => cell(field).evaluate((e) => {
+        const s = getComputedStyle(e);
+        return { bg: s.backgroundColor, border: s.borderTopColor, readOnly: (e as HTMLInputElement).readOnly };
+      });
+      const t = await style('t');
+      const p = await style('p');
+      expect(t.readOnly).toBe(true);
+      expect(p.readOnly).toBe(false);
+      // No box: a transparent background and border, where the typed value has a visible one.
+      expect(t.bg).toBe('rgba(0, 0, 0, 0)');
+      expect(t.border).toBe('rgba(0, 0, 0, 0)');
+      expect(p.border).not.toBe('rgba(0, 0, 0, 0)');
+      expect(await cell('t').getAttribute('title')).toMatch(/uniform times/);
+      expect(await page.locator('.sl-table-note').innerText()).toMatch(/read-only/);
+    }));
+
+  it('de Casteljau’s levels differ in shape as well as colour', () =>
+    withDemo('?values=1,3,2,4,3&interpolation=catmull-rom&t=1.5&step=4&views=casteljau', async ({ page }) => {
+      const looks = await page.evaluate(() => {
+        const of = (sel: string) => {
+          const e = document.querySelector(`svg[data-plot="main"] ${sel}`)!;
+          const s = getComputedStyle(e);
+          return { fill: s.fill, stroke: s.stroke, dash: s.strokeDasharray };
+        };
+        return {
+          lines: [0, 1, 2].map((j) => of(`.sl-dc-line.is-level${j}`).dash),
+          level1: of('.sl-dc-point.is-level1'),
+          level2: of('.sl-dc-point.is-level2'),
+        };
+      });
+      // Three different dash patterns for the three polygons.
+      expect(new Set(looks.lines).size).toBe(3);
+      // Level 1 is a ring (its fill is not its colour), level 2 a dot (filled with its colour).
+      expect(looks.level1.fill).not.toBe(looks.level1.stroke);
+      expect(looks.level2.fill).not.toBe(looks.level1.stroke);
+      const bg = await page.evaluate(() => getComputedStyle(document.querySelector('.sl-figure')!).backgroundColor);
+      expect(looks.level1.fill).toBe(bg);
+      expect(looks.level2.fill).not.toBe(bg);
+    }));
+});
