@@ -43,7 +43,7 @@ describe('derivative plot', () => {
       expect(await hookNumber(page, hookSelector('slope-jump', '[data-key="1"]'))).toBeCloseTo(-1, 12);
       expect(await hookNumber(page, hookSelector('slope-jump', '[data-key="2"]'))).toBeCloseTo(-2 / 3, 12);
       const caption = page.locator('.sl-derivative-1 figcaption');
-      expect(await caption.innerText()).toContain('dp/dt jumps by −1 at t = 1, by ≈ −0.667 at t = 4');
+      expect(await caption.innerText()).toContain('dp/dt jumps by −1 at t = 1, by −2/3 at t = 4');
       // One exact quadratic Bezier per segment.
       expect((await pathD(page, 'svg[data-plot="derivative"] path.sl-d-line'))!.match(/Q/g)?.length).toBe(3);
       await page.selectOption('select[data-control="tangents"]', 'time-scaled');

@@ -57,4 +57,15 @@ describe('what the figure says and how it tells things apart', () => {
       expect(looks.level1.fill).toBe(bg);
       expect(looks.level2.fill).not.toBe(bg);
     }));
+
+  it('the continuity card prints the lecture keys’ jumps as exact fractions', () =>
+    withDemo('?views=continuity', async ({ page }) => {
+      // Catmull-Rom on 0:0, 2:2, 5:−4. Segment 0 (h = 2): b = 0, 1/3, 8/3, 2; segment 1 (h = 3): b = 2, 4/3, −3, −4.
+      // p′: 3(2 − 8/3)/2 = −1 on the left, 3(4/3 − 2)/3 = −2/3 on the right: jump 1/3.
+      // p″: 6(2 − 16/3 + 1/3)/4 = −9/2 on the left, 6(−3 − 8/3 + 2)/9 = −22/9 on the right: jump 37/18.
+      const join = await page.locator('[data-plot="continuity"] [data-kind="catmull-rom"] .sl-join[data-key="1"]').innerText();
+      expect(join).toContain('Δp′ = 1/3');
+      expect(join).toContain('Δp″ = 37/18');
+      expect(join).not.toContain('≈');
+    }));
 });

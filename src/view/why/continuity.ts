@@ -1,10 +1,10 @@
 import { el } from '../kit/dom';
-import { holdContinuity, type ContinuityJoin, type Key, type Spline } from '../../spline';
+import { holdContinuity, type ContinuityJoin, type Rational, type Key, type Spline } from '../../spline';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
 import { hookElement } from '../steps/content';
-import { jumpText, jumpValue, makeSvg, negligible, r2, type Svg, type WhyView } from './common';
+import { exactJumps, jumpText, jumpValue, makeSvg, negligible, r2, type Svg, type WhyView } from './common';
 import { linearScale, padDomain, valueExtent } from '../plot/scale';
 
 type Kind = 'hold' | 'linear' | 'catmull-rom';
@@ -26,17 +26,18 @@ interface Drawn {
 }
 
 /** One join in words, with the hooks: "key 1, t = 2: Δp = 0, Δp′ = −3". */
-function joinItem(kind: Kind, j: ContinuityJoin, scales: { p: number; d: number; dd: number }): HTMLLIElement {
+function joinItem(kind: Kind, j: ContinuityJoin, spline: Spline | null, scales: { p: number; d: number; dd: number }): HTMLLIElement {
   const li = el('li', 'sl-join');
   li.dataset.key = String(j.key);
-  const hook = (name: string, v: number, s: number) => {
-    const el = hookElement(name, jumpValue(v, s), jumpText(v, s));
+  const exact = spline ? exactJumps(spline, j) : null;
+  const hook = (name: string, v: number, s: number, x: Rational | null) => {
+    const el = hookElement(name, jumpValue(v, s), jumpText(v, s, x));
     el.dataset.key = String(j.key);
     return el;
   };
-  li.append(`key ${j.key} (t = ${formatText(j.t)}): Δp = `, hook('value-jump', j.valueJump, scales.p));
-  if (kind !== 'hold') li.append(', Δp′ = ', hook('slope-jump', j.slopeJump, scales.d));
-  if (kind === 'catmull-rom') li.append(', Δp″ = ', hook('curvature-jump', j.curvatureJump, scales.dd));
+  li.append(`key ${j.key} (t = ${formatText(j.t)}): Δp = `, hook('value-jump', j.valueJump, scales.p, exact?.value ?? null));
+  if (kind !== 'hold') li.append(', Δp′ = ', hook('slope-jump', j.slopeJump, scales.d, exact?.slope ?? null));
+  if (kind === 'catmull-rom') li.append(', Δp″ = ', hook('curvature-jump', j.curvatureJump, scales.dd, exact?.curvature ?? null));
   const rung = kind === 'hold' ? (j.order === 'none' ? 'jump' : 'meets') : j.order === 'none' ? 'jump' : j.order;
   li.append(el('span', `sl-join-order is-${rung.toLowerCase()}`, rung === 'jump' ? ' ✗ no continuity' : ` ✓ ${rung}`));
   return li;
@@ -138,7 +139,7 @@ export function createContinuityGallery(): WhyView<PlotModel> {
         .attr('y', (j) => (y(keys[j.key]!.p) > height / 2 ? y(keys[j.key]!.p) - 12 : y(keys[j.key]!.p) + 24))
         .attr('text-anchor', 'middle')
         .text((j) => String(j.key));
-      const items = d.joins.slice(0, 12).map((j) => joinItem(d.kind, j, scales));
+      const items = d.joins.slice(0, 12).map((j) => joinItem(d.kind, j, d.spline, scales));
       if (d.joins.length === 0) items.push(el('li', 'sl-join', 'no interior key: nothing to join'));
       if (d.joins.length > 12) items.push(el('li', 'sl-join', `… and ${d.joins.length - 12} more joins`));
       panel.list.replaceChildren(...items);

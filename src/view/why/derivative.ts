@@ -5,7 +5,7 @@ import type { ContinuityJoin, Spline } from '../../spline';
 import { hookElement } from '../steps/content';
 import { formatDecimal, formatText } from '../format';
 import type { PlotModel } from '../model';
-import { jumpText, jumpValue, makeSvg, negligible, r2, type WhyView } from './common';
+import { exactJumps, jumpText, jumpValue, makeSvg, negligible, r2, type WhyView } from './common';
 import { linearScale, niceDomain, padDomain, valueExtent, type LinearScale } from '../plot/scale';
 
 type Order = 1 | 2;
@@ -58,6 +58,10 @@ function pathOf(pieces: readonly Piece[], x: LinearScale, y: LinearScale): strin
 }
 
 const jumpOf = (j: ContinuityJoin, order: Order) => (order === 1 ? j.slopeJump : j.curvatureJump);
+const exactJumpOf = (spline: Spline, j: ContinuityJoin, order: Order) => {
+  const x = exactJumps(spline, j);
+  return x ? (order === 1 ? x.slope : x.curvature) : null;
+};
 
 /** The words under the plot: where the derivative jumps, or that it does not. */
 function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[], scale: number): (Node | string)[] {
@@ -65,7 +69,7 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
   const jumps = joins.filter((j) => !negligible(jumpOf(j, order), scale));
   const hooks = joins.map((j) => {
     const v = jumpOf(j, order);
-    const el = hookElement(order === 1 ? 'slope-jump' : 'curvature-jump', jumpValue(v, scale), jumpText(v, scale));
+    const el = hookElement(order === 1 ? 'slope-jump' : 'curvature-jump', jumpValue(v, scale), jumpText(v, scale, exactJumpOf(spline, j, order)));
     el.dataset.key = String(j.key);
     return el;
   });
@@ -228,7 +232,7 @@ export function createDerivativePlot(order: Order): WhyView<PlotModel> {
         const b = y(at(spline, order, j.t, 'right'));
         return Math.max(top + 16, Math.min(a, b) - 12);
       })
-      .text((j) => `jump ${jumpText(jumpOf(j, order), scale)}`);
+      .text((j) => `jump ${jumpText(jumpOf(j, order), scale, exactJumpOf(spline, j, order))}`);
     caption.replaceChildren(...sentence(spline, order, joins, scale));
     desc.text(caption.textContent ?? '');
     renderLookup(model);
