@@ -1,4 +1,5 @@
 import type { SplineLookupElement } from './spline-lookup-element';
+import fitCss from './fit-viewport.css?inline';
 
 /**
  * An iframe has one height, given by the course page (560 px in the share snippet). The figure
@@ -12,7 +13,14 @@ const MIN_PLOT = 160;
 const SLACK = 8;
 
 export function fitToViewport(element: SplineLookupElement, win: Window = window): () => void {
-  element.classList.add('sl-fit');
+  // A sheet adopted into the shadow root, not a class or attribute: the element's attributes stay
+  // exactly the URL's parameters.
+  const root = element.shadowRoot;
+  if (root) {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(fitCss);
+    root.adoptedStyleSheets = [...root.adoptedStyleSheets, sheet];
+  }
   const given = element.hasAttribute('height');
   if (given) return () => {};
 
