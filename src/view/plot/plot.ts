@@ -5,8 +5,9 @@ import type { PlotModel } from '../model';
 import { axes } from './axes';
 import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
+import { arrangeLabels } from './labels';
 import { SVG_NS, type Group } from './layer';
-import { currentTangent, tangents, updateTangents } from './tangents';
+import { currentTangent, HANDLE_LEGEND, hasHandles, tangents, updateTangents } from './tangents';
 import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
 
 export interface Plot {
@@ -34,7 +35,8 @@ function describe(model: PlotModel): string {
     ? spline.keys.map((k) => `(${formatDecimal(k.t)}, ${formatDecimal(k.p)})`).join(', ')
     : `${spline.keys.length} keys from t = ${formatDecimal(spline.start)} to ${formatDecimal(spline.end)}`;
   return `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText}, ${state.extrapolation} outside them. ` +
-    `The current point is t = ${formatDecimal(lookup.t)}, p = ${formatDecimal(lookup.p)}, in segment ${lookup.segment}.`;
+    `The current point is t = ${formatDecimal(lookup.t)}, p = ${formatDecimal(lookup.p)}, in segment ${lookup.segment}.` +
+    (hasHandles(spline) ? ` Faint squares: ${HANDLE_LEGEND}.` : '');
 }
 
 export function createPlot(container: HTMLElement, uid: string): Plot {
@@ -55,6 +57,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const gAxes = layer('sl-layer-axes');
   const gTangents = layer('sl-layer-tangents');
   const gCurve = layer('sl-layer-curve');
+  const gLeaders = layer('sl-layer-leaders');
   const gCurrent = layer('sl-layer-current');
   const gStep3 = layer('sl-layer sl-step-layer').attr('data-layer-step', '3');
   const gKeys = layer('sl-layer-keys');
@@ -76,6 +79,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     currentTangent(gCurrent, model);
     timeLayer(gTime, model);
     desc.text(describe(model));
+    arrangeLabels(svgEl, model, gLeaders);
   }
 
   function render(model: PlotModel): void {
@@ -99,7 +103,10 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     renderLookup(model);
   }
 
-  return { svg: svgEl, render, renderLookup, renderKeys, renderSelection: (model, indices) => updateKeys(gKeys, model, indices) };
+  return { svg: svgEl, render, renderLookup, renderKeys, renderSelection: (model, indices) => {
+    updateKeys(gKeys, model, indices);
+    arrangeLabels(svgEl, model, gLeaders);
+  } };
 }
 
 export type SvgSelection = Selection<SVGSVGElement, unknown, null, undefined>;

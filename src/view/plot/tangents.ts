@@ -58,7 +58,7 @@ function handlePaths({ pts }: Handle, { x, y }: Frame): { lines: string; squares
  * the squares), not four nodes per segment, so a first render of 100 keys makes 2 nodes here, not 400.
  */
 export const tangents: Layer = (g, { spline, frame }) => {
-  const on = drawn(spline);
+  const on = hasHandles(spline);
   const all = on ? Array.from({ length: spline.segmentCount }, (_, i) => handlePaths(handlesOf(spline, i), frame)) : [];
   const group = g.selectAll<SVGGElement, null>('g.sl-tangent')
     .data(on ? [null] : [])
@@ -70,10 +70,30 @@ export const tangents: Layer = (g, { spline, frame }) => {
     });
   group.select('path.sl-handle-line').attr('d', all.map((h) => h.lines).join(''));
   group.select('path.sl-ctrl').attr('d', all.map((h) => h.squares).join(''));
+  legend(g, on);
 };
 
-const drawn = (spline: Spline) =>
+/** True when the faint handles of every segment are drawn (and so need their legend). */
+export const hasHandles = (spline: Spline): boolean =>
   spline.options.interpolation === 'catmull-rom' && spline.keys.length > 1 && spline.segmentCount <= HANDLE_LIMIT;
+
+/** What the faint squares are, in the plot's legend and in its description for a screen reader. */
+export const HANDLE_LEGEND = 'other segments’ b₁, b₂';
+
+/**
+ * The legend of the faint squares: a square like theirs and its words. Its place is chosen
+ * with the labels (labels.ts), clear of them; its origin is the words' baseline start.
+ */
+function legend(g: Group, on: boolean): void {
+  g.selectAll<SVGGElement, null>('g.sl-legend')
+    .data(on ? [null] : [])
+    .join((enter) => {
+      const e = enter.append('g').attr('class', 'sl-legend');
+      e.append('rect').attr('class', 'sl-ctrl').attr('x', 0).attr('y', -12).attr('width', 12).attr('height', 12);
+      e.append('text').attr('x', 20).attr('y', 0).text(HANDLE_LEGEND);
+      return e;
+    });
+}
 
 /** After keys moved in place (a drag): the two paths again, O(segments) ≤ HANDLE_LIMIT. */
 export const updateTangents = (g: Group, model: PlotModel): void => tangents(g, model);
