@@ -100,9 +100,9 @@ for (const p of PRESETS) {
 presets.addEventListener('change', () => {
   const preset = PRESETS.find((p) => p.id === presets.value);
   if (!preset) return;
-  figure.setState(preset.state);
+  // One undoable change (the URL follows through onChange): Undo brings the lecturer's own keys back.
+  figure.load(preset.state);
   figure.showErrors([]);
-  syncUrl(preset.state);
 });
 presetLabel.append(presets);
 

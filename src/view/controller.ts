@@ -1,9 +1,9 @@
 import { History } from '../model/history';
 import { applyIntent, type Intent } from '../model/intent';
 import { buildScene, type Scene } from '../model/scene';
-import { statesEqual, type AppState } from '../model/state';
+import { setStep, setT, snap, statesEqual, type AppState } from '../model/state';
 import type { PlotModel } from './model';
-import { createPlayer } from './play';
+import { createPlayer, pauseGrid } from './play';
 import type { Frame } from './plot/frame';
 import { planRedraw, type Redraw, type Size } from './redraw';
 
@@ -43,12 +43,17 @@ export interface Controller {
   togglePlay(): void;
   undo(): void;
   redo(): void;
-  /** A new starting point (preset, attribute change): no undo entry, a fresh history, all redrawn. */
+  /** A new starting point (an attribute change, the first state): no undo entry, a fresh history, all redrawn. */
   reset(state: AppState): void;
+  /** A whole state the user chose (a preset): one undo entry, so Undo brings their own keys back. */
+  load(state: AppState): void;
   /** Redraw everything at the current size. */
   redraw(): void;
   stop(): void;
 }
+
+/** a and b differ in the step shown and in nothing else. */
+const stepOnly = (a: AppState, b: AppState) => a.step !== b.step && statesEqual({ ...a, step: b.step }, b);
 
 const newHistory = (state: AppState) => new History<AppState>(state, { equals: statesEqual });
 
@@ -78,22 +83,29 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     drawing.draw({ ...scene, frame, selected }, redraw, status());
   }
 
-  /** A user-made change: recorded for undo (one entry per pointer gesture) and reported. */
-  function change(next: AppState): void {
+  /**
+   * A user-made change: recorded for undo (one entry per pointer gesture) and reported. Stepping
+   * through the lookup is reading, not editing: it is reported (the URL keeps the step) but makes
+   * no undo entry, so Ctrl+Z after Next undoes the key move before it.
+   */
+  function change(next: AppState, force = false): void {
     if (statesEqual(next, state)) return;
-    if (gesture === 'recording') history.replace(next);
-    else if (!statesEqual(next, history.current)) {
+    const edit = !stepOnly(state, next);
+    if (edit && gesture === 'recording') history.replace(next);
+    else if (edit && !statesEqual(next, history.current)) {
       history.push(next);
       if (gesture === 'waiting') gesture = 'recording';
     }
-    show(next);
+    show(next, force);
     options.onChange?.(state);
   }
 
   const player = createPlayer(options.win, (t) => show(applyIntent(state, { kind: 'set-t', t, place: 'exact' }).state), () => {
+    // A paused t lands on the figure's time grid: 4.9, not 4.8620032 (whose exact lookup reads 379844/78125).
+    const next = player.playing ? state : setT(state, snap(state.t, pauseGrid(scene.spline, state.t)));
     // Start and stop count as changes (the URL follows); the frames in between do not.
-    history.push(state);
-    show(state);
+    history.push(next);
+    show(next);
     options.onChange?.(state);
   });
 
@@ -145,12 +157,18 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       if (!player.playing) gesture = 'off';
       player.toggle(scene.spline, state.t);
     },
-    undo: () => travel(() => history.undo()),
-    redo: () => travel(() => history.redo()),
+    // The step shown stays: undo takes back an edit, not the lecturer's place in the lookup.
+    undo: () => travel(() => setStep(history.undo(), state.step)),
+    redo: () => travel(() => setStep(history.redo(), state.step)),
     reset(next) {
       player.stop();
       history = newHistory(next);
       show(next, true);
+    },
+    load(next) {
+      player.stop();
+      gesture = 'off';
+      change(next, true);
     },
     redraw: () => show(state, true),
     stop: () => player.stop(),

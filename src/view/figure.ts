@@ -37,7 +37,10 @@ export interface Figure {
   /** The main plot, for export. */
   readonly plot: SVGSVGElement;
   getState(): AppState;
+  /** A new starting point (attributes, the first state): the undo history starts afresh. */
   setState(state: AppState): void;
+  /** A state the user chose (a preset): one undoable change, reported to onChange. */
+  load(state: AppState): void;
   showErrors(errors: readonly Problem[]): void;
   /** Redraw at the current size (after a layout change, or the first draw of a deferred figure). */
   resize(): void;
@@ -198,6 +201,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     plot: plot.svg,
     getState: () => controller.state,
     setState: (next) => controller.reset(next),
+    load: (next) => controller.load(next),
     showErrors: (errors) => alert.show('page', errors.map((e) => e.message)),
     resize: () => controller.redraw(),
     measure: () => layout.measure(),

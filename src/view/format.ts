@@ -8,7 +8,12 @@ export const MINUS = '\u2212';
 /** A number of the lookup: exact when the math module could give it, a float otherwise. */
 export type Num = Rational | number;
 
-const MAX_DEN = 1_000_000n;
+/**
+ * A fraction is read off a card or a projector at a glance only while it is short: 10/27 is, and
+ * 379844/78125 is not. Beyond these the rounded decimal says more, and says it is rounded.
+ */
+const MAX_DEN = 1000n;
+const MAX_NUM = 999_999n;
 const MAX_DECIMALS = 4;
 
 export type NumberShape =
@@ -29,7 +34,7 @@ function shortDecimal(x: number): string {
 
 /**
  * How a number is shown: integers as they are, short decimals as decimals (what was typed),
- * other exact values as fractions while the denominator stays small, else ~6 significant digits.
+ * other exact values as fractions while they stay short, else ~6 significant digits marked as rounded.
  */
 export function shapeOf(x: Num): NumberShape {
   if (typeof x === 'number') {
@@ -45,7 +50,7 @@ export function shapeOf(x: Num): NumberShape {
     const d = abs.toDecimal(MAX_DECIMALS);
     if (Rational.from(d).equals(abs)) return { kind: 'decimal', negative, text: d, approx: false };
   }
-  if (abs.den <= MAX_DEN && abs.num <= MAX_DEN * 1000n) {
+  if (abs.den <= MAX_DEN && abs.num <= MAX_NUM) {
     return { kind: 'fraction', negative, num: abs.num.toString(), den: abs.den.toString() };
   }
   const value = abs.toNumber();

@@ -3,6 +3,7 @@ import type { Spline } from '../spline';
 import type { Action, Emit } from './action';
 import { MINUS } from './format';
 import { button, el } from './kit/dom';
+import { sliderStep } from './play';
 import { xDomain } from './plot/frame';
 
 export interface TimeControlHandlers {
@@ -53,9 +54,8 @@ export function createTimeControl(uid: string, h: TimeControlHandlers): TimeCont
 
   function render(t: number, spline: Spline, playing: boolean): void {
     const [lo, hi] = xDomain(spline, t);
-    const step = Number(((hi - lo) / 200).toPrecision(1));
     // Written only when they change: each write makes the slider re-check its value.
-    const bounds = [String(Math.min(0.1, step)), String(lo), String(hi)] as const;
+    const bounds = [String(sliderStep(spline, t)), String(lo), String(hi)] as const;
     if (range.step !== bounds[0]) range.step = bounds[0];
     if (range.min !== bounds[1]) range.min = bounds[1];
     if (range.max !== bounds[2]) range.max = bounds[2];

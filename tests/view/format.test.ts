@@ -20,6 +20,22 @@ describe('numbers as the step panel shows them', () => {
     expect(formatText(q(22, 7_000_001))).toMatch(/^≈ /);
   });
 
+  it('shows a fraction only while it is short to read, else the decimal marked as rounded', () => {
+    // t = 4.8620032 after a pause used to read 379844/78125 and u 223594/234375.
+    expect(formatText(q(379_844, 78_125))).toBe('≈ 4.862');
+    expect(spokenNumber(q(379_844, 78_125))).toBe('about 4.862');
+    // 223594/234375 = 0.95400107 (234375 · 0.954 = 223593.75, and 0.25/234375 ≈ 1.07·10⁻⁶).
+    expect(formatText(q(-223_594, 234_375))).toBe('≈ −0.954001');
+    expect(spokenNumber(q(-223_594, 234_375))).toBe('about minus 0.954001');
+    // The limits: denominators up to 1000, numerators up to six digits.
+    expect(formatText(q(1, 999))).toBe('1/999');
+    expect(formatText(q(999_999, 1000))).toBe('999.999');
+    expect(formatText(q(999_998, 999))).toBe('999998/999');
+    expect(formatText(q(1_000_001, 999))).toBe('≈ 1001');
+    // 1/1001 = 0.000999000999…
+    expect(formatText(q(1, 1001))).toBe('≈ 0.000999001');
+  });
+
   it('keeps huge and tiny floats readable, never NaN', () => {
     expect(formatDecimal(1e300)).toBe('1×10^300');
     expect(formatDecimal(-1e-300)).toBe('−1×10^-300');
