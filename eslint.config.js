@@ -35,4 +35,18 @@ export default tseslint.config(
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
     },
   },
+  // Text a person reads or hears is never "[object Object]": a value in a template or String()
+  // must be a string or a number (the arm's desc once read "[object Object]: 0 degrees").
+  // These rules need types: tsconfig.json covers src/ and tests/; the probe file that
+  // tests/tooling/lint-rules.test.ts lints as text exists on no disk, so it gets the default project.
+  {
+    files: ['src/**/*.ts', 'tests/**/*.ts'],
+    languageOptions: {
+      parserOptions: { projectService: { allowDefaultProject: ['src/view/lint-probe.ts'] }, tsconfigRootDir: import.meta.dirname },
+    },
+    rules: {
+      '@typescript-eslint/restrict-template-expressions': ['error', { allowNumber: true }],
+      '@typescript-eslint/no-base-to-string': 'error',
+    },
+  },
 );

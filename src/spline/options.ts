@@ -40,6 +40,7 @@ export function resolveOptions(options: SplineOptions | undefined): Readonly<Req
     } else if (allowed.includes(value as string)) {
       resolved[name] = value as string;
     } else {
+      // eslint-disable-next-line @typescript-eslint/no-base-to-string -- String() only meets what JSON cannot write (a function, a symbol), never a plain object
       throw new SplineError(`${name} must be ${allowed.map((a) => `'${a}'`).join(' or ')}, got ${JSON.stringify(value) ?? String(value)}`);
     }
   }

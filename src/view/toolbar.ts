@@ -44,6 +44,7 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   const undo = button('↶ Undo', 'Undo (Ctrl+Z)', () => h.act('undo'));
   const redo = button('↷ Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', () => h.act('redo'));
   const help = button('?', 'Keyboard shortcuts (?)', () => h.act('help'));
+  help.setAttribute('aria-label', 'Keyboard shortcuts');
   interp.select.dataset.control = 'interpolation';
   extra.select.dataset.control = 'extrapolation';
   tang.select.dataset.control = 'tangents';

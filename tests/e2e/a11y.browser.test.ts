@@ -102,7 +102,7 @@ describe('keyboard', () => {
       const names = seen.map((f) => f.name);
       expect(names.slice(0, 6)).toEqual([expect.stringMatching(/^Preset/), '☾ Dark', 'Present', '⤓ SVG', '⤓ PNG', 'Share / embed']);
       expect(names).toEqual(expect.arrayContaining([
-        expect.stringMatching(/^Interpolation/), expect.stringMatching(/^Outside the keys/), '↶ Undo', '↷ Redo', '?',
+        expect.stringMatching(/^Interpolation/), expect.stringMatching(/^Outside the keys/), '↶ Undo', '↷ Redo', 'Keyboard shortcuts',
         expect.stringMatching(/^Key 0: t = 0, p = 0/), expect.stringMatching(/^Key 1: t = 2, p = 2/), expect.stringMatching(/^Key 2: t = 5, p = −4/),
         '▶ Play', 't', 't, typed exactly', 'Previous step', 'Next step', expect.stringMatching(/^The four steps/),
         'key 0 time', 'key 0 value', 'Remove key 0', 'key 2 value', '+ Add key',

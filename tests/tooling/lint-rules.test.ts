@@ -1,6 +1,10 @@
 import { resolve } from 'node:path';
 import { ESLint } from 'eslint';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
+
+// The type-aware rules load the whole TypeScript project on the first lint: under a loaded
+// machine that alone has taken ~60 s.
+vi.setConfig({ testTimeout: 180_000 });
 
 /**
  * Issue 7: no user-supplied string reaches innerHTML, outerHTML, insertAdjacentHTML, eval,
@@ -35,7 +39,29 @@ const SINKS: [string, string, RegExp][] = [
   ['javascript: URL', "export const href = 'javascript:alert(1)';", /no-script-url/],
 ];
 
+/** Item 5 of "In front of a hall": a D3 selection (or any object) in a template reads "[object Object]". */
+const OBJECT_TEXT: [string, string, RegExp][] = [
+  [
+    'a selection in a template',
+    "import { select } from 'd3-selection';\nexport function f(e: Element) { const name = select(e); return `${name}: 0 degrees`; }",
+    /restrict-template-expressions/,
+  ],
+  ['an object in String()', 'export function f(o: { a: number }) { return String(o); }', /no-base-to-string/],
+  ['an object joined into text', "export function f(o: { a: number }) { return 'At ' + o; }", /no-base-to-string|restrict-plus-operands/],
+];
+
 describe('the lint rules against HTML and code sinks (eslint.config.js)', () => {
+  for (const [name, code, expected] of OBJECT_TEXT) {
+    it(`reports ${name}`, async () => {
+      const errors = await errorsFor(code);
+      expect(errors.some((e) => expected.test(e)), errors.join('\n')).toBe(true);
+    });
+  }
+
+  it('allows numbers and strings in templates', async () => {
+    expect(await errorsFor('export function f(t: number, s: string) { return `At t = ${t}: ${s}`; }')).toEqual([]);
+  });
+
   for (const [name, code, expected] of SINKS) {
     it(`reports ${name}`, async () => {
       const errors = await errorsFor(code);

@@ -69,3 +69,54 @@ describe('presets and steps in the undo history', () => {
       expect(await undoButton(page).isEnabled()).toBe(false);
     }));
 });
+
+describe('names a screen reader hears (item 5)', () => {
+  it('the arm says each arm by name; toggles and the shortcuts button are named in words', () =>
+    withDemo('?views=arm,derivative', async ({ page }) => {
+      // The worked example at t = 3: linear p = 0; Catmull-Rom p = 10/27 = 0.37037… ≈ 0.3704.
+      expect(await page.textContent('svg[data-plot="arm"] desc')).toBe('At t = 3: Linear: 0 degrees; Catmull-Rom: 0.3704 degrees.');
+      const derivative = page.getByRole('button', { name: 'Derivative plot, dp/dt', exact: true });
+      expect(await derivative.getAttribute('aria-pressed')).toBe('true');
+      expect(await page.getByRole('button', { name: 'Second derivative plot, d²p/dt²', exact: true }).getAttribute('aria-pressed')).toBe('false');
+      expect(await page.getByRole('button', { name: 'Keyboard shortcuts', exact: true }).count()).toBe(1);
+    }));
+
+  it('the continuity image is named as its heading says', () =>
+    withDemo('?views=continuity', async ({ page }) => {
+      // Keys at t = 0, 2, 5 are uneven, so the lecture's tangents are C1 in u only.
+      const figure = page.locator('.sl-gallery-title', { hasText: 'Catmull-Rom' }).locator('..');
+      expect(await figure.locator('h4').textContent()).toBe('Catmull-Rom: C1 in u, not in t');
+      expect(await figure.locator('svg > title').textContent()).toBe('Catmull-Rom: C1 in u, not in t');
+    }));
+});
+
+describe('the arm dials (item 8)', () => {
+  it('label 0°, 90°, 180° and 270° where those angles are, clear of the names and values', () =>
+    withDemo('?views=arm', async ({ page }) => {
+      const dials = await page.$$eval('svg[data-plot="arm"] g.sl-dial', (all) =>
+        all.map((g) => {
+          const box = (e: Element) => e.getBoundingClientRect();
+          const hub = box(g.querySelector('.sl-arm-hub')!);
+          const ticks = [...g.querySelectorAll('.sl-arm-tick')].map((t) => ({ text: t.textContent, ...box(t).toJSON() }));
+          const texts = [...g.querySelectorAll('.sl-arm-name, .sl-arm-label')].map((t) => box(t).toJSON());
+          return { cx: hub.x + hub.width / 2, cy: hub.y + hub.height / 2, ticks, texts };
+        }),
+      );
+      expect(dials).toHaveLength(2);
+      type Box = { left: number; right: number; top: number; bottom: number };
+      const overlap = (a: Box, b: Box) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+      for (const d of dials) {
+        const at = (text: string) => d.ticks.find((t) => t.text === text)!;
+        expect(d.ticks.map((t) => t.text)).toEqual(['0°', '90°', '180°', '270°']);
+        // Counter-clockwise from the right: 0° right of the hub, 90° above, 180° left, 270° below.
+        expect(at('0°').left).toBeGreaterThan(d.cx);
+        expect(at('90°').bottom).toBeLessThan(d.cy);
+        expect(at('180°').right).toBeLessThan(d.cx);
+        expect(at('270°').top).toBeGreaterThan(d.cy);
+        for (const t of d.ticks) {
+          expect(t.height).toBeGreaterThanOrEqual(12);
+          for (const other of d.texts) expect(overlap(t, other), `${t.text} covers a name or value`).toBe(false);
+        }
+      }
+    }));
+});

@@ -10,6 +10,14 @@ const DIALS: { interpolation: Interpolation; name: string; spline: (c: Compariso
   { interpolation: 'catmull-rom', name: OPTIONS.interpolation.labels['catmull-rom'], spline: (c) => c.catmullRom },
 ];
 
+/** Where the dial's angles are, counter-clockwise from the dashed zero line (SVG's y points down). */
+const DIAL_LABELS = [
+  { text: '0°', x: 1, y: 0 },
+  { text: '90°', x: 0, y: -1 },
+  { text: '180°', x: -1, y: 0 },
+  { text: '270°', x: 0, y: 1 },
+];
+
 /**
  * The notes' first example: an arm whose angle (degrees, counter-clockwise) is the spline value,
  * for linear and Catmull-Rom side by side at the same t, so as t plays the linear arm's sudden
@@ -21,19 +29,29 @@ export function createArmView(): WhyView<PlotModel> {
   const { svg, desc } = makeSvg(root, 'arm', 'Two arms turned by p(t) degrees: linear and Catmull-Rom');
   svg.classed('sl-arm', true);
   const W = 520;
-  const H = 250;
+  const H = 272;
   const R = 80;
+  // The dial's own labels sit just outside it; the name and the value go below the 270° label.
+  const LABEL_R = R + 8;
+  const below = R + 22;
   svg.attr('viewBox', `0 0 ${W} ${H}`);
   const dials = DIALS.map((d, k) => {
     const g = svg.append('g').attr('class', `sl-dial is-${d.interpolation}`).attr('transform', `translate(${W / 4 + (k * W) / 2},${R + 22})`);
     g.append('circle').attr('class', 'sl-arm-dial').attr('r', R);
     g.append('line').attr('class', 'sl-arm-zero').attr('x2', R);
+    g.append('g').attr('class', 'sl-arm-ticks').selectAll('text').data(DIAL_LABELS).join('text')
+      .attr('class', 'sl-arm-tick')
+      .attr('x', (l) => LABEL_R * l.x)
+      .attr('y', (l) => LABEL_R * l.y)
+      .attr('text-anchor', (l) => (l.x > 0 ? 'start' : l.x < 0 ? 'end' : 'middle'))
+      .attr('dominant-baseline', (l) => (l.y < 0 ? 'auto' : l.y > 0 ? 'hanging' : 'middle'))
+      .text((l) => l.text);
     const ticks = g.append('g').attr('class', 'sl-arm-keys');
     g.append('line').attr('class', `sl-arm-hand is-${d.interpolation}`);
     g.append('circle').attr('class', 'sl-arm-hub').attr('r', 6);
-    const name = g.append('text').attr('class', 'sl-arm-name').attr('y', R + 30).attr('text-anchor', 'middle').text(d.name);
-    const value = g.append('text').attr('class', 'sl-arm-label').attr('y', R + 56).attr('text-anchor', 'middle');
-    return { ...d, g, ticks, name, value };
+    g.append('text').attr('class', 'sl-arm-name').attr('y', below + 30).attr('text-anchor', 'middle').text(d.name);
+    const value = g.append('text').attr('class', 'sl-arm-label').attr('y', below + 56).attr('text-anchor', 'middle');
+    return { ...d, g, ticks, value };
   });
 
   function render(model: PlotModel): void {

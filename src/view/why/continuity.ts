@@ -144,7 +144,10 @@ export function createContinuityGallery(): WhyView<PlotModel> {
       panel.list.replaceChildren(...items);
       if (d.kind === 'catmull-rom') {
         const c1 = d.joins.every((j) => j.order === 'C1' || j.order === 'C2');
-        panel.fig.querySelector('h4')!.textContent = c1 ? 'C1: Catmull-Rom' : 'Catmull-Rom: C1 in u, not in t';
+        const title = c1 ? 'C1: Catmull-Rom' : 'Catmull-Rom: C1 in u, not in t';
+        // The image's name says what its heading says.
+        panel.fig.querySelector('h4')!.textContent = title;
+        panel.fig.querySelector('svg > title')!.textContent = title;
         panel.words.textContent = c1
           ? `Positions and slopes meet${tangents === 'time-scaled' ? ' (time-scaled tangents)' : ''}; the second derivative still jumps.`
           : 'The lecture’s tangents are slopes per segment; with uneven key times the slopes in t differ at the keys. Time-scaled tangents make it C1 in t.';

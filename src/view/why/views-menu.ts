@@ -11,6 +11,19 @@ export const VIEW_LABELS: Record<View, string> = {
   arm: 'Angle arm',
 };
 
+/**
+ * What each toggle is called for a screen reader: the view in words, then the label as shown
+ * (so a voice user can say what they see). The ✓ of a pressed toggle is left out: aria-pressed says it.
+ */
+export const VIEW_NAMES: Record<View, string> = {
+  derivative: 'Derivative plot, dp/dt',
+  'second-derivative': 'Second derivative plot, d²p/dt²',
+  continuity: 'Continuity gallery',
+  slope: 'Slope at a key, derivation',
+  casteljau: 'de Casteljau construction',
+  arm: 'Angle arm',
+};
+
 export interface ViewsMenu {
   readonly root: HTMLElement;
   render(state: AppState): void;
@@ -28,6 +41,7 @@ export function createViewsMenu(toggle: (view: View) => void): ViewsMenu {
     const b = el('button', 'sl-button sl-toggle', VIEW_LABELS[v]);
     b.type = 'button';
     b.dataset.control = `view-${v}`;
+    b.setAttribute('aria-label', VIEW_NAMES[v]);
     b.addEventListener('click', () => toggle(v));
     root.append(b);
     return { v, b };
