@@ -6,7 +6,7 @@ import { createController, type Status } from './controller';
 import { createInteraction } from './interact';
 import { figureCommand, keyCommand, type Command } from './keyboard';
 import { createKeymapView } from './keymap';
-import { el } from './kit/dom';
+import { button, el } from './kit/dom';
 import { createLayout } from './layout';
 import type { PlotModel } from './model';
 import { createPlot } from './plot/plot';
@@ -69,6 +69,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const emit: Emit = (intent) => controller.emit(intent);
 
   const root = el('div', 'sl-figure');
+  // Seventeen Tabs lie between the page and the first key; this is the first stop, shown only when focused.
+  const skip = options.editable ? button('Skip to the plot’s keys', '', () => interaction.focusKey(controller.selected ?? 0), 'sl-button sl-skip sl-visually-hidden') : null;
   const alert = createAlert();
   const narration = createNarration(win);
   const main = el('div', 'sl-main');
@@ -95,6 +97,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     : null;
   const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view })) : null;
   const keymap = createKeymapView(uid);
+  if (skip) root.append(skip);
   root.append(alert.root);
   if (toolbar) root.append(toolbar.root);
   if (viewsMenu) root.append(viewsMenu.root);
@@ -149,7 +152,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   }
 
   /** What the figure itself does: history, the keymap, play, and letting go of the selected key. */
-  function act(action: Action, target: EventTarget | null = null): void {
+  function act(action: Action): void {
     switch (action) {
       case 'undo':
         return controller.undo();
@@ -159,19 +162,16 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
         return controller.togglePlay();
       case 'help':
         return keymap.toggle();
-      case 'escape': {
-        const active = (root.getRootNode() as Document | ShadowRoot).activeElement as HTMLElement | null;
-        if (controller.selected !== null && active && root.contains(active)) active.blur();
+      // Focus stays where it is (a released key keeps focus, with arrows stepping again), never falling to <body>.
+      case 'escape':
         return deselect();
-      }
       case 'release':
-        (target as SVGElement | null)?.blur();
         return deselect();
     }
   }
 
-  function run(command: Command, e: KeyboardEvent): void {
-    if ('action' in command) return act(command.action, e.target);
+  function run(command: Command): void {
+    if ('action' in command) return act(command.action);
     if (command.release) controller.select(null);
     controller.emit(command.intent);
   }
@@ -179,7 +179,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   function handleKey(e: KeyboardEvent): boolean {
     const command = figureCommand(e);
     if (!command) return false;
-    run(command, e);
+    run(command);
     e.preventDefault();
     return true;
   }
@@ -187,9 +187,17 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   /** A key's own keys come first; what they leave goes on to the figure's. */
   function keyHandleKeydown(i: number, e: KeyboardEvent): void {
+    // A released key (Esc) is only focused: its keys are the figure's until Enter takes it again.
+    if (controller.selected !== i) {
+      if (e.key === 'Enter') {
+        controller.select(i);
+        e.preventDefault();
+      }
+      return;
+    }
     const command = keyCommand(e, i, controller.scene.spline.keys.length);
     if (!command) return;
-    run(command, e);
+    run(command);
     e.preventDefault();
     e.stopPropagation();
   }

@@ -136,6 +136,10 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     const item = itemOf(e.target);
     if (item) handlers.select(item.i);
   });
+  // Selection follows focus: a key tabbed past is let go, so no second ring stays beside the focus ring.
+  container.addEventListener('focusout', (e) => {
+    if (itemOf(e.target) && !itemOf(e.relatedTarget)) handlers.select(null);
+  });
 
   function makeHandle(): SVGCircleElement {
     return select(document.createElementNS(SVG_NS, 'circle') as SVGCircleElement)

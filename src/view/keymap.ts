@@ -7,9 +7,11 @@ export const KEYMAP: readonly [string, string][] = [
   ['Space', 'play / pause t'],
   ['[ / ]', 'move t by 0.1 (Shift: by 1)'],
   ['Tab', 'select the next key on the plot'],
+  ['Tab, Enter (first in the figure)', 'skip to the plot’s keys'],
+  ['Enter on a released key', 'select it again'],
   ['Arrow keys', 'move the selected key by 0.1 (Shift: by 1)'],
   ['Delete', 'remove the selected key'],
-  ['Esc', 'release the selected key / close this list'],
+  ['Esc', 'release the selected key (it keeps focus) / close this list'],
   ['Ctrl+Z', 'undo'],
   ['Ctrl+Shift+Z, Ctrl+Y', 'redo'],
   ['Alt or Shift while dragging', 'move off the 0.1 grid'],
@@ -33,9 +35,19 @@ export function createKeymapView(uid: string): KeymapView {
     dl.append(dt, el('dd', '', what));
   }
   root.append(dl, close);
+  /** What had focus when the list opened: focus goes back there when it closes. */
+  let opener: HTMLElement | SVGElement | null = null;
   function toggle(show?: boolean): void {
-    root.hidden = !(show ?? root.hidden);
-    if (!root.hidden) close.focus();
+    const open = show ?? root.hidden;
+    if (open === !root.hidden) return;
+    const active = (root.getRootNode() as Document | ShadowRoot).activeElement as HTMLElement | SVGElement | null;
+    root.hidden = !open;
+    if (open) {
+      opener = active;
+      close.focus();
+    } else if (opener?.isConnected && (!active || root.contains(active) || active === root.ownerDocument.body)) {
+      opener.focus();
+    }
   }
   return {
     root,

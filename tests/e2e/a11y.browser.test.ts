@@ -67,7 +67,7 @@ const focused = (page: Page): Promise<Focused> =>
     const el = document.activeElement as HTMLElement | SVGElement | null;
     if (!el || el === document.body) return { region: 'body', name: '', outline: '', stroke: '' };
     const regions: [string, string][] = [
-      ['.demo-actions', 'page'], ['.sl-toolbar', 'toolbar'], ['.sl-views', 'views-menu'], ['.sl-plot-wrap', 'plot'], ['.sl-time', 't'],
+      ['.demo-actions', 'page'], ['.sl-skip', 'skip'], ['.sl-toolbar', 'toolbar'], ['.sl-views', 'views-menu'], ['.sl-plot-wrap', 'plot'], ['.sl-time', 't'],
       ['.sl-steps', 'steps'], ['.sl-table', 'table'], ['.sl-why', 'views'], ['.sl-keymap', 'keymap'],
     ];
     const region = regions.find(([sel]) => el.closest(sel))?.[1] ?? el.tagName.toLowerCase();
@@ -98,7 +98,7 @@ describe('keyboard', () => {
       const order = seen.map((f) => f.region).filter((r, i, all) => r !== all[i - 1]);
       // The extra-views toggles (issue 5), where present, come with the options, before the plot.
       if (order.includes('views-menu')) expect(order.indexOf('views-menu')).toBeLessThan(order.indexOf('plot'));
-      expect(order.filter((r) => r !== 'views-menu')).toEqual(['page', 'toolbar', 'plot', 't', 'steps', 'table']);
+      expect(order.filter((r) => r !== 'views-menu')).toEqual(['page', 'skip', 'toolbar', 'plot', 't', 'steps', 'table']);
       const names = seen.map((f) => f.name);
       expect(names.slice(0, 6)).toEqual([expect.stringMatching(/^Preset/), '☾ Dark', 'Present', '⤓ SVG', '⤓ PNG', 'Share / embed']);
       expect(names).toEqual(expect.arrayContaining([

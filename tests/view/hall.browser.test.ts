@@ -120,3 +120,55 @@ describe('the arm dials (item 8)', () => {
       }
     }));
 });
+
+describe('keyboard details (item 9)', () => {
+  const activeName = (page: Page) => page.evaluate(() => document.activeElement?.getAttribute('aria-label') ?? document.activeElement?.tagName ?? '');
+  const selectedHandles = (page: Page) => page.locator('circle.sl-key-handle.is-selected').count();
+
+  it('Esc on a key releases it and leaves focus on it; → then steps', () =>
+    withDemo('', async ({ page }) => {
+      await page.focus('circle.sl-key-handle >> nth=1');
+      expect(await selectedHandles(page)).toBe(1);
+      await page.keyboard.press('Escape');
+      expect(await activeName(page)).toMatch(/^Key 1:/);
+      expect(await selectedHandles(page)).toBe(0);
+      await page.keyboard.press('ArrowRight');
+      expect(await page.getAttribute('[aria-current="step"]', 'data-step')).toBe('2');
+      expect(new URL(await currentUrl(page)).searchParams.get('keys')).toBe('0:0,2:2,5:-4');
+    }));
+
+  it('closing the shortcuts list sends focus back to the button that opened it', () =>
+    withDemo('', async ({ page }) => {
+      await page.getByRole('button', { name: 'Keyboard shortcuts', exact: true }).focus();
+      await page.keyboard.press('Enter');
+      expect(await page.locator('.sl-keymap').isVisible()).toBe(true);
+      await page.keyboard.press('Escape');
+      expect(await page.locator('.sl-keymap').isVisible()).toBe(false);
+      expect(await activeName(page)).toBe('Keyboard shortcuts');
+    }));
+
+  it('a key tabbed past is let go: one ring, the focus ring', () =>
+    withDemo('', async ({ page }) => {
+      await page.focus('circle.sl-key-handle >> nth=2');
+      await page.keyboard.press('Tab');
+      expect(await activeName(page)).not.toMatch(/^Key/);
+      expect(await selectedHandles(page)).toBe(0);
+      expect(await page.locator('svg[data-plot="main"] .sl-key.is-selected').count()).toBe(0);
+    }));
+
+  it('the first Tab stop in the figure skips to the keys, visible when focused', () =>
+    withDemo('', async ({ page }) => {
+      let presses = 0;
+      while (presses < 12 && !(await page.evaluate(() => document.activeElement?.classList.contains('sl-skip')))) {
+        await page.keyboard.press('Tab');
+        presses++;
+      }
+      // The page's six actions (preset, theme, present, SVG, PNG, share), then the skip link.
+      expect(presses).toBe(7);
+      const box = (await page.locator('.sl-skip').boundingBox())!;
+      expect(box.width).toBeGreaterThan(40);
+      expect(box.height).toBeGreaterThan(20);
+      await page.keyboard.press('Enter');
+      expect(await activeName(page)).toMatch(/^Key 0:/);
+    }));
+});
