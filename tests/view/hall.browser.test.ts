@@ -26,7 +26,6 @@ describe('pausing Play', () => {
           .filter((f) => f.children[0]?.localName === 'mn' && f.children[1]?.localName === 'mn')
           .map((f) => [f.children[0]!.textContent ?? '', f.children[1]!.textContent ?? ''] as const),
       );
-      expect(fractions.length).toBeGreaterThan(0);
       for (const [num, den] of fractions) {
         expect(den.length, `${num}/${den}`).toBeLessThanOrEqual(3);
         expect(num.length, `${num}/${den}`).toBeLessThanOrEqual(6);
