@@ -87,9 +87,11 @@ class KeyedSpline implements Spline {
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
     this.extrapolates = this.options.extrapolation === 'extrapolate';
-    // The curve's own slope at its ends, in time units (p'(0) = 3(b1 − b0) over the duration).
-    this.startSlope = table.count > 1 ? this.segmentDerivative(1, 0, 0) : 0;
-    this.endSlope = table.count > 1 ? this.segmentDerivative(1, this.segmentCount - 1, 1) : 0;
+    // The curve's own slope at its ends, in time units: p'(0) = n(b1 − b0)/h and p'(1) = n(bn − bn−1)/h,
+    // from the control points themselves. The power form's c1 + 2c2 + 3c3 cancels to nothing when
+    // a neighbouring key is huge (b1 ~ 1e298 beside b2, b3 ~ 5), where these differences stay exact.
+    this.startSlope = table.count > 1 ? this.endSlopeOf(0, 'start') : 0;
+    this.endSlope = table.count > 1 ? this.endSlopeOf(this.segmentCount - 1, 'end') : 0;
   }
 
   withKey(index: number, key: Key): Spline {
@@ -324,7 +326,18 @@ class KeyedSpline implements Spline {
       i -= 1;
       u = 1;
     }
+    // At the first and last key, the same end slopes extrapolation continues along.
+    if (order === 1 && i === 0 && u === 0) return this.startSlope;
+    if (order === 1 && i === this.segmentCount - 1 && u === 1) return this.endSlope;
     return this.segmentDerivative(order, i, u);
+  }
+
+  /** The slope of segment i at its start or end, in time units, from its end control points. */
+  private endSlopeOf(i: number, end: 'start' | 'end'): number {
+    const b = this.controls(i);
+    const n = b.length - 1;
+    const rise = end === 'start' ? (b[1] as number) - (b[0] as number) : (b[n] as number) - (b[n - 1] as number);
+    return (n * rise) / this.duration(i);
   }
 
   /** d/dt or d²/dt² of segment i at u: the power form differentiated, over the duration. */

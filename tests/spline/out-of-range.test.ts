@@ -49,6 +49,17 @@ describe('extrapolate', () => {
     expect(spline.evaluate(-2)).toBeCloseTo(-1, 14);
     expect(spline.evaluate(6)).toBeCloseTo(-5, 14);
   });
+
+  it('keeps the end slope when a neighbouring key is huge (found by the soak test)', () => {
+    // Keys ⟨0, −6e298⟩, ⟨1, 0⟩, ⟨2, 5⟩. Last segment: b2 = 5 − (5 − 0)/6 = 25/6 (p₃ missing, p₂
+    // stands in), b3 = 5, so the slope is 3·(5 − 25/6)/1 = 5/2 and p(3) = 5 + 5/2 = 7.5. Its b1 is
+    // 0 + (5 + 6e298)/6 ≈ 1e298: the power form's c1 + 2c2 + 3c3 loses the 5/2 under terms of 1e298.
+    const spline = createSpline([{ t: 0, p: -6e298 }, { t: 1, p: 0 }, { t: 2, p: 5 }], { extrapolation: 'extrapolate' });
+    expect(spline.lookup(3).slope).toBeCloseTo(2.5, 12);
+    expect(spline.evaluate(3)).toBeCloseTo(7.5, 12);
+    expect(spline.derivative(3)).toBeCloseTo(2.5, 12);
+    expect(spline.lookup(3).p).toBeCloseTo(spline.lookupExact(3).p.toNumber(), 12);
+  });
 });
 
 describe('one key', () => {
