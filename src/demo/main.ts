@@ -125,22 +125,25 @@ function labelTheme(): void {
 dark.addEventListener('change', labelTheme);
 labelTheme();
 
-// Presenter mode: fullscreen where allowed, the figure alone and larger.
-const presenter = button('Present', 'Presenter mode (fullscreen)', () => {
-  const on = !document.documentElement.classList.contains('presenting');
+// Present mode: fullscreen where allowed, the figure alone and bigger. The button says how to leave it.
+const presenter = button('Present', 'Present mode: fullscreen, the plot and the steps only', () => present(!presenting()));
+presenter.dataset.control = 'present';
+const presenting = () => document.documentElement.classList.contains('presenting');
+function present(on: boolean): void {
   document.documentElement.classList.toggle('presenting', on);
-  presenter.setAttribute('aria-pressed', String(on));
+  // Its name says what it does next (so no aria-pressed beside it); the on-state shows in its colour too.
+  presenter.dataset.on = String(on);
+  const cross = document.createElement('span');
+  cross.setAttribute('aria-hidden', 'true');
+  cross.textContent = '✕ ';
+  presenter.replaceChildren(...(on ? [cross, 'Exit Present'] : ['Present']));
   if (on && document.documentElement.requestFullscreen) document.documentElement.requestFullscreen().catch(() => undefined);
   if (!on && document.fullscreenElement) document.exitFullscreen().catch(() => undefined);
-  figure.resize();
-});
-presenter.setAttribute('aria-pressed', 'false');
+  figure.present(on);
+}
 document.addEventListener('fullscreenchange', () => {
-  if (!document.fullscreenElement && document.documentElement.classList.contains('presenting')) {
-    document.documentElement.classList.remove('presenting');
-    presenter.setAttribute('aria-pressed', 'false');
-    figure.resize();
-  }
+  // Esc leaves fullscreen; Present mode goes with it.
+  if (!document.fullscreenElement && presenting()) present(false);
 });
 
 // Export

@@ -44,6 +44,11 @@ export interface Figure {
   showErrors(errors: readonly Problem[]): void;
   /** Redraw at the current size (after a layout change, or the first draw of a deferred figure). */
   resize(): void;
+  /**
+   * Present mode: the plot, the t control and the four steps only, everything drawn bigger with
+   * the window (the plot's text too) and fitted to it without scrolling.
+   */
+  present(on: boolean): void;
   /** Read the plot's size now (a layout read, no writes), for the next resize() to draw at. */
   measure(): void;
   destroy(): void;
@@ -108,8 +113,10 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const frameElement = el('div', 'sl-figure-frame');
   frameElement.append(root);
   container.append(frameElement);
+  let presenting = false;
   const layout = createLayout({
-    win, plotCol, plotWrap, steps, height: options.height, toolbar: has('toolbar'),
+    win, root, plotCol, plotWrap, belowPlot: time.root, steps, height: options.height, toolbar: has('toolbar'),
+    presenting: () => presenting,
     drawn: () => controller.frame,
     resized: () => controller.redraw(),
   });
@@ -212,6 +219,12 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     load: (next) => controller.load(next),
     showErrors: (errors) => alert.show('page', errors.map((e) => e.message)),
     resize: () => controller.redraw(),
+    present(on) {
+      presenting = on;
+      root.classList.toggle('is-presenting', on);
+      if (!on) root.style.removeProperty('--sl-present-scale');
+      controller.redraw();
+    },
     measure: () => layout.measure(),
     destroy() {
       controller.stop();

@@ -6,6 +6,7 @@ import { formatDecimal } from './format';
 import type { PlotModel } from './model';
 import { KEY_NODE_LIMIT } from './plot/keys';
 import { SVG_NS } from './plot/layer';
+import { sizeSvg } from './plot/frame';
 
 /** What the interaction layer tells the figure; the controller owns state, history and the selection. */
 export interface InteractHandlers {
@@ -70,7 +71,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
   function render(next: PlotModel): void {
     model = next;
     const { width, height, margin } = next.frame;
-    svg.attr('width', width).attr('height', height);
+    sizeSvg(svg.node()!, next.frame);
     background.attr('x', margin.left).attr('y', margin.top)
       .attr('width', Math.max(0, width - margin.left - margin.right))
       .attr('height', Math.max(0, height - margin.top - margin.bottom));

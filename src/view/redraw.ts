@@ -3,9 +3,11 @@ import { sameSplineInput, type AppState } from '../model/state';
 import type { Spline } from '../spline';
 import { fitsFrame, makeFrame, type Frame } from './plot/frame';
 
+/** A plot size in plot units, and the screen px per unit (see Frame). */
 export interface Size {
   readonly width: number;
   readonly height: number;
+  readonly scale: number;
 }
 
 export interface RedrawInput {
@@ -43,7 +45,7 @@ function insideFrame(frame: Frame, spline: Spline, t: number): boolean {
 /** Same size and scales: what was drawn in one is where it would be drawn in the other. */
 function sameFrame(a: Frame, b: Frame): boolean {
   const same = (u: number[], v: number[]) => u.length === v.length && u.every((x, i) => x === v[i]);
-  return a.width === b.width && a.height === b.height && same(a.x.domain(), b.x.domain()) && same(a.y.domain(), b.y.domain());
+  return a.width === b.width && a.height === b.height && a.scale === b.scale && same(a.x.domain(), b.x.domain()) && same(a.y.domain(), b.y.domain());
 }
 
 /**
@@ -58,14 +60,14 @@ export function planRedraw({ prev, next, frame, scene, size, dragging, force }: 
   const moved = all || sameSpline ? null : scene.moved;
   if (!sameSpline && moved === null) all = true;
   // The size only changes with the layout (a resize forces a full redraw).
-  const { width, height } = all || !frame ? size() : frame;
+  const { width, height, scale } = all || !frame ? size() : frame;
   const fits = frame && (dragging && !all ? insideFrame(frame, spline, next.t) : fitsFrame(frame, spline, next.t));
-  if (!frame || frame.width !== width || frame.height !== height || !fits || (all && !dragging)) {
-    return { kind: 'all', frame: makeFrame(width, height, spline, next.t) };
+  if (!frame || frame.width !== width || frame.height !== height || frame.scale !== scale || !fits || (all && !dragging)) {
+    return { kind: 'all', frame: makeFrame(width, height, spline, next.t, scale) };
   }
   if (moved && !dragging) {
     // A nudge or a typed value: the scales follow the keys, as on a full redraw, unless they come out the same.
-    const fresh = makeFrame(width, height, spline, next.t);
+    const fresh = makeFrame(width, height, spline, next.t, scale);
     if (!sameFrame(fresh, frame)) return { kind: 'all', frame: fresh };
   }
   if (all) return { kind: 'all', frame };

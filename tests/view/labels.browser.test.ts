@@ -1,8 +1,8 @@
 import { readFileSync } from 'node:fs';
-import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../src/model/presets';
 import { closeBrowser, openPage, ready, url, withDemo, type Session } from '../support/page';
+import { collisions, plotBoxes as boxes } from '../support/plot-boxes';
 
 /*
  * Labels on the plot never cover each other or a marker (key dot, control point, the current
@@ -11,8 +11,6 @@ import { closeBrowser, openPage, ready, url, withDemo, type Session } from '../s
  * own layout (getBoundingClientRect; the squares from their path), not from the placement code.
  */
 
-interface Box { x0: number; y0: number; x1: number; y1: number; what: string }
-
 /** The presets (chosen in the demo's menu), and the issue's reports that no preset shows. */
 const CASES = [
   ...PRESETS.map((p) => ({ preset: p.id })),
@@ -20,47 +18,6 @@ const CASES = [
   { query: 'index.html?keys=0:0,2:2,5:-4&t=3&views=casteljau' },
 ];
 const VIEWPORTS = [[1024, 768], [1280, 720], [1920, 1080], [390, 844]] as const;
-
-/** What the page shows in the main plot: label boxes and marker boxes, in page pixels. */
-function boxes(page: Page): Promise<{ labels: Box[]; markers: Box[] }> {
-  return page.evaluate(() => {
-    const svg = document.querySelector('svg[data-plot="main"]')!;
-    const shown = (e: Element) => e.getClientRects().length > 0 && getComputedStyle(e).display !== 'none' && getComputedStyle(e).visibility !== 'hidden';
-    const box = (e: Element, what: string) => {
-      const r = e.getBoundingClientRect();
-      return { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom, what };
-    };
-    const labels = [...svg.querySelectorAll('text')]
-      .filter((t) => (t.textContent ?? '').trim() !== '' && shown(t) && !t.closest('.sl-axis'))
-      .map((t) => box(t, `"${t.textContent}"`));
-    const markers = [...svg.querySelectorAll('.sl-key circle, .sl-control circle, circle.sl-point, circle.sl-dc-point')]
-      .filter(shown)
-      .map((c) => box(c, `${c.parentElement?.getAttribute('class') ?? ''} ${c.getAttribute('class') ?? 'circle'}`));
-    // The faint squares are one path of `M x,y h12v12h-12z` pieces: each square's box, via the plot's screen matrix.
-    const m = (svg as SVGSVGElement).getScreenCTM()!;
-    for (const p of svg.querySelectorAll('.sl-tangent path.sl-ctrl')) {
-      if (!shown(p)) continue;
-      for (const [, x, y] of (p.getAttribute('d') ?? '').matchAll(/M(-?[\d.]+),(-?[\d.]+)h12/g)) {
-        const X = Number(x) + m.e;
-        const Y = Number(y) + m.f;
-        markers.push({ x0: X, y0: Y, x1: X + 12, y1: Y + 12, what: 'faint square' });
-      }
-    }
-    return { labels, markers };
-  });
-}
-
-/** Overlap of two boxes, each shrunk by 1 px (antialiased edges touching is not covering). */
-const covers = (a: Box, b: Box) => Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0) > 2 && Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0) > 2;
-
-function collisions({ labels, markers }: { labels: Box[]; markers: Box[] }): string[] {
-  const out: string[] = [];
-  labels.forEach((a, i) => {
-    for (const b of labels.slice(i + 1)) if (covers(a, b)) out.push(`${a.what} × ${b.what}`);
-    for (const b of markers) if (covers(a, b)) out.push(`${a.what} × ${b.what}`);
-  });
-  return out;
-}
 
 describe('labels on the plot', () => {
   afterAll(closeBrowser);

@@ -7,7 +7,7 @@ import { planRedraw, type Redraw, type Size } from '../../src/view/redraw';
 
 /** The lecture's worked example, <0,0>, <2,2>, <5,−4>, linear, t = 3, drawn at 640 × 400: x from −0.9 to 5.9, p from −6 to 4. */
 const WORKED = DEFAULT_STATE;
-const SIZE: Size = { width: 640, height: 400 };
+const SIZE: Size = { width: 640, height: 400, scale: 1 };
 
 const after = (state: AppState, intent: Intent) => applyIntent(state, intent).state;
 const domains = (f: Frame) => ({ x: f.x.domain().map((v) => Number(v.toPrecision(12))), y: f.y.domain() });
@@ -118,10 +118,16 @@ describe('planRedraw: everything', () => {
   });
 
   it('a resize to 800 × 500 redraws all at that size', () => {
-    const { redraw, reads } = plan(WORKED, WORKED, { force: true, size: { width: 800, height: 500 } });
+    const { redraw, reads } = plan(WORKED, WORKED, { force: true, size: { width: 800, height: 500, scale: 1 } });
     expect(redraw.kind).toBe('all');
     expect([redraw.frame.width, redraw.frame.height]).toEqual([800, 500]);
     expect(reads).toBe(1);
+  });
+
+  it('Present mode at the same plot units but 1.5 screen px per unit redraws all, at that scale', () => {
+    const { redraw } = plan(WORKED, WORKED, { force: true, size: { ...SIZE, scale: 1.5 } });
+    expect(redraw.kind).toBe('all');
+    expect([redraw.frame.width, redraw.frame.height, redraw.frame.scale]).toEqual([640, 400, 1.5]);
   });
 
   it('a forced redraw at the same size (the end of a drag) makes the frame afresh', () => {

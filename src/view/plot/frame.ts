@@ -3,8 +3,11 @@ import { linearScale, niceDomain, padDomain, type LinearScale } from './scale';
 import type { Spline } from '../../spline';
 
 export interface Frame {
+  /** The plot's own units: what its labels, margins and markers are laid out in. */
   readonly width: number;
   readonly height: number;
+  /** Screen px per plot unit: 1, or more in Present mode, where the whole plot (text too) is drawn bigger. */
+  readonly scale: number;
   readonly margin: { readonly top: number; readonly right: number; readonly bottom: number; readonly left: number };
   readonly x: LinearScale;
   readonly y: LinearScale;
@@ -46,12 +49,12 @@ function yDomain(spline: Spline, [lo, hi]: [number, number]): [number, number] {
 }
 
 /** Scales for a plot of this size; margins leave room for readable tick labels. */
-export function makeFrame(width: number, height: number, spline: Spline, t: number): Frame {
+export function makeFrame(width: number, height: number, spline: Spline, t: number, scale = 1): Frame {
   const narrow = isNarrow(width);
   const margin = { top: 34, right: narrow ? 16 : 28, bottom: 48, left: narrow ? 58 : 72 };
   const x = linearScale(xDomain(spline, t), [margin.left, width - margin.right]);
   const y = linearScale(niceDomain(yDomain(spline, x.domain())), [height - margin.bottom, margin.top]);
-  return { width, height, margin, x, y };
+  return { width, height, scale, margin, x, y };
 }
 
 /** True when t can be drawn in this frame without rescaling. */
@@ -59,4 +62,14 @@ export function fitsFrame(frame: Frame, spline: Spline, t: number): boolean {
   const [lo, hi] = frame.x.domain() as [number, number];
   const [a, b] = xDomain(spline, t);
   return a === lo && b === hi;
+}
+
+/**
+ * An SVG drawn in the frame's units, shown `scale` times bigger: the labels are placed in plot
+ * units, so text, markers and strokes all grow together and nothing placed clear comes to overlap.
+ */
+export function sizeSvg(svg: SVGSVGElement, { width, height, scale }: Frame): void {
+  svg.setAttribute('width', String(width * scale));
+  svg.setAttribute('height', String(height * scale));
+  svg.setAttribute('viewBox', `0 0 ${width} ${height}`);
 }

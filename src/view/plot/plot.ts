@@ -6,6 +6,7 @@ import { axes } from './axes';
 import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
 import { arrangeLabels } from './labels';
+import { sizeSvg } from './frame';
 import { SVG_NS, type Group } from './layer';
 import { currentTangent, HANDLE_LEGEND, hasHandles, tangents, updateTangents } from './tangents';
 import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
@@ -84,7 +85,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
 
   function render(model: PlotModel): void {
     const { width, height } = model.frame;
-    svg.attr('width', width).attr('height', height);
+    sizeSvg(svg.node()!, model.frame);
     bg.attr('width', width).attr('height', height);
     svg.classed('is-cubic', model.state.interpolation === 'catmull-rom');
     axes(gAxes, model);
