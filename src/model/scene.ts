@@ -1,4 +1,4 @@
-import { createSpline, keySlope, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline';
+import { createSpline, keySlope, optionValues, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline';
 import { keyAt, keysMovedInPlace, sameSplineInput, slopeOf, splineOf, type AppState } from './state';
 
 /**
@@ -32,6 +32,8 @@ export interface Comparisons {
   readonly lecture: Spline;
   /** The slope view's derivation at its key (notes §6); null with fewer than two keys or no exact form. */
   readonly slope: KeySlope | null;
+  /** The same spline under the other out-of-range rule: what clamp gives where the figure extrapolates, and back. */
+  readonly otherRule: Spline;
 }
 
 /** A drag moves a key or two: past this many, recomputing every segment is as cheap. */
@@ -112,6 +114,10 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
       },
       get lecture() {
         return variant(spline, { interpolation: 'catmull-rom', extrapolation, tangents: 'uniform' });
+      },
+      get otherRule() {
+        const other = optionValues('extrapolation').find((v) => v !== extrapolation)!;
+        return variant(spline, { interpolation: spline.options.interpolation, extrapolation: other, tangents });
       },
       get slope() {
         if (slope === undefined) {

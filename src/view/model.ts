@@ -42,3 +42,20 @@ export function hookValues(model: Pick<PlotModel, 'lookup' | 'exact'>): Record<'
     controls: (e ? e.controls.map((c) => c.toNumber()) : l.controls).map(String).join(','),
   };
 }
+
+/**
+ * Outside the keys, what the other out-of-range rule gives at the same t (exact where the keys
+ * allow): the lecture sets clamp and extrapolate side by side. Null inside the keys.
+ */
+export function otherRuleAt(model: Pick<PlotModel, 'lookup' | 'compare' | 'spline'>): { rule: string; p: Num } | null {
+  const { lookup } = model;
+  if (lookup.region === 'inside' || model.spline.keys.length < 2) return null;
+  const other = model.compare.otherRule;
+  let p: Num;
+  try {
+    p = other.lookupExact(lookup.t).p;
+  } catch {
+    p = other.evaluate(lookup.t);
+  }
+  return { rule: other.options.extrapolation, p };
+}

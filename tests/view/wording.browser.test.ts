@@ -15,6 +15,29 @@ describe('what the figure says and how it tells things apart', () => {
       await expect.poll(() => page.locator('[data-step="3"]').innerText()).toContain('p₋₁ does not exist; the end key p₀ stands in');
     }));
 
+  it('the “Clamp vs extrapolate” preset shows both rules at t, on the plot and in step 4', () =>
+    withDemo('', async ({ page }) => {
+      await page.selectOption('select[data-control="preset"]', 'clamp-vs-extrapolate');
+      // Keys ⟨1,1⟩ ⟨2,3⟩ ⟨3,2⟩ ⟨4,4⟩, t = 0, Catmull-Rom: b0 = 1, b1 = 1 + (3 − 1)/6 = 4/3, the end
+      // slope m = 3(b1 − b0)/(2 − 1) = 1, so extrapolate gives 1 + 1·(0 − 1) = 0 and clamp holds p0 = 1.
+      const other = page.locator('svg[data-plot="main"] text.sl-other-label');
+      await expect.poll(() => other.textContent()).toBe('clamp gives 1');
+      expect(await other.isVisible()).toBe(true);
+      expect(await page.locator('svg[data-plot="main"] text.sl-result-label').textContent()).toBe('p(0) = 0');
+      // textContent: MathML's innerText is in math italics (𝑝).
+      const card = async () => (await page.locator('[data-step="4"]').textContent()) ?? '';
+      expect(await card()).toMatch(/Clamp would hold\s*p\s*=\s*1\s*here/);
+      // The other way round under clamp.
+      await page.selectOption('select[data-control="extrapolation"]', 'clamp');
+      await expect.poll(() => other.textContent()).toBe('extrapolate gives 0');
+      expect(await page.locator('svg[data-plot="main"] text.sl-result-label').textContent()).toBe('p(0) = 1');
+      await expect.poll(card).toMatch(/Extrapolate would give\s*p\s*=\s*0\s*here/);
+      // Inside the keys there is one rule only: nothing beside it.
+      await page.fill('input.sl-t-input', '2.5');
+      await expect.poll(() => page.locator('svg[data-plot="main"] g.sl-other-rule').getAttribute('display')).toBe('none');
+      expect(await card()).not.toContain('would');
+    }));
+
   it('uniform keys’ times read as plain text, and say why they cannot be typed', () =>
     withDemo('?values=1,3,2&t0=0&dt=2&editable=1', async ({ page }) => {
       const cell = (field: string) => page.locator(`input[data-key="1"][data-field="${field}"]`);

@@ -14,7 +14,7 @@ import { handlesOf } from './tangents';
  */
 
 /** Font sizes (px) of the plot's labels: figure.css fixes them; the estimate must know them. */
-const SIZE = { key: 17, control: 19, result: 21, ruler: 18, interval: 17, tline: 18, outside: 16, rulerEnd: 15, legend: 15 };
+const SIZE = { key: 17, control: 19, result: 21, ruler: 18, interval: 17, tline: 18, outside: 16, rulerEnd: 15, legend: 15, other: 17 };
 
 interface Item extends LabelSpec {
   node: SVGElement;
@@ -34,6 +34,12 @@ const spotOf = (t: SVGTextElement, dx = 0, dy = 0): Spot => ({
 const text = (t: Element | null | undefined): t is SVGTextElement => !!t && (t.textContent ?? '') !== '';
 
 /** The markers labels must leave free: key dots, the current point, control points, handle squares, de Casteljau's points. */
+/** The other out-of-range rule's point at t (step 4, outside the keys), where it is drawn. */
+function otherPoint(svg: SVGSVGElement): [number, number] | null {
+  const c = svg.querySelector<SVGCircleElement>('g.sl-other-rule:not([display="none"]) circle.sl-other-point');
+  return c ? [Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))] : null;
+}
+
 function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
   const { frame, lookup, spline, state } = model;
   const { x, y } = frame;
@@ -45,6 +51,8 @@ function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
   const px = x(lookup.t);
   const py = y(lookup.p);
   out.push(around(px, py, state.step === 4 ? 17 : 9));
+  const other = state.step === 4 ? otherPoint(svg) : null;
+  if (other) out.push(around(other[0], other[1], 9));
   if (state.step >= 3) {
     for (const n of svg.querySelectorAll<SVGGElement>('g.sl-control')) {
       const d = select<SVGGElement, { t: number; v: number }>(n).datum();
@@ -115,6 +123,11 @@ function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
       const px = x(lookup.t);
       const py = y(lookup.p);
       items.push({ node: t, width: textWidth(t.textContent!, SIZE.result), size: SIZE.result, spots: spotsAround(px, py, 16, SIZE.result, [spotOf(t)]), point: [px, py], near: [px, py], origin: [0, 0] });
+      const o = layer(4)!.querySelector<SVGTextElement>('text.sl-other-label');
+      const at = otherPoint(svg);
+      if (text(o) && at) {
+        items.push({ node: o, width: textWidth(o.textContent!, SIZE.other), size: SIZE.other, spots: spotsAround(at[0], at[1], 8, SIZE.other, [spotOf(o)]), point: at, near: at, origin: [0, 0] });
+      }
     },
   };
   // The current step's labels first, then the story so far backwards.

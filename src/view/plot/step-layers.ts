@@ -1,7 +1,7 @@
 import { controlTime } from '../../spline';
 import { isNarrow } from '../kit/narrow';
 import { formatDecimal, formatText } from '../format';
-import { lookupNumbers } from '../model';
+import { lookupNumbers, otherRuleAt, type PlotModel } from '../model';
 import type { Group, Layer } from './layer';
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
@@ -162,4 +162,27 @@ export const resultLayer: Layer = (g, model) => {
     .attr('y', py + (py < margin.top + 40 ? 34 : -16))
     .attr('text-anchor', right ? 'start' : 'end')
     .text(`p(${formatDecimal(lookup.t)}) = ${formatText(lookupNumbers(model).p)}`);
+  otherRuleLayer(one<SVGGElement>(g, 'g', 'sl-other-rule'), model);
 };
+
+/**
+ * Outside the keys, the other rule beside this one: its line from the end key to t, faint, and
+ * its value at t, hollow, named ("clamp gives 1"), so both policies are read off one plot.
+ */
+function otherRuleLayer(g: Group, model: PlotModel): void {
+  const other = otherRuleAt(model);
+  g.attr('display', other ? null : 'none');
+  const label = one<SVGTextElement>(g, 'text', 'sl-other-label');
+  if (!other) {
+    label.text('');
+    return;
+  }
+  const { frame, lookup, spline } = model;
+  const { x, y } = frame;
+  const end = lookup.region === 'before' ? spline.keys[0]! : spline.keys[spline.keys.length - 1]!;
+  const px = x(lookup.t);
+  const py = y(typeof other.p === 'number' ? other.p : other.p.toNumber());
+  one<SVGLineElement>(g, 'line', 'sl-other-line').attr('x1', x(end.t)).attr('y1', y(end.p)).attr('x2', px).attr('y2', py);
+  one<SVGCircleElement>(g, 'circle', 'sl-other-point').attr('cx', px).attr('cy', py).attr('r', 8);
+  label.attr('x', px + 14).attr('y', py + 6).attr('text-anchor', 'start').text(`${other.rule} gives ${formatText(other.p)}`);
+}

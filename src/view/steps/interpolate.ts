@@ -1,6 +1,6 @@
 import { formatText, mathNumber as N, spokenNumber as say } from '../format';
 import { math, mfrac, mi, mn, mrow, msup, paren, sub } from '../mathml';
-import { hookValues } from '../model';
+import { hookValues, otherRuleAt } from '../model';
 import type { VElement } from '../vnode';
 import { dot, hook, type Row, type StepBuilder } from './content';
 
@@ -14,6 +14,12 @@ function bernsteinSymbols(): VElement[] {
     math(['+', mn('3'), msup(mi('u'), mn('2')), oneMinusU(), sub('b', 2)]),
     math(['+', msup(mi('u'), mn('3')), sub('b', 3)]),
   ];
+}
+
+/** Outside the keys, the other rule's answer at the same t, as the plot shows it beside this one. */
+function otherRow(model: Parameters<StepBuilder>[0]): Row[] {
+  const other = otherRuleAt(model);
+  return other ? [[`${other.rule === 'clamp' ? 'Clamp would hold' : 'Extrapolate would give'} `, math([mi('p'), '=', N(other.p)]), ' here']] : [];
 }
 
 /** Step 4: the interpolation with every number substituted, or the out-of-range rule. */
@@ -43,6 +49,7 @@ export const interpolateStep: StepBuilder = (model, n) => {
           math([mi('p'), '=', sub('p', k), '+', mi('m'), dot, paren(mi('t'), '−', sub('t', k))]),
           math(['=', N(edgeP), '+', N(n.slope, true), dot, paren(N(n.t), '−', N(edgeT, true)), '=', N(n.p)]),
         ],
+        ...otherRow(model),
       ],
       result,
       spoken: `Step 4 of 4: extrapolate: p equals ${say(edgeP)} plus the slope ${say(n.slope)} times ${say(n.t)} minus ${say(edgeT)}, ${spokenEnd}`,
@@ -51,7 +58,7 @@ export const interpolateStep: StepBuilder = (model, n) => {
   if (l.region !== 'inside') {
     const k = l.region === 'before' ? 0 : last;
     return {
-      rows: [[math([mi('p'), '=', sub('p', k), '=', N(n.p)]), ' (clamp: hold the end value)']],
+      rows: [[math([mi('p'), '=', sub('p', k), '=', N(n.p)]), ' (clamp: hold the end value)'], ...otherRow(model)],
       result,
       spoken: `Step 4 of 4: clamp: p holds the end value p ${k}, ${spokenEnd}`,
     };
