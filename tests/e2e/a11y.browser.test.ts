@@ -122,6 +122,31 @@ describe('keyboard', () => {
     }
   });
 
+  for (const [width, height] of [[390, 844], [1280, 720]] as const) {
+    it(`every tab stop is a control or has a name of its own, every view on, at ${width}×${height}`, async () => {
+      // Formulas overflowed their boxes by a pixel or two, which made them scrollers: tab stops with no name.
+      const s = await openPage('index.html?keys=0:0,2:2,5:-4&interpolation=catmull-rom&t=3&step=4&views=derivative,derivative2,continuity,slope,casteljau,arm', { width, height });
+      try {
+        await ready(s.page);
+        const unnamed: string[] = [];
+        for (let i = 0; i < 80; i++) {
+          await s.page.keyboard.press('Tab');
+          const stop = await s.page.evaluate(() => {
+            const el = document.activeElement;
+            if (!el || el === document.body) return null;
+            const control = ['BUTTON', 'INPUT', 'SELECT', 'TEXTAREA', 'A'].includes(el.tagName);
+            return { control, label: el.getAttribute('aria-label') ?? '', what: `${el.tagName.toLowerCase()}.${el.getAttribute('class') ?? ''}` };
+          });
+          if (!stop) break;
+          if (!stop.control && stop.label.trim() === '') unnamed.push(stop.what);
+        }
+        expect(unnamed).toEqual([]);
+      } finally {
+        await s.close();
+      }
+    });
+  }
+
   /** The page's trace against the math module for the state in its URL. */
   async function traceMatchesMath(page: Page): Promise<{ p: number; want: number; t: number }> {
     const search = await page.evaluate(() => location.search);
