@@ -2,11 +2,12 @@ import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve, sep } from 'node:path';
 
 /**
- * The one-way house (STYLE.md): spline ← model ← view ← {demo, embed}. A file may import its
- * own layer and the layers below it; demo and embed never import each other; spline imports no
- * package at all and model none but the math, so both run without a DOM or a bundler.
+ * The one-way house (STYLE.md): spline ← model ← view ← {demo, embed}, and model ← cli. A file
+ * may import its own layer and the layers below it; demo and embed never import each other;
+ * spline imports no package at all and model none but the math, so both run without a DOM or a
+ * bundler; the command line (cli) takes Node's built-ins only.
  */
-export const LAYERS = ['spline', 'model', 'view', 'demo', 'embed'] as const;
+export const LAYERS = ['spline', 'model', 'view', 'demo', 'embed', 'cli'] as const;
 type Layer = (typeof LAYERS)[number];
 
 const BELOW: Record<Layer, readonly Layer[]> = {
@@ -15,6 +16,7 @@ const BELOW: Record<Layer, readonly Layer[]> = {
   view: ['spline', 'model'],
   demo: ['spline', 'model', 'view'],
   embed: ['spline', 'model', 'view'],
+  cli: ['spline', 'model'],
 };
 
 /** Packages a layer may import; the math and the model none. */
@@ -24,6 +26,7 @@ const PACKAGES: Record<Layer, RegExp | null> = {
   view: /^d3-[a-z]+$/,
   demo: /^d3-[a-z]+$/,
   embed: /^d3-[a-z]+$/,
+  cli: /^node:[a-z]+$/,
 };
 
 /** Browser globals that have no place where there is no DOM. */
