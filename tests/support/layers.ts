@@ -40,7 +40,8 @@ function filesUnder(dir: string): string[] {
 }
 
 const specifiers = (source: string) =>
-  [...source.matchAll(/(?:\bfrom\s+|\bimport\s*\(?\s*)['"]([^'"]+)['"]/g)].map((m) => m[1]!);
+  // `import './x'` opens a line and `import('x')` has its parenthesis: "--import" in a string is neither.
+  [...source.matchAll(/(?:\bfrom\s+|^\s*import\s+|\bimport\s*\(\s*)['"]([^'"]+)['"]/gm)].map((m) => m[1]!);
 
 /** Every import in `src` that points the wrong way, as "file: imports X (layer a may import …)". */
 export function layerProblems(src: string): string[] {

@@ -5,7 +5,7 @@ import { LEVELS, MAX_COUNT, type Level } from './generate.ts';
 import { exerciseTrace, type FieldName } from './trace.ts';
 
 /**
- * Progress through one exercise set, as the page keeps it in localStorage (one entry per seed
+ * Progress through one exercise set, as the page keeps it in the browser's storage (one entry per seed
  * and level, under {@link progressKey}). Versioned: a stored shape of another version is set
  * aside with a note, never read as this one.
  */
@@ -49,7 +49,7 @@ export interface Score {
   readonly total: number;
 }
 
-/** The localStorage key of a set's progress. */
+/** The storage key of a set's progress. */
 export function progressKey(seed: number, level: Level): string {
   return `spline-lookup:exercise:${seed}:${level}`;
 }
@@ -104,7 +104,7 @@ export interface DecodedProgress {
 }
 
 /**
- * Read a set's stored progress (`stored` as localStorage.getItem gave it). Never throws: missing
+ * Read a set's stored progress (`stored` as the storage's getItem gave it). Never throws: missing
  * data gives a fresh record; corrupt data, another version's or another set's gives a fresh
  * record and a note saying why. A stored set of another count keeps the exercises both share.
  */
