@@ -1,5 +1,6 @@
+import { exerciseOf, formatTestCase } from '../model/exercise';
 import { serializeState } from '../model/parse';
-import type { AppState } from '../model/state';
+import { keyCount, type AppState } from '../model/state';
 import './share.css';
 
 export interface EmbedSnippets {
@@ -37,6 +38,18 @@ export function embedSnippets(state: AppState, pageUrl: string): EmbedSnippets {
     // No style attribute: a strict CSP on the course page would block it (and report it).
     `<iframe src="${attr(frame.href)}" title="Spline lookup figure" width="640" height="560" loading="lazy"></iframe>`;
   return { pageUrl: page.href, elementSnippet, iframeSnippet };
+}
+
+/** Past this many keys a test case is a wall of numbers nobody reads: the dialog says so instead. */
+export const TEST_CASE_KEYS = 50;
+
+/**
+ * The state on screen as a Vitest it() block with exact expectations, for a student's own
+ * evaluate(keys, t, options) and lookup(keys, t, options) (the same cases as the CLI's test file).
+ */
+export function testCaseText(state: AppState): string {
+  if (keyCount(state) > TEST_CASE_KEYS) return `// A test case is offered for up to ${TEST_CASE_KEYS} keys; this state has ${keyCount(state)}.`;
+  return formatTestCase(exerciseOf(state), { lookup: true });
 }
 
 /** Copy text; without the async clipboard (insecure context, old browser) select it for Ctrl+C. */
@@ -104,17 +117,19 @@ export function mountShareDialog(container: HTMLElement, getState: () => AppStat
   const link = row('Link to this state', false, status);
   const element = row('Element (script + tag)', true, status);
   const frame = row('Iframe (for pages that allow only iframes)', true, status);
+  const test = row('Test case (Vitest, for your own spline code)', true, status);
   const close = el('button', 'sl-share-close', 'Close');
   close.type = 'button';
   close.addEventListener('click', () => dialog.close());
   const note = el('p', 'sl-share-note', 'The element needs spline-lookup.js from this site (or a copy on yours); both work offline and under a strict Content-Security-Policy.');
-  dialog.append(title, link.wrap, element.wrap, frame.wrap, note, status, close);
+  dialog.append(title, link.wrap, element.wrap, frame.wrap, test.wrap, note, status, close);
 
   const open = () => {
     const s = embedSnippets(getState(), pageUrl());
     link.field.value = s.pageUrl;
     element.field.value = s.elementSnippet;
     frame.field.value = s.iframeSnippet;
+    test.field.value = testCaseText(getState());
     status.textContent = '';
     if (!dialog.open) dialog.showModal();
   };

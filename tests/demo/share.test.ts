@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { parseState } from '../../src/model/parse';
-import { embedSnippets } from '../../src/demo/share';
+import { embedSnippets, TEST_CASE_KEYS, testCaseText } from '../../src/demo/share';
 import { DEFAULT_STATE, statesEqual } from '../../src/model/state';
 
 const PAGE = 'https://course.example/spline/index.html?old=1#x';
@@ -33,5 +33,20 @@ describe('embedSnippets', () => {
   it('contains no style attribute, which a strict CSP on the course page would block', () => {
     const s = embedSnippets(DEFAULT_STATE, PAGE);
     expect(s.elementSnippet + s.iframeSnippet).not.toMatch(/style=|on\w+=/);
+  });
+});
+
+describe('testCaseText ("Test case" in the Share dialog)', () => {
+  it('the worked example as an it() block: segment 1, u = 1/3, p₁ = 2, p₂ = −4, p(3) = 0', () => {
+    const block = testCaseText(DEFAULT_STATE);
+    expect(block).toMatch(/^it\("keys 0:0, 2:2, 5:-4, linear, clamp: p\(3\) = 0"/);
+    for (const line of ['expect(step.segment).toBe(1);', 'expect(step.u).toBeCloseTo(1 / 3, 9);', 'expect(step.controls[0]).toBeCloseTo(2, 9);',
+      'expect(step.controls[1]).toBeCloseTo(-4, 9);', 'expect(evaluate(keys, t, options)).toBeCloseTo(0, 9);']) expect(block).toContain(line);
+  });
+
+  it(`past ${TEST_CASE_KEYS} keys, a note instead of a wall of numbers`, () => {
+    const values = Array.from({ length: TEST_CASE_KEYS + 1 }, (_, i) => i % 3);
+    const text = testCaseText({ ...DEFAULT_STATE, keys: { kind: 'uniform', values, start: 0, dt: 1 }, t: 2 });
+    expect(text).toBe(`// A test case is offered for up to ${TEST_CASE_KEYS} keys; this state has ${TEST_CASE_KEYS + 1}.`);
   });
 });

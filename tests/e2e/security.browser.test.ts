@@ -191,8 +191,10 @@ for (const bypassCSP of [false, true]) {
       await ready(b.page);
       await b.page.getByRole('button', { name: 'Share / embed' }).click();
       const fields = await b.page.evaluate(() => [...document.querySelectorAll<HTMLInputElement | HTMLTextAreaElement>('.sl-share-field')].map((f) => f.value));
-      expect(fields).toHaveLength(3);
-      const [link, element, frame] = fields as [string, string, string];
+      expect(fields).toHaveLength(4);
+      const [link, element, frame, testCase] = fields as [string, string, string, string];
+      // The test case is code for a student's file: the parsed state's numbers, exact.
+      expect(testCase).toMatch(/^it\("keys 0:0, 2:2, 5:-4, linear, clamp: p\(3\) = 0"/);
       // The state in the snippets is the parsed one: numbers and names only, never the payload.
       for (const f of fields) {
         expect(f).not.toMatch(/<img|onerror|<svg|javascript:/i);
