@@ -1,27 +1,35 @@
 // One benchmark configuration, in a process of its own (V8 tiers and inline caches from one
 // configuration would otherwise distort the next). Prints one JSON line of medians (ns/eval).
-// Usage: node bench/math-job.mjs '{"n":1000,"pattern":"random","times":"explicit","rounds":7}'
+// Usage: node bench/math-job.mjs '{"n":1000,"pattern":"random","times":"explicit","spacing":"clustered","rounds":7}'
+// Patterns: sweep (sorted times), random (uniform in time), by-key (a random segment, then a
+// random u in it: as many queries in a short segment as in a long one), sample (the bulk calls).
 import { Bezier } from 'bezier-js';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { createSpline } from '../lib/spline/index.js';
+import { spacingRatio, spacings } from './spacings.mjs';
 
 const config = JSON.parse(process.argv[2] ?? '{}');
 const { n = 1000, pattern = 'random', times: timing = 'uniform', rounds = 7 } = config;
+const spacing = timing === 'uniform' ? 'even' : (config.spacing ?? 'near-even');
 
 // Deterministic data: a small LCG, so every run measures the same keys and queries.
 let seed = 12345;
 const random = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
 
 const values = Float64Array.from({ length: n }, () => random() * 200 - 100);
-// Near-even explicit times, the usual keyframe data: step 1 with ±10 % jitter.
-const keyTimes = Float64Array.from({ length: n }, (_, i) => (timing === 'explicit' && i > 0 && i < n - 1 ? i + (random() - 0.5) * 0.2 : i));
+const keyTimes = spacings[spacing](n, random);
 const start = keyTimes[0];
 const end = keyTimes[n - 1];
 
-const queryCount = Math.max(200_000, 2 * n);
+const queryCount = pattern === 'sample' ? 1_000_000 : Math.max(200_000, 2 * n);
 const queries = new Float64Array(queryCount);
 for (let k = 0; k < queryCount; k++) {
-  queries[k] = pattern === 'sweep' ? start + ((end - start) * k) / (queryCount - 1) : start + random() * (end - start);
+  if (pattern === 'sweep' || pattern === 'sample') queries[k] = start + k * ((end - start) / (queryCount - 1));
+  else if (pattern === 'random') queries[k] = start + random() * (end - start);
+  else {
+    const i = Math.min(n - 2, Math.floor(random() * (n - 1)));
+    queries[k] = keyTimes[i] + random() * (keyTimes[i + 1] - keyTimes[i]);
+  }
 }
 
 // --- The minimal reference: per-segment power-form coefficients in one Float64Array, Horner.
@@ -76,9 +84,10 @@ const curve = new CatmullRomCurve3(Array.from(values, (p, i) => new Vector3(i, p
 const target = new Vector3();
 
 // --- bezier-js: one Bezier per segment, found by binary search (or floor for uniform times).
+// Only for the two spacings of the older runs: the other rows would add minutes for no new fact.
 const bezierMemoryLimit = 100_000;
 const segments = [];
-if (n <= bezierMemoryLimit) {
+if (n <= bezierMemoryLimit && (spacing === 'even' || spacing === 'near-even') && pattern !== 'sample') {
   for (let i = 0; i < n - 1; i++) {
     const [b0, b1, b2, b3] = lectureControls(i);
     const a = keyTimes[i];
@@ -130,7 +139,27 @@ const loops = {
     sink += s;
   },
 };
-const contenders = Object.keys(loops).filter((name) => !(name === 'three' && timing !== 'uniform'));
+// The bulk calls against a loop of evaluate over the same sorted points (sampleRange's own points).
+const out = new Float64Array(queryCount);
+const bulkLoops = {
+  loop() {
+    for (let k = 0; k < queryCount; k++) out[k] = spline.evaluate(queries[k]);
+    sink += out[queryCount >> 1];
+  },
+  sampleRange() {
+    spline.sampleRange(start, end, queryCount, out);
+    sink += out[queryCount >> 1];
+  },
+  sample() {
+    spline.sample(queries, out);
+    sink += out[queryCount >> 1];
+  },
+};
+if (pattern === 'sample') Object.assign(loops, bulkLoops);
+const contenders =
+  pattern === 'sample'
+    ? Object.keys(bulkLoops)
+    : Object.keys(loops).filter((name) => !(name === 'three' && timing !== 'uniform') && !(name === 'bezierjs' && segments.length === 0));
 
 const samples = Object.fromEntries(contenders.map((name) => [name, []]));
 for (const name of contenders) loops[name](); // warm-up
@@ -146,9 +175,6 @@ const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
   return s.length ? s[(s.length - 1) >> 1] : null;
 };
-const result = { n, pattern, times: timing, queries: queryCount, sink: Number.isFinite(sink) };
-for (const name of contenders) result[name] = name === 'bezierjs' && segments.length === 0 ? null : median(samples[name]);
-// Ratios within this process, from medians measured side by side.
-result.vsReference = result.module / result.reference;
-result.vsFloor = result.module / result.floor;
+const result = { n, pattern, times: timing, spacing, ratio: spacingRatio(keyTimes), queries: queryCount, sink: Number.isFinite(sink) };
+for (const name of contenders) result[name] = median(samples[name]);
 console.log(JSON.stringify(result));

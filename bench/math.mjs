@@ -2,7 +2,12 @@
 import { execFileSync } from 'node:child_process';
 import { cpus } from 'node:os';
 
-const sizes = (process.env.BENCH_SIZES ?? '8,1000,100000,1000000').split(',').map(Number);
+const list = (name, fallback) => (process.env[name] ?? fallback).split(',').filter(Boolean);
+const sizes = list('BENCH_SIZES', '8,1000,100000,1000000').map(Number);
+// The spacings of issue 16 at the sizes it names (and any BENCH_SIZES given).
+const spacingSizes = process.env.BENCH_SIZES ? sizes : [1000, 100000, 1000000];
+const chosenSpacings = list('BENCH_SPACINGS', 'even,near-even,jitter,clustered,geometric,alternating,exponential');
+const sampleKeys = Number(process.env.BENCH_SAMPLE_KEYS ?? 100000);
 const rounds = Number(process.env.BENCH_ROUNDS ?? 7);
 // Several processes per configuration, each measuring every contender side by side: where V8
 // places a process's optimised loop moves its timing by up to 2× from one process to the next
@@ -10,38 +15,64 @@ const rounds = Number(process.env.BENCH_ROUNDS ?? 7);
 // ticket. Every contender gets its best process (the minimum of the per-process medians), and the
 // ratios are taken between those.
 const processes = Number(process.env.BENCH_PROCESSES ?? 5);
+const began = Date.now();
+
+const configurations = [];
+for (const spacing of chosenSpacings) {
+  const times = spacing === 'even' ? 'uniform' : 'explicit';
+  const patterns = spacing === 'exponential' ? ['sweep', 'random', 'by-key'] : ['sweep', 'random'];
+  const ns = spacing === 'even' || spacing === 'near-even' ? sizes : spacingSizes;
+  for (const pattern of patterns) for (const n of ns) configurations.push({ n, pattern, times, spacing });
+}
+if (sampleKeys > 0) {
+  for (const spacing of ['even', 'near-even']) {
+    configurations.push({ n: sampleKeys, pattern: 'sample', times: spacing === 'even' ? 'uniform' : 'explicit', spacing });
+  }
+}
+
 const best = (xs) => {
   const s = xs.filter((x) => x != null);
   return s.length ? Math.min(...s) : null;
 };
+const contenders = ['module', 'reference', 'floor', 'three', 'bezierjs', 'loop', 'sampleRange', 'sample'];
 const rows = [];
-for (const times of ['uniform', 'explicit']) {
-  for (const pattern of ['sweep', 'random']) {
-    for (const n of sizes) {
-      const runs = [];
-      for (let k = 0; k < processes; k++) {
-        const out = execFileSync(process.execPath, ['bench/math-job.mjs', JSON.stringify({ n, pattern, times, rounds })], {
-          encoding: 'utf8',
-          maxBuffer: 1 << 20,
-        });
-        runs.push(JSON.parse(out.trim().split('\n').pop()));
-      }
-      const row = { ...runs[0] };
-      for (const key of ['module', 'reference', 'floor', 'three', 'bezierjs']) row[key] = best(runs.map((r) => r[key]));
-      row.vsReference = row.module / row.reference;
-      row.vsFloor = row.module / row.floor;
-      rows.push(row);
-    }
+for (const configuration of configurations) {
+  const runs = [];
+  for (let k = 0; k < processes; k++) {
+    const out = execFileSync(process.execPath, ['bench/math-job.mjs', JSON.stringify({ ...configuration, rounds })], {
+      encoding: 'utf8',
+      maxBuffer: 1 << 20,
+    });
+    runs.push(JSON.parse(out.trim().split('\n').pop()));
   }
+  const row = { ...runs[0] };
+  for (const key of contenders) row[key] = best(runs.map((r) => r[key]));
+  rows.push(row);
 }
 
 const f = (x, digits = 1) => (x == null ? '—' : x.toFixed(digits));
+const ratio = (a, b, digits = 2) => (a != null && b != null ? f(a / b, digits) : '—');
+const spread = (r) => (r.ratio < 100 ? r.ratio.toFixed(r.ratio < 10 ? 2 : 1) : r.ratio.toExponential(1));
 console.log(`Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} ×${cpus().length}; ns per evaluation: for each contender the best of ${processes} processes, each the median of ${rounds} rounds; ratios of those`);
 console.log('');
-console.log('| times | pattern | n | this module | reference | floor ref | three.js | bezier-js | module ÷ reference | module ÷ floor | three.js ÷ module | bezier-js ÷ module |');
-console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
-for (const r of rows) {
+console.log('| times | spacing (longest ÷ shortest gap) | pattern | n | this module | reference | floor ref | three.js | bezier-js | module ÷ reference | module ÷ floor | three.js ÷ module | bezier-js ÷ module |');
+console.log('| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+for (const r of rows.filter((x) => x.pattern !== 'sample')) {
   console.log(
-    `| ${r.times} | ${r.pattern} | ${r.n.toLocaleString('en')} | ${f(r.module)} | ${f(r.reference)} | ${f(r.floor)} | ${f(r.three)} | ${f(r.bezierjs)} | ${f(r.vsReference, 2)} | ${f(r.vsFloor, 2)} | ${r.three ? f(r.three / r.module, 1) : '—'} | ${r.bezierjs ? f(r.bezierjs / r.module, 1) : '—'} |`,
+    `| ${r.times} | ${r.spacing} (${spread(r)}) | ${r.pattern} | ${r.n.toLocaleString('en')} | ${f(r.module)} | ${f(r.reference)} | ${f(r.floor)} | ${f(r.three)} | ${f(r.bezierjs)} | ${ratio(r.module, r.reference)} | ${ratio(r.module, r.floor)} | ${ratio(r.three, r.module, 1)} | ${ratio(r.bezierjs, r.module, 1)} |`,
   );
 }
+const bulk = rows.filter((x) => x.pattern === 'sample');
+if (bulk.length) {
+  console.log('');
+  console.log('Bulk calls, 1,000,000 sorted points from the first key to the last, ns per point:');
+  console.log('');
+  console.log('| times | n keys | loop of evaluate | sampleRange | sample(times) | sampleRange ÷ loop | sample ÷ loop |');
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: |');
+  for (const r of bulk) {
+    console.log(`| ${r.times} (${r.spacing}) | ${r.n.toLocaleString('en')} | ${f(r.loop, 2)} | ${f(r.sampleRange, 2)} | ${f(r.sample, 2)} | ${ratio(r.sampleRange, r.loop)} | ${ratio(r.sample, r.loop)} |`);
+  }
+}
+const seconds = Math.round((Date.now() - began) / 1000);
+console.log('');
+console.log(`Wall time: ${Math.floor(seconds / 60)} min ${seconds % 60} s for ${configurations.length} configurations × ${processes} processes.`);
