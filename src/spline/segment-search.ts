@@ -1,51 +1,83 @@
 /*
- * Step 1 of the lookup for explicit key times, when the even-spacing guess missed: the largest
- * i with times[i] <= t, for t in (times[0], times[last]). Try the guess's neighbour (jittered
- * keys), then the segment where the last lookup ended and the one after it (playback and
- * drawing sweep in order over uneven keys), then gallop outwards from the guess, so any
- * spacing costs O(log n).
+ * Step 1 of the lookup for explicit key times: the segment i with t_i ≤ t < t_{i+1}.
+ *
+ * A grid of m equal buckets over [origin, limit] answers it in O(1) for bounded spacing. The
+ * bucket of t is b(t) = ⌊(t − origin)·scale⌋, and first[b] is the last key whose bucket is
+ * before b (0 if none). b is monotone in t, so every key before first[b] lies before any t of
+ * bucket b, and no key after first[b + 1] lies at or before it: segment(t) is in
+ * [first[b], first[b + 1]], one segment when no key falls inside the bucket. With
+ * BUCKETS_PER_SEGMENT buckets per segment, a spacing whose longest gap is R times its shortest
+ * puts at most about R/BUCKETS_PER_SEGMENT + 1 keys in a bucket; any spacing at all is a binary
+ * search over one bucket's keys, O(log n).
  */
-export function findSegment(times: Float64Array, t: number, guess: number, hint: number): number {
-  const lastSegment = times.length - 2;
-  if ((times[guess] as number) > t) {
-    if (guess > 0 && (times[guess - 1] as number) <= t) return guess - 1;
-  } else if (guess < lastSegment && t < (times[guess + 2] as number)) {
-    return guess + 1;
-  }
-  if (hint >= 0 && hint < lastSegment && (times[hint + 1] as number) <= t && t < (times[hint + 2] as number)) {
-    return hint + 1;
-  }
-  if ((times[hint] as number) <= t && t < (times[hint + 1] as number)) return hint;
-  return gallop(times, t, guess);
+export interface TimeGrid {
+  readonly origin: number;
+  /** Buckets per unit of time. */
+  readonly scale: number;
+  /** The latest time the grid covers: a key moved past it (or before origin) needs a new grid. */
+  readonly limit: number;
+  /** first[b] for b = 0 … m + 1: b = m is where t = limit can round to, m + 1 its upper bound. */
+  readonly first: Int32Array;
 }
 
-function gallop(times: Float64Array, t: number, guess: number): number {
-  const lastKey = times.length - 1;
-  // Invariant: times[lo] <= t < times[hi].
-  let lo: number;
-  let hi: number;
-  let step = 1;
-  if ((times[guess] as number) <= t) {
-    lo = guess;
-    hi = guess + 1;
-    while ((times[hi] as number) <= t) {
-      lo = hi;
-      step *= 2;
-      hi = Math.min(lo + step, lastKey);
-    }
-  } else {
-    hi = guess;
-    lo = guess - 1;
-    while ((times[lo] as number) > t) {
-      hi = lo;
-      step *= 2;
-      lo = Math.max(hi - step, 0);
-    }
+export const BUCKETS_PER_SEGMENT = 2;
+
+export function bucketOf(grid: TimeGrid, t: number): number {
+  return ((t - grid.origin) * grid.scale) | 0;
+}
+
+/** The grid over times[0] … times[last], built in one pass over keys and buckets: O(n + m). */
+export function timeGrid(times: Float64Array): TimeGrid {
+  const segments = Math.max(1, times.length - 1);
+  const origin = times[0] as number;
+  const limit = times[times.length - 1] as number;
+  const m = BUCKETS_PER_SEGMENT * segments;
+  let scale = m / (limit - origin);
+  // A span so short that the scale overflows: one bucket, searched (b·scale stays below 2³¹ otherwise).
+  if (!Number.isFinite(scale)) scale = 0;
+  const grid = { origin, scale, limit, first: new Int32Array(m + 2) };
+  const first = grid.first;
+  let k = 0;
+  for (let b = 1; b < first.length; b++) {
+    while (k + 1 < segments && bucketOf(grid, times[k + 1] as number) < b) k++;
+    first[b] = k;
   }
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >>> 1;
+  return grid;
+}
+
+/**
+ * The grid after key k moved from time `was` to times[k] (times already holds the new time, in
+ * order): the buckets between its old and its new bucket change, nothing else. Returns a new
+ * grid (the old one belongs to the spline withKey was called on), or a rebuilt one when the key
+ * left the grid's span.
+ */
+export function moveKey(grid: TimeGrid, times: Float64Array, k: number, was: number): TimeGrid {
+  const now = times[k] as number;
+  if (now < grid.origin || now > grid.limit || grid.scale === 0) return timeGrid(times);
+  const first = grid.first.slice();
+  const segments = Math.max(1, times.length - 1);
+  const from = bucketOf(grid, was);
+  const to = bucketOf(grid, now);
+  // Moved earlier: key k is now the last key before buckets to+1 … from; later: key k − 1 is.
+  if (to < from) first.fill(Math.min(k, segments - 1), to + 1, from + 1);
+  else if (to > from) first.fill(Math.max(k - 1, 0), from + 1, to + 1);
+  return { ...grid, first };
+}
+
+/**
+ * The largest i in [lo, hi] with times[i] ≤ t, given times[lo] ≤ t < times[hi + 1]: a short walk
+ * (a bucket of bounded spacing holds a few keys), then a binary search.
+ */
+export function searchBucket(times: Float64Array, t: number, lo: number, hi: number): number {
+  for (let steps = 0; steps < 4; steps++) {
+    if (lo >= hi || (times[lo + 1] as number) > t) return lo;
+    lo++;
+  }
+  let above = hi + 1;
+  while (above - lo > 1) {
+    const mid = (lo + above) >>> 1;
     if ((times[mid] as number) <= t) lo = mid;
-    else hi = mid;
+    else above = mid;
   }
   return lo;
 }

@@ -4,7 +4,7 @@ import { SplineError, requireFinite } from './errors.ts';
 import { type ExactLookup, exactLookup } from './exact-lookup.ts';
 import { type KeyTable, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
-import { findSegment } from './segment-search.ts';
+import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
 import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentsOfKey } from './segments.ts';
 import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
 
@@ -37,6 +37,8 @@ export interface Spline {
   continuity(): ContinuityJoin[];
 }
 
+const NO_BUCKETS = new Int32Array(0);
+
 /** How close (relative) q = (t − start)/dt must come to a whole number to count as on the key. */
 const SNAP = 4.5e-16;
 
@@ -54,8 +56,11 @@ class KeyedSpline implements Spline {
   // The key table's fields again, one property load away on the hot path.
   private readonly times: Float64Array | null;
   private readonly dt: number;
-  /** Segments per unit of time: turns t into the segment an even spacing would give. */
-  private readonly guessScale: number;
+  /** Explicit times: the bucket grid of step 1 (segment-search.ts), and its fields again. */
+  private readonly grid: TimeGrid | null;
+  private readonly gridOrigin: number;
+  private readonly gridScale: number;
+  private readonly gridFirst: Int32Array;
   /** An upper bound of q·SNAP over the keys' range, for the uniform hot path's snap test. */
   private readonly snapU: number;
   private readonly startValue: number;
@@ -64,12 +69,16 @@ class KeyedSpline implements Spline {
   private readonly endSlope: number;
   private readonly extrapolates: boolean;
   private keyList: readonly Key[] | null;
-  /** Segment of the last lookup, where a sweep's next lookup most likely is. */
-  private hint = 0;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
 
-  constructor(options: Readonly<Required<SplineOptions>>, table: KeyTable, segments: SegmentTable, keyList: readonly Key[] | null) {
+  constructor(
+    options: Readonly<Required<SplineOptions>>,
+    table: KeyTable,
+    segments: SegmentTable,
+    grid: TimeGrid | null,
+    keyList: readonly Key[] | null,
+  ) {
     this.options = options;
     this.table = table;
     this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
@@ -79,7 +88,10 @@ class KeyedSpline implements Spline {
     this.times = table.times;
     this.dt = table.dt;
     this.snapU = this.segmentCount * SNAP;
-    this.guessScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
+    this.grid = grid;
+    this.gridOrigin = grid ? grid.origin : 0;
+    this.gridScale = grid ? grid.scale : 0;
+    this.gridFirst = grid ? grid.first : NO_BUCKETS;
     this.coefficients = segments.data;
     this.stride = segments.stride;
     this.offset = segments.offset;
@@ -101,13 +113,14 @@ class KeyedSpline implements Spline {
     const segments = { data: this.coefficients.slice(), stride: this.stride, offset: this.offset };
     const [first, last] = segmentsOfKey(index, table.count);
     fillSegments(segments, table, interpolation, tangents, first, last);
+    const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
     let keyList: Key[] | null = null;
     if (this.keyList) {
       keyList = this.keyList.slice();
       keyList[index] = Object.freeze({ t: timeOf(table, index), p: table.values[index] as number });
       Object.freeze(keyList);
     }
-    return new KeyedSpline(this.options, table, segments, keyList);
+    return new KeyedSpline(this.options, table, segments, grid, keyList);
   }
 
   get keys(): readonly Key[] {
@@ -141,19 +154,18 @@ class KeyedSpline implements Spline {
         }
         j = 4 * i;
       } else {
-        // Keyframe times are usually nearly even: try the segment an even spacing gives.
-        let i = ((t - this.start) * this.guessScale) | 0;
-        if (i >= this.segmentCount) i = this.segmentCount - 1;
+        // The segment at the start of t's bucket; a later one when a key falls between the two.
+        const first = this.gridFirst;
+        const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
+        let i = first[bucket] as number;
         let r = 6 * i;
-        let a = c[r] as number;
         let b = c[r + 1] as number;
-        if (a > t || t >= b) {
-          i = findSegment(times, t, i, this.hint);
-          this.hint = i;
+        if (t >= b) {
+          i = searchBucket(times, t, i + 1, first[bucket + 1] as number);
           r = 6 * i;
-          a = c[r] as number;
           b = c[r + 1] as number;
         }
+        const a = c[r] as number;
         u = (t - a) / (b - a);
         j = r + 2;
       }
@@ -287,10 +299,10 @@ class KeyedSpline implements Spline {
   private locateInside(t: number): number {
     const times = this.times;
     if (times !== null) {
-      let i = Math.floor((t - this.start) * this.guessScale);
-      if (i >= this.segmentCount) i = this.segmentCount - 1;
-      if (!((times[i] as number) <= t && t < (times[i + 1] as number))) i = findSegment(times, t, i, this.hint);
-      this.hint = i;
+      const first = this.gridFirst;
+      const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
+      let i = first[bucket] as number;
+      if (t >= (times[i + 1] as number)) i = searchBucket(times, t, i + 1, first[bucket + 1] as number);
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
       return i;
@@ -359,5 +371,6 @@ class KeyedSpline implements Spline {
 export function createSpline(keys: readonly Key[] | UniformKeys, options?: SplineOptions): Spline {
   const resolved = resolveOptions(options);
   const table = keyTable(keys);
-  return new KeyedSpline(resolved, table, powerCoefficients(table, resolved.interpolation, resolved.tangents), null);
+  const segments = powerCoefficients(table, resolved.interpolation, resolved.tangents);
+  return new KeyedSpline(resolved, table, segments, table.times ? timeGrid(table.times) : null, null);
 }
