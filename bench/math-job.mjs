@@ -5,7 +5,8 @@
 // random u in it: as many queries in a short segment as in a long one), sample (the bulk calls).
 import { Bezier } from 'bezier-js';
 import { CatmullRomCurve3, Vector3 } from 'three';
-import { createSpline } from '../lib/spline/index.js';
+// BENCH_LIB: another build of the library (an older commit's lib/), to compare two builds alike.
+const { createSpline } = await import(process.env.BENCH_LIB ?? '../lib/spline/index.js');
 import { spacingRatio, spacings } from './spacings.mjs';
 
 const config = JSON.parse(process.argv[2] ?? '{}');
@@ -161,14 +162,22 @@ const contenders =
     ? Object.keys(bulkLoops)
     : Object.keys(loops).filter((name) => !(name === 'three' && timing !== 'uniform') && !(name === 'bezierjs' && segments.length === 0));
 
+// The clock is this process's CPU time, not the wall clock: on a shared machine with more
+// runnable processes than cores, wall time counts the time this process waits for a core
+// (measured here at a load average of 12 on 2 cores: the same loop from 4 to 23 ns/eval).
+// A round repeats the loop to a million evaluations or more, well above the clock's microsecond.
+const cpuNs = () => {
+  const { user, system } = process.cpuUsage();
+  return (user + system) * 1000;
+};
+const repeat = Math.max(1, Math.ceil(1_000_000 / queryCount));
 const samples = Object.fromEntries(contenders.map((name) => [name, []]));
 for (const name of contenders) loops[name](); // warm-up
 for (let round = 0; round < rounds; round++) {
   for (const name of contenders) {
-    const t0 = process.hrtime.bigint();
-    loops[name]();
-    const ns = Number(process.hrtime.bigint() - t0);
-    samples[name].push(ns / queryCount);
+    const t0 = cpuNs();
+    for (let k = 0; k < repeat; k++) loops[name]();
+    samples[name].push((cpuNs() - t0) / (repeat * queryCount));
   }
 }
 const median = (xs) => {

@@ -81,3 +81,25 @@ export function searchBucket(times: Float64Array, t: number, lo: number, hi: num
   }
   return lo;
 }
+
+/**
+ * How much of [t_0, t_last] the even-spacing guess ⌊(t − t_0)/h⌋, h = span/segments, gets right:
+ * the overlap of each segment with the guess's cell for it, over the span. Near-even keyframe
+ * data scores about 0.9; there the guess costs one read where the grid costs two.
+ */
+export function evenGuessHits(times: Float64Array): number {
+  const segments = times.length - 1;
+  if (segments < 1) return 0;
+  const t0 = times[0] as number;
+  const span = (times[segments] as number) - t0;
+  const h = span / segments;
+  let hits = 0;
+  for (let i = 0; i < segments; i++) {
+    const overlap = Math.min(times[i + 1] as number, t0 + (i + 1) * h) - Math.max(times[i] as number, t0 + i * h);
+    if (overlap > 0) hits += overlap;
+  }
+  return hits / span;
+}
+
+/** The guess goes first when it is right for this much of the span, the grid otherwise. */
+export const GUESS_FIRST_HITS = 0.8;

@@ -4,7 +4,7 @@ import { SplineError, requireFinite } from './errors.ts';
 import { type ExactLookup, exactLookup } from './exact-lookup.ts';
 import { type KeyTable, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
-import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
+import { GUESS_FIRST_HITS, type TimeGrid, evenGuessHits, moveKey, searchBucket, timeGrid } from './segment-search.ts';
 import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentsOfKey } from './segments.ts';
 import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
 
@@ -61,6 +61,10 @@ class KeyedSpline implements Spline {
   private readonly gridOrigin: number;
   private readonly gridScale: number;
   private readonly gridFirst: Int32Array;
+  /** Near-even times: try the segment an even spacing gives before the grid (see evenGuessHits). */
+  private readonly guessFirst: boolean;
+  /** Segments per unit of time: turns t into the segment an even spacing would give. */
+  private readonly guessScale: number;
   /** An upper bound of q·SNAP over the keys' range, for the uniform hot path's snap test. */
   private readonly snapU: number;
   private readonly startValue: number;
@@ -77,6 +81,7 @@ class KeyedSpline implements Spline {
     table: KeyTable,
     segments: SegmentTable,
     grid: TimeGrid | null,
+    guessFirst: boolean,
     keyList: readonly Key[] | null,
   ) {
     this.options = options;
@@ -92,6 +97,8 @@ class KeyedSpline implements Spline {
     this.gridOrigin = grid ? grid.origin : 0;
     this.gridScale = grid ? grid.scale : 0;
     this.gridFirst = grid ? grid.first : NO_BUCKETS;
+    this.guessFirst = guessFirst;
+    this.guessScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
     this.coefficients = segments.data;
     this.stride = segments.stride;
     this.offset = segments.offset;
@@ -114,13 +121,16 @@ class KeyedSpline implements Spline {
     const [first, last] = segmentsOfKey(index, table.count);
     fillSegments(segments, table, interpolation, tangents, first, last);
     const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
+    // One key moves two segments' share of the guess's hits: keep the choice unless the grid was rebuilt.
+    const rebuilt = grid !== null && (grid.origin !== this.grid?.origin || grid.limit !== this.grid.limit);
+    const guessFirst = rebuilt && table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : this.guessFirst;
     let keyList: Key[] | null = null;
     if (this.keyList) {
       keyList = this.keyList.slice();
       keyList[index] = Object.freeze({ t: timeOf(table, index), p: table.values[index] as number });
       Object.freeze(keyList);
     }
-    return new KeyedSpline(this.options, table, segments, grid, keyList);
+    return new KeyedSpline(this.options, table, segments, grid, guessFirst, keyList);
   }
 
   get keys(): readonly Key[] {
@@ -154,18 +164,35 @@ class KeyedSpline implements Spline {
         }
         j = 4 * i;
       } else {
-        // The segment at the start of t's bucket; a later one when a key falls between the two.
-        const first = this.gridFirst;
-        const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
-        let i = first[bucket] as number;
-        let r = 6 * i;
-        let b = c[r + 1] as number;
-        if (t >= b) {
-          i = searchBucket(times, t, i + 1, first[bucket + 1] as number);
+        let r: number;
+        let a: number;
+        let b: number;
+        if (this.guessFirst) {
+          // Near-even keyframe times: the segment an even spacing gives, else the grid.
+          let i = ((t - this.start) * this.guessScale) | 0;
+          if (i >= this.segmentCount) i = this.segmentCount - 1;
+          r = 6 * i;
+          a = c[r] as number;
+          b = c[r + 1] as number;
+          if (a > t || t >= b) {
+            r = 6 * this.gridSegment(t, times);
+            a = c[r] as number;
+            b = c[r + 1] as number;
+          }
+        } else {
+          // The segment at the start of t's bucket; a later one when a key falls between the two.
+          const first = this.gridFirst;
+          const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
+          let i = first[bucket] as number;
           r = 6 * i;
           b = c[r + 1] as number;
+          if (t >= b) {
+            i = searchBucket(times, t, i + 1, first[bucket + 1] as number);
+            r = 6 * i;
+            b = c[r + 1] as number;
+          }
+          a = c[r] as number;
         }
-        const a = c[r] as number;
         u = (t - a) / (b - a);
         j = r + 2;
       }
@@ -295,14 +322,19 @@ class KeyedSpline implements Spline {
     return this.segmentCount - 1;
   }
 
+  /** Step 1 for explicit times, start < t < end, from the bucket grid. */
+  private gridSegment(t: number, times: Float64Array): number {
+    const first = this.gridFirst;
+    const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
+    const i = first[bucket] as number;
+    return t < (times[i + 1] as number) ? i : searchBucket(times, t, i + 1, first[bucket + 1] as number);
+  }
+
   /** Steps 1 and 2 for start < t < end. */
   private locateInside(t: number): number {
     const times = this.times;
     if (times !== null) {
-      const first = this.gridFirst;
-      const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
-      let i = first[bucket] as number;
-      if (t >= (times[i + 1] as number)) i = searchBucket(times, t, i + 1, first[bucket + 1] as number);
+      const i = this.gridSegment(t, times);
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
       return i;
@@ -372,5 +404,7 @@ export function createSpline(keys: readonly Key[] | UniformKeys, options?: Splin
   const resolved = resolveOptions(options);
   const table = keyTable(keys);
   const segments = powerCoefficients(table, resolved.interpolation, resolved.tangents);
-  return new KeyedSpline(resolved, table, segments, table.times ? timeGrid(table.times) : null, null);
+  const grid = table.times ? timeGrid(table.times) : null;
+  const guessFirst = table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : false;
+  return new KeyedSpline(resolved, table, segments, grid, guessFirst, null);
 }
