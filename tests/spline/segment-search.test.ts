@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { type Key, type Spline, bezier, createSpline } from '../../src/spline/index.ts';
-import { type TimeGrid, bucketOf, moveKey, searchBucket, timeGrid } from '../../src/spline/segment-search.ts';
+import { type TimeGrid, bucketOf, evenGuessHits, moveKey, searchBucket, timeGrid } from '../../src/spline/segment-search.ts';
 
 /** first[b] by its definition: the last key (at most the last segment) whose bucket is before b, else 0. */
 function firstByDefinition(grid: TimeGrid, times: Float64Array, b: number): number {
@@ -35,6 +35,10 @@ const keySet = fc
     return keys;
   })
   .filter((keys) => keys.every((k, i) => i === 0 || k.t > (keys[i - 1] as Key).t));
+/** Near-even keyframe times, i ± 10 %: the even-spacing guess goes first for these (evenGuessHits ≥ 0.8). */
+const nearEvenKeySet = fc
+  .array(fc.tuple(fc.double({ min: -0.1, max: 0.1, noNaN: true }), fc.double({ min: -100, max: 100, noNaN: true })), { minLength: 2, maxLength: 40 })
+  .map((pairs) => pairs.map(([jitter, p], i) => ({ t: i === 0 || i === pairs.length - 1 ? i : i + jitter, p })));
 const options = fc.record({
   interpolation: fc.constantFrom('linear' as const, 'catmull-rom' as const),
   tangents: fc.constantFrom('uniform' as const, 'time-scaled' as const),
@@ -125,10 +129,19 @@ describe('step 1 for explicit times: the bucket grid', () => {
     );
   });
 
-  it('after random withKey moves the segment found still holds t, ends included (property)', () => {
+  it('by hand: the even-spacing guess is right for all of 0, 1, 2 and for 1.5 of the 2 time units of 0, 0.5, 2', () => {
+    expect(evenGuessHits(Float64Array.of(0, 1, 2))).toBe(1);
+    // Guess cells [0, 1) and [1, 2); segments [0, 0.5) and [0.5, 2) overlap them by 0.5 and 1.
+    expect(evenGuessHits(Float64Array.of(0, 0.5, 2))).toBe(0.75);
+  });
+
+  it.each([
+    ['keys of any spread (the grid first)', keySet],
+    ['near-even keys (the guess first)', nearEvenKeySet],
+  ])('after random withKey moves the segment found still holds t, ends included: %s (property)', (_name, keysArbitrary) => {
     const move = fc.tuple(fc.nat(), fc.double({ min: 0.01, max: 0.99, noNaN: true }), fc.double({ min: -100, max: 100, noNaN: true }));
     fc.assert(
-      fc.property(keySet.filter((k) => k.length >= 2), options, fc.array(move, { minLength: 1, maxLength: 25 }), fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 20, maxLength: 20 }), (keys, opts, moves, fractions) => {
+      fc.property(keysArbitrary.filter((k) => k.length >= 2), options, fc.array(move, { minLength: 1, maxLength: 25 }), fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 20, maxLength: 20 }), (keys, opts, moves, fractions) => {
         let spline = createSpline(keys, opts);
         const now = keys.slice();
         for (const [n, f, p] of moves) {
