@@ -35,6 +35,19 @@ const best = (xs) => {
   return s.length ? Math.min(...s) : null;
 };
 const contenders = ['module', 'reference', 'floor', 'three', 'bezierjs', 'loop', 'sampleRange', 'sample'];
+const f = (x, digits = 1) => (x == null ? '—' : x.toFixed(digits));
+const ratio = (a, b, digits = 2) => (a != null && b != null ? f(a / b, digits) : '—');
+const spread = (r) => (r.ratio < 100 ? r.ratio.toFixed(r.ratio < 10 ? 2 : 1) : r.ratio.toExponential(1));
+console.log(`Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} ×${cpus().length}; ns per evaluation: for each contender the best of ${processes} processes, each the median of ${rounds} rounds; ratios of those`);
+console.log('');
+console.log('| times | spacing (longest ÷ shortest gap) | pattern | n | this module | reference | floor ref | three.js | bezier-js | module ÷ reference | module ÷ floor | three.js ÷ module | bezier-js ÷ module |');
+console.log('| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+// Each row is printed as soon as it is measured, so a run cut short still shows its rows.
+const printRow = (r) => {
+  console.log(
+    `| ${r.times} | ${r.spacing} (${spread(r)}) | ${r.pattern} | ${r.n.toLocaleString('en')} | ${f(r.module)} | ${f(r.reference)} | ${f(r.floor)} | ${f(r.three)} | ${f(r.bezierjs)} | ${ratio(r.module, r.reference)} | ${ratio(r.module, r.floor)} | ${ratio(r.three, r.module, 1)} | ${ratio(r.bezierjs, r.module, 1)} |`,
+  );
+};
 const rows = [];
 for (const configuration of configurations) {
   const runs = [];
@@ -48,20 +61,9 @@ for (const configuration of configurations) {
   const row = { ...runs[0] };
   for (const key of contenders) row[key] = best(runs.map((r) => r[key]));
   rows.push(row);
+  if (row.pattern !== 'sample') printRow(row);
 }
 
-const f = (x, digits = 1) => (x == null ? '—' : x.toFixed(digits));
-const ratio = (a, b, digits = 2) => (a != null && b != null ? f(a / b, digits) : '—');
-const spread = (r) => (r.ratio < 100 ? r.ratio.toFixed(r.ratio < 10 ? 2 : 1) : r.ratio.toExponential(1));
-console.log(`Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} ×${cpus().length}; ns per evaluation: for each contender the best of ${processes} processes, each the median of ${rounds} rounds; ratios of those`);
-console.log('');
-console.log('| times | spacing (longest ÷ shortest gap) | pattern | n | this module | reference | floor ref | three.js | bezier-js | module ÷ reference | module ÷ floor | three.js ÷ module | bezier-js ÷ module |');
-console.log('| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
-for (const r of rows.filter((x) => x.pattern !== 'sample')) {
-  console.log(
-    `| ${r.times} | ${r.spacing} (${spread(r)}) | ${r.pattern} | ${r.n.toLocaleString('en')} | ${f(r.module)} | ${f(r.reference)} | ${f(r.floor)} | ${f(r.three)} | ${f(r.bezierjs)} | ${ratio(r.module, r.reference)} | ${ratio(r.module, r.floor)} | ${ratio(r.three, r.module, 1)} | ${ratio(r.bezierjs, r.module, 1)} |`,
-  );
-}
 const bulk = rows.filter((x) => x.pattern === 'sample');
 if (bulk.length) {
   console.log('');
