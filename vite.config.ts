@@ -23,6 +23,9 @@ export default defineConfig({
   plugins: [embedInDev()],
   build: {
     target: 'es2022',
+    // Every browser the figure targets (es2022) but Safari < 17 knows <link rel="modulepreload">; the rest
+    // fetch the shared chunk when the entry imports it. The polyfill would cost every visitor 0.4 KB.
+    modulePreload: { polyfill: false },
     rollupOptions: {
       input: {
         index: 'index.html',

@@ -28,7 +28,12 @@ export default defineConfig(({ mode }) => {
         fileName: (_format, name) => `${name}.js`,
       },
       rollupOptions: {
-        output: { chunkFileNames: '[name]-[hash].js' },
+        output: {
+          chunkFileNames: '[name]-[hash].js',
+          // Library mode minifies ES output without whitespace removal, to keep the pure annotations a
+          // bundler tree-shakes by. dist/spline-lookup.js goes to browsers as it is: minify it fully.
+          ...(pkg ? {} : { minify: true, comments: false }),
+        },
       },
     },
   };

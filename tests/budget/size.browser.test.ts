@@ -4,12 +4,13 @@ import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 
 /**
- * Page weight (issue 6): the demo's JavaScript and the one-file embed each at most 60 KB gzip
- * (level 9), math typesetting included. Runs in the browser project, whose global setup has just
- * built dist/ (the site, then dist/spline-lookup.js).
+ * Page weight (issues 6 and 12): the demo's JavaScript and the one-file embed in gzip (level 9),
+ * math typesetting included, and the embed shipped fully minified. Runs in the browser project,
+ * whose global setup has just built dist/ (the site, then dist/spline-lookup.js).
  */
 const DIST = resolve(import.meta.dirname, '../../dist');
-const BUDGET = 60 * 1024;
+const DEMO_BUDGET = 50 * 1024;
+const EMBED_BUDGET = 52 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -38,18 +39,28 @@ function scriptsOf(html: string): string[] {
 }
 
 describe('size budgets (gzip -9)', () => {
-  it(`the demo's JavaScript (index.html and every chunk it loads) is at most ${kb(BUDGET)}`, () => {
+  it(`the demo's JavaScript (index.html and every chunk it loads) is at most ${kb(DEMO_BUDGET)}`, () => {
     const files = scriptsOf(join(DIST, 'index.html'));
     expect(files.length).toBeGreaterThan(0);
     const sizes = files.map((f) => ({ file: f.slice(DIST.length + 1), gzip: gzip(f) }));
     const total = sizes.reduce((s, f) => s + f.gzip, 0);
-    console.log(`demo JS: ${sizes.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ')}; total ${kb(total)} gzip (budget ${kb(BUDGET)})`);
-    expect(total).toBeLessThanOrEqual(BUDGET);
+    console.log(`demo JS: ${sizes.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ')}; total ${kb(total)} gzip (budget ${kb(DEMO_BUDGET)})`);
+    expect(total).toBeLessThanOrEqual(DEMO_BUDGET);
   });
 
-  it(`dist/spline-lookup.js is at most ${kb(BUDGET)}`, () => {
+  it(`dist/spline-lookup.js is at most ${kb(EMBED_BUDGET)}`, () => {
     const size = gzip(join(DIST, 'spline-lookup.js'));
-    console.log(`dist/spline-lookup.js: ${kb(size)} gzip (budget ${kb(BUDGET)})`);
-    expect(size).toBeLessThanOrEqual(BUDGET);
+    console.log(`dist/spline-lookup.js: ${kb(size)} gzip (budget ${kb(EMBED_BUDGET)})`);
+    expect(size).toBeLessThanOrEqual(EMBED_BUDGET);
+  });
+
+  it('dist/spline-lookup.js is fully minified: no source comments, no indented lines, a handful of lines', () => {
+    const code = readFileSync(join(DIST, 'spline-lookup.js'), 'utf8');
+    // Vite's library mode keeps whitespace and `// src/...` region comments in ES output unless told otherwise.
+    expect(code).not.toMatch(/^\s*\/\/\s*(src|node_modules)\//m);
+    expect(code).not.toMatch(/\/\*\*/);
+    expect(code.match(/^[ \t]+\S/gm) ?? []).toEqual([]);
+    // What newlines remain are inside template literals (joined messages): a few, not one per statement.
+    expect(code.split('\n').length).toBeLessThan(20);
   });
 });
