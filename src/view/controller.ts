@@ -76,7 +76,9 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   function show(next: AppState, force = false): void {
     const prev = state;
     state = next;
-    scene = buildScene(next, scene);
+    // A forced redraw of the state already shown (the first drawing, a resize) draws the scene it has:
+    // rebuilding would only repeat the same lookups, exact one included.
+    if (next !== prev || !force) scene = buildScene(next, scene);
     const redraw = planRedraw({ prev, next, frame, scene, size: options.size, dragging: keyDrag, force });
     frame = redraw.frame;
     if (redraw.kind === 'all' && selected !== null && selected >= scene.spline.keys.length) selected = null;
