@@ -1,4 +1,5 @@
 import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 
 /**
  * In `npm start`, serve /spline-lookup.js from the source, so public/example-course-page.html
@@ -17,10 +18,72 @@ function embedInDev(): Plugin {
   };
 }
 
-/** The demo and the iframe page. public/ (the example course page) is copied as it is. */
+/**
+ * The demo as an installable web app that works offline (issue 12). The service worker's scope is
+ * the demo page alone (index.html, with any query): embed.html and the course page sit in the same
+ * folder and must not be controlled by a worker they did not ask for. It precaches only the demo's
+ * own files, revisioned, and a new version waits until the reader reloads (src/demo/offline.ts), so
+ * no page ever runs old and new files mixed.
+ */
+const DEMO = './index.html';
+
+/** vite-plugin-pwa links the manifest from every page it builds; embed.html is no app: only the demo links it. */
+function manifestOnlyInDemo(): Plugin {
+  return {
+    name: 'spline-lookup-manifest-only-in-demo',
+    apply: 'build',
+    enforce: 'post',
+    transformIndexHtml: {
+      order: 'post',
+      handler: (html, ctx) => (ctx.filename.endsWith('/index.html') ? html : html.replace(/<link rel="manifest"[^>]*>/, '')),
+    },
+  };
+}
+
+const offline = VitePWA({
+  // Workbox's production build (no console logging) also when Vitest's NODE_ENV=test runs the build.
+  mode: 'production',
+  registerType: 'prompt',
+  // src/demo/offline.ts registers it: an external module, as the strict CSP requires, and only the demo.
+  injectRegister: false,
+  scope: DEMO,
+  // The icons are in the precache by the glob below, the apple-touch icon with them.
+  includeManifestIcons: false,
+  manifest: {
+    id: DEMO,
+    name: 'Spline lookup, step by step',
+    short_name: 'Spline lookup',
+    description: 'The four-step keyframe spline lookup, number by number: linear and Catmull-Rom, clamp and extrapolate.',
+    start_url: DEMO,
+    scope: DEMO,
+    display: 'standalone',
+    background_color: '#ffffff',
+    theme_color: '#0072b2',
+    icons: [
+      { src: 'icons/icon.svg', sizes: 'any', type: 'image/svg+xml' },
+      { src: 'icons/icon-192.png', sizes: '192x192', type: 'image/png' },
+      { src: 'icons/icon-512.png', sizes: '512x512', type: 'image/png' },
+      { src: 'icons/icon-maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
+    ],
+  },
+  workbox: {
+    globPatterns: ['index.html', 'assets/*.{js,css}', 'icons/*.{svg,png}'],
+    // embed.html's own entry: a plain page that needs no worker.
+    globIgnores: ['assets/embed-*'],
+    navigateFallback: 'index.html',
+    navigateFallbackAllowlist: [/\/index\.html(\?.*)?$/],
+    // The first install controls the page at once, so it works offline without a reload; an update
+    // still waits for the reader (skipWaiting off).
+    clientsClaim: true,
+    skipWaiting: false,
+    cleanupOutdatedCaches: true,
+  },
+});
+
+/** The demo and the iframe page. public/ (the example course page, the icons) is copied as it is. */
 export default defineConfig({
   base: './',
-  plugins: [embedInDev()],
+  plugins: [embedInDev(), offline, manifestOnlyInDemo()],
   build: {
     target: 'es2022',
     // Every browser the figure targets (es2022) but Safari < 17 knows <link rel="modulepreload">; the rest

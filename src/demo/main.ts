@@ -5,6 +5,7 @@ import { mountFigure } from '../view/figure';
 import { button as kitButton } from '../view/kit/dom';
 import { parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
+import { registerOffline } from './offline';
 import { mountShareDialog } from './share';
 import type { AppState } from '../model/state';
 
@@ -161,3 +162,6 @@ mountShareDialog(actions, () => figure.getState());
 document.addEventListener('keydown', (e) => {
   if (e.target === document.body || e.target === document.documentElement) figure.handleKey(e);
 });
+
+// Offline in the lecture hall: the demo, and only the demo, registers the service worker.
+registerOffline();
