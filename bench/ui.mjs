@@ -191,7 +191,9 @@ async function main() {
   let failed = false;
   try {
     for (const c of CASES.filter((k) => !ONLY || ONLY.includes(k.n))) {
-      const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+      // No service worker: every load comes from the server as the first visit does, and no precache
+      // download runs under the timed gestures.
+      const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: 'block' });
       const page = await context.newPage();
       const problems = [];
       page.on('pageerror', (e) => problems.push(e.message));
