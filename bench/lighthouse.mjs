@@ -6,10 +6,15 @@
 // slow 4G, 4× CPU slowdown) in Debian's Chromium, --runs times per page (default 5), a fresh
 // Chromium each run. Prints the median of each number per page.
 //
-// Usage: node bench/lighthouse.mjs [--runs=5] [--no-build] [--dist=DIR] [--pages=demo,course,embed] [--json=FILE] [--reports=DIR]
+// Lighthouse simulates the slow phone from the task times it observes on this machine, so TBT
+// follows the machine's load (2 shared cores): --against=DIR measures a second build (e.g. an older
+// commit's dist/) run for run alternated with this one, so both see the same load.
+//
+// Usage: node bench/lighthouse.mjs [--runs=5] [--no-build] [--dist=DIR] [--against=DIR] [--pages=demo,course,embed]
+//                                  [--json=FILE] [--reports=DIR] [--strict]
 // --reports writes each run's full Lighthouse report (JSON) there, to see what an audit found.
 // Targets (issue 12): performance, accessibility, best practices and SEO 100; TBT ≤ 50 ms; CLS 0.
-// --strict exits with status 1 when a target is missed.
+// --strict exits with status 1 when this build misses a target.
 
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -23,6 +28,7 @@ const flag = (name) => args.includes(`--${name}`);
 const opt = (name) => args.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
 const RUNS = Math.max(1, Number(opt('runs') ?? 5));
 const DIST = resolve(opt('dist') ?? resolve(ROOT, 'dist'));
+const AGAINST = opt('against') && resolve(opt('against'));
 const REPORTS = opt('reports');
 if (REPORTS) mkdirSync(REPORTS, { recursive: true });
 const CHROME = process.env.CHROME_PATH ?? process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
@@ -82,53 +88,66 @@ async function measure(url, report) {
   }
 }
 
+/** The medians of a page's runs, and which audits fell short in any of them. */
+function summary(build, name, runs) {
+  const pick = (k) => median(runs.map((r) => r[k]));
+  return {
+    build,
+    page: `${name} (${PAGES[name]})`,
+    performance: pick('performance'),
+    accessibility: pick('accessibility'),
+    bestPractices: pick('bestPractices'),
+    seo: pick('seo'),
+    tbt: pick('tbt'),
+    cls: pick('cls'),
+    fcp: pick('fcp'),
+    lcp: pick('lcp'),
+    tbtRuns: runs.map((r) => Math.round(r.tbt)),
+    failing: [...new Set(runs.flatMap((r) => r.failing))],
+  };
+}
+
 if (!flag('no-build') && !opt('dist')) {
   await build({ root: ROOT, logLevel: 'warn' });
   await build({ root: ROOT, configFile: resolve(ROOT, 'vite.embed.config.ts'), logLevel: 'warn' });
 }
 
 const { module: server } = await runnerImport(resolve(ROOT, 'tests/support/server.ts'), { configFile: false, logLevel: 'warn' });
-const { server: http, url: base } = await server.startStaticServer([DIST], 0, { gzip: true });
+const builds = [{ label: 'this', dir: DIST }, ...(AGAINST ? [{ label: 'against', dir: AGAINST }] : [])];
+for (const b of builds) Object.assign(b, await server.startStaticServer([b.dir], 0, { gzip: true }));
 
 const rows = [];
 try {
   for (const name of chosen) {
-    const runs = [];
-    for (let i = 0; i < RUNS; i++) runs.push(await measure(`${base}/${PAGES[name]}`, REPORTS && resolve(REPORTS, `${name}-${i + 1}.json`)));
-    const pick = (k) => median(runs.map((r) => r[k]));
-    const failing = [...new Set(runs.flatMap((r) => r.failing))];
-    rows.push({
-      page: `${name} (${PAGES[name]})`,
-      performance: pick('performance'),
-      accessibility: pick('accessibility'),
-      bestPractices: pick('bestPractices'),
-      seo: pick('seo'),
-      tbt: pick('tbt'),
-      cls: pick('cls'),
-      fcp: pick('fcp'),
-      lcp: pick('lcp'),
-      tbtRuns: runs.map((r) => Math.round(r.tbt)),
-      failing,
-    });
+    const runs = builds.map(() => []);
+    for (let i = 0; i < RUNS; i++) {
+      for (const [k, b] of builds.entries()) {
+        const report = REPORTS && resolve(REPORTS, `${b.label}-${name}-${i + 1}.json`);
+        runs[k].push(await measure(`${b.url}/${PAGES[name]}`, report));
+      }
+    }
+    for (const [k, b] of builds.entries()) rows.push(summary(b.label, name, runs[k]));
   }
 } finally {
-  http.close();
+  for (const b of builds) b.server.close();
 }
 
-console.log(`Lighthouse 12.2.3, mobile preset, ${CHROME}; median of ${RUNS} run${RUNS > 1 ? 's' : ''} per page; dist/ served gzip under the strict CSP`);
+const label = (r) => (AGAINST ? `${r.page}, ${r.build === 'this' ? DIST : AGAINST}` : r.page);
+console.log(`Lighthouse 12.2.3, mobile preset, ${CHROME}; median of ${RUNS} run${RUNS > 1 ? 's' : ''} per page${AGAINST ? ' and build, the builds alternated run by run' : ''}; served gzip under the strict CSP`);
 console.log('| page | performance | accessibility | best practices | SEO | TBT (ms) | CLS | FCP (ms) | LCP (ms) |');
 console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- |');
 for (const r of rows) {
-  console.log(`| ${r.page} | ${r.performance} | ${r.accessibility} | ${r.bestPractices} | ${r.seo} | ${Math.round(r.tbt)} | ${r.cls.toFixed(3)} | ${Math.round(r.fcp)} | ${Math.round(r.lcp)} |`);
+  console.log(`| ${label(r)} | ${r.performance} | ${r.accessibility} | ${r.bestPractices} | ${r.seo} | ${Math.round(r.tbt)} | ${r.cls.toFixed(3)} | ${Math.round(r.fcp)} | ${Math.round(r.lcp)} |`);
 }
 for (const r of rows) {
-  console.log(`${r.page}: TBT per run ${r.tbtRuns.join(', ')} ms; audits below 1 in some run: ${r.failing.join(', ') || 'none'}`);
+  console.log(`${label(r)}: TBT per run ${r.tbtRuns.join(', ')} ms; audits below 1 in some run: ${r.failing.join(', ') || 'none'}`);
 }
 if (opt('json')) writeFileSync(opt('json'), JSON.stringify(rows, null, 2));
 
 const missed = rows.filter(
   (r) =>
-    Math.min(r.performance, r.accessibility, r.bestPractices, r.seo) < TARGET.score || r.tbt > TARGET.tbt || r.cls > TARGET.cls,
+    r.build === 'this' &&
+    (Math.min(r.performance, r.accessibility, r.bestPractices, r.seo) < TARGET.score || r.tbt > TARGET.tbt || r.cls > TARGET.cls),
 );
 if (missed.length) console.log(`missed a target (scores ${TARGET.score}, TBT ≤ ${TARGET.tbt} ms, CLS ${TARGET.cls}): ${missed.map((r) => r.page).join(', ')}`);
 if (flag('strict') && missed.length) process.exitCode = 1;
