@@ -8,7 +8,7 @@ function recorded() {
   const drawn: PlotModel[] = [];
   const drawing: Drawing = { draw: (model) => drawn.push(model), drawSelection: () => undefined };
   const win = { requestAnimationFrame: () => 0, cancelAnimationFrame: () => undefined, setTimeout: () => 0, clearTimeout: () => undefined } as unknown as Window;
-  const controller = createController(DEFAULT_STATE, drawing, { win, size: () => ({ width: 640, height: 400 }) });
+  const controller = createController(DEFAULT_STATE, drawing, { win, size: () => ({ width: 640, height: 400, scale: 1 }) });
   return { controller, drawn };
 }
 
