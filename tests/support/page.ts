@@ -3,6 +3,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { type Browser, type BrowserContext, type Frame, type Page, chromium } from 'playwright-core';
 import { expect, inject } from 'vitest';
+import { figureDrawn, figureHooks, tickPosition } from './in-page.ts';
 
 /*
  * The built pages in Chromium, as the browser tests open and read them. A test waits for what
@@ -107,21 +108,10 @@ export function screenshotPath(name: string): string {
 /** A selector for a <spline-lookup> (its shadow root is searched), or undefined for the demo page's document. */
 export type Where = string | undefined;
 
-/**
- * The figure (in the document, or in each host's shadow root) is completely drawn: its curve has
- * a path, and nothing in it is aria-busy (a long key table builds its later rows a frame after).
- */
+/** The figure (in the document, or in each host's shadow root) is completely drawn (see figureDrawn). */
 export async function ready(page: Page | Frame, hosts: Where | string[] = undefined, options: { timeout?: number } = {}): Promise<void> {
   for (const host of Array.isArray(hosts) ? hosts : [hosts]) {
-    await page.waitForFunction(
-      (h) => {
-        const figure = (h ? document.querySelector(h)?.shadowRoot : document)?.querySelector('.sl-figure');
-        const drawn = Boolean(figure?.querySelector('svg[data-plot="main"] path.sl-curve')?.getAttribute('d'));
-        return drawn && !figure!.querySelector('[aria-busy="true"]');
-      },
-      host,
-      options,
-    );
+    await page.waitForFunction(figureDrawn, host ?? null, options);
   }
 }
 
@@ -164,16 +154,7 @@ export const hookNumber = async (page: Page, selector: string) => Number(await p
 
 /** Every hook of a figure by name (the first of each name), as data-value strings. */
 export async function hooksOf(page: Page | Frame, host?: Where): Promise<Record<string, string>> {
-  return page.evaluate((h) => {
-    const root = h ? document.querySelector(h)?.shadowRoot : document;
-    if (!root) throw new Error(`no shadow root on ${h}`);
-    const out: Record<string, string> = {};
-    for (const node of root.querySelectorAll<HTMLElement>('.sl-figure [data-trace]')) {
-      const name = node.dataset.trace!;
-      if (!(name in out)) out[name] = node.dataset.value ?? '';
-    }
-    return out;
-  }, host);
+  return page.evaluate(figureHooks, host ?? null);
 }
 
 /** A hook's data-value as the number it is. */
@@ -235,16 +216,7 @@ export function readableTicks(ticks: string[]): boolean {
 
 /** Page coordinates of an axis tick, read from the drawn axis (so tests follow the real scales). */
 export async function tick(page: Page, axis: 'x' | 'y', label: string): Promise<number> {
-  const pos = await page.evaluate(
-    ({ axis, label }) => {
-      const ticks = [...document.querySelectorAll(`svg[data-plot="main"] g.sl-axis-${axis} g.tick`)];
-      const t = ticks.find((g) => g.textContent === label);
-      if (!t) return null;
-      const r = t.querySelector('line')!.getBoundingClientRect();
-      return axis === 'x' ? r.left + r.width / 2 : r.top + r.height / 2;
-    },
-    { axis, label },
-  );
+  const pos = await page.evaluate(tickPosition, { axis, label, host: null });
   if (pos === null) throw new Error(`no ${axis} tick ${label}`);
   return pos;
 }
