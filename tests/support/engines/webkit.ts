@@ -1,0 +1,181 @@
+import { type ChildProcess, spawn } from 'node:child_process';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { dirname } from 'node:path';
+import { Builder, Key, Origin, type WebDriver } from 'selenium-webdriver';
+import { url } from '../page.ts';
+import { type Engine, type EnginePage, type InPage, type Viewport, chord, found, poll, rectOf, requireProgram, waypoints } from './index.ts';
+import { watchedProblems, watchProblems } from './problems.ts';
+import { type Display, killOnExit, startDisplay, stopProcess } from './xvfb.ts';
+
+export const WEBKIT_DRIVER = '/usr/bin/WebKitWebDriver';
+export const MINIBROWSER = '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
+
+/** Key names as Playwright writes them, in WebDriver's codes. */
+const KEYS: Record<string, string> = {
+  Control: Key.CONTROL,
+  Shift: Key.SHIFT,
+  Alt: Key.ALT,
+  Meta: Key.META,
+  ArrowLeft: Key.ARROW_LEFT,
+  ArrowRight: Key.ARROW_RIGHT,
+  ArrowUp: Key.ARROW_UP,
+  ArrowDown: Key.ARROW_DOWN,
+  Tab: Key.TAB,
+  Enter: Key.ENTER,
+  Escape: Key.ESCAPE,
+  Backspace: Key.BACK_SPACE,
+  Delete: Key.DELETE,
+  Home: Key.HOME,
+  End: Key.END,
+  Space: ' ',
+};
+const keyCode = (name: string) => KEYS[name] ?? name;
+
+function freePort(): Promise<number> {
+  return new Promise((resolve, reject) => {
+    const server = createServer();
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address() as { port: number };
+      server.close(() => resolve(port));
+    });
+  });
+}
+
+/** WebKitWebDriver on a free port, on `display`; resolves once it answers /status. */
+async function startDriver(display: Display): Promise<{ driver: ChildProcess; server: string }> {
+  const port = await freePort();
+  const driver = spawn(WEBKIT_DRIVER, [`--port=${port}`], {
+    env: { ...process.env, DISPLAY: display.name },
+    stdio: ['ignore', 'ignore', 'pipe'],
+  });
+  killOnExit(driver);
+  let stderr = '';
+  driver.stderr!.on('data', (d: Buffer) => (stderr = (stderr + d.toString()).slice(-2000)));
+  const server = `http://127.0.0.1:${port}`;
+  await poll(
+    `WebKitWebDriver on port ${port}`,
+    async () => {
+      if (driver.exitCode !== null) throw new Error(`WebKitWebDriver exited (${driver.exitCode}): ${stderr.trim()}`);
+      return (await fetch(`${server}/status`)).ok;
+    },
+    20_000,
+  );
+  return { driver, server };
+}
+
+/** Run fn(arg) in the page through an async script, so a promise is awaited and an error comes back as one. */
+async function run<A, R>(session: WebDriver, fn: InPage<A, R> | string, arg: A): Promise<R> {
+  const body = typeof fn === 'string' ? fn : `return (${fn.toString()})(arg);`;
+  const result = (await session.executeAsyncScript(
+    `const arg = arguments[0]; const done = arguments[arguments.length - 1];
+     Promise.resolve().then(() => (function (arg) { ${body} })(arg))
+       .then((value) => done({ value: value === undefined ? null : value }), (e) => done({ error: String((e && e.stack) || e) }));`,
+    arg,
+  )) as { value?: R; error?: string };
+  if (result.error !== undefined) throw new Error(`in the page: ${result.error}`);
+  return result.value as R;
+}
+
+/**
+ * WebKitGTK's MiniBrowser through WebKitWebDriver (classic WebDriver, selenium-webdriver), on a
+ * virtual X display of its own. One session, one window: open() loads the next page into it.
+ */
+export async function launchWebKit(): Promise<Engine> {
+  requireProgram(WEBKIT_DRIVER, 'WebKitWebDriver', 'webkit2gtk-driver xvfb');
+  requireProgram(MINIBROWSER, 'MiniBrowser', 'webkit2gtk-driver xvfb');
+  const display = await startDisplay();
+  let driver: ChildProcess | null = null;
+  let session: WebDriver | null = null;
+  const quit = async () => {
+    try {
+      await session?.quit();
+    } finally {
+      if (driver) await stopProcess(driver);
+      await display.stop();
+    }
+  };
+  try {
+    const started = await startDriver(display);
+    driver = started.driver;
+    session = await new Builder()
+      .usingServer(started.server)
+      .withCapabilities({
+        browserName: 'MiniBrowser',
+        'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] },
+      })
+      .build();
+    await session.manage().setTimeouts({ script: 30_000, pageLoad: 30_000 });
+  } catch (e) {
+    await quit();
+    throw e;
+  }
+  const s = session;
+
+  /** The window's outer size that gives `viewport` inside it (the window has a title bar). */
+  async function resize(viewport: Viewport): Promise<void> {
+    await s.manage().window().setRect({ x: 0, y: 0, ...viewport });
+    const inner = await run(s, () => ({ width: innerWidth, height: innerHeight }), null);
+    const outer = { width: viewport.width + viewport.width - inner.width, height: viewport.height + viewport.height - inner.height };
+    await s.manage().window().setRect({ x: 0, y: 0, ...outer });
+    await poll(`a ${viewport.width}×${viewport.height} viewport`, async () => {
+      const now = await run(s, () => ({ width: innerWidth, height: innerHeight }), null);
+      return now.width === viewport.width && now.height === viewport.height;
+    });
+  }
+
+  let pointer = { x: 0, y: 0 };
+  const actions = () => s.actions({ async: true });
+  return {
+    name: 'webkit',
+    async open(path: string, viewport: Viewport): Promise<EnginePage> {
+      const engine: EnginePage = {
+        engine: 'webkit',
+        goto: async (p) => {
+          await s.get(url(p));
+          await run(s, watchProblems, { everything: true });
+        },
+        evaluate: (fn, arg) => run(s, fn, arg),
+        addScript: async (source) => {
+          await s.executeScript(source);
+        },
+        waitFor: (what, fn, arg, timeout = 10_000) => poll(what, () => run(s, fn, arg), timeout),
+        move: async (x, y, steps = 1) => {
+          let a = actions();
+          for (const p of waypoints(pointer, { x, y }, steps)) a = a.move({ x: Math.round(p.x), y: Math.round(p.y), origin: Origin.VIEWPORT, duration: 0 });
+          await a.perform();
+          pointer = { x, y };
+        },
+        down: () => actions().press().perform(),
+        up: () => actions().release().perform(),
+        press: async (key) => {
+          const { modifiers, key: main } = chord(key);
+          let a = actions();
+          for (const m of modifiers) a = a.keyDown(keyCode(m));
+          a = a.keyDown(keyCode(main)).keyUp(keyCode(main));
+          for (const m of [...modifiers].reverse()) a = a.keyUp(keyCode(m));
+          await a.perform();
+        },
+        type: async (text) => {
+          await actions().sendKeys(text).perform();
+        },
+        rect: async (selector, host) => found(await run(s, rectOf, { selector, host: host ?? null }), selector, host),
+        screenshot: async (file) => {
+          mkdirSync(dirname(file), { recursive: true });
+          writeFileSync(file, await s.takeScreenshot(), 'base64');
+        },
+        problems: () => run(s, watchedProblems, null),
+        close: async () => {
+          await s.actions().clear();
+          await s.get('about:blank');
+        },
+      };
+      await s.get('about:blank');
+      await resize(viewport);
+      await engine.goto(path);
+      return engine;
+    },
+    quit,
+  };
+}
