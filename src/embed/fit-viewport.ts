@@ -36,7 +36,15 @@ export function fitToViewport(element: SplineLookupElement, win: Window = window
     if (String(height) !== element.getAttribute('height')) element.setAttribute('height', String(height));
   }
 
-  const observer = new ResizeObserver(() => fit());
+  // Not in the observer's callback: a height written there resizes the observed element within
+  // the same frame, which every engine reports to the page as a ResizeObserver loop error.
+  let fitting = 0;
+  const observer = new ResizeObserver(() => {
+    fitting ||= win.requestAnimationFrame(() => {
+      fitting = 0;
+      fit();
+    });
+  });
   observer.observe(element);
   // A taller or wider window may have room for the natural plot again: start from it and refit.
   const onResize = () => {
@@ -45,6 +53,7 @@ export function fitToViewport(element: SplineLookupElement, win: Window = window
   win.addEventListener('resize', onResize);
   return () => {
     observer.disconnect();
+    win.cancelAnimationFrame(fitting);
     win.removeEventListener('resize', onResize);
   };
 }
