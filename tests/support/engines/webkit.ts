@@ -1,7 +1,8 @@
 import { type ChildProcess, spawn } from 'node:child_process';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:net';
-import { dirname } from 'node:path';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
 import { Builder, Key, Origin, type WebDriver } from 'selenium-webdriver';
 import { url } from '../page.ts';
 import { type Engine, type EnginePage, type InPage, type Viewport, chord, found, poll, rectOf, requireProgram, waypoints } from './index.ts';
@@ -43,11 +44,23 @@ function freePort(): Promise<number> {
   });
 }
 
+/**
+ * A GTK configuration that shrinks MiniBrowser's own toolbar to nothing: at its usual size the
+ * window cannot be narrower than 447 px, and a phone is 390. Only the browser's widgets take
+ * GTK's CSS; WebKit draws the page, its form controls and scrollbars itself.
+ */
+function compactGtkConfig(): string {
+  const home = mkdtempSync(join(tmpdir(), 'spline-webkit-gtk-'));
+  mkdirSync(join(home, 'gtk-3.0'));
+  writeFileSync(join(home, 'gtk-3.0', 'gtk.css'), '* { min-width: 0; min-height: 0; margin: 0; padding: 0; border-width: 0; font-size: 1px; }\n');
+  return home;
+}
+
 /** WebKitWebDriver on a free port, on `display`; resolves once it answers /status. */
-async function startDriver(display: Display): Promise<{ driver: ChildProcess; server: string }> {
+async function startDriver(display: Display, gtkConfig: string): Promise<{ driver: ChildProcess; server: string }> {
   const port = await freePort();
   const driver = spawn(WEBKIT_DRIVER, [`--port=${port}`], {
-    env: { ...process.env, DISPLAY: display.name },
+    env: { ...process.env, DISPLAY: display.name, XDG_CONFIG_HOME: gtkConfig },
     stdio: ['ignore', 'ignore', 'pipe'],
   });
   killOnExit(driver);
@@ -71,7 +84,7 @@ async function run<A, R>(session: WebDriver, fn: InPage<A, R> | string, arg: A):
   const result = (await session.executeAsyncScript(
     `const arg = arguments[0]; const done = arguments[arguments.length - 1];
      Promise.resolve().then(() => (function (arg) { ${body} })(arg))
-       .then((value) => done({ value: value === undefined ? null : value }), (e) => done({ error: String((e && e.stack) || e) }));`,
+       .then((value) => done({ value: value === undefined ? null : value }), (e) => done({ error: e instanceof Error ? e.name + ': ' + e.message : String(e) }));`,
     arg,
   )) as { value?: R; error?: string };
   if (result.error !== undefined) throw new Error(`in the page: ${result.error}`);
@@ -86,6 +99,7 @@ export async function launchWebKit(): Promise<Engine> {
   requireProgram(WEBKIT_DRIVER, 'WebKitWebDriver', 'webkit2gtk-driver xvfb');
   requireProgram(MINIBROWSER, 'MiniBrowser', 'webkit2gtk-driver xvfb');
   const display = await startDisplay();
+  const gtkConfig = compactGtkConfig();
   let driver: ChildProcess | null = null;
   let session: WebDriver | null = null;
   const quit = async () => {
@@ -94,10 +108,11 @@ export async function launchWebKit(): Promise<Engine> {
     } finally {
       if (driver) await stopProcess(driver);
       await display.stop();
+      rmSync(gtkConfig, { recursive: true, force: true });
     }
   };
   try {
-    const started = await startDriver(display);
+    const started = await startDriver(display, gtkConfig);
     driver = started.driver;
     session = await new Builder()
       .usingServer(started.server)
