@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../src/model/presets.ts';
 import { createSpline, type Key } from '../../src/spline/index.ts';
-import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
+import { type Engine, type EnginePage, launchEngine, poll, selectedEngines } from '../support/engines/index.ts';
 import { centre, click, currentStep, currentUrl, drag, hooks, ready, tabTo, tick } from '../support/engines/figure.ts';
 import { AXE_SOURCE, axeSerious } from '../support/axe.ts';
 import { WORKED_QUERY } from '../support/lecture.ts';
@@ -85,6 +85,30 @@ for (const name of selectedEngines()) {
         await page.close();
       }
     }
+
+    it('reports what goes wrong in the page: a console error, a CSP violation, an error event (so the checks below can fail)', async () => {
+      const page = await engine.open('index.html', DESKTOP);
+      try {
+        await ready(page);
+        await page.evaluate(() => {
+          console.error('probe: console');
+          // Another origin, which img-src 'self' refuses.
+          const img = document.createElement('img');
+          img.src = 'http://127.0.0.2/probe.png';
+          document.body.append(img);
+          dispatchEvent(new ErrorEvent('error', { message: 'probe: event' }));
+          return null;
+        }, null);
+        // Protocol events arrive on their own schedule: poll until all three are in.
+        const expected = [/console: probe: console/, /CSP violation: img-src/, /error: probe: event/];
+        await poll('a console error, a CSP violation and an error event', async () => {
+          const problems = (await page.problems()).join('\n');
+          return expected.every((e) => e.test(problems));
+        });
+      } finally {
+        await page.close();
+      }
+    });
 
     it('opens on the worked example: t = 3 in segment 1 = [2, 5], u = 1/3, control points 2, −4, p = 0', () =>
       withDemo('index.html', async (page) => {
