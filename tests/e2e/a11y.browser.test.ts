@@ -4,6 +4,7 @@ import { PRESETS } from '../../src/model/presets';
 import { parseState, serializeState } from '../../src/model/parse';
 import { splineOf } from '../../src/model/state';
 import { seriousViolations } from '../support/axe';
+import { TEXT_BOXES, horizontalOverflow, overlappingBoxes } from '../support/geometry';
 import { closeBrowser, look, openPage, ready, url, type Session } from '../support/page';
 
 afterAll(closeBrowser);
@@ -427,30 +428,13 @@ describe('colour is never the only signal; themes and motion preferences', () =>
         await page.goto(url(`index.html${q}`));
         await ready(page);
         const r = await page.evaluate(() => {
-          const overflow = document.documentElement.scrollWidth - document.documentElement.clientWidth;
-          const boxes = [
-            ...document.querySelectorAll<HTMLElement>('.demo-actions > *, .sl-toolbar .sl-field:not([hidden]), .sl-toolbar button, .sl-steps-head > *, .sl-card, .sl-time > *'),
-          ]
-            .filter((e) => e.getClientRects().length > 0)
-            .map((e) => ({ name: `${e.tagName}.${e.className} ${e.textContent?.slice(0, 20)}`, r: e.getBoundingClientRect() }));
-          const overlaps: string[] = [];
-          for (let i = 0; i < boxes.length; i++) {
-            for (let j = i + 1; j < boxes.length; j++) {
-              const a = boxes[i]!;
-              const b = boxes[j]!;
-              if (a.r.left < b.r.right - 1 && b.r.left < a.r.right - 1 && a.r.top < b.r.bottom - 1 && b.r.top < a.r.bottom - 1) {
-                // Nested boxes (a heading inside its card) are not overlaps.
-                overlaps.push(`${a.name} / ${b.name}`);
-              }
-            }
-          }
           const wide = [...document.querySelectorAll<HTMLElement>('.sl-figure *:not(svg *), .demo-header *')]
             .filter((e) => e.getClientRects().length > 0 && e.getBoundingClientRect().right > document.documentElement.clientWidth + 1 && !e.closest('.sl-formula, .sl-keymap'))
             .map((e) => `${e.tagName}.${e.className}`);
-          return { overflow, overlaps, wide, font: parseFloat(getComputedStyle(document.querySelector('.sl-figure')!).fontSize) };
+          return { wide, font: parseFloat(getComputedStyle(document.querySelector('.sl-figure')!).fontSize) };
         });
-        expect(r.overflow, q).toBeLessThanOrEqual(0);
-        expect(r.overlaps, q).toEqual([]);
+        expect(await page.evaluate(horizontalOverflow), q).toBeLessThanOrEqual(0);
+        expect(await page.evaluate(overlappingBoxes, TEXT_BOXES), q).toEqual([]);
         expect(r.wide, q).toEqual([]);
         expect(r.font).toBeGreaterThanOrEqual(16);
       }

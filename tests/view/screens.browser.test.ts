@@ -1,4 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
+import { TEXT_BOXES, cardScrollbars, horizontalOverflow, overlappingBoxes } from '../support/geometry';
 import { closeBrowser, openPage, ready, screenshotPath } from '../support/page';
 
 afterAll(closeBrowser);
@@ -20,9 +21,9 @@ describe('screenshots a lecturer would accept', () => {
           await page.goto(page.url().split('?')[0] + '?keys=0:0,1:3,4:1,6:2&interpolation=catmull-rom&extrapolation=extrapolate&t=2&step=3');
           await ready(page);
           await page.screenshot({ path: screenshotPath(`demo-${size.name}-${colorScheme}-catmull-rom`) });
-          // No horizontal overflow of the page.
-          const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
-          expect(overflow).toBeLessThanOrEqual(0);
+          expect(await page.evaluate(horizontalOverflow)).toBeLessThanOrEqual(0);
+          expect(await page.evaluate(overlappingBoxes, TEXT_BOXES)).toEqual([]);
+          expect(await page.evaluate(cardScrollbars)).toEqual([]);
           if (size.name === 'desktop') {
             // Plot and the current step card are both inside the first screen.
             const plot = await page.locator('svg[data-plot="main"]').boundingBox();

@@ -1,6 +1,7 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, hookNumber, hookSelector, openPage, screenshotPath, withDemo } from '../support/page';
+import { horizontalOverflow } from '../support/geometry';
 
 afterAll(closeBrowser);
 
@@ -257,8 +258,7 @@ describe('the views in the URL, the embed and on a phone', () => {
     withDemo(
       '?keys=0:0,1:2,4:3,5:0&interpolation=catmull-rom&t=2.5&views=derivative,continuity,slope,casteljau,arm',
       async ({ page }) => {
-        const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
-        expect(overflow).toBeLessThanOrEqual(0);
+        expect(await page.evaluate(horizontalOverflow)).toBeLessThanOrEqual(0);
         for (const plot of ['derivative', 'continuity', 'slope', 'casteljau', 'arm']) {
           const box = (await page.locator(`[data-plot="${plot}"]`).first().boundingBox())!;
           expect(box.x).toBeGreaterThanOrEqual(0);
