@@ -1,8 +1,9 @@
 // npm run lighthouse — Lighthouse 12.2.3 on the three pages a student opens, as a host serves them.
 //
 // Builds dist/ (the site, then dist/spline-lookup.js; --no-build measures the dist/ already there,
-// --dist=DIR another build), serves it gzip-encoded under the strict CSP with the tests' own static
-// server (tests/support/server.ts), and runs Lighthouse with its default mobile preset (simulated
+// --dist=DIR another build), serves it gzip-encoded under the strict CSP, with a host's cache headers
+// (hashed assets for a year, the rest revalidated), by the tests' own static server
+// (tests/support/server.ts), and runs Lighthouse with its default mobile preset (simulated
 // slow 4G, 4× CPU slowdown) in Debian's Chromium, --runs times per page (default 5), a fresh
 // Chromium each run. Prints the median of each number per page.
 //
@@ -114,7 +115,7 @@ if (!flag('no-build') && !opt('dist')) {
 
 const { module: server } = await runnerImport(resolve(ROOT, 'tests/support/server.ts'), { configFile: false, logLevel: 'warn' });
 const builds = [{ label: 'this', dir: DIST }, ...(AGAINST ? [{ label: 'against', dir: AGAINST }] : [])];
-for (const b of builds) Object.assign(b, await server.startStaticServer([b.dir], 0, { gzip: true }));
+for (const b of builds) Object.assign(b, await server.startStaticServer([b.dir], 0, { gzip: true, hostCaching: true }));
 
 const rows = [];
 try {
@@ -133,7 +134,7 @@ try {
 }
 
 const label = (r) => (AGAINST ? `${r.page}, ${r.build === 'this' ? DIST : AGAINST}` : r.page);
-console.log(`Lighthouse 12.2.3, mobile preset, ${CHROME}; median of ${RUNS} run${RUNS > 1 ? 's' : ''} per page${AGAINST ? ' and build, the builds alternated run by run' : ''}; served gzip under the strict CSP`);
+console.log(`Lighthouse 12.2.3, mobile preset, ${CHROME}; median of ${RUNS} run${RUNS > 1 ? 's' : ''} per page${AGAINST ? ' and build, the builds alternated run by run' : ''}; served gzip, with a host's cache headers, under the strict CSP`);
 console.log('| page | performance | accessibility | best practices | SEO | TBT (ms) | CLS | FCP (ms) | LCP (ms) |');
 console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- |');
 for (const r of rows) {

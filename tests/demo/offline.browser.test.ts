@@ -73,7 +73,7 @@ describe('the demo after one visit works with the network gone', () => {
   let s: Session;
   beforeAll(async () => {
     site = await serveCopy();
-    s = await openPage('');
+    s = await openPage('', { serviceWorkers: true });
   });
   afterAll(async () => {
     // Closing a page on Chromium's offline error page waits out a minute: back online first.
@@ -133,7 +133,7 @@ describe('the demo after one visit works with the network gone', () => {
 describe('the folder address', () => {
   it('a first visit at …/ names index.html in the address, so a reload offline comes back to the demo', async () => {
     const site = await serveCopy();
-    const s = await openPage('');
+    const s = await openPage('', { serviceWorkers: true });
     try {
       await s.page.goto(`${site.base}/?t=4`);
       await ready(s.page);
@@ -158,7 +158,7 @@ describe('the folder address', () => {
 describe('pages that did not ask for a service worker get none', () => {
   it('embed.html and the course page, opened after the demo installed its worker, are not controlled by it', async () => {
     const site = await serveCopy();
-    const s = await openPage('');
+    const s = await openPage('', { serviceWorkers: true });
     try {
       await s.page.goto(`${site.base}/index.html`);
       await controlled(s.page);
@@ -179,7 +179,7 @@ describe('pages that did not ask for a service worker get none', () => {
 
   it('a first visit to the course page or embed.html registers none, and neither script can', async () => {
     const site = await serveCopy();
-    const s = await openPage('');
+    const s = await openPage('', { serviceWorkers: true });
     try {
       for (const path of ['example-course-page.html', 'embed.html?keys=0:0,2:2,5:-4&t=3']) {
         await s.page.goto(`${site.base}/${path}`);
@@ -202,7 +202,7 @@ describe('pages that did not ask for a service worker get none', () => {
 describe('a new version replaces the old one whole, when the reader says so', () => {
   it('the new version waits behind a notice (a reload still shows the old page); Reload brings the new page and drops the old files', async () => {
     const site = await serveCopy();
-    const s = await openPage('');
+    const s = await openPage('', { serviceWorkers: true });
     const { page } = s;
     try {
       await page.goto(`${site.base}/index.html`);

@@ -28,6 +28,12 @@ export interface PageOptions {
   colorScheme?: 'light' | 'dark';
   reducedMotion?: 'reduce' | 'no-preference';
   touch?: boolean;
+  /**
+   * Let the demo register its service worker (the offline tests). Off by default: a test's fresh
+   * context would install it and download the precache beside every first visit, for nothing the
+   * test reads.
+   */
+  serviceWorkers?: boolean;
 }
 
 /** One headless Debian Chromium per test file, with a fresh profile, as the machine notes prescribe. */
@@ -81,6 +87,7 @@ export async function openPage(path: string, options: PageOptions = {}): Promise
     viewport: { width: options.width ?? 1280, height: options.height ?? 720 },
     colorScheme: options.colorScheme ?? 'light',
     reducedMotion: options.reducedMotion ?? 'no-preference',
+    serviceWorkers: options.serviceWorkers ? 'allow' : 'block',
     // A phone: touch events, a mobile viewport.
     ...(options.touch ? { hasTouch: true, isMobile: true, deviceScaleFactor: 2 } : {}),
   });

@@ -25,6 +25,16 @@ const COMPRESSED = new Set(['.png', '.ico']);
 export interface StaticServerOptions {
   /** Send text files gzip-encoded to a client that accepts it, as a real host does (Lighthouse runs). */
   gzip?: boolean;
+  /**
+   * Cache headers as a real host sets them (Lighthouse runs): Vite's hashed assets/ for a year,
+   * everything else revalidated. By default nothing is stored, so every test load is a first one.
+   */
+  hostCaching?: boolean;
+}
+
+function cacheControl(path: string, host: boolean): string {
+  if (!host) return 'no-store';
+  return /^\/assets\//.test(path) ? 'public, max-age=31536000, immutable' : 'no-cache';
 }
 
 /**
@@ -50,7 +60,7 @@ export function startStaticServer(
         res.writeHead(200, {
           'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
           'Content-Security-Policy': STRICT_CSP,
-          'Cache-Control': 'no-store',
+          'Cache-Control': cacheControl(path, Boolean(options.hostCaching)),
           ...(gzip ? { 'Content-Encoding': 'gzip', Vary: 'Accept-Encoding' } : {}),
         });
         const body = createReadStream(file);
