@@ -44,17 +44,9 @@ const chosen = (opt('pages')?.split(',') ?? Object.keys(PAGES)).filter((p) => p 
 const CATEGORIES = ['performance', 'accessibility', 'best-practices', 'seo'];
 const TARGET = { score: 100, tbt: 50, cls: 0 };
 
-// The same flags the browser tests use (tests/support/page.ts): this machine has no network.
-const CHROME_FLAGS = [
-  '--headless=new',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-quic',
-];
+// The browser tests' flags (tests/support/chromium-flags.ts): this machine has no network.
+const { module: flags } = await runnerImport(resolve(ROOT, 'tests/support/chromium-flags.ts'), { configFile: false, logLevel: 'warn' });
+const CHROME_FLAGS = ['--headless=new', ...flags.CHROMIUM_FLAGS];
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);

@@ -3,6 +3,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { type Browser, type BrowserContext, type Frame, type Page, chromium } from 'playwright-core';
 import { expect, inject } from 'vitest';
+import { CHROMIUM_FLAGS } from './chromium-flags';
 import { figureDrawn, figureHooks, tickPosition } from './in-page.ts';
 
 /*
@@ -46,16 +47,8 @@ async function sharedBrowser(): Promise<Browser> {
     const browser = await chromium.launch({
       executablePath: CHROMIUM,
       headless: true,
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--no-first-run',
-        '--disable-quic',
-        // Playwright gives every launch a fresh temporary profile; it rejects --user-data-dir here.
-      ],
+      // Playwright gives every launch a fresh temporary profile; it rejects --user-data-dir here.
+      args: [...CHROMIUM_FLAGS],
     });
     shared = {
       browser,
