@@ -108,9 +108,15 @@ export function createLayout(o: LayoutOptions): Layout {
     }
   }
 
+  // The redraw waits for the next frame: drawn in the observer's callback, the plot can resize
+  // what is observed within the same frame, which engines report to the page as a loop error.
+  let resizing = 0;
   const observer = new ResizeObserver(() => {
-    const drawn = o.drawn();
-    if (drawn && Math.abs(plotWrap.clientWidth - drawn.width * drawn.scale) >= 1) o.resized();
+    resizing ||= win.requestAnimationFrame(() => {
+      resizing = 0;
+      const drawn = o.drawn();
+      if (drawn && Math.abs(plotWrap.clientWidth - drawn.width * drawn.scale) >= 1) o.resized();
+    });
   });
   observer.observe(plotWrap);
   // The height follows the window's too; t changes never read the size, so a resize redraws.
@@ -132,6 +138,7 @@ export function createLayout(o: LayoutOptions): Layout {
       observer.disconnect();
       win.removeEventListener('resize', onWindowResize);
       win.cancelAnimationFrame(fitting);
+      win.cancelAnimationFrame(resizing);
     },
   };
 }
