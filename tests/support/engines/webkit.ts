@@ -128,15 +128,25 @@ export async function launchWebKit(): Promise<Engine> {
   }
   const s = session;
 
-  /** The window's outer size that gives `viewport` inside it (the window has a title bar). */
+  const windowSize = () => run(s, () => ({ width: innerWidth, height: innerHeight, outerWidth, outerHeight }), null);
+
+  /**
+   * Resize the window until its inner size is `viewport`. The window has a title bar, and X
+   * applies a new size some time after setRect returns, so the outer size to ask for is corrected
+   * each time by the bar's size, read with the inner size in one script (both from the same
+   * moment, however stale), until the inner size is right.
+   */
   async function resize(viewport: Viewport): Promise<void> {
-    await s.manage().window().setRect({ x: 0, y: 0, ...viewport });
-    const inner = await run(s, () => ({ width: innerWidth, height: innerHeight }), null);
-    const outer = { width: viewport.width + viewport.width - inner.width, height: viewport.height + viewport.height - inner.height };
-    await s.manage().window().setRect({ x: 0, y: 0, ...outer });
+    let seen = await windowSize();
     await poll(`a ${viewport.width}×${viewport.height} viewport`, async () => {
-      const now = await run(s, () => ({ width: innerWidth, height: innerHeight }), null);
-      return now.width === viewport.width && now.height === viewport.height;
+      if (seen.width === viewport.width && seen.height === viewport.height) return true;
+      const bar = { width: seen.outerWidth - seen.width, height: seen.outerHeight - seen.height };
+      await s.manage().window().setRect({ x: 0, y: 0, width: viewport.width + bar.width, height: viewport.height + bar.height });
+      await new Promise((r) => setTimeout(r, 50));
+      seen = await windowSize();
+      return seen.width === viewport.width && seen.height === viewport.height;
+    }).catch((e: Error) => {
+      throw new Error(`${e.message} (the last sizes read: inner ${seen.width}×${seen.height}, outer ${seen.outerWidth}×${seen.outerHeight})`);
     });
   }
 
