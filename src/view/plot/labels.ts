@@ -98,7 +98,9 @@ function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
       const rows = [margin.top + 22, margin.top + 44, height - margin.bottom - 70, height - margin.bottom - 92, margin.top + 66];
       const spots = [spotOf(t)];
       for (const row of rows) spots.push({ ...spotOf(t), y: row }, { x: px + 12, y: row, anchor: 'start' }, { x: px - 12, y: row, anchor: 'end' });
-      items.push({ node: t, width: textWidth(t.textContent!, SIZE.interval), size: SIZE.interval, spots, point: null, origin: [0, 0] });
+      // A narrow plot may have none of those clear: then the clear spot nearest the interval's top.
+      const near: [number, number] = [(x(lookup.t0) + x(lookup.t1)) / 2, margin.top + 22];
+      items.push({ node: t, width: textWidth(t.textContent!, SIZE.interval), size: SIZE.interval, spots, point: null, near, origin: [0, 0] });
     },
     2: () => {
       const t = layer(2)!.querySelector<SVGTextElement>('text.sl-ruler-label');
