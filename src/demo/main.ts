@@ -146,6 +146,10 @@ document.addEventListener('fullscreenchange', () => {
   // Esc leaves fullscreen; Present mode goes with it.
   if (!document.fullscreenElement && presenting()) present(false);
 });
+// Where fullscreen was refused (an iframe, a browser that asks), Esc still leaves Present mode.
+document.addEventListener('keydown', (e) => {
+  if (e.key === 'Escape' && !e.defaultPrevented && presenting()) present(false);
+});
 
 // Export
 const exportSvg = button('⤓ SVG', 'Download the plot as SVG', () => {

@@ -186,6 +186,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   function handleKey(e: KeyboardEvent): boolean {
     const command = figureCommand(e);
     if (!command) return false;
+    // With nothing to let go of, Esc is the page's (the demo leaves Present mode with it).
+    if ('action' in command && command.action === 'escape' && controller.selected === null && !keymap.open) return false;
     run(command);
     e.preventDefault();
     return true;

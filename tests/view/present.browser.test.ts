@@ -2,6 +2,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openDemo, ready, url } from '../support/page';
 import { collisions, plotBoxes } from '../support/plot-boxes';
+import { PRESENT_CASES as CASES, PRESENT_CONTROLS, type PresentLook, presentLook } from '../support/present-look';
 
 /*
  * Present mode in front of a hall (issue 17, item 6): the plot and its labels grow with the
@@ -9,51 +10,8 @@ import { collisions, plotBoxes } from '../support/plot-boxes';
  * without scrolling, at 1280×720 and 1920×1080. All read from the page's own layout.
  */
 
-const CASES = [
-  '?keys=2:2,5:-4&t=3&step=2',
-  '?keys=0:0,2:2,5:-4,7:1,9:0&interpolation=catmull-rom&t=3&step=3',
-  '?keys=0:0,2:2,5:-4,7:1,9:0&interpolation=catmull-rom&t=3&step=4',
-  '?values=0,6,12,0,6&interpolation=catmull-rom&t=1.5&step=3',
-];
 
-interface Look {
-  scroll: { width: number; height: number };
-  window: { width: number; height: number };
-  /** Bottom edges of what must be on screen: the plot, the t control, each step card. */
-  bottoms: Record<string, number>;
-  /** The cards' list scrolls inside (more content than room). */
-  cardsScroll: boolean;
-  plotHeight: number;
-  /** Rendered height of the plot's tick labels and of "⟨t, p⟩" key labels, px. */
-  tickText: number;
-  keyText: number;
-  /** Names of the controls a reader can see (buttons, selects, inputs). */
-  controls: string[];
-}
-
-function look(page: Page): Promise<Look> {
-  return page.evaluate(() => {
-    const shown = (e: Element) => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
-    const rect = (sel: string) => document.querySelector(sel)!.getBoundingClientRect();
-    const bottoms: Record<string, number> = { plot: rect('svg[data-plot="main"]').bottom, 't control': rect('.sl-time').bottom };
-    document.querySelectorAll('.sl-card').forEach((c, k) => (bottoms[`card ${k + 1}`] = c.getBoundingClientRect().bottom));
-    const list = document.querySelector('.sl-cards')!;
-    const name = (e: Element) =>
-      e.getAttribute('aria-label') ?? (e.tagName === 'INPUT' ? `input ${(e as HTMLInputElement).type}` : (e.textContent ?? '').replace('✕', '').trim());
-    return {
-      scroll: { width: document.documentElement.scrollWidth, height: document.documentElement.scrollHeight },
-      window: { width: innerWidth, height: innerHeight },
-      bottoms,
-      cardsScroll: list.scrollHeight > list.clientHeight + 1,
-      plotHeight: rect('svg[data-plot="main"]').height,
-      tickText: document.querySelector('.sl-axis .tick text')!.getBoundingClientRect().height,
-      keyText: document.querySelector('.sl-key text')!.getBoundingClientRect().height,
-      controls: [...document.querySelectorAll('button, select, input')]
-        .filter((e) => shown(e) && !e.classList.contains('sl-visually-hidden'))
-        .map(name),
-    };
-  });
-}
+const look = (page: Page): Promise<PresentLook> => page.evaluate(presentLook, null);
 
 async function present(page: Page, on: boolean): Promise<void> {
   await page.click('button[data-control="present"]');
@@ -83,7 +41,7 @@ describe('Present mode', () => {
           expect(l.plotHeight, query).toBeGreaterThanOrEqual(0.75 * height);
           expect(l.tickText / before.tickText, `${query}: tick labels`).toBeGreaterThanOrEqual(grow);
           expect(l.keyText / before.keyText, `${query}: key labels`).toBeGreaterThanOrEqual(grow);
-          expect(l.controls.sort(), query).toEqual(['Exit Present', 'Previous step', 'Next step', '▶ Play', 'input range', 't, typed exactly'].sort());
+          expect(l.controls.sort(), query).toEqual([...PRESENT_CONTROLS].sort());
           expect(collisions(await plotBoxes(s.page)), query).toEqual([]);
         }
         // Exit brings the toolbars and the usual plot back.
