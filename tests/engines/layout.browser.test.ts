@@ -4,7 +4,7 @@ import { serializeState } from '../../src/model/parse.ts';
 import { presetById } from '../../src/model/presets.ts';
 import { type Engine, launchEngine, selectedEngines } from '../support/engines/index.ts';
 import { ready } from '../support/engines/figure.ts';
-import { TEXT_BOXES, cardScrollbars, cardsCut, horizontalOverflow, overlappingBoxes } from '../support/geometry.ts';
+import { TEXT_BOXES, cardScrollbars, cardsCut, derivationOverflow, horizontalOverflow, overlappingBoxes } from '../support/geometry.ts';
 import { WORKED_QUERY } from '../support/lecture.ts';
 import { SCREENSHOTS } from '../support/page.ts';
 
@@ -67,6 +67,20 @@ for (const name of selectedEngines()) {
           }
         });
       }
+      // Each engine lays MathML out its own way: every line of the slope view's derivation whole.
+      it(`${size.name} ${size.width}×${size.height}, views=slope: every line of the derivation whole, nothing cut or scrolled away`, async () => {
+        const page = await engine.open('index.html?views=slope', size);
+        try {
+          await ready(page);
+          await page.waitFor('the derivation', () => document.querySelectorAll('.sl-derivation-line').length === 7, null);
+          const lines = await page.evaluate(derivationOverflow, null);
+          expect(lines.length).toBe(7);
+          for (const l of lines) expect(l, `line ${l.line}`).toEqual({ line: l.line, out: 0, scroll: 0, listScroll: 0 });
+          expect(await page.problems()).toEqual([]);
+        } finally {
+          await page.close();
+        }
+      });
     }
   });
 }

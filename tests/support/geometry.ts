@@ -82,3 +82,19 @@ export function cardsCut(): string[] {
     .filter((card) => card.getBoundingClientRect().bottom > bottom + 0.5)
     .map((card) => `card ${card.dataset.step} ends at ${Math.round(card.getBoundingClientRect().bottom)} px, below ${Math.round(bottom)} px`);
 }
+
+/**
+ * For every shown line of the slope view's derivation: how far its content sticks out of the
+ * line's box, of the list's and of the slope panel's (which clips), in px. 0 everywhere means
+ * nothing is cut.
+ */
+export function derivationOverflow(): { line: string | undefined; out: number; scroll: number; listScroll: number }[] {
+  return [...document.querySelectorAll<HTMLElement>('.sl-derivation-line:not([hidden])')].map((line) => {
+    const panel = line.closest<HTMLElement>('.sl-why-slope') ?? line;
+    const list = line.closest<HTMLElement>('.sl-derivation-lines') ?? line;
+    const right = Math.min(line.getBoundingClientRect().right, list.getBoundingClientRect().right, panel.getBoundingClientRect().right);
+    const parts = [...line.querySelectorAll<Element>('math, .sl-words')];
+    const out = Math.max(0, ...parts.map((p) => p.getBoundingClientRect().right - right));
+    return { line: line.dataset.line, out: Math.round(out), scroll: line.scrollWidth - line.clientWidth, listScroll: list.scrollWidth - list.clientWidth };
+  });
+}
