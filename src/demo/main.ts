@@ -6,7 +6,7 @@ import { button as kitButton } from '../view/kit/dom';
 import { parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
 import { registerOffline } from './offline';
-import { mountShareDialog } from './share';
+import { shareButton } from './share-button';
 import type { AppState } from '../model/state';
 
 /** The lecture demo: the figure with every panel, the state mirrored in the URL. */
@@ -75,6 +75,8 @@ const figure = mountFigure(host, state, {
   panels: ['toolbar', 'views', 'steps', 'table'],
   editable: true,
   onChange: syncUrl,
+  // A chunk of their own: a first visit does not download the six why views most pages never show.
+  loadViews: () => import('../view/why/views'),
 });
 figure.showErrors(errors);
 // The figure is drawn (mountFigure renders synchronously; a long key table's later rows follow, aria-busy
@@ -163,7 +165,18 @@ const exportPng = button('⤓ PNG', 'Download the plot as PNG', () => {
 exportSvg.dataset.control = 'export-svg';
 exportPng.dataset.control = 'export-png';
 actions.append(presetLabel, themeButton, presenter, exportSvg, exportPng);
-mountShareDialog(actions, () => figure.getState());
+// The dialog's code (and the test-case writer it uses) comes at the first click.
+const share = shareButton();
+actions.append(share);
+share.addEventListener(
+  'click',
+  () => {
+    import('./share')
+      .then(({ mountShareDialog }) => mountShareDialog(actions, () => figure.getState(), undefined, share).open())
+      .catch((e: unknown) => figure.showErrors([{ param: 'share', message: `share: ${String(e)}` }]));
+  },
+  { once: true },
+);
 
 // Keys pressed with nothing focused go to the figure (Ctrl+Z, ←/→, Space, ?).
 document.addEventListener('keydown', (e) => {

@@ -5,6 +5,7 @@ import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
+import * as whyViews from '../view/why/views.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
@@ -261,6 +262,8 @@ export class SplineLookupElement extends HTMLElement {
       height: layout.height,
       onChange: (next) => this.#userChange(next),
       deferDraw: true,
+      // Bundled: a course page copies spline-lookup.js alone.
+      loadViews: () => Promise.resolve(whyViews),
     });
     old?.destroy();
     drawSoon(figure);

@@ -15,7 +15,7 @@ import { createStepsPanel } from './steps/panel';
 import { createKeyTable } from './table';
 import { createTimeControl } from './time-control';
 import { createToolbar } from './toolbar';
-import { createWhyViews } from './why';
+import { createWhyViews, type WhyMakers } from './why';
 import { createViewsMenu } from './why/views-menu';
 
 export type Panel = 'steps' | 'table' | 'toolbar' | 'views';
@@ -30,6 +30,8 @@ export interface FigureOptions {
    * them all (measure()) and then draws them all, one layout instead of one per figure.
    */
   deferDraw?: boolean;
+  /** Where the why views' code comes from: a chunk loaded when one is first on (the demo), or bundled (the element's one file). */
+  loadViews: () => Promise<WhyMakers>;
 }
 
 export interface Figure {
@@ -85,7 +87,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   main.append(plotCol);
   const plot = createPlot(plotWrap, uid);
   // The why views (issue 5): derivatives right under the plot, the rest below the steps.
-  const why = createWhyViews(uid, plot.svg, emit);
+  const why = createWhyViews(uid, plot.svg, emit, options.loadViews);
   plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,

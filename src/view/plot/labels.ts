@@ -1,7 +1,7 @@
 import { select } from 'd3-selection';
 import type { Key } from '../../spline';
 import type { PlotModel } from '../model';
-import { casteljauPoints } from '../why/casteljau';
+import { casteljauPoints } from '../why/casteljau-points';
 import type { Group } from './layer';
 import { around, placeLabels, spotsAround, textBox, textWidth, type Box, type LabelSpec, type Spot } from './place-labels';
 import { handlesOf } from './tangents';

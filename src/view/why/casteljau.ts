@@ -1,23 +1,11 @@
 import { el } from '../kit/dom';
 import { select } from 'd3-selection';
-import { deCasteljau } from '../../spline';
 import { formatText, toNumber } from '../format';
 import { lookupNumbers, type PlotModel } from '../model';
 import { hookElement } from '../steps/content';
+import { casteljauPoints } from './casteljau-points';
 import { makeSvg, r2, type WhyView } from './common';
 import { linearScale } from '../plot/scale';
-
-/** The construction's points: level j has n − j + 1 points, each [t, p]. */
-export function casteljauPoints(model: PlotModel): [number, number][][] {
-  const { lookup: l } = model;
-  const n = l.controls.length - 1;
-  const h = l.t1 - l.t0;
-  // t is linear in u, so the control points sit at times t_i + k·h/n and blend the same way.
-  const times = l.controls.map((_, k) => l.t0 + (k * h) / Math.max(1, n));
-  const ts = deCasteljau(times, l.u);
-  const ps = deCasteljau(l.controls, l.u);
-  return ps.map((level, j) => level.map((p, k) => [ts[j]![k]!, p] as [number, number]));
-}
 
 /**
  * Inside step 4: de Casteljau's construction at u drawn on the main plot (each level blends

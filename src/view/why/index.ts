@@ -2,12 +2,11 @@ import { el } from '../kit/dom';
 import type { View } from '../../model/state';
 import type { Emit } from '../action';
 import type { PlotModel } from '../model';
-import { createArmView } from './arm';
-import { createCasteljauView } from './casteljau';
 import { type WhyView } from './common';
-import { createContinuityGallery } from './continuity';
-import { createDerivativePlot } from './derivative';
-import { createSlopeView } from './slope';
+
+/** The views' makers (views.ts), as the page supplies them: loaded on first use, or bundled. */
+export type WhyMakers = typeof import('./views');
+
 
 export interface WhyViews {
   /** Goes right under the main plot: the derivative plots share its x scale and margins. */
@@ -22,32 +21,60 @@ export interface WhyViews {
  * The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in
  * state.views. The slope view emits the key or derivation line it is asked for.
  */
-export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit): WhyViews {
+export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit, loadViews: () => Promise<WhyMakers>): WhyViews {
   const chooseSlope = (key: number, line: number) => emit({ kind: 'slope', key, line });
   const under = el('div', 'sl-why-under');
   const panel = el('div', 'sl-why-panel');
   // Each view is made the first time it is turned on: most pages show none, and a first render
-  // should not pay for six hidden figures.
+  // should not pay for six hidden figures. Their code is asked for the first time one is on; until
+  // it is there (the demo loads it as a chunk), their place is busy (aria-busy), then drawn from the latest model.
   interface Slot {
     v: View;
-    make: () => WhyView<PlotModel>;
+    make: (m: WhyMakers) => WhyView<PlotModel>;
     parent: HTMLElement;
     view: WhyView<PlotModel> | null;
   }
   const slots: Slot[] = [
-    { v: 'derivative', make: () => createDerivativePlot(1), parent: under, view: null },
-    { v: 'second-derivative', make: () => createDerivativePlot(2), parent: under, view: null },
-    { v: 'continuity', make: () => createContinuityGallery(), parent: panel, view: null },
-    { v: 'slope', make: () => createSlopeView(uid, chooseSlope), parent: panel, view: null },
-    { v: 'casteljau', make: () => createCasteljauView(mainPlot), parent: panel, view: null },
-    { v: 'arm', make: () => createArmView(), parent: panel, view: null },
+    { v: 'derivative', make: (m) => m.createDerivativePlot(1), parent: under, view: null },
+    { v: 'second-derivative', make: (m) => m.createDerivativePlot(2), parent: under, view: null },
+    { v: 'continuity', make: (m) => m.createContinuityGallery(), parent: panel, view: null },
+    { v: 'slope', make: (m) => m.createSlopeView(uid, chooseSlope), parent: panel, view: null },
+    { v: 'casteljau', make: (m) => m.createCasteljauView(mainPlot), parent: panel, view: null },
+    { v: 'arm', make: (m) => m.createArmView(), parent: panel, view: null },
   ];
   under.hidden = true;
   panel.hidden = true;
 
-  function viewOf(slot: Slot): WhyView<PlotModel> {
+  let makers: WhyMakers | null = null;
+  let loading = false;
+  let latest: PlotModel | null = null;
+  const failed = el('p', 'sl-why-failed');
+  failed.setAttribute('role', 'alert');
+
+  function load(): void {
+    if (loading) return;
+    loading = true;
+    for (const box of [under, panel]) box.setAttribute('aria-busy', 'true');
+    loadViews()
+      .then((m) => {
+        makers = m;
+        failed.remove();
+        if (latest) each(latest, true);
+      })
+      .catch((e: unknown) => {
+        loading = false;
+        failed.textContent = `The views could not be loaded (${e instanceof Error ? e.message : String(e)}); turn one off and on to try again.`;
+        panel.hidden = false;
+        panel.prepend(failed);
+      })
+      .finally(() => {
+        for (const box of [under, panel]) box.removeAttribute('aria-busy');
+      });
+  }
+
+  function viewOf(slot: Slot, m: WhyMakers): WhyView<PlotModel> {
     if (slot.view) return slot.view;
-    const view = slot.make();
+    const view = slot.make(m);
     view.root.hidden = true;
     // In the order of `slots`, whichever were made first.
     const after = slots.slice(slots.indexOf(slot) + 1).find((s) => s.view && s.parent === slot.parent);
@@ -57,13 +84,18 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit)
 
   let overlayDrawn = false;
   function each(model: PlotModel, full: boolean): void {
+    latest = model;
     const on = (v: View) => model.state.views.includes(v);
     // Containers first, so a view shown now measures its real width.
     under.hidden = !slots.some((s) => s.parent === under && on(s.v));
-    panel.hidden = !slots.some((s) => s.parent === panel && on(s.v));
+    panel.hidden = !slots.some((s) => s.parent === panel && on(s.v)) && !failed.isConnected;
+    if (!makers) {
+      if (slots.some((s) => on(s.v))) load();
+      return;
+    }
     for (const slot of slots) {
       if (!on(slot.v) && !slot.view) continue;
-      const view = viewOf(slot);
+      const view = viewOf(slot, makers);
       const shown = !view.root.hidden;
       view.root.hidden = !on(slot.v);
       if (on(slot.v) && (full || !shown)) view.render(model);
