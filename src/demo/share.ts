@@ -1,6 +1,8 @@
 import { exerciseOf, formatTestCase } from '../model/exercise';
 import { serializeState } from '../model/parse';
 import { keyCount, type AppState } from '../model/state';
+import { el } from '../view/kit/dom';
+import { shareButton } from './share-button';
 import './share.css';
 
 export interface EmbedSnippets {
@@ -65,13 +67,6 @@ async function copy(text: string, field: HTMLTextAreaElement | HTMLInputElement,
   }
 }
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string, text = ''): HTMLElementTagNameMap[K] {
-  const node = document.createElement(tag);
-  node.className = className;
-  if (text) node.textContent = text;
-  return node;
-}
-
 let counter = 0;
 
 function row(label: string, multiline: boolean, status: HTMLElement) {
@@ -100,14 +95,16 @@ export interface ShareDialog {
 }
 
 /**
- * A "Share / embed" button appended to `container`, opening a modal dialog with the page URL
- * and both snippets for the state at the moment it opens. Built with createElement and
- * textContent only: the state never passes through an HTML parser.
+ * A "Share / embed" button (`button`, or a new one) in `container`, opening a modal dialog with
+ * the page URL and both snippets for the state at the moment it opens. Built with createElement
+ * and textContent only: the state never passes through an HTML parser.
  */
-export function mountShareDialog(container: HTMLElement, getState: () => AppState, pageUrl: () => string = () => location.href): ShareDialog {
-  const button = el('button', 'sl-share-open', 'Share / embed');
-  button.type = 'button';
-  button.setAttribute('aria-haspopup', 'dialog');
+export function mountShareDialog(
+  container: HTMLElement,
+  getState: () => AppState,
+  pageUrl: () => string = () => location.href,
+  button: HTMLButtonElement = shareButton(),
+): ShareDialog {
   const dialog = el('dialog', 'sl-share');
   const title = el('h2', 'sl-share-title', 'Share or embed this figure');
   title.id = `sl-share-title-${++counter}`;
