@@ -9,45 +9,60 @@ import { describe, expect, it } from 'vitest';
  * whose global setup has just built dist/ (the site, then dist/spline-lookup.js).
  */
 const DIST = resolve(import.meta.dirname, '../../dist');
-// Issue 12 asks for 45 KB each, not met yet: these hold today's size (52.1 and 53.4 KB with
-// Present mode, the other out-of-range rule and the Share dialog's test case) against growth.
-const DEMO_BUDGET = 53 * 1024;
+// Issue 12: the demo's first load at most 45 KB. Its why views and the Share dialog are chunks it
+// loads when they are asked for: all of it together is held against growth (55.1 KB today). The
+// one-file embed carries everything (52.7 KB today); issue 12's 45 KB for it is open.
+const DEMO_FIRST_BUDGET = 45 * 1024;
+const DEMO_ALL_BUDGET = 56 * 1024;
 const EMBED_BUDGET = 54 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
 
-/** Every .js file a page loads: its module scripts and modulepreloads, then their static and dynamic imports. */
-function scriptsOf(html: string): string[] {
+/**
+ * The .js files a page loads: its module scripts and modulepreloads and their static imports
+ * (`first`), then what those import dynamically and everything that imports in turn (`later`).
+ */
+function scriptsOf(html: string): { first: string[]; later: string[] } {
   const page = readFileSync(html, 'utf8');
   const found = new Set<string>();
-  const queue: string[] = [];
-  const add = (from: string, ref: string) => {
+  const first: string[] = [];
+  const later: string[] = [];
+  const add = (from: string, ref: string, into: string[]) => {
     if (!ref.endsWith('.js') || /^[a-z]+:/i.test(ref)) return;
     const file = resolve(dirname(from), ref);
     if (!found.has(file)) {
       found.add(file);
-      queue.push(file);
+      into.push(file);
     }
   };
-  for (const m of page.matchAll(/<script\b[^>]*\bsrc="([^"]+)"/g)) add(html, m[1]!);
-  for (const m of page.matchAll(/<link\b[^>]*\brel="modulepreload"[^>]*\bhref="([^"]+)"/g)) add(html, m[1]!);
-  while (queue.length > 0) {
-    const file = queue.shift()!;
+  const imports = (file: string, dynamic: boolean) => {
     const code = readFileSync(file, 'utf8');
-    for (const m of code.matchAll(/(?:\bfrom\s*|\bimport\s*\(?\s*)["'](\.{1,2}\/[^"']+\.js)["']/g)) add(file, m[1]!);
-  }
-  return [...found];
+    // A minifier may write a dynamic import's path as a template literal.
+    const pattern = dynamic ? /\bimport\s*\(\s*["'`](\.{1,2}\/[^"'`]+\.js)["'`]/g : /(?:\bfrom\s*|\bimport\s*)["'](\.{1,2}\/[^"']+\.js)["']/g;
+    return [...code.matchAll(pattern)].map((m) => m[1]!);
+  };
+  for (const m of page.matchAll(/<script\b[^>]*\bsrc="([^"]+)"/g)) add(html, m[1]!, first);
+  for (const m of page.matchAll(/<link\b[^>]*\brel="modulepreload"[^>]*\bhref="([^"]+)"/g)) add(html, m[1]!, first);
+  for (let k = 0; k < first.length; k++) for (const ref of imports(first[k]!, false)) add(first[k]!, ref, first);
+  for (const file of first) for (const ref of imports(file, true)) add(file, ref, later);
+  for (let k = 0; k < later.length; k++) for (const ref of [...imports(later[k]!, false), ...imports(later[k]!, true)]) add(later[k]!, ref, later);
+  return { first, later };
 }
 
 describe('size budgets (gzip -9)', () => {
-  it(`the demo's JavaScript (index.html and every chunk it loads) is at most ${kb(DEMO_BUDGET)}`, () => {
-    const files = scriptsOf(join(DIST, 'index.html'));
-    expect(files.length).toBeGreaterThan(0);
-    const sizes = files.map((f) => ({ file: f.slice(DIST.length + 1), gzip: gzip(f) }));
-    const total = sizes.reduce((s, f) => s + f.gzip, 0);
-    console.log(`demo JS: ${sizes.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ')}; total ${kb(total)} gzip (budget ${kb(DEMO_BUDGET)})`);
-    expect(total).toBeLessThanOrEqual(DEMO_BUDGET);
+  it(`the demo's first load (index.html's scripts and their static imports) is at most ${kb(DEMO_FIRST_BUDGET)}, and with every chunk it may load later at most ${kb(DEMO_ALL_BUDGET)}`, () => {
+    const { first, later } = scriptsOf(join(DIST, 'index.html'));
+    expect(first.length).toBeGreaterThan(0);
+    // The why views and the Share dialog are loaded when asked for.
+    expect(later.length).toBeGreaterThanOrEqual(2);
+    const sized = (files: string[]) => files.map((f) => ({ file: f.slice(DIST.length + 1), gzip: gzip(f) }));
+    const sum = (files: { gzip: number }[]) => files.reduce((s, f) => s + f.gzip, 0);
+    const [a, b] = [sized(first), sized(later)];
+    const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
+    console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
+    expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
+    expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
   });
 
   it(`dist/spline-lookup.js is at most ${kb(EMBED_BUDGET)}`, () => {

@@ -190,6 +190,8 @@ for (const bypassCSP of [false, true]) {
       await b.page.goto(url(`index.html?${q}#"><img src=x onerror="window.__xss=1">`));
       await ready(b.page);
       await b.page.getByRole('button', { name: 'Share / embed' }).click();
+      // The dialog's code comes at the first click.
+      await b.page.locator('dialog.sl-share[open]').waitFor();
       const fields = await b.page.evaluate(() => [...document.querySelectorAll<HTMLInputElement | HTMLTextAreaElement>('.sl-share-field')].map((f) => f.value));
       expect(fields).toHaveLength(4);
       const [link, element, frame, testCase] = fields as [string, string, string, string];
@@ -265,6 +267,7 @@ describe('the pages run under the strict CSP with zero violations', () => {
       for (const id of ['angle', 'uneven-times', 'clamp-vs-extrapolate', 'catmull-rom-uniform']) await page.selectOption('select[data-control="preset"]', id);
       await page.click('button[data-control="theme"]');
       await page.getByRole('button', { name: 'Share / embed' }).click();
+      await page.locator('dialog.sl-share[open]').waitFor();
       await page.keyboard.press('Escape');
       const u = await hookValue(page, 'u');
       await page.click('button[data-control="play"]');

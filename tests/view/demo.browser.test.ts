@@ -229,6 +229,8 @@ describe('the demo page', () => {
       expect(await page.locator('.sl-keymap').isVisible()).toBe(false);
       await page.selectOption('select[data-control="preset"]', 'angle');
       expect(page.url()).toContain('views=arm');
+      // The views' code comes when one is first on: the figure is busy until it is drawn.
+      await ready(page);
       expect(await page.locator('.sl-arm').count()).toBe(1);
       await page.selectOption('select[data-control="preset"]', 'clamp-vs-extrapolate');
       expect(await page.locator('[data-step="1"]').innerText()).toContain('extrapolate');
