@@ -3,7 +3,8 @@ import './demo.css';
 import { download, plotToPng, serializePlot } from '../view/export';
 import { mountFigure } from '../view/figure';
 import { button as kitButton } from '../view/kit/dom';
-import { parseState, serializeState } from '../model/parse';
+import { parseExerciseParams, parseState, serializeState } from '../model/parse';
+import { browserStorage, mountExercise } from '../view/exercise/session';
 import { PRESETS } from '../model/presets';
 import { registerOffline } from './offline';
 import { mountShareDialog } from './share';
@@ -14,6 +15,9 @@ const host = document.querySelector<HTMLElement>('#demo')!;
 const actions = document.querySelector<HTMLElement>('.demo-actions')!;
 const params = new URLSearchParams(location.search);
 const { state, errors } = parseState((name) => params.get(name));
+const page = parseExerciseParams((name) => params.get(name));
+/** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
+const exercising = page.mode === 'exercise';
 
 function writeUrl(s: AppState): void {
   history.replaceState(null, '', `${location.pathname}?${serializeState(s)}`);
@@ -71,12 +75,14 @@ document.addEventListener('visibilitychange', () => {
   if (document.visibilityState === 'hidden') flushUrl();
 });
 
-const figure = mountFigure(host, state, {
-  panels: ['toolbar', 'views', 'steps', 'table'],
-  editable: true,
-  onChange: syncUrl,
-});
-figure.showErrors(errors);
+const figure = exercising
+  ? mountExercise(host, { set: page.set, state, storage: browserStorage(window) }).figure
+  : mountFigure(host, state, {
+    panels: ['toolbar', 'views', 'steps', 'table'],
+    editable: true,
+    onChange: syncUrl,
+  });
+figure.showErrors([...errors, ...page.errors]);
 // The figure is drawn (mountFigure renders synchronously; a long key table's later rows follow, aria-busy
 // until then); npm run bench:ui reads this.
 performance.mark('figure-ready');
@@ -158,8 +164,12 @@ const exportPng = button('⤓ PNG', 'Download the plot as PNG', () => {
 });
 exportSvg.dataset.control = 'export-svg';
 exportPng.dataset.control = 'export-png';
-actions.append(presetLabel, themeButton, presenter, exportSvg, exportPng);
-mountShareDialog(actions, () => figure.getState());
+// An exercise keeps its keys (no presets), and Share would hand out the answers (its test case).
+if (exercising) actions.append(themeButton, exportSvg, exportPng);
+else {
+  actions.append(presetLabel, themeButton, presenter, exportSvg, exportPng);
+  mountShareDialog(actions, () => figure.getState());
+}
 
 // Keys pressed with nothing focused go to the figure (Ctrl+Z, ←/→, Space, ?).
 document.addEventListener('keydown', (e) => {

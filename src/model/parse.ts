@@ -1,6 +1,7 @@
 import { optionValues, type Key } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import type { Problem } from './problem';
+import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/generate';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, keysOf, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
 
@@ -266,4 +267,70 @@ export function serializeState(state: AppState): string {
   if (state.views.length > 0) parts.push(['views', state.views.join(',')]);
   if (state.slope) parts.push(['slope-key', String(state.slope.key)], ['slope-line', String(state.slope.line)]);
   return [keyParams(state.keys), ...parts.map(([name, value]) => param(name, value))].join('&');
+}
+
+/** What the page is for: `explore` (the figure as it is, the default) or `exercise` (ask each step, then show it). */
+export const MODES = ['explore', 'exercise'] as const;
+export type Mode = (typeof MODES)[number];
+/** The parameters (and attributes) that choose the mode and a generated exercise set, beside the state's. */
+export const EXERCISE_PARAMS = ['mode', 'exercise', 'level', 'count'] as const;
+export type ExerciseParam = (typeof EXERCISE_PARAMS)[number];
+
+/** A generated set (`exercise=<seed>&level=…&count=…`), as generateExercises takes it. */
+export interface ExerciseSet {
+  readonly seed: number;
+  readonly level: Level;
+  readonly count: number;
+}
+
+export const parseMode = oneOf(MODES);
+
+/** The seed: a whole number, as generateExercises takes it. */
+export function parseSeed(text: string): Parsed<number> {
+  const n = parseLimitedNumber(text);
+  const expected = `expected a whole number like 7 (the seed of an exercise set)`;
+  if (!n.ok) return fail(`${n.message}; ${expected}`);
+  if (!Number.isSafeInteger(n.value)) return fail(`${formatNumber(n.value)} is not allowed; ${expected}`);
+  return ok(n.value);
+}
+
+export const parseLevel = (text: string): Parsed<Level> => {
+  const n = wholeIn(1, 3, 'the exercise level')(text);
+  return n.ok ? ok(n.value as Level) : n;
+};
+export const parseCount = wholeIn(1, MAX_COUNT, 'how many exercises');
+
+/**
+ * The mode and the exercise set, read as parseState reads the state: a missing parameter takes its
+ * default (explore; level 1; count 5), a malformed one its default and an error. Without `exercise`
+ * there is no set (the exercise is the state's own), and level and count are reported as ignored.
+ */
+export function parseExerciseParams(get: (name: string) => string | null): { mode: Mode; set: ExerciseSet | null; errors: Problem<ExerciseParam>[] } {
+  const errors: Problem<ExerciseParam>[] = [];
+  const read = <T>(param: ExerciseParam, parse: (text: string) => Parsed<T>): T | undefined => {
+    const text = get(param);
+    if (text === null || text === undefined) return undefined;
+    const r = parse(text);
+    if (r.ok) return r.value;
+    errors.push({ param, message: `${param}: ${r.message}` });
+    return undefined;
+  };
+  const mode = read('mode', parseMode) ?? 'explore';
+  const seed = read('exercise', parseSeed);
+  const level = read('level', parseLevel) ?? 1;
+  const count = read('count', parseCount) ?? DEFAULT_COUNT;
+  if (seed === undefined && get('exercise') == null) {
+    for (const param of ['level', 'count'] as const) {
+      if (get(param) != null) errors.push({ param, message: `${param}: ignored, because there is no exercise=<seed> to generate a set from` });
+    }
+  }
+  return { mode, set: seed === undefined ? null : { seed, level, count }, errors };
+}
+
+/** The mode and set as query parameters (without "?"); explore without a set writes nothing. */
+export function serializeExerciseParams(mode: Mode, set: ExerciseSet | null): string {
+  const parts: string[] = [];
+  if (mode !== 'explore') parts.push(`mode=${mode}`);
+  if (set) parts.push(`exercise=${set.seed}`, `level=${set.level}`, `count=${set.count}`);
+  return parts.join('&');
 }

@@ -27,6 +27,8 @@ export interface ControllerOptions {
   readonly size: () => Size;
   /** A change the user made (or play started or stopped): the URL or the element's attributes follow. */
   readonly onChange?: (state: AppState) => void;
+  /** Exercise mode from the first drawing on: how many steps are answered (see PlotModel.answered). */
+  readonly answered?: number;
 }
 
 export interface Controller {
@@ -47,6 +49,8 @@ export interface Controller {
   reset(state: AppState): void;
   /** A whole state the user chose (a preset): one undo entry, so Undo brings their own keys back. */
   load(state: AppState): void;
+  /** Exercise mode: how many steps are answered, so only their answers are drawn (see PlotModel.answered); all redrawn. */
+  setAnswered(steps: number): void;
   /** Redraw everything at the current size. */
   redraw(): void;
   stop(): void;
@@ -70,6 +74,9 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   /** waiting: a gesture began and has changed nothing yet; recording: its first change made an undo entry. */
   let gesture: 'off' | 'waiting' | 'recording' = 'off';
   let keyDrag = false;
+  /** Exercise mode's answered steps; undefined in explore mode. */
+  let answered = options.answered;
+  const plotModel = (): PlotModel => (answered === undefined ? { ...scene, frame: frame!, selected } : { ...scene, frame: frame!, selected, answered });
 
   const status = (): Status => ({ canUndo: history.canUndo, canRedo: history.canRedo, playing: player.playing });
 
@@ -82,7 +89,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     const redraw = planRedraw({ prev, next, frame, scene, size: options.size, dragging: keyDrag, force });
     frame = redraw.frame;
     if (redraw.kind === 'all' && selected !== null && selected >= scene.spline.keys.length) selected = null;
-    drawing.draw({ ...scene, frame, selected }, redraw, status());
+    drawing.draw(plotModel(), redraw, status());
   }
 
   /**
@@ -116,7 +123,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     selected = i;
     if (!frame) return show(state, true);
     const indices = [was, i].filter((k): k is number => k !== null && k < scene.spline.keys.length);
-    drawing.drawSelection({ ...scene, frame, selected }, indices);
+    drawing.drawSelection(plotModel(), indices);
   }
 
   function travel(to: () => AppState): void {
@@ -173,6 +180,10 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       change(next, true);
     },
     redraw: () => show(state, true),
+    setAnswered(steps) {
+      answered = steps;
+      show(state, true);
+    },
     stop: () => player.stop(),
   };
 }

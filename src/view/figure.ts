@@ -23,6 +23,12 @@ export type Panel = 'steps' | 'table' | 'toolbar' | 'views';
 export interface FigureOptions {
   panels: readonly Panel[];
   editable: boolean;
+  /**
+   * Exercise mode: the figure shows the question only (keys, curve, t), not editable (no key or t
+   * drags, no figure keys, no t control); `aside` (the exercise's cards) goes where the steps go,
+   * and setAnswered says how many steps' answers the plot may draw.
+   */
+  exercise?: { aside: HTMLElement };
   height?: number;
   onChange?: (state: AppState) => void;
   /**
@@ -56,6 +62,10 @@ export interface Figure {
   redo(): void;
   /** Let a host page route a keydown that happened outside the figure (e.g. on body). */
   handleKey(event: KeyboardEvent): boolean;
+  /** Read a sentence out in the figure's aria-live narration (an exercise's verdict or hint). */
+  say(text: string): void;
+  /** Exercise mode: the plot draws the answers of the first `steps` steps only (0–4). */
+  setAnswered(steps: number): void;
 }
 
 let figures = 0;
@@ -67,15 +77,17 @@ let figures = 0;
  */
 export function mountFigure(container: HTMLElement, initial: AppState, options: FigureOptions): Figure {
   const uid = `sl-fig${++figures}`;
-  const has = (p: Panel) => options.panels.includes(p);
+  const exercise = options.exercise ?? null;
+  const has = (p: Panel) => !exercise && options.panels.includes(p);
+  const editable = options.editable && !exercise;
   const win = container.ownerDocument.defaultView ?? window;
   // First, before any DOM is made: a state the math rejects throws here and leaves the page as it was.
-  const controller = createController(initial, { draw, drawSelection }, { win, size: () => layout.size(), onChange: options.onChange });
+  const controller = createController(initial, { draw, drawSelection }, { win, size: () => layout.size(), onChange: options.onChange, answered: exercise ? 0 : undefined });
   const emit: Emit = (intent) => controller.emit(intent);
 
   const root = el('div', 'sl-figure');
   // Seventeen Tabs lie between the page and the first key; this is the first stop, shown only when focused.
-  const skip = options.editable ? button('Skip to the plot’s keys', '', () => interaction.focusKey(controller.selected ?? 0), 'sl-button sl-skip sl-visually-hidden') : null;
+  const skip = editable ? button('Skip to the plot’s keys', '', () => interaction.focusKey(controller.selected ?? 0), 'sl-button sl-skip sl-visually-hidden') : null;
   const alert = createAlert();
   const narration = createNarration(win);
   const main = el('div', 'sl-main');
@@ -90,15 +102,17 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const interaction = createInteraction(
     plotWrap,
     { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown },
-    options.editable,
+    editable,
+    !exercise,
   );
   const steps = has('steps') ? createStepsPanel(uid, emit) : null;
   const time = createTimeControl(uid, { emit, act });
-  plotCol.append(time.root);
+  if (!exercise) plotCol.append(time.root);
   if (steps) main.append(steps.root);
+  if (exercise) main.append(exercise.aside);
   const toolbar = has('toolbar') ? createToolbar(uid, { emit, act }) : null;
   const table = has('table')
-    ? createKeyTable(uid, options.editable, { emit, problems: (messages) => alert.show('table', messages) })
+    ? createKeyTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;
   const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view })) : null;
   const keymap = createKeymapView(uid);
@@ -139,7 +153,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
       if (redraw.whyViews === 'all') why.render(model);
       else why.renderLookup(model);
     }
-    root.dataset.currentStep = String(state.step);
+    if (!exercise) root.dataset.currentStep = String(state.step);
     time.render(state.t, model.spline, status.playing);
     toolbar?.render(state, status.canUndo, status.canRedo);
     viewsMenu?.render(state);
@@ -184,6 +198,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   }
 
   function handleKey(e: KeyboardEvent): boolean {
+    // In exercise mode the keys type answers: no figure command moves t or the step.
+    if (exercise) return false;
     const command = figureCommand(e);
     if (!command) return false;
     run(command);
@@ -235,5 +251,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     undo: () => controller.undo(),
     redo: () => controller.redo(),
     handleKey,
+    say: (text) => narration.say(text),
+    setAnswered: (n) => controller.setAnswered(n),
   };
 }

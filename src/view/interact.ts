@@ -44,7 +44,7 @@ const placement = (e: PointerDrag): 'grid' | 'free' => {
  * pure drawing (role="img", exportable as it is), and the handles here are real focusable
  * controls. Key handles have a 44 px hit area for touch.
  */
-export function createInteraction(container: HTMLElement, handlers: InteractHandlers, editable: boolean): Interaction {
+export function createInteraction(container: HTMLElement, handlers: InteractHandlers, editable: boolean, movableT = true): Interaction {
   const el = document.createElementNS(SVG_NS, 'svg');
   el.setAttribute('class', 'sl-interact');
   container.append(el);
@@ -65,8 +65,11 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     })
     .on('drag', setT)
     .on('end', () => handlers.gesture(false));
-  background.call(tDrag);
-  tHandle.call(tDrag);
+  // In exercise mode t is the question: it stays where it is.
+  if (movableT) {
+    background.call(tDrag);
+    tHandle.call(tDrag);
+  } else tHandle.attr('display', 'none');
 
   function render(next: PlotModel): void {
     model = next;

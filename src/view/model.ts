@@ -7,6 +7,22 @@ export interface PlotModel extends Scene {
   readonly frame: Frame;
   /** Index of the key selected with click or Tab, if any. */
   readonly selected: number | null;
+  /**
+   * Exercise mode: how many steps, from step 1 on, are answered (right or revealed), 0–4. Only
+   * their answers are drawn: no segment, u, control point or p(t) before its step is answered.
+   * Absent in explore mode, where the steps up to state.step are drawn.
+   */
+  readonly answered?: number;
+}
+
+/** The last step whose layers and labels are drawn: the one shown, or in exercise mode the last one answered (0: none). */
+export function drawnStep(model: Pick<PlotModel, 'state' | 'answered'>): number {
+  return model.answered ?? model.state.step;
+}
+
+/** Whether step k's answer may be drawn (always in explore mode). */
+export function stepAnswered(model: Pick<PlotModel, 'answered'>, step: number): boolean {
+  return model.answered === undefined || model.answered >= step;
 }
 
 /** The traced numbers, exact where possible. */

@@ -4,7 +4,8 @@
  */
 export type { Exercise, ExactKey } from './exercise.ts';
 export { exactKeys } from './exercise.ts';
-export { exerciseOf } from './from-state.ts';
+export { exerciseOf, stateOfExercise } from './from-state.ts';
+export { answeredSteps, isDone } from './answered.ts';
 export type { Answer, Grade, ParsedAnswer, Verdict } from './answer.ts';
 export { gradeAnswer, MAX_ANSWER_LENGTH, parseAnswer, SIGNIFICANT_DIGITS } from './answer.ts';
 export type { ChoiceField, ChoiceFieldName, ExerciseTrace, Field, FieldName, NumberField, NumberFieldName, TraceStep } from './trace.ts';

@@ -1,6 +1,6 @@
 import { controlTime, type Spline } from '../../spline';
 import type { Frame } from './frame';
-import type { PlotModel } from '../model';
+import { stepAnswered, type PlotModel } from '../model';
 import type { Group, Layer } from './layer';
 
 /**
@@ -108,8 +108,11 @@ export function updateCurve(g: Group, model: PlotModel, indices: readonly number
  * Before the first and after the last key: a shaded band, a dashed line (flat for clamp, along
  * the end slope for extrapolate) and the rule's name, so the two policies differ without colour.
  */
-export const outside: Layer = (g, { spline, frame, state }) => {
+export const outside: Layer = (g, model) => {
+  const { spline, frame, state } = model;
   const { x, y, margin, height } = frame;
+  // In exercise mode the rule's name is step 1's answer outside the keys; the dashed line stays (it is the curve).
+  const named = stepAnswered(model, 1);
   const [lo, hi] = x.domain() as [number, number];
   const rule = state.extrapolation;
   const sides = [
@@ -141,5 +144,5 @@ export const outside: Layer = (g, { spline, frame, state }) => {
     .attr('x', (d) => (x(d.from) + x(d.to)) / 2)
     .attr('y', margin.top + 22)
     .attr('text-anchor', 'middle')
-    .text((d) => (x(d.to) - x(d.from) > 70 ? rule : ''));
+    .text((d) => (named && x(d.to) - x(d.from) > 70 ? rule : ''));
 };

@@ -1,6 +1,6 @@
 import { select } from 'd3-selection';
 import type { Key } from '../../spline';
-import type { PlotModel } from '../model';
+import { drawnStep, stepAnswered, type PlotModel } from '../model';
 import { casteljauPoints } from '../why/casteljau';
 import type { Group } from './layer';
 import { around, placeLabels, spotsAround, textBox, textWidth, type Box, type LabelSpec, type Spot } from './place-labels';
@@ -43,6 +43,7 @@ function otherPoint(svg: SVGSVGElement): [number, number] | null {
 function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
   const { frame, lookup, spline, state } = model;
   const { x, y } = frame;
+  const step = drawnStep(model);
   const out: Box[] = [];
   for (const n of svg.querySelectorAll<SVGGElement>('g.sl-key')) {
     const d = select<SVGGElement, { k: Key }>(n).datum();
@@ -50,16 +51,16 @@ function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
   }
   const px = x(lookup.t);
   const py = y(lookup.p);
-  out.push(around(px, py, state.step === 4 ? 17 : 9));
-  const other = state.step === 4 ? otherPoint(svg) : null;
+  if (stepAnswered(model, 4)) out.push(around(px, py, step === 4 ? 17 : 9));
+  const other = step === 4 ? otherPoint(svg) : null;
   if (other) out.push(around(other[0], other[1], 9));
-  if (state.step >= 3) {
+  if (step >= 3) {
     for (const n of svg.querySelectorAll<SVGGElement>('g.sl-control')) {
       const d = select<SVGGElement, { t: number; v: number }>(n).datum();
       out.push(around(x(d.t), y(d.v), 15));
     }
   }
-  if (state.step >= 2) {
+  if (step >= 2) {
     const a = x(lookup.t0);
     const at = a + (x(lookup.t1) - a) * lookup.u;
     const y0 = frame.height - frame.margin.bottom - 22;
@@ -83,13 +84,14 @@ function fixed(node: SVGTextElement, size: number, bold: boolean): Item {
 
 /** The labels in priority order, each with its spots in order of preference. */
 function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
-  const { frame, lookup, state } = model;
+  const { frame, lookup } = model;
   const { x, y, margin, height, width } = frame;
+  const step = drawnStep(model);
   const items: Item[] = [];
   const tline = svg.querySelector<SVGTextElement>('text.sl-tline-label');
   if (text(tline)) items.push(fixed(tline, SIZE.tline, true));
   const layer = (n: number) => svg.querySelector(`g[data-layer-step="${n}"]`);
-  if (state.step >= 2) for (const t of layer(2)!.querySelectorAll<SVGTextElement>('text.sl-ruler-end')) items.push(fixed(t, SIZE.rulerEnd, false));
+  if (step >= 2) for (const t of layer(2)!.querySelectorAll<SVGTextElement>('text.sl-ruler-end')) items.push(fixed(t, SIZE.rulerEnd, false));
   const byStep: Record<number, () => void> = {
     1: () => {
       const t = layer(1)!.querySelector<SVGTextElement>('text.sl-interval-label');
@@ -131,7 +133,7 @@ function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
     },
   };
   // The current step's labels first, then the story so far backwards.
-  for (let n = state.step; n >= 1; n--) byStep[n]!();
+  for (let n = step; n >= 1; n--) byStep[n]!();
   for (const n of svg.querySelectorAll<SVGGElement>('g.sl-key')) {
     const t = n.querySelector('text');
     if (!text(t)) continue;

@@ -1,7 +1,7 @@
 import { select, type Selection } from 'd3-selection';
 import { OPTIONS } from '../../spline';
 import { formatDecimal } from '../format';
-import type { PlotModel } from '../model';
+import { drawnStep, stepAnswered, type PlotModel } from '../model';
 import { axes } from './axes';
 import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
@@ -32,12 +32,26 @@ const STEP_LAYERS = [intervalLayer, rulerLayer, controlsLayer, resultLayer] as c
 
 function describe(model: PlotModel): string {
   const { spline, lookup, state } = model;
-  const keysText = spline.keys.length <= 12
-    ? spline.keys.map((k) => `(${formatDecimal(k.t)}, ${formatDecimal(k.p)})`).join(', ')
-    : `${spline.keys.length} keys from t = ${formatDecimal(spline.start)} to ${formatDecimal(spline.end)}`;
-  return `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText}, ${state.extrapolation} outside them. ` +
+  if (model.answered !== undefined) return describeExercise(model);
+  return `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText(model)}, ${state.extrapolation} outside them. ` +
     `The current point is t = ${formatDecimal(lookup.t)}, p = ${formatDecimal(lookup.p)}, in segment ${lookup.segment}.` +
     (hasHandles(spline) ? ` Faint squares: ${HANDLE_LEGEND}.` : '');
+}
+
+function keysText(model: PlotModel): string {
+  const { spline } = model;
+  return spline.keys.length <= 12
+    ? spline.keys.map((k) => `(${formatDecimal(k.t)}, ${formatDecimal(k.p)})`).join(', ')
+    : `${spline.keys.length} keys from t = ${formatDecimal(spline.start)} to ${formatDecimal(spline.end)}`;
+}
+
+/** In exercise mode the description says what is asked and only the answers already given. */
+function describeExercise(model: PlotModel): string {
+  const { lookup, state } = model;
+  const parts = [`${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText(model)}. The time asked about is t = ${formatDecimal(lookup.t)}.`];
+  if (stepAnswered(model, 1)) parts.push(`It lies in segment ${lookup.segment}${lookup.region === 'inside' ? '' : `, ${lookup.region} the keys (${state.extrapolation})`}.`);
+  if (stepAnswered(model, 4)) parts.push(`The value there is p = ${formatDecimal(lookup.p)}.`);
+  return parts.join(' ');
 }
 
 export function createPlot(container: HTMLElement, uid: string): Plot {
@@ -69,12 +83,14 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
 
   let shownStep = 0;
   function renderLookup(model: PlotModel): void {
-    const step = model.state.step;
+    const step = drawnStep(model);
     stepGroups.forEach((g, k) => {
       // Steps up to the current one are shown (the story so far); the current one is emphasised.
       const n = k + 1;
       if (step !== shownStep) g.classed('is-shown', n <= step).classed('is-current', n === step);
       if (n <= step) STEP_LAYERS[k]!(g, model);
+      // An exercise's unanswered step keeps nothing, not even hidden: its text would be the answer.
+      else if (model.answered !== undefined) g.selectChildren().remove();
     });
     shownStep = step;
     currentTangent(gCurrent, model);

@@ -1,7 +1,7 @@
 import { controlTime } from '../../spline';
 import { isNarrow } from '../kit/narrow';
 import { formatDecimal, formatText } from '../format';
-import { lookupNumbers, otherRuleAt, type PlotModel } from '../model';
+import { lookupNumbers, otherRuleAt, stepAnswered, type PlotModel } from '../model';
 import type { Group, Layer } from './layer';
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
@@ -136,7 +136,8 @@ export const controlsLayer: Layer = (g, { frame, lookup, spline }) => {
 };
 
 /** The time line (dashed) with its label; the point p(t) sits on it. */
-export const timeLayer: Layer = (g, { frame, lookup }) => {
+export const timeLayer: Layer = (g, model) => {
+  const { frame, lookup } = model;
   const { x, y, margin, height, width } = frame;
   const px = x(lookup.t);
   one<SVGLineElement>(g, 'line', 'sl-tline').attr('x1', px).attr('x2', px).attr('y1', margin.top).attr('y2', height - margin.bottom);
@@ -145,7 +146,9 @@ export const timeLayer: Layer = (g, { frame, lookup }) => {
     .attr('y', margin.top - 10)
     .attr('text-anchor', px > width - margin.right - 80 ? 'end' : 'start')
     .text(`t = ${formatDecimal(lookup.t)}`);
-  one<SVGCircleElement>(g, 'circle', 'sl-point').attr('cx', px).attr('cy', y(lookup.p)).attr('r', 8);
+  // In exercise mode the point on the curve is step 4's answer.
+  const point = stepAnswered(model, 4);
+  one<SVGCircleElement>(g, 'circle', 'sl-point').attr('cx', px).attr('cy', point ? y(lookup.p) : 0).attr('r', 8).attr('display', point ? null : 'none');
 };
 
 /** Step 4: the result, read off on the p axis. */

@@ -1,7 +1,7 @@
 import { controlTime, type Spline } from '../../spline';
 import type { Frame } from './frame';
 import type { BaseType, Selection } from 'd3-selection';
-import type { PlotModel } from '../model';
+import { stepAnswered, type PlotModel } from '../model';
 import type { Group, Layer } from './layer';
 
 /** Past this many segments the faint handles are left out: they would be a grey smear. */
@@ -57,8 +57,10 @@ function handlePaths({ pts }: Handle, { x, y }: Frame): { lines: string; squares
  * Catmull-Rom: every segment's b1, b2 and their handles to b0, b3, faint: two paths (the lines,
  * the squares), not four nodes per segment, so a first render of 100 keys makes 2 nodes here, not 400.
  */
-export const tangents: Layer = (g, { spline, frame }) => {
-  const on = hasHandles(spline);
+export const tangents: Layer = (g, model) => {
+  const { spline, frame } = model;
+  // In exercise mode the handles are step 3's answer (and their neighbours' keys): drawn once it is answered.
+  const on = hasHandles(spline) && stepAnswered(model, 3);
   const all = on ? Array.from({ length: spline.segmentCount }, (_, i) => handlePaths(handlesOf(spline, i), frame)) : [];
   const group = g.selectAll<SVGGElement, null>('g.sl-tangent')
     .data(on ? [null] : [])
@@ -99,7 +101,8 @@ function legend(g: Group, on: boolean): void {
 export const updateTangents = (g: Group, model: PlotModel): void => tangents(g, model);
 
 /** The same handles, strong, for the segment in use; redrawn on every t change (O(1)). */
-export const currentTangent: Layer = (g, { spline, frame, lookup }) => {
-  const on = spline.options.interpolation === 'catmull-rom' && spline.keys.length > 1;
+export const currentTangent: Layer = (g, model) => {
+  const { spline, frame, lookup } = model;
+  const on = spline.options.interpolation === 'catmull-rom' && spline.keys.length > 1 && stepAnswered(model, 3);
   draw(g, on ? [handlesOf(spline, lookup.segment)] : [], frame, 'sl-tangent-current');
 };
