@@ -14,6 +14,8 @@ declare global {
   interface HTMLElementEventMap {
     'spline-change': CustomEvent<import('./spline-lookup-element.ts').SplineChangeDetail>;
     'spline-error': CustomEvent<import('./spline-lookup-element.ts').SplineErrorDetail>;
+    'spline-answer': CustomEvent<import('./spline-lookup-element.ts').SplineAnswerDetail>;
+    'spline-exercise-complete': CustomEvent<import('./spline-lookup-element.ts').SplineExerciseCompleteDetail>;
   }
 }
 

@@ -1,6 +1,7 @@
 /// <reference types="vite/client" />
 import { OPTIONS, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
-import type { Param } from '../model/parse.ts';
+import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
+import { browserStorage, mountExercise, type AnswerDetail, type CompleteDetail } from '../view/exercise/session.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
@@ -24,6 +25,11 @@ export interface SplineChangeDetail {
   /** 'user' for a drag, key press or table edit; 'attribute' for a changed attribute or property. */
   readonly source: 'user' | 'attribute';
 }
+
+/** What `spline-answer` carries (exercise mode): one checked or revealed field. */
+export type SplineAnswerDetail = AnswerDetail;
+/** What `spline-exercise-complete` carries (exercise mode): the set's score once every exercise is done. */
+export type SplineExerciseCompleteDetail = CompleteDetail;
 
 /** What `spline-error` carries: every attribute that was rejected, with a readable message. */
 export interface SplineErrorDetail {
@@ -70,7 +76,7 @@ function styleSheets(): CSSStyleSheet[] {
  * into the demo's state, and a user change is written back to them.
  */
 export class SplineLookupElement extends HTMLElement {
-  static readonly observedAttributes: readonly string[] = [...STATE_ATTRIBUTES, ...LAYOUT_ATTRIBUTES];
+  static readonly observedAttributes: readonly string[] = [...STATE_ATTRIBUTES, ...LAYOUT_ATTRIBUTES, ...EXERCISE_PARAMS];
 
   static define(tag = 'spline-lookup', registry: CustomElementRegistry = customElements): typeof SplineLookupElement {
     if (!registry.get(tag)) registry.define(tag, this);
@@ -85,6 +91,8 @@ export class SplineLookupElement extends HTMLElement {
   #errors: readonly Problem[] = [];
   #pending = false;
   #writing = false;
+  /** In exercise mode, what the exercise was mounted from (its set, state and height); null in explore mode. */
+  #exercise: string | null = null;
 
   constructor() {
     super();
@@ -105,6 +113,7 @@ export class SplineLookupElement extends HTMLElement {
     this.#figure?.destroy();
     this.#figure = null;
     this.#layout = null;
+    this.#exercise = null;
   }
 
   attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
@@ -235,10 +244,16 @@ export class SplineLookupElement extends HTMLElement {
     const previous = this.#state;
     const parsed = readState(get, previous);
     const { layout, errors: layoutErrors } = this.#readLayout();
-    const errors: Problem<Param | LayoutAttribute>[] = [...parsed.errors, ...layoutErrors];
+    const page = parseExerciseParams(get);
+    const errors: Problem<Param | LayoutAttribute | ExerciseParam>[] = [...parsed.errors, ...layoutErrors, ...page.errors];
     const state = parsed.state;
+    if (page.mode === 'exercise') {
+      this.#syncExercise(state, page.set, layout);
+      this.#showErrors(errors);
+      return;
+    }
     try {
-      if (!this.#figure || !this.#layout || !layoutsEqual(layout, this.#layout)) {
+      if (!this.#figure || !this.#layout || this.#exercise !== null || !layoutsEqual(layout, this.#layout)) {
         this.#mount(state, layout);
       } else if (!previous || !statesEqual(state, previous)) {
         this.#figure.setState(state);
@@ -251,6 +266,28 @@ export class SplineLookupElement extends HTMLElement {
     }
     this.#showErrors(errors);
     if (previous && this.#state && !statesEqual(this.#state, previous)) this.#emit(this.#state, source);
+  }
+
+  /** Exercise mode: the exercise is mounted again when its set, its state or the height changes (answers are kept per set). */
+  #syncExercise(state: AppState, set: ExerciseSet | null, layout: Layout<PanelName>): void {
+    const signature = JSON.stringify([set, set ? null : serializeState(state), layout.height ?? null]);
+    this.#state = state;
+    if (this.#figure && this.#exercise === signature) return;
+    const old = this.#figure;
+    const view = mountExercise(this.#container, {
+      set,
+      state,
+      storage: browserStorage(window),
+      height: layout.height,
+      deferDraw: true,
+      onAnswer: (detail) => this.dispatchEvent(new CustomEvent<SplineAnswerDetail>('spline-answer', { bubbles: true, composed: true, detail })),
+      onComplete: (detail) => this.dispatchEvent(new CustomEvent<SplineExerciseCompleteDetail>('spline-exercise-complete', { bubbles: true, composed: true, detail })),
+    });
+    old?.destroy();
+    drawSoon(view.figure);
+    this.#figure = view.figure;
+    this.#layout = layout;
+    this.#exercise = signature;
   }
 
   #mount(state: AppState, layout: Layout<PanelName>): void {
@@ -266,6 +303,7 @@ export class SplineLookupElement extends HTMLElement {
     drawSoon(figure);
     this.#figure = figure;
     this.#layout = layout;
+    this.#exercise = null;
   }
 
   #showErrors(errors: readonly Problem[]): void {

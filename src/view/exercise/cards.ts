@@ -98,7 +98,7 @@ export function createExerciseCards(uid: string, handlers: CardHandlers): Exerci
       e.preventDefault();
       handlers.check(step, [{ name: field.name, given: input.value }]);
     });
-    row.append(label, input, hint);
+    row.append(label, input, hint, feedback);
     return { row, nodes: { field, step, input, hint, hints, feedback } };
   }
 
@@ -139,7 +139,7 @@ export function createExerciseCards(uid: string, handlers: CardHandlers): Exerci
       const list: FieldNodes[] = [];
       for (const field of fields) {
         const { row, nodes: n } = fieldRow(field, step, linear);
-        li.append(row, n.hints, n.feedback);
+        li.append(row, n.hints);
         nodes.set(field.name, n);
         list.push(n);
         const r = record[field.name];

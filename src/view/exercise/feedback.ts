@@ -33,6 +33,12 @@ export function gradeField(trace: ExerciseTrace, field: Field, given: string): G
 const shown = (field: Field): string =>
   field.kind === 'choice' ? field.expected : `${field.name} = ${field.expected.toString().replace(/-/g, '−')}`;
 
+/** After a right decimal, the exact value it stands for (`✓ Right, = 1/3`); nothing more after an exact one. */
+function exactlyShown(field: Field, given: string): string {
+  if (field.kind === 'choice' || !/[.eE]/.test(given)) return '';
+  return `: ${shown(field)}`;
+}
+
 /**
  * What the feedback under a field says, from its record alone (so a reload says it again): nothing
  * before a check; the verdict in words, and for a wrong number the mistakes it matches. The answer
@@ -45,7 +51,7 @@ export function feedbackOf(trace: ExerciseTrace, field: Field, record: FieldProg
   const graded = gradeField(trace, field, record.given);
   switch (graded.verdict) {
     case 'correct':
-      return { verdict: 'correct', mistakes: [], text: `✓ Right: ${shown(field)}.` };
+      return { verdict: 'correct', mistakes: [], text: `✓ Right${exactlyShown(field, record.given)}` };
     case 'close':
       return { verdict: 'close', mistakes: [], text: `≈ Close: ${graded.message ?? ''}.` };
     case 'invalid':
