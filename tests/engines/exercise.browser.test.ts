@@ -1,0 +1,185 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
+import { focusIs, ready, tabTo } from '../support/engines/figure.ts';
+
+/*
+ * A student works through the level 3 set of seed 7 by keyboard alone, in every engine (BROWSER
+ * picks them): Tab to a field, type, Enter checks it. Every expected value below is worked by
+ * hand from the keys the set shows (the statement on screen is read back to be sure it is the
+ * set meant), never read from the page's own answers.
+ *
+ *   1 (t on the last key) keys ⟨1, 1⟩ ⟨2, −2⟩ ⟨3, −3⟩, t = 3: segment 1 (the last one), u = 1,
+ *     b0 = −2, b1 = −2 + (−3 − 1)/6 = −8/3, b2 = −3 − (−3 − (−2))/6 = −17/6 (p3 is missing:
+ *     p2 stands in), b3 = −3, p = b3 = −3.
+ *   2 (time-scaled) keys ⟨0, 6⟩ ⟨1, −1⟩ ⟨4, 6⟩ ⟨10, −2⟩, t = 8: segment 2 = [4, 10], u = 4/6 = 2/3;
+ *     u over the whole range would be 8/10 = 4/5 (u-whole-range). b0 = 6,
+ *     b1 = 6 + (6/3)·(−2 − (−1))/(10 − 1) = 52/9, b2 = −2 − (6/3)·(−2 − 6)/(16 − 4) = −2/3 (the
+ *     stand-in for key 4 lies one segment further out, at t = 16), b3 = −2,
+ *     p = (1/27)·6 + 3·(2/3)(1/9)·(52/9) + 3·(4/9)(1/3)·(−2/3) + (8/27)·(−2) = 50/81.
+ *   3 (end segment) keys ⟨2, 5⟩ ⟨3, 6⟩ ⟨4, 2⟩, t = 3.5: segment 1 (0 is segment-off-by-one), u = 1/2,
+ *     b0 = 6, b1 = 6 + (2 − 5)/6 = 11/2, b2 = 2 − (2 − 6)/6 = 8/3; with 1/3 for 1/6 it would be
+ *     2 + 4/3 = 10/3, and the reflected end rule (p3 = 2·2 − 6 = −2) gives 2 − (−2 − 6)/6 = 10/3
+ *     too: both ids. b3 = 2. p = (6 + 3·11/2 + 3·8/3 + 2)/8 = 65/16; the straight line b0 + u(b3 − b0)
+ *     gives 6 + (2 − 6)/2 = 4 (p-linear-for-cubic).
+ */
+
+const DESKTOP = { width: 1280, height: 720 };
+const SET = 'index.html?mode=exercise&exercise=7&level=3&count=5';
+
+interface Shown {
+  statement: string;
+  feedback: Record<string, { verdict: string | null; mistake: string | null; text: string }>;
+  score: Record<string, string>;
+  live: string;
+}
+
+/** What the exercise shows: the statement, every field's feedback hooks, the score hooks, the live region. */
+function shownOf(): Shown {
+  const feedback: Shown['feedback'] = {};
+  for (const n of document.querySelectorAll<HTMLElement>('[data-feedback]')) {
+    feedback[n.dataset.feedback!] = { verdict: n.dataset.verdict ?? null, mistake: n.dataset.mistake ?? null, text: n.textContent ?? '' };
+  }
+  const score = document.querySelector<HTMLElement>('[data-score]')!;
+  return {
+    statement: document.querySelector('[data-exercise-statement]')?.textContent ?? '',
+    feedback,
+    score: { ...score.dataset },
+    live: document.querySelector('.sl-live')?.textContent ?? '',
+  };
+}
+
+for (const name of selectedEngines()) {
+  describe(`an exercise set by keyboard in ${name}`, () => {
+    let engine: Engine;
+    beforeAll(async () => {
+      engine = await launchEngine(name);
+    });
+    afterAll(() => engine?.quit());
+
+    const shown = (page: EnginePage) => page.evaluate(shownOf, null);
+    const verdictOf = async (page: EnginePage, field: string) => (await shown(page)).feedback[field];
+
+    /** Type an answer into the focused field (emptying it first) and press Enter. */
+    async function answer(page: EnginePage, field: string, text: string): Promise<void> {
+      expect(await page.evaluate(focusIs, `[data-answer="${field}"]`), `focus on ${field}`).toBe(true);
+      for (let k = 0; k < 12; k++) await page.press('Backspace');
+      await page.type(text);
+      await page.press('Enter');
+    }
+
+    async function waitVerdict(page: EnginePage, field: string, verdict: string): Promise<void> {
+      await page.waitFor(`${field} to be ${verdict}`, ({ field, verdict }) => document.querySelector(`[data-feedback="${field}"]`)?.getAttribute('data-verdict') === verdict, { field, verdict });
+    }
+
+    it('right answers, diagnosed mistakes, hints and a reveal; a reload restores it all; Start over clears it', async () => {
+      const page = await engine.open(SET, DESKTOP);
+      try {
+        await ready(page);
+        await page.evaluate(() => {
+          localStorage.clear();
+          return null;
+        }, null);
+        await page.goto(SET);
+        await ready(page);
+        expect((await shown(page)).statement).toContain('⟨1, 1⟩, ⟨2, −2⟩, ⟨3, −3⟩. Look up p at t = 3');
+
+        // Exercise 1: every answer right first time; Enter moves focus to the next field.
+        await tabTo(page, '[data-answer="segment"]');
+        for (const [field, text] of [['segment', '1'], ['u', '1'], ['b0', '-2'], ['b1', '-8/3'], ['b2', '-17/6'], ['b3', '-3'], ['p', '-3']] as const) {
+          await answer(page, field, text);
+          await waitVerdict(page, field, 'correct');
+        }
+        expect((await shown(page)).score).toMatchObject({ firstTime: '1', afterHints: '0', revealed: '0', done: '1' });
+        // Done: focus is on Next.
+        expect(await page.evaluate(focusIs, '[data-exercise-nav="next"]')).toBe(true);
+        await page.press('Enter');
+        await page.waitFor('exercise 2', () => document.querySelector('[data-exercise-statement]')?.textContent?.includes('t = 8') ?? false, null);
+        expect((await shown(page)).statement).toContain('⟨0, 6⟩, ⟨1, −1⟩, ⟨4, 6⟩, ⟨10, −2⟩');
+
+        // Exercise 2: u over the whole range, named; two hints; then right; b1 shown ("Show me").
+        await tabTo(page, '[data-answer="segment"]');
+        await answer(page, 'segment', '2');
+        await waitVerdict(page, 'segment', 'correct');
+        await answer(page, 'u', '4/5');
+        await waitVerdict(page, 'u', 'incorrect');
+        expect((await verdictOf(page, 'u'))!.mistake).toBe('u-whole-range');
+        // Focus stays on the wrong field, its text kept.
+        expect(await page.evaluate(() => document.querySelector<HTMLInputElement>('[data-answer="u"]')!.value, null)).toBe('4/5');
+        await page.press('Tab');
+        expect(await page.evaluate(focusIs, '[data-hint="u"]')).toBe(true);
+        await page.press('Enter');
+        await page.press('Enter');
+        await page.waitFor('the formula rung', () => document.querySelectorAll('.sl-ex-hint-text').length === 2, null);
+        const hints = await page.evaluate(() => [...document.querySelectorAll('.sl-ex-hint-text')].map((n) => n.textContent ?? ''), null);
+        // The formula with the numbers in, not the result.
+        expect(hints[1]).toBe('u = (t − t₂)/(t₃ − t₂) = (8 − 4)/(10 − 4)');
+        await page.press('Shift+Tab');
+        await answer(page, 'u', '2/3');
+        await waitVerdict(page, 'u', 'correct');
+        await answer(page, 'b0', '6');
+        await waitVerdict(page, 'b0', 'correct');
+        await page.press('Tab'); // b1's hint button
+        for (let k = 0; k < 3; k++) await page.press('Enter');
+        await waitVerdict(page, 'b1', 'revealed');
+        expect((await verdictOf(page, 'b1'))!.text).toContain('52/9');
+        for (const [field, text] of [['b2', '-2/3'], ['b3', '-2'], ['p', '50/81']] as const) {
+          await answer(page, field, text);
+          await waitVerdict(page, field, 'correct');
+        }
+        expect((await shown(page)).score).toMatchObject({ firstTime: '1', afterHints: '0', revealed: '1', done: '2' });
+        await page.press('Enter'); // Next
+        await page.waitFor('exercise 3', () => document.querySelector('[data-exercise-statement]')?.textContent?.includes('t = 3.5') ?? false, null);
+
+        // Exercise 3: a neighbouring segment; two rules that give the same wrong b2; the straight line for p.
+        await tabTo(page, '[data-answer="segment"]');
+        await answer(page, 'segment', '0');
+        await waitVerdict(page, 'segment', 'incorrect');
+        expect((await verdictOf(page, 'segment'))!.mistake).toBe('segment-off-by-one');
+        await answer(page, 'segment', '1');
+        await waitVerdict(page, 'segment', 'correct');
+        await answer(page, 'u', '0.5');
+        await waitVerdict(page, 'u', 'correct');
+        await answer(page, 'b0', '6');
+        await waitVerdict(page, 'b0', 'correct');
+        await answer(page, 'b1', '11/2');
+        await waitVerdict(page, 'b1', 'correct');
+        await answer(page, 'b2', '10/3');
+        await waitVerdict(page, 'b2', 'incorrect');
+        expect((await verdictOf(page, 'b2'))!.mistake).toBe('controls-third controls-end-reflected');
+        await answer(page, 'b2', '8/3');
+        await waitVerdict(page, 'b2', 'correct');
+        await answer(page, 'b3', '2');
+        await waitVerdict(page, 'b3', 'correct');
+        await answer(page, 'p', '4');
+        await waitVerdict(page, 'p', 'incorrect');
+        expect((await verdictOf(page, 'p'))!.mistake).toBe('p-linear-for-cubic');
+        // The live region reads the verdict and the words for the mistake.
+        await page.waitFor('the narration of the mistake', () => /straight line/.test(document.querySelector('.sl-live')?.textContent ?? ''), null);
+        await answer(page, 'p', '65/16');
+        await waitVerdict(page, 'p', 'correct');
+        const before = await shown(page);
+        expect(before.score).toMatchObject({ firstTime: '1', afterHints: '1', revealed: '1', done: '3' });
+
+        // Reload: the same exercise, its answers and verdicts, and the score.
+        await page.goto(SET);
+        await ready(page);
+        const after = await shown(page);
+        expect(after.statement).toBe(before.statement);
+        expect(after.feedback).toEqual(before.feedback);
+        expect(after.score).toEqual(before.score);
+
+        // Start over: every answer gone, exercise 1 again, nothing kept.
+        await tabTo(page, '[data-exercise-nav="start-over"]', 60);
+        await page.press('Enter');
+        await page.waitFor('exercise 1 again', () => document.querySelector('[data-exercise-statement]')?.textContent?.startsWith('Exercise 1 of 5') ?? false, null);
+        const fresh = await shown(page);
+        expect(fresh.score).toMatchObject({ firstTime: '0', afterHints: '0', revealed: '0', done: '0' });
+        expect(Object.values(fresh.feedback).every((f) => f.verdict === null)).toBe(true);
+        expect(await page.evaluate(() => localStorage.getItem('spline-lookup:exercise:7:3'), null)).toBeNull();
+        expect(await page.problems()).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    });
+  });
+}
