@@ -165,7 +165,14 @@ const exportPng = button('⤓ PNG', 'Download the plot as PNG', () => {
 exportSvg.dataset.control = 'export-svg';
 exportPng.dataset.control = 'export-png';
 // An exercise keeps its keys (no presets), and Share would hand out the answers (its test case).
-if (exercising) actions.append(themeButton, exportSvg, exportPng);
+if (exercising) {
+  actions.append(themeButton, exportSvg, exportPng);
+  // The footer's help is for exploring (drag t, edit keys); say what this page is for instead.
+  document.querySelector('.demo-footer p')?.replaceChildren(
+    'Answer each step, then press Enter or Check; Hint gives a first hint, then the formula, then shows the answer. ' +
+      'Answers stay in this browser until Start over.',
+  );
+}
 else {
   actions.append(presetLabel, themeButton, presenter, exportSvg, exportPng);
   mountShareDialog(actions, () => figure.getState());

@@ -29,7 +29,7 @@ const SET = 'index.html?mode=exercise&exercise=7&level=3&count=5';
 interface Shown {
   statement: string;
   feedback: Record<string, { verdict: string | null; mistake: string | null; text: string }>;
-  score: Record<string, string>;
+  score: Record<string, string | undefined>;
   live: string;
 }
 
