@@ -2,7 +2,7 @@ import { History } from '../model/history';
 import { applyIntent, type Intent } from '../model/intent';
 import { buildScene, type Scene } from '../model/scene';
 import { setStep, setT, snap, statesEqual, type AppState } from '../model/state';
-import type { PlotModel } from './model';
+import type { PlotMistake, PlotModel } from './model';
 import { createPlayer, pauseGrid } from './play';
 import type { Frame } from './plot/frame';
 import { planRedraw, type Redraw, type Size } from './redraw';
@@ -50,7 +50,7 @@ export interface Controller {
   /** A whole state the user chose (a preset): one undo entry, so Undo brings their own keys back. */
   load(state: AppState): void;
   /** Exercise mode: how many steps are answered, so only their answers are drawn (see PlotModel.answered); all redrawn. */
-  setAnswered(steps: number): void;
+  setAnswered(steps: number, mistake?: PlotMistake): void;
   /** Redraw everything at the current size. */
   redraw(): void;
   stop(): void;
@@ -76,7 +76,9 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   let keyDrag = false;
   /** Exercise mode's answered steps; undefined in explore mode. */
   let answered = options.answered;
-  const plotModel = (): PlotModel => (answered === undefined ? { ...scene, frame: frame!, selected } : { ...scene, frame: frame!, selected, answered });
+  let mistake: PlotMistake | undefined;
+  const plotModel = (): PlotModel =>
+    answered === undefined ? { ...scene, frame: frame!, selected } : { ...scene, frame: frame!, selected, answered, ...(mistake ? { mistake } : {}) };
 
   const status = (): Status => ({ canUndo: history.canUndo, canRedo: history.canRedo, playing: player.playing });
 
@@ -180,8 +182,9 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       change(next, true);
     },
     redraw: () => show(state, true),
-    setAnswered(steps) {
+    setAnswered(steps, wrong) {
       answered = steps;
+      mistake = wrong;
       show(state, true);
     },
     stop: () => player.stop(),

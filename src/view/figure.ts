@@ -8,7 +8,7 @@ import { figureCommand, keyCommand, type Command } from './keyboard';
 import { createKeymapView } from './keymap';
 import { button, el } from './kit/dom';
 import { createLayout } from './layout';
-import type { PlotModel } from './model';
+import type { PlotMistake, PlotModel } from './model';
 import { createPlot } from './plot/plot';
 import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
@@ -64,8 +64,8 @@ export interface Figure {
   handleKey(event: KeyboardEvent): boolean;
   /** Read a sentence out in the figure's aria-live narration (an exercise's verdict or hint). */
   say(text: string): void;
-  /** Exercise mode: the plot draws the answers of the first `steps` steps only (0–4). */
-  setAnswered(steps: number): void;
+  /** Exercise mode: the plot draws the answers of the first `steps` steps only (0–4), and a diagnosed mistake if given. */
+  setAnswered(steps: number, mistake?: PlotMistake): void;
 }
 
 let figures = 0;
@@ -252,6 +252,6 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     redo: () => controller.redo(),
     handleKey,
     say: (text) => narration.say(text),
-    setAnswered: (n) => controller.setAnswered(n),
+    setAnswered: (n, mistake) => controller.setAnswered(n, mistake),
   };
 }

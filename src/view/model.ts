@@ -13,6 +13,14 @@ export interface PlotModel extends Scene {
    * Absent in explore mode, where the steps up to state.step are drawn.
    */
   readonly answered?: number;
+  /** Exercise mode: a diagnosed wrong answer drawn on the plot (the segment the student named), or absent. */
+  readonly mistake?: PlotMistake;
+}
+
+/** What a wrong answer looks like on the plot: only the student's own answer, never the right one. */
+export interface PlotMistake {
+  /** The segment the student named (a neighbour of the right one), outlined. */
+  readonly segment: number;
 }
 
 /** The last step whose layers and labels are drawn: the one shown, or in exercise mode the last one answered (0: none). */

@@ -151,6 +151,37 @@ describe('exercise mode: nothing gives an answer away', () => {
   });
 });
 
+describe('exercise mode: a diagnosed mistake on the plot', () => {
+  // Level 3, seed 7, exercise 5 (t on a key): keys ⟨2, 2⟩ ⟨3, 6⟩ ⟨4, 5⟩ ⟨5, 0⟩, t = 4 = t₂: segment 2, the one that
+  // starts at the key; 1, which ends there, is segment-ends-here.
+  it('a wrong segment is outlined as the student’s own, from t = 3 to t = 4, and not the right one', () =>
+    withDemo(SET3, async ({ page }) => {
+      await page.evaluate(() => localStorage.clear());
+      await page.reload();
+      await ready(page);
+      for (let k = 0; k < 4; k++) await page.click('[data-exercise-nav="next"]');
+      expect(await page.textContent('[data-exercise-statement]')).toContain('⟨2, 2⟩, ⟨3, 6⟩, ⟨4, 5⟩, ⟨5, 0⟩. Look up p at t = 4');
+      await check(page, 'segment', '1', 'incorrect');
+      expect(await page.getAttribute('[data-feedback="segment"]', 'data-mistake')).toBe('segment-ends-here');
+      const at = await page.evaluate(() => {
+        const tick = (label: string) => {
+          const g = [...document.querySelectorAll('svg[data-plot="main"] g.sl-axis-x g.tick')].find((n) => n.textContent === label)!;
+          const r = g.querySelector('line')!.getBoundingClientRect();
+          return r.left + r.width / 2;
+        };
+        const r = document.querySelector('rect.sl-mistake-segment')!.getBoundingClientRect();
+        return { left: r.left, right: r.right, t3: tick('3'), t4: tick('4'), label: document.querySelector('text.sl-mistake-label')?.textContent };
+      });
+      // Within the 3 px stroke, whether the box counts it or not.
+      expect(Math.abs(at.left - at.t3)).toBeLessThan(2);
+      expect(Math.abs(at.right - at.t4)).toBeLessThan(2);
+      expect(at.label).toBe('your segment 1');
+      expect(await page.locator('.sl-interval').count()).toBe(0);
+      await check(page, 'segment', '2');
+      expect(await page.locator('rect.sl-mistake-segment').count()).toBe(0);
+    }));
+});
+
 describe('exercise mode: the page around the answers', () => {
   for (const colorScheme of ['light', 'dark'] as const) {
     it(`axe finds no serious or critical violation, ${colorScheme}, with every kind of feedback shown`, () =>

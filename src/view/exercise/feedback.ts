@@ -9,6 +9,7 @@ import {
   type MistakeId,
   type Verdict,
 } from '../../model/exercise/index.ts';
+import type { Rational } from '../../spline';
 import type { Feedback } from './cards';
 
 /** A checked answer: its verdict, the mistakes diagnosed when it is wrong, and the grader's message. */
@@ -16,17 +17,19 @@ export interface Graded {
   readonly verdict: Verdict;
   readonly mistakes: readonly MistakeId[];
   readonly message: string | null;
+  /** The number read (null for a choice or text that is not a number). */
+  readonly value: Rational | null;
 }
 
 /** Grade one field's text: numbers exactly (gradeAnswer, then diagnose when wrong), choices by name. */
 export function gradeField(trace: ExerciseTrace, field: Field, given: string): Graded {
   if (field.kind === 'choice') {
-    if (given === '') return { verdict: 'invalid', mistakes: [], message: `choose one of ${field.choices.join(', ')}` };
-    return { verdict: given === field.expected ? 'correct' : 'incorrect', mistakes: [], message: null };
+    if (given === '') return { verdict: 'invalid', mistakes: [], message: `choose one of ${field.choices.join(', ')}`, value: null };
+    return { verdict: given === field.expected ? 'correct' : 'incorrect', mistakes: [], message: null, value: null };
   }
   const grade = gradeAnswer(given, field.expected);
   const mistakes = grade.verdict === 'incorrect' && grade.value ? diagnose(trace.exercise, field.name, grade.value, trace) : [];
-  return { verdict: grade.verdict, mistakes, message: grade.message };
+  return { verdict: grade.verdict, mistakes, message: grade.message, value: grade.value };
 }
 
 /** The answer as the feedback writes it once it may be shown: `u = 1/3`, with the Unicode minus. */

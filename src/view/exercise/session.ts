@@ -25,6 +25,7 @@ import {
 } from '../../model/exercise/index.ts';
 import { OPTIONS } from '../../spline';
 import { mountFigure, type Figure } from '../figure';
+import type { PlotMistake } from '../model';
 import { formatDecimal } from '../format';
 import { button, el } from '../kit/dom';
 import { createExerciseCards, type Feedback } from './cards';
@@ -196,9 +197,9 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
   }
 
   /** After any change: which steps are open, what the plot may draw, the score; the first field to answer. */
-  function refresh(): HTMLElement | null {
+  function refresh(mistake?: PlotMistake): HTMLElement | null {
     const answered = answeredSteps(trace, record());
-    figure.setAnswered(answered);
+    figure.setAnswered(answered, mistake);
     const first = cards.open(answered, record());
     const s = paintScore();
     if (!completed && s.done === s.total) {
@@ -221,6 +222,7 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
   function check(step: number, given: readonly { name: FieldName; given: string }[]): void {
     const spoken: string[] = [];
     let focus: HTMLElement | null = null;
+    let mark: PlotMistake | undefined;
     for (const { name, given: text } of given) {
       const existing = record()[name];
       if (existing && (existing.verdict === 'correct' || existing.verdict === 'revealed')) continue;
@@ -229,10 +231,12 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
       const fb = paintField(name);
       spoken.push(`${fieldWords(name)}: ${fb?.text ?? ''}`);
       options.onAnswer?.({ exercise: progress.current, step, field: name, given: text, verdict: graded.verdict, mistake: graded.mistakes, attempt: record()[name]!.attempts });
+      // A diagnosed wrong segment has a place on the plot: outline it as the student's.
+      if (name === 'segment' && graded.mistakes.length > 0 && graded.value) mark = { segment: graded.value.toNumber() };
       if (graded.verdict !== 'correct' && !focus) focus = cards.root.querySelector<HTMLElement>(`[data-answer="${name}"]`);
     }
     save();
-    const first = refresh();
+    const first = refresh(mark);
     if (spoken.length > 0) figure.say(spoken.join(' '));
     (focus ?? first ?? next)?.focus();
   }

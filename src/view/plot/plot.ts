@@ -9,7 +9,7 @@ import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
 import { SVG_NS, type Group } from './layer';
 import { currentTangent, HANDLE_LEGEND, hasHandles, tangents, updateTangents } from './tangents';
-import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
+import { controlsLayer, intervalLayer, mistakeLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
 
 export interface Plot {
   readonly svg: SVGSVGElement;
@@ -69,6 +69,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const layer = (cls: string): Group => svg.append('g').attr('class', cls) as unknown as Group;
   const gOutside = layer('sl-layer-outside');
   const gStep1 = layer('sl-layer sl-step-layer').attr('data-layer-step', '1');
+  const gMistake = layer('sl-layer-mistake');
   const gAxes = layer('sl-layer-axes');
   const gTangents = layer('sl-layer-tangents');
   const gCurve = layer('sl-layer-curve');
@@ -93,6 +94,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
       else if (model.answered !== undefined) g.selectChildren().remove();
     });
     shownStep = step;
+    mistakeLayer(gMistake, model);
     currentTangent(gCurrent, model);
     timeLayer(gTime, model);
     desc.text(describe(model));
