@@ -9,10 +9,13 @@ import { describe, expect, it } from 'vitest';
  * whose global setup has just built dist/ (the site, then dist/spline-lookup.js).
  */
 const DIST = resolve(import.meta.dirname, '../../dist');
-// Issue 12 asks for 45 KB each, not met yet: these hold today's size (52.1 and 53.4 KB with
-// Present mode, the other out-of-range rule and the Share dialog's test case) against growth.
-const DEMO_BUDGET = 53 * 1024;
-const EMBED_BUDGET = 54 * 1024;
+// Issue 12 asks for 45 KB each, not met yet: these hold today's size against growth. 52.1 and
+// 53.4 KB with Present mode, the other out-of-range rule and the Share dialog's test case; then
+// 61.3 and 62.8 KB with issue 13's exercise mode (its model: grading, diagnosis, hints, the
+// generator, progress; its cards), which both pages carry. Loading it only in exercise mode
+// (a dynamic import, inlined into the one-file embed) is the way back for the demo.
+const DEMO_BUDGET = 62 * 1024;
+const EMBED_BUDGET = 63.5 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
