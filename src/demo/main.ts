@@ -5,6 +5,7 @@ import { mountFigure } from '../view/figure';
 import { button as kitButton } from '../view/kit/dom';
 import { parseExerciseParams, parseState, serializeState } from '../model/parse';
 import { browserStorage, mountExercise } from '../view/exercise/session';
+import { mountWorksheet } from '../view/exercise/worksheet';
 import { PRESETS } from '../model/presets';
 import { registerOffline } from './offline';
 import { mountShareDialog } from './share';
@@ -18,6 +19,8 @@ const { state, errors } = parseState((name) => params.get(name));
 const page = parseExerciseParams((name) => params.get(name));
 /** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
 const exercising = page.mode === 'exercise';
+/** Worksheet mode: the exercises as a print layout, the answer key on a page of its own. */
+const worksheet = page.mode === 'worksheet';
 
 function writeUrl(s: AppState): void {
   history.replaceState(null, '', `${location.pathname}?${serializeState(s)}`);
@@ -75,13 +78,16 @@ document.addEventListener('visibilitychange', () => {
   if (document.visibilityState === 'hidden') flushUrl();
 });
 
-const figure = exercising
-  ? mountExercise(host, { set: page.set, state, storage: browserStorage(window) }).figure
-  : mountFigure(host, state, {
-    panels: ['toolbar', 'views', 'steps', 'table'],
-    editable: true,
-    onChange: syncUrl,
-  });
+const figures = worksheet
+  ? mountWorksheet(host, page.set, state)
+  : [exercising
+    ? mountExercise(host, { set: page.set, state, storage: browserStorage(window) }).figure
+    : mountFigure(host, state, {
+      panels: ['toolbar', 'views', 'steps', 'table'],
+      editable: true,
+      onChange: syncUrl,
+    })];
+const figure = figures[0]!;
 figure.showErrors([...errors, ...page.errors]);
 // The figure is drawn (mountFigure renders synchronously; a long key table's later rows follow, aria-busy
 // until then); npm run bench:ui reads this.
@@ -122,7 +128,7 @@ const themeButton = button('', 'Switch between light and dark', () => {
 themeButton.dataset.control = 'theme';
 function setTheme(theme: 'light' | 'dark'): void {
   document.documentElement.dataset.theme = theme;
-  figure.root.dataset.theme = theme;
+  for (const f of figures) f.root.dataset.theme = theme;
   labelTheme();
 }
 function labelTheme(): void {
@@ -165,7 +171,13 @@ const exportPng = button('⤓ PNG', 'Download the plot as PNG', () => {
 exportSvg.dataset.control = 'export-svg';
 exportPng.dataset.control = 'export-png';
 // An exercise keeps its keys (no presets), and Share would hand out the answers (its test case).
-if (exercising) {
+if (worksheet) {
+  const print = button('Print', 'Print the worksheet, the answer key on a page of its own', () => window.print());
+  print.dataset.control = 'print';
+  actions.append(themeButton, print);
+  document.documentElement.classList.add('worksheet');
+  document.querySelector('.demo-footer p')?.replaceChildren('Print this page: the exercises with room for the four steps, then the answer key on a page of its own.');
+} else if (exercising) {
   actions.append(themeButton, exportSvg, exportPng);
   // The footer's help is for exploring (drag t, edit keys); say what this page is for instead.
   document.querySelector('.demo-footer p')?.replaceChildren(

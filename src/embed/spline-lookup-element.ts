@@ -247,6 +247,7 @@ export class SplineLookupElement extends HTMLElement {
     const page = parseExerciseParams(get);
     const errors: Problem<Param | LayoutAttribute | ExerciseParam>[] = [...parsed.errors, ...layoutErrors, ...page.errors];
     const state = parsed.state;
+    if (page.mode === 'worksheet') errors.push({ param: 'mode', message: 'mode: worksheet is a page of its own (index.html?mode=worksheet&exercise=…), not a mode of the element; showing the figure' });
     if (page.mode === 'exercise') {
       this.#syncExercise(state, page.set, layout);
       this.#showErrors(errors);

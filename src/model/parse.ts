@@ -269,8 +269,11 @@ export function serializeState(state: AppState): string {
   return [keyParams(state.keys), ...parts.map(([name, value]) => param(name, value))].join('&');
 }
 
-/** What the page is for: `explore` (the figure as it is, the default) or `exercise` (ask each step, then show it). */
-export const MODES = ['explore', 'exercise'] as const;
+/**
+ * What the page is for: `explore` (the figure as it is, the default), `exercise` (ask each step,
+ * then show it) or `worksheet` (the exercises as a print layout with the answer key after them).
+ */
+export const MODES = ['explore', 'exercise', 'worksheet'] as const;
 export type Mode = (typeof MODES)[number];
 /** The parameters (and attributes) that choose the mode and a generated exercise set, beside the state's. */
 export const EXERCISE_PARAMS = ['mode', 'exercise', 'level', 'count'] as const;

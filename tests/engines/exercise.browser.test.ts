@@ -181,5 +181,58 @@ for (const name of selectedEngines()) {
         await page.close();
       }
     });
+
+    /*
+     * Exercise 4 (extrapolate): keys ⟨1, 1⟩ ⟨2, 1⟩ ⟨3, 2⟩ ⟨4, 1⟩, t = 4.5, after the last key: segment 2, u held
+     * at 1. Not held, (4.5 − 3)/(4 − 3) = 3/2, which is also t − t₂ = 3/2: both ids. b0 = 2,
+     * b1 = 2 + (1 − 1)/6 = 2, b2 = 1 − (1 − 2)/6 = 7/6 (p₄ missing: p₃ stands in), b3 = 1; the end slope
+     * 3(b3 − b2)/(t₃ − t₂) = 3·(−1/6) = −1/2, so p = 1 − (1/2)(4.5 − 4) = 3/4; clamp would give 1 (p-wrong-rule).
+     */
+    it('outside the keys: where t lies and the rule chosen from menus by keyboard, u held, the other rule named', async () => {
+      const page = await engine.open(SET, DESKTOP);
+      try {
+        await ready(page);
+        await page.evaluate(() => {
+          localStorage.clear();
+          return null;
+        }, null);
+        await page.goto(SET);
+        await ready(page);
+        await tabTo(page, '[data-exercise-nav="next"]');
+        for (let k = 0; k < 3; k++) await page.press('Enter');
+        await page.waitFor('exercise 4', () => document.querySelector('[data-exercise-statement]')?.textContent?.includes('t = 4.5') ?? false, null);
+        expect((await shown(page)).statement).toContain('⟨1, 1⟩, ⟨2, 1⟩, ⟨3, 2⟩, ⟨4, 1⟩');
+        await tabTo(page, '[data-answer="segment"]');
+        await answer(page, 'segment', '2');
+        await waitVerdict(page, 'segment', 'correct');
+        // The menus: a letter picks the choice, Enter checks it.
+        expect(await page.evaluate(focusIs, '[data-answer="region"]')).toBe(true);
+        await page.type('a');
+        await page.press('Enter');
+        await waitVerdict(page, 'region', 'correct');
+        expect(await page.evaluate(focusIs, '[data-answer="rule"]')).toBe(true);
+        await page.type('e');
+        await page.press('Enter');
+        await waitVerdict(page, 'rule', 'correct');
+        await answer(page, 'u', '3/2');
+        await waitVerdict(page, 'u', 'incorrect');
+        expect((await verdictOf(page, 'u'))!.mistake).toBe('u-not-normalised u-not-held');
+        await answer(page, 'u', '1');
+        await waitVerdict(page, 'u', 'correct');
+        for (const [field, text] of [['b0', '2'], ['b1', '2'], ['b2', '7/6'], ['b3', '1']] as const) {
+          await answer(page, field, text);
+          await waitVerdict(page, field, 'correct');
+        }
+        await answer(page, 'p', '1');
+        await waitVerdict(page, 'p', 'incorrect');
+        expect((await verdictOf(page, 'p'))!.mistake).toBe('p-wrong-rule');
+        await answer(page, 'p', '0.75');
+        await waitVerdict(page, 'p', 'correct');
+        expect((await shown(page)).score).toMatchObject({ firstTime: '0', afterHints: '1', revealed: '0', done: '1' });
+        expect(await page.problems()).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    });
   });
 }

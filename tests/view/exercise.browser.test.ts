@@ -130,7 +130,7 @@ describe('exercise mode: nothing gives an answer away', () => {
       await check(page, 'p', '50/81');
       // The scan can fail: once answered, the answers are there to find (the feedback, the plot's labels).
       const shown = await page.evaluate(everythingShown);
-      for (const form of ['2/3', '52/9', '−2/3', '50/81']) expect(shown.dom.some((t) => token(form).test(t)), form).toBe(true);
+      for (const form of ['2/3', '52/9', '-2/3', '50/81']) expect(shown.dom.some((t) => token(form).test(t)), form).toBe(true);
       const step4 = await plotMarks(page);
       expect(step4.point).toBe(1);
       expect(step4.result).toBe(1);
@@ -229,7 +229,7 @@ describe('exercise mode: the page around the answers', () => {
 
   it('mode=quiz is reported and the explore figure shown', () =>
     withDemo('?mode=quiz', async ({ page }) => {
-      expect(await page.textContent('.sl-alert')).toContain('mode: "quiz" is not one of explore, exercise');
+      expect(await page.textContent('.sl-alert')).toContain('mode: "quiz" is not one of explore, exercise, worksheet');
       expect(await page.locator('[data-answer]').count()).toBe(0);
       expect(await page.locator('.sl-card').count()).toBe(4);
     }));
@@ -299,4 +299,50 @@ describe('<spline-lookup mode="exercise"> tells the course page', () => {
     await s.page.waitForFunction(() => document.querySelector('[data-course-score]')?.textContent?.startsWith('Checked 1 answers, 1 right'));
     expect(s.problems).toEqual([]);
   });
+});
+
+describe('mode=worksheet: a print layout with the answer key on a page of its own', () => {
+  /*
+   * Level 2, seed 7, exercise 1 (interior): keys ⟨1, 6⟩ ⟨2, 3⟩ ⟨3, 3⟩ ⟨4, −2⟩ ⟨5, −3⟩, t = 3.5: segment 2, u = 1/2,
+   * b0 = 3, b1 = 3 + (−2 − 3)/6 = 13/6, b2 = −2 − (−3 − 3)/6 = −1, b3 = −2,
+   * p = (3 + 3·13/6 + 3·(−1) − 2)/8 = 9/16.
+   */
+  const pages = (pdf: Buffer) => (pdf.toString('latin1').match(/\/Type\s*\/Page(?![s\w])/g) ?? []).length;
+
+  it('prints (A4 and Letter) the exercises, then the key starting on a new page; the key holds the exact answers, the exercises none', () =>
+    withDemo('?mode=worksheet&exercise=7&level=2&count=3', async ({ page }) => {
+      await ready(page);
+      expect(await page.locator('[data-worksheet-exercise]').count()).toBe(3);
+      expect(await page.textContent('[data-worksheet-exercise="1"]')).toContain('⟨1, 6⟩, ⟨2, 3⟩, ⟨3, 3⟩, ⟨4, −2⟩, ⟨5, −3⟩. Look up p at t = 3.5');
+      const key = (await page.textContent('[data-answer-key]')) ?? '';
+      for (const line of ['segment 2', 'u = 1/2', 'b₁ = 13/6', 'b₂ = −1', 'p = 9/16']) expect(key).toContain(line);
+      const exercisesText = await page.evaluate(() => {
+        const out: string[] = [];
+        for (const s of document.querySelectorAll('[data-worksheet-exercise]')) {
+          out.push(s.textContent ?? '');
+          for (const el of s.querySelectorAll('*')) for (const a of el.attributes) out.push(a.value);
+        }
+        return out;
+      });
+      for (const form of [...formsOf([13, 6]), ...formsOf([9, 16])]) {
+        expect(exercisesText.some((t) => token(form).test(t)), `${form} outside the key`).toBe(false);
+      }
+      for (const format of ['A4', 'Letter'] as const) {
+        const all = pages(await page.pdf({ format }));
+        // The page's CSP refuses a style tag; the CSSOM is allowed.
+        const show = (selectors: string, display: string) =>
+          page.evaluate(([sel, d]) => document.querySelectorAll<HTMLElement>(sel!).forEach((n) => n.style.setProperty('display', d!, 'important')), [selectors, display]);
+        await show('[data-answer-key]', 'none');
+        const exercisesOnly = pages(await page.pdf({ format }));
+        await show('[data-answer-key]', 'block');
+        await show('.sl-ws-exercise, .demo-header', 'none');
+        const keyOnly = pages(await page.pdf({ format }));
+        await page.reload();
+        await ready(page);
+        // The key begins on a page of its own: its pages and the exercises' add up, none shared.
+        expect(exercisesOnly, format).toBeGreaterThanOrEqual(1);
+        expect(keyOnly, format).toBeGreaterThanOrEqual(1);
+        expect(all, format).toBe(exercisesOnly + keyOnly);
+      }
+    }));
 });

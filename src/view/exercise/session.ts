@@ -23,13 +23,12 @@ import {
   type Score,
   type Verdict,
 } from '../../model/exercise/index.ts';
-import { OPTIONS } from '../../spline';
 import { mountFigure, type Figure } from '../figure';
 import type { PlotMistake } from '../model';
-import { formatDecimal } from '../format';
 import { button, el } from '../kit/dom';
 import { createExerciseCards, type Feedback } from './cards';
 import { feedbackOf, gradeField, hintsOf } from './feedback';
+import { statementOf } from './statement';
 
 /** What `spline-answer` carries: one checked (or revealed) field. `exercise` is 0-based in the set. */
 export interface AnswerDetail {
@@ -83,10 +82,6 @@ export function browserStorage(win: Window): Storage | null {
   }
 }
 
-const splineWords = (e: Exercise) =>
-  e.options.interpolation === 'linear'
-    ? 'A linear spline'
-    : `A ${OPTIONS.interpolation.labels[e.options.interpolation]} spline (${e.options.tangents === 'time-scaled' ? 'time-scaled tangents' : 'the lecture’s tangents'})`;
 
 /**
  * Exercise mode: the figure shows the keys, the curve and t; the cards beside it ask the four steps
@@ -164,10 +159,8 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
   }
 
   function describeExercise(): void {
-    const e = trace.exercise;
-    const keys = e.keys.map((k) => `⟨${formatDecimal(k.t)}, ${formatDecimal(k.p)}⟩`).join(', ');
     const where = set ? `Exercise ${progress.current + 1} of ${exercises.length} (level ${set.level}). ` : '';
-    statement.textContent = `${where}${splineWords(e)} through the keys ${keys}. Look up p at t = ${formatDecimal(e.t)}, step by step.`;
+    statement.textContent = `${where}${statementOf(trace.exercise)}`;
     prev.setAttribute('aria-disabled', String(progress.current <= 0));
     next.setAttribute('aria-disabled', String(progress.current >= exercises.length - 1));
   }

@@ -18,7 +18,7 @@ describe('mode and exercise set in the URL (the one parser)', () => {
   });
 
   it('bad values take their default and say what is wrong, in the state parser’s words', () => {
-    expect(params('mode=quiz').errors).toEqual([{ param: 'mode', message: 'mode: "quiz" is not one of explore, exercise' }]);
+    expect(params('mode=quiz').errors).toEqual([{ param: 'mode', message: 'mode: "quiz" is not one of explore, exercise, worksheet' }]);
     expect(params('mode=exercise&exercise=1.5').errors[0]!.message).toBe('exercise: 1.5 is not allowed; expected a whole number like 7 (the seed of an exercise set)');
     expect(params('exercise=7&level=4')).toMatchObject({ set: { seed: 7, level: 1 }, errors: [{ param: 'level', message: 'level: 4 is not allowed; expected a whole number from 1 to 3 (the exercise level)' }] });
     expect(params('exercise=7&count=0').errors[0]!.message).toBe('count: 0 is not allowed; expected a whole number from 1 to 1000 (how many exercises)');
