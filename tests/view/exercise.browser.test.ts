@@ -151,6 +151,29 @@ describe('exercise mode: nothing gives an answer away', () => {
   });
 });
 
+describe('embed.html?mode=exercise: the state’s own exercise, for pages that allow only iframes', () => {
+  // The lecture's worked example: keys ⟨0, 0⟩ ⟨2, 2⟩ ⟨5, −4⟩, linear, t = 3: segment 1, u = (3 − 2)/(5 − 2) = 1/3,
+  // b0 = 2, b1 = −4, p = 2·(2/3) − 4·(1/3) = 0.
+  it('asks the worked example without a seed, hides u until step 1 is right, and keeps nothing (no set to keep)', async () => {
+    const s = await openPage('embed.html?mode=exercise&keys=0:0,2:2,5:-4&interpolation=linear&t=3');
+    try {
+      await ready(s.page, 'spline-lookup');
+      const figure = s.page.locator('spline-lookup');
+      expect(await figure.locator('[data-exercise-statement]').textContent()).toBe('A linear spline through the keys ⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩. Look up p at t = 3, step by step.');
+      expect(await figure.locator('[data-exercise-nav="next"]').count()).toBe(0);
+      await expectHidden(s.page, { u: [1, 3] });
+      await figure.locator('[data-answer="segment"]').fill('1');
+      await figure.locator('[data-answer="segment"]').press('Enter');
+      await figure.locator('[data-feedback="segment"][data-verdict="correct"]').waitFor({ state: 'attached' });
+      await expectHidden(s.page, { u: [1, 3] });
+      expect(await s.page.evaluate(() => localStorage.length)).toBe(0);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
 describe('exercise mode: a diagnosed mistake on the plot', () => {
   // Level 3, seed 7, exercise 5 (t on a key): keys ⟨2, 2⟩ ⟨3, 6⟩ ⟨4, 5⟩ ⟨5, 0⟩, t = 4 = t₂: segment 2, the one that
   // starts at the key; 1, which ends there, is segment-ends-here.
