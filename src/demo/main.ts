@@ -3,7 +3,7 @@ import './demo.css';
 import { download, plotToPng, serializePlot } from '../view/export';
 import { mountFigure } from '../view/figure';
 import { button as kitButton } from '../view/kit/dom';
-import { parseState, serializeState } from '../model/parse';
+import { parseExerciseParams, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
 import { registerOffline } from './offline';
 import { shareButton } from './share-button';
@@ -14,6 +14,11 @@ const host = document.querySelector<HTMLElement>('#demo')!;
 const actions = document.querySelector<HTMLElement>('.demo-actions')!;
 const params = new URLSearchParams(location.search);
 const { state, errors } = parseState((name) => params.get(name));
+const page = parseExerciseParams((name) => params.get(name));
+/** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
+const exercising = page.mode === 'exercise';
+/** Worksheet mode: the exercises as a print layout, the answer key on a page of its own. */
+const worksheet = page.mode === 'worksheet';
 
 function writeUrl(s: AppState): void {
   history.replaceState(null, '', `${location.pathname}?${serializeState(s)}`);
@@ -71,14 +76,24 @@ document.addEventListener('visibilitychange', () => {
   if (document.visibilityState === 'hidden') flushUrl();
 });
 
-const figure = mountFigure(host, state, {
-  panels: ['toolbar', 'views', 'steps', 'table'],
-  editable: true,
-  onChange: syncUrl,
-  // A chunk of their own: a first visit does not download the six why views most pages never show.
-  loadViews: () => import('../view/why/views'),
-});
-figure.showErrors(errors);
+// Exercise and worksheet pages load their code when asked for (a chunk each): exploring, the first
+// view, never waits for it.
+const loadViews = () => import('../view/why/views');
+const figures = worksheet
+  ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
+  : exercising
+    ? [await import('../view/exercise/session').then((m) => m.mountExercise(host, { set: page.set, state, storage: m.browserStorage(window) }).figure)]
+    : [
+        mountFigure(host, state, {
+          panels: ['toolbar', 'views', 'steps', 'table'],
+          editable: true,
+          onChange: syncUrl,
+          // A chunk of their own: a first visit does not download the six why views most pages never show.
+          loadViews,
+        }),
+      ];
+const figure = figures[0]!;
+figure.showErrors([...errors, ...page.errors]);
 // The figure is drawn (mountFigure renders synchronously; a long key table's later rows follow, aria-busy
 // until then); npm run bench:ui reads this.
 performance.mark('figure-ready');
@@ -118,7 +133,7 @@ const themeButton = button('', 'Switch between light and dark', () => {
 themeButton.dataset.control = 'theme';
 function setTheme(theme: 'light' | 'dark'): void {
   document.documentElement.dataset.theme = theme;
-  figure.root.dataset.theme = theme;
+  for (const f of figures) f.root.dataset.theme = theme;
   labelTheme();
 }
 function labelTheme(): void {
@@ -164,19 +179,35 @@ const exportPng = button('⤓ PNG', 'Download the plot as PNG', () => {
 });
 exportSvg.dataset.control = 'export-svg';
 exportPng.dataset.control = 'export-png';
-actions.append(presetLabel, themeButton, presenter, exportSvg, exportPng);
-// The dialog's code (and the test-case writer it uses) comes at the first click.
-const share = shareButton();
-actions.append(share);
-share.addEventListener(
-  'click',
-  () => {
-    import('./share')
-      .then(({ mountShareDialog }) => mountShareDialog(actions, () => figure.getState(), undefined, share).open())
-      .catch((e: unknown) => figure.showErrors([{ param: 'share', message: `share: ${String(e)}` }]));
-  },
-  { once: true },
-);
+// An exercise keeps its keys (no presets), and Share would hand out the answers (its test case).
+if (worksheet) {
+  const print = button('Print', 'Print the worksheet, the answer key on a page of its own', () => window.print());
+  print.dataset.control = 'print';
+  actions.append(themeButton, print);
+  document.documentElement.classList.add('worksheet');
+  document.querySelector('.demo-footer p')?.replaceChildren('Print this page: the exercises with room for the four steps, then the answer key on a page of its own.');
+} else if (exercising) {
+  actions.append(themeButton, exportSvg, exportPng);
+  // The footer's help is for exploring (drag t, edit keys); say what this page is for instead.
+  document.querySelector('.demo-footer p')?.replaceChildren(
+    'Answer each step, then press Enter or Check; Hint gives a first hint, then the formula, then shows the answer. ' +
+      'Answers stay in this browser until Start over.',
+  );
+} else {
+  actions.append(presetLabel, themeButton, presenter, exportSvg, exportPng);
+  // The dialog's code (and the test-case writer it uses) comes at the first click.
+  const share = shareButton();
+  actions.append(share);
+  share.addEventListener(
+    'click',
+    () => {
+      import('./share')
+        .then(({ mountShareDialog }) => mountShareDialog(actions, () => figure.getState(), undefined, share).open())
+        .catch((e: unknown) => figure.showErrors([{ param: 'share', message: `share: ${String(e)}` }]));
+    },
+    { once: true },
+  );
+}
 
 // Keys pressed with nothing focused go to the figure (Ctrl+Z, ←/→, Space, ?).
 document.addEventListener('keydown', (e) => {

@@ -8,7 +8,7 @@ import { figureCommand, keyCommand, type Command } from './keyboard';
 import { createKeymapView } from './keymap';
 import { button, el } from './kit/dom';
 import { createLayout } from './layout';
-import type { PlotModel } from './model';
+import type { PlotMistake, PlotModel } from './model';
 import { createPlot } from './plot/plot';
 import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
@@ -23,6 +23,12 @@ export type Panel = 'steps' | 'table' | 'toolbar' | 'views';
 export interface FigureOptions {
   panels: readonly Panel[];
   editable: boolean;
+  /**
+   * Exercise mode: the figure shows the question only (keys, curve, t), not editable (no key or t
+   * drags, no figure keys, no t control); `aside` (the exercise's cards) goes where the steps go,
+   * and setAnswered says how many steps' answers the plot may draw.
+   */
+  exercise?: { aside: HTMLElement };
   height?: number;
   onChange?: (state: AppState) => void;
   /**
@@ -30,8 +36,11 @@ export interface FigureOptions {
    * them all (measure()) and then draws them all, one layout instead of one per figure.
    */
   deferDraw?: boolean;
-  /** Where the why views' code comes from: a chunk loaded when one is first on (the demo), or bundled (the element's one file). */
-  loadViews: () => Promise<WhyMakers>;
+  /**
+   * Where the why views' code comes from: a chunk loaded when one is first on (the demo), or
+   * bundled (the element's one file). Without it the figure shows no why views (an exercise).
+   */
+  loadViews?: () => Promise<WhyMakers>;
 }
 
 export interface Figure {
@@ -58,6 +67,10 @@ export interface Figure {
   redo(): void;
   /** Let a host page route a keydown that happened outside the figure (e.g. on body). */
   handleKey(event: KeyboardEvent): boolean;
+  /** Read a sentence out in the figure's aria-live narration (an exercise's verdict or hint). */
+  say(text: string): void;
+  /** Exercise mode: the plot draws the answers of the first `steps` steps only (0–4), and a diagnosed mistake if given. */
+  setAnswered(steps: number, mistake?: PlotMistake): void;
 }
 
 let figures = 0;
@@ -69,15 +82,17 @@ let figures = 0;
  */
 export function mountFigure(container: HTMLElement, initial: AppState, options: FigureOptions): Figure {
   const uid = `sl-fig${++figures}`;
-  const has = (p: Panel) => options.panels.includes(p);
+  const exercise = options.exercise ?? null;
+  const has = (p: Panel) => !exercise && options.panels.includes(p);
+  const editable = options.editable && !exercise;
   const win = container.ownerDocument.defaultView ?? window;
   // First, before any DOM is made: a state the math rejects throws here and leaves the page as it was.
-  const controller = createController(initial, { draw, drawSelection }, { win, size: () => layout.size(), onChange: options.onChange });
+  const controller = createController(initial, { draw, drawSelection }, { win, size: () => layout.size(), onChange: options.onChange, answered: exercise ? 0 : undefined });
   const emit: Emit = (intent) => controller.emit(intent);
 
   const root = el('div', 'sl-figure');
   // Seventeen Tabs lie between the page and the first key; this is the first stop, shown only when focused.
-  const skip = options.editable ? button('Skip to the plot’s keys', '', () => interaction.focusKey(controller.selected ?? 0), 'sl-button sl-skip sl-visually-hidden') : null;
+  const skip = editable ? button('Skip to the plot’s keys', '', () => interaction.focusKey(controller.selected ?? 0), 'sl-button sl-skip sl-visually-hidden') : null;
   const alert = createAlert();
   const narration = createNarration(win);
   const main = el('div', 'sl-main');
@@ -92,15 +107,17 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const interaction = createInteraction(
     plotWrap,
     { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown },
-    options.editable,
+    editable,
+    !exercise,
   );
   const steps = has('steps') ? createStepsPanel(uid, emit) : null;
   const time = createTimeControl(uid, { emit, act });
-  plotCol.append(time.root);
+  if (!exercise) plotCol.append(time.root);
   if (steps) main.append(steps.root);
+  if (exercise) main.append(exercise.aside);
   const toolbar = has('toolbar') ? createToolbar(uid, { emit, act }) : null;
   const table = has('table')
-    ? createKeyTable(uid, options.editable, { emit, problems: (messages) => alert.show('table', messages) })
+    ? createKeyTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;
   const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view })) : null;
   const keymap = createKeymapView(uid);
@@ -141,7 +158,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
       if (redraw.whyViews === 'all') why.render(model);
       else why.renderLookup(model);
     }
-    root.dataset.currentStep = String(state.step);
+    if (!exercise) root.dataset.currentStep = String(state.step);
     time.render(state.t, model.spline, status.playing);
     toolbar?.render(state, status.canUndo, status.canRedo);
     viewsMenu?.render(state);
@@ -186,6 +203,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   }
 
   function handleKey(e: KeyboardEvent): boolean {
+    // In exercise mode the keys type answers: no figure command moves t or the step.
+    if (exercise) return false;
     const command = figureCommand(e);
     if (!command) return false;
     // With nothing to let go of, Esc is the page's (the demo leaves Present mode with it).
@@ -239,5 +258,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     undo: () => controller.undo(),
     redo: () => controller.redo(),
     handleKey,
+    say: (text) => narration.say(text),
+    setAnswered: (n, mistake) => controller.setAnswered(n, mistake),
   };
 }

@@ -7,6 +7,30 @@ export interface PlotModel extends Scene {
   readonly frame: Frame;
   /** Index of the key selected with click or Tab, if any. */
   readonly selected: number | null;
+  /**
+   * Exercise mode: how many steps, from step 1 on, are answered (right or revealed), 0–4. Only
+   * their answers are drawn: no segment, u, control point or p(t) before its step is answered.
+   * Absent in explore mode, where the steps up to state.step are drawn.
+   */
+  readonly answered?: number;
+  /** Exercise mode: a diagnosed wrong answer drawn on the plot (the segment the student named), or absent. */
+  readonly mistake?: PlotMistake;
+}
+
+/** What a wrong answer looks like on the plot: only the student's own answer, never the right one. */
+export interface PlotMistake {
+  /** The segment the student named (a neighbour of the right one), outlined. */
+  readonly segment: number;
+}
+
+/** The last step whose layers and labels are drawn: the one shown, or in exercise mode the last one answered (0: none). */
+export function drawnStep(model: Pick<PlotModel, 'state' | 'answered'>): number {
+  return model.answered ?? model.state.step;
+}
+
+/** Whether step k's answer may be drawn (always in explore mode). */
+export function stepAnswered(model: Pick<PlotModel, 'answered'>, step: number): boolean {
+  return model.answered === undefined || model.answered >= step;
 }
 
 /** The traced numbers, exact where possible. */

@@ -1,7 +1,7 @@
 import { controlTime } from '../../spline';
 import { isNarrow } from '../kit/narrow';
 import { formatDecimal, formatText } from '../format';
-import { lookupNumbers, otherRuleAt, type PlotModel } from '../model';
+import { lookupNumbers, otherRuleAt, stepAnswered, type PlotModel } from '../model';
 import type { Group, Layer } from './layer';
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
@@ -136,7 +136,8 @@ export const controlsLayer: Layer = (g, { frame, lookup, spline }) => {
 };
 
 /** The time line (dashed) with its label; the point p(t) sits on it. */
-export const timeLayer: Layer = (g, { frame, lookup }) => {
+export const timeLayer: Layer = (g, model) => {
+  const { frame, lookup } = model;
   const { x, y, margin, height, width } = frame;
   const px = x(lookup.t);
   one<SVGLineElement>(g, 'line', 'sl-tline').attr('x1', px).attr('x2', px).attr('y1', margin.top).attr('y2', height - margin.bottom);
@@ -145,7 +146,9 @@ export const timeLayer: Layer = (g, { frame, lookup }) => {
     .attr('y', margin.top - 10)
     .attr('text-anchor', px > width - margin.right - 80 ? 'end' : 'start')
     .text(`t = ${formatDecimal(lookup.t)}`);
-  one<SVGCircleElement>(g, 'circle', 'sl-point').attr('cx', px).attr('cy', y(lookup.p)).attr('r', 8);
+  // In exercise mode the point on the curve is step 4's answer.
+  const point = stepAnswered(model, 4);
+  one<SVGCircleElement>(g, 'circle', 'sl-point').attr('cx', px).attr('cy', point ? y(lookup.p) : 0).attr('r', 8).attr('display', point ? null : 'none');
 };
 
 /** Step 4: the result, read off on the p axis. */
@@ -186,3 +189,29 @@ function otherRuleLayer(g: Group, model: PlotModel): void {
   one<SVGCircleElement>(g, 'circle', 'sl-other-point').attr('cx', px).attr('cy', py).attr('r', 8);
   label.attr('x', px + 14).attr('y', py + 6).attr('text-anchor', 'start').text(`${other.rule} gives ${formatText(other.p)}`);
 }
+
+/**
+ * Exercise mode: the segment a student named when it was a diagnosed neighbour of the right one,
+ * outlined and labelled as theirs. It shows their answer only; the right one stays unsaid.
+ */
+export const mistakeLayer: Layer = (g, { frame, spline, mistake }) => {
+  const shown = mistake !== undefined && mistake.segment >= 0 && mistake.segment < spline.segmentCount;
+  const data = shown ? [mistake.segment] : [];
+  const { x, margin, height } = frame;
+  g.selectAll<SVGRectElement, number>('rect.sl-mistake-segment')
+    .data(data)
+    .join('rect')
+    .attr('class', 'sl-mistake-segment')
+    .attr('x', (j) => x(spline.keys[j]!.t))
+    .attr('width', (j) => Math.max(2, x(spline.keys[j + 1]!.t) - x(spline.keys[j]!.t)))
+    .attr('y', margin.top)
+    .attr('height', height - margin.top - margin.bottom);
+  g.selectAll<SVGTextElement, number>('text.sl-mistake-label')
+    .data(data)
+    .join('text')
+    .attr('class', 'sl-mistake-label')
+    .attr('x', (j) => (x(spline.keys[j]!.t) + x(spline.keys[j + 1]!.t)) / 2)
+    .attr('y', height - margin.bottom - 12)
+    .attr('text-anchor', 'middle')
+    .text((j) => `your segment ${j}`);
+};

@@ -21,7 +21,7 @@ export interface WhyViews {
  * The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in
  * state.views. The slope view emits the key or derivation line it is asked for.
  */
-export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit, loadViews: () => Promise<WhyMakers>): WhyViews {
+export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit, loadViews?: () => Promise<WhyMakers>): WhyViews {
   const chooseSlope = (key: number, line: number) => emit({ kind: 'slope', key, line });
   const under = el('div', 'sl-why-under');
   const panel = el('div', 'sl-why-panel');
@@ -52,7 +52,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
   failed.setAttribute('role', 'alert');
 
   function load(): void {
-    if (loading) return;
+    if (loading || !loadViews) return;
     loading = true;
     for (const box of [under, panel]) box.setAttribute('aria-busy', 'true');
     loadViews()
@@ -90,7 +90,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
     under.hidden = !slots.some((s) => s.parent === under && on(s.v));
     panel.hidden = !slots.some((s) => s.parent === panel && on(s.v)) && !failed.isConnected;
     if (!makers) {
-      if (slots.some((s) => on(s.v))) load();
+      if (loadViews && slots.some((s) => on(s.v))) load();
       return;
     }
     for (const slot of slots) {
