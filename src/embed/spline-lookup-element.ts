@@ -1,7 +1,8 @@
 /// <reference types="vite/client" />
 import { OPTIONS, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
 import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
-import { browserStorage, mountExercise, type AnswerDetail, type CompleteDetail } from '../view/exercise/session.ts';
+import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
+import { browserStorage, mountExercise } from '../view/exercise/session.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';

@@ -18,6 +18,7 @@ export type { ExerciseKind, GeneratedExercise, Level } from './generate.ts';
 export { DEFAULT_COUNT, generateExercises, LEVEL_KINDS, LEVELS, MAX_COUNT } from './generate.ts';
 export type { DecodedProgress, ExerciseProgress, FieldProgress, Outcome, Progress, Score } from './progress.ts';
 export { decodeProgress, emptyProgress, encodeProgress, outcomeOf, PROGRESS_VERSION, progressKey, recordAnswer, recordHint, scoreOf } from './progress.ts';
+export type { AnswerDetail, CompleteDetail } from './events.ts';
 export type { FixtureCase, Fixtures } from './fixtures.ts';
 export { expectedOf, fixtures } from './fixtures.ts';
 export { formatTestCase, TEST_TOLERANCE, testFileSource } from './test-file.ts';

@@ -17,12 +17,10 @@ import {
   type ExerciseTrace,
   type Field,
   type FieldName,
-  type Level,
-  type MistakeId,
   type Progress,
   type Score,
-  type Verdict,
 } from '../../model/exercise/index.ts';
+import type { AnswerDetail, CompleteDetail } from '../../model/exercise/events.ts';
 import { mountFigure, type Figure } from '../figure';
 import type { PlotMistake } from '../model';
 import { button, el } from '../kit/dom';
@@ -30,31 +28,7 @@ import { createExerciseCards, type Feedback } from './cards';
 import { feedbackOf, gradeField, hintsOf } from './feedback';
 import { statementOf } from './statement';
 
-/** What `spline-answer` carries: one checked (or revealed) field. `exercise` is 0-based in the set. */
-export interface AnswerDetail {
-  readonly exercise: number;
-  readonly step: number;
-  readonly field: FieldName;
-  readonly given: string;
-  readonly verdict: Verdict | 'revealed';
-  /** The diagnosed mistakes, in MISTAKE_IDS order (empty when none matched, or the answer was not wrong). */
-  readonly mistake: readonly MistakeId[];
-  /** How many times this field has been checked, this one included. */
-  readonly attempt: number;
-}
-
-/**
- * What `spline-exercise-complete` carries once every exercise of the set is right or revealed:
- * `score` the exercises answered without a reveal (first time or after hints), of `total`, and
- * the three counts. `seed` and `level` are null for the figure's own exercise.
- */
-export interface CompleteDetail {
-  readonly seed: number | null;
-  readonly level: Level | null;
-  readonly score: number;
-  readonly total: number;
-  readonly breakdown: Pick<Score, 'firstTime' | 'afterHints' | 'revealed'>;
-}
+export type { AnswerDetail, CompleteDetail };
 
 export interface ExerciseOptions {
   /** A generated set (kept in storage per seed and level), or null: the state's own exercise, not kept. */
