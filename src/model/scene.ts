@@ -54,7 +54,7 @@ function variant(spline: Spline, options: Required<SplineOptions>): Spline {
       (o.tangents === options.tangents || options.interpolation === 'linear')) return spline;
   let cache = comparisons.get(spline);
   if (!cache) comparisons.set(spline, (cache = new Map()));
-  const id = `${options.interpolation} ${options.extrapolation} ${options.tangents}`;
+  const id = `${options.interpolation} ${options.extrapolation} ${JSON.stringify(options.tangents)}`;
   let made = cache.get(id);
   if (!made) cache.set(id, (made = createSpline(spline.keys, options)));
   return made;

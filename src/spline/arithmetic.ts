@@ -8,6 +8,10 @@ export interface Arithmetic<T> {
   mul(a: T, b: T): T;
   div(a: T, b: T): T;
   int(n: number): T;
+  /** A parameter (a tension, a slope, a weight) in this arithmetic: exact rationals read it as the decimal it prints as. */
+  num(x: number): T;
+  /** −1, 0 or 1: the rules that compare (monotone's min, auto-clamped's limit) need an order. */
+  sign(a: T): -1 | 0 | 1;
 }
 
 export const floats: Arithmetic<number> = {
@@ -16,4 +20,6 @@ export const floats: Arithmetic<number> = {
   mul: (a, b) => a * b,
   div: (a, b) => a / b,
   int: (n) => n,
+  num: (x) => x,
+  sign: (a) => (a < 0 ? -1 : a > 0 ? 1 : 0),
 };

@@ -1,4 +1,5 @@
 import type { Arithmetic } from './arithmetic.ts';
+import { handleOffset } from './handle-offset.ts';
 import type { Tangents } from './types.ts';
 
 /** Read access to the keys in some arithmetic (floats, or exact rationals for the exact lookup). */
@@ -20,26 +21,38 @@ export interface KeyAccess<T> {
  * b1, b2 a third of the segment's duration along it: C1 in t for any spacing, and the same
  * points as the lecture's formula when the spacing is uniform.
  */
+
+/** Key j's value, a missing neighbour being the end key itself. */
+export function clampedValue<T>(keys: KeyAccess<T>, j: number): T {
+  return keys.p(Math.min(Math.max(j, 0), keys.count - 1));
+}
+
+/** Key j's time; a missing neighbour lies one segment's duration beyond the end key. */
+export function extendedTime<T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number): T {
+  const last = keys.count - 1;
+  if (j < 0) return A.sub(A.mul(A.int(2), keys.t(0)), keys.t(1));
+  if (j > last) return A.sub(A.mul(A.int(2), keys.t(last)), keys.t(last - 1));
+  return keys.t(j);
+}
+
+/** The tangent at key j: per segment for 'uniform' (dp/du), in time units for 'time-scaled' (dp/dt). */
+export function catmullRomTangent<T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number, tangents: Tangents): T {
+  const rise = A.sub(clampedValue(keys, j + 1), clampedValue(keys, j - 1));
+  if (tangents === 'uniform') return A.div(rise, A.int(2));
+  return A.div(rise, A.sub(extendedTime(A, keys, j + 1), extendedTime(A, keys, j - 1)));
+}
+
 export function catmullRomControls<T>(
   A: Arithmetic<T>,
   keys: KeyAccess<T>,
   i: number,
   tangents: Tangents,
 ): [T, T, T, T] {
-  const last = keys.count - 1;
-  const p = (j: number): T => keys.p(Math.min(Math.max(j, 0), last));
-  const b0 = p(i);
-  const b3 = p(i + 1);
-  if (tangents === 'uniform') {
-    const six = A.int(6);
-    return [b0, A.add(b0, A.div(A.sub(p(i + 1), p(i - 1)), six)), A.sub(b3, A.div(A.sub(p(i + 2), p(i)), six)), b3];
-  }
-  const t = (j: number): T => {
-    if (j < 0) return A.sub(A.mul(A.int(2), keys.t(0)), keys.t(1));
-    if (j > last) return A.sub(A.mul(A.int(2), keys.t(last)), keys.t(last - 1));
-    return keys.t(j);
-  };
-  const slope = (j: number): T => A.div(A.sub(p(j + 1), p(j - 1)), A.sub(t(j + 1), t(j - 1)));
-  const third = A.div(A.sub(t(i + 1), t(i)), A.int(3));
-  return [b0, A.add(b0, A.mul(third, slope(i))), A.sub(b3, A.mul(third, slope(i + 1))), b3];
+  const b0 = clampedValue(keys, i);
+  const b3 = clampedValue(keys, i + 1);
+  const unit = tangents === 'uniform' ? 'u' : 't';
+  const h = A.sub(extendedTime(A, keys, i + 1), keys.t(i));
+  const out = handleOffset(A, catmullRomTangent(A, keys, i, tangents), unit, h, null);
+  const into = handleOffset(A, catmullRomTangent(A, keys, i + 1, tangents), unit, h, null);
+  return [b0, A.add(b0, out), A.sub(b3, into), b3];
 }

@@ -7,18 +7,37 @@ export interface ContinuityJoin {
   curvatureJump: number;
   /** The highest order of continuity that holds here (up to rounding). */
   order: 'none' | 'C0' | 'C1' | 'C2';
+  /**
+   * The two segments as Bezier curves in the (t, p) plane, each in its own u: 'C1' when the
+   * derivative vectors (dt/du, dp/du) at the key are equal; 'G1' when they point the same way
+   * but differ in length — the tangent line goes on through the key (dp/dt matches, so `order`
+   * is C1 or more), yet the handles on its two sides are unequal, as aligned handles of different
+   * lengths, or keys at uneven times with handles at thirds; 'G0' a corner (broken handles, or
+   * the lecture's uniform rule at uneven times); 'none' where the value jumps.
+   */
+  geometric?: 'none' | 'G0' | 'G1' | 'C1';
 }
 
 function negligible(jump: number, scale: number): boolean {
   return Math.abs(jump) <= 1e-9 * Math.max(1, scale);
 }
 
-/** `coefficients(i)` gives segment i's power-form coefficients c0..c3 (see segments.ts). */
+/** t'(u) and t''(u) at u = 0 or 1 of a segment whose time is the cubic Bezier a0..a3 (weighted handles). */
+function timeDerivatives(a: ArrayLike<number>, u: 0 | 1): [number, number] {
+  const [a0, a1, a2, a3] = [a[0] as number, a[1] as number, a[2] as number, a[3] as number];
+  return u === 0 ? [3 * (a1 - a0), 6 * (a2 - 2 * a1 + a0)] : [3 * (a3 - a2), 6 * (a3 - 2 * a2 + a1)];
+}
+
+/**
+ * `coefficients(i)` gives segment i's power-form coefficients c0..c3 (see segments.ts);
+ * `timeControls(i)`, where given and not null, its time's Bezier control points (weighted handles).
+ */
 export function continuityReport(
   coefficients: (segment: number) => ArrayLike<number>,
   duration: (segment: number) => number,
   time: (key: number) => number,
   keyCount: number,
+  timeControls?: (segment: number) => ArrayLike<number> | null,
 ): ContinuityJoin[] {
   const joins: ContinuityJoin[] = [];
   for (let key = 1; key < keyCount - 1; key++) {
@@ -29,23 +48,41 @@ export function continuityReport(
     const [l0, l1, l2, l3] = [l[0] as number, l[1] as number, l[2] as number, l[3] as number];
     const [r0, r1, r2, r3] = [r[0] as number, r[1] as number, r[2] as number, r[3] as number];
     const leftValue = l0 + l1 + l2 + l3;
-    const leftSlope = (l1 + 2 * l2 + 3 * l3) / hl;
-    const leftCurvature = (2 * l2 + 6 * l3) / (hl * hl);
-    const rightSlope = r1 / hr;
-    const rightCurvature = (2 * r2) / (hr * hr);
+    // dp/du and d²p/du² at the key, each side in its own u; time's, linear (t' = h) unless weighted.
+    const [lp1, lp2, rp1, rp2] = [l1 + 2 * l2 + 3 * l3, 2 * l2 + 6 * l3, r1, 2 * r2];
+    const tl = timeControls?.(key - 1) ?? null;
+    const tr = timeControls?.(key) ?? null;
+    const [lt1, lt2] = tl ? timeDerivatives(tl, 1) : [hl, 0];
+    const [rt1, rt2] = tr ? timeDerivatives(tr, 0) : [hr, 0];
+    let leftSlope = lp1 / hl;
+    let leftCurvature = lp2 / (hl * hl);
+    let rightSlope = rp1 / hr;
+    let rightCurvature = rp2 / (hr * hr);
+    if (tl) {
+      leftSlope = lp1 / lt1;
+      leftCurvature = (lp2 * lt1 - lp1 * lt2) / (lt1 * lt1 * lt1);
+    }
+    if (tr) {
+      rightSlope = rp1 / rt1;
+      rightCurvature = (rp2 * rt1 - rp1 * rt2) / (rt1 * rt1 * rt1);
+    }
     const valueJump = r0 - leftValue;
     const slopeJump = rightSlope - leftSlope;
     const curvatureJump = rightCurvature - leftCurvature;
     const scale = Math.max(Math.abs(r0), Math.abs(l0), Math.abs(r3));
     let order: ContinuityJoin['order'] = 'none';
+    let geometric: ContinuityJoin['geometric'] = 'none';
     if (negligible(valueJump, scale)) {
       order = 'C0';
+      geometric = 'G0';
       if (negligible(slopeJump, Math.max(Math.abs(leftSlope), Math.abs(rightSlope)))) {
         order = 'C1';
+        const sameVector = negligible(rt1 - lt1, Math.max(lt1, rt1)) && negligible(rp1 - lp1, Math.max(Math.abs(lp1), Math.abs(rp1)));
+        geometric = sameVector ? 'C1' : 'G1';
         if (negligible(curvatureJump, Math.max(Math.abs(leftCurvature), Math.abs(rightCurvature)))) order = 'C2';
       }
     }
-    joins.push({ key, t: time(key), valueJump, slopeJump, curvatureJump, order });
+    joins.push({ key, t: time(key), valueJump, slopeJump, curvatureJump, order, geometric });
   }
   return joins;
 }

@@ -17,3 +17,8 @@ export function requireFinite(name: string, x: number): void {
     throw new SplineError(`${name} must be a finite number, got ${String(x)}`);
   }
 }
+
+/** A value as an error message shows it: as JSON would write it, else as a string (a function, a symbol). */
+export function shown(value: unknown): string {
+  return JSON.stringify(value) ?? String(value);
+}

@@ -1,8 +1,11 @@
-import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
+import type { KeyAccess } from './catmull-rom.ts';
+import type { KeyInterpolation, KeyModes } from './key-modes.ts';
+import type { KeyTangents } from './key-tangents.ts';
 import type { KeyTable } from './keys.ts';
-import { linearControls } from './linear.ts';
+import type { ResolvedOptions } from './options.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
-import type { Region, SplineOptions } from './types.ts';
+import { segmentBezier } from './segment-bezier.ts';
+import type { Region } from './types.ts';
 
 /** The four-step lookup in exact fractions: what the lecture writes on the board. */
 export interface ExactLookup {
@@ -16,6 +19,17 @@ export interface ExactLookup {
   weights: readonly Rational[];
   p: Rational;
   slope?: Rational;
+  /** Which interpolation filled in this segment: its first key's own mode, or the spline's. */
+  mode: KeyInterpolation;
+  /** Step 3 of a cubic segment: the rule and keys i and i + 1's d⁻/d⁺, exact. */
+  tangents?: readonly [KeyTangents<Rational>, KeyTangents<Rational>];
+  /** Step 3 of a weighted segment: time's control points, exact. */
+  times?: readonly Rational[];
+  /**
+   * True for a weighted segment: u solves a cubic and is irrational in general, so u is the float
+   * solve's (read as the decimal it prints as) and p follows from it exactly; everything else is exact.
+   */
+  uFromSolve?: boolean;
 }
 
 function exactKeys(table: KeyTable): KeyAccess<Rational> {
@@ -53,10 +67,12 @@ export function exactBernsteinWeights(degree: number, u: Rational): Rational[] {
  */
 export function exactLookup(
   table: KeyTable,
-  options: Readonly<Required<SplineOptions>>,
+  options: Readonly<ResolvedOptions>,
   time: number,
   region: Region,
   floatSegment: number | null,
+  modes: KeyModes = null,
+  solvedU: number | null = null,
 ): ExactLookup {
   const keys = exactKeys(table);
   const t = Rational.from(time);
@@ -73,35 +89,33 @@ export function exactLookup(
   const t0 = keys.t(segment);
   const t1 = keys.t(Math.min(segment + 1, table.count - 1));
   let u = region === 'after' ? ONE : ZERO;
-  if (region === 'inside' && table.count > 1) u = t.sub(t0).div(t1.sub(t0));
+  if (region === 'inside' && table.count > 1) u = solvedU !== null ? Rational.from(solvedU) : t.sub(t0).div(t1.sub(t0));
 
-  let controls: Rational[];
-  if (table.count === 1) {
-    const p = keys.p(0);
-    controls = options.interpolation === 'linear' ? [p, p] : [p, p, p, p];
-  } else {
-    controls =
-      options.interpolation === 'linear'
-        ? linearControls(keys, segment)
-        : catmullRomControls(rationals, keys, segment, options.tangents);
-  }
+  const step3 = segmentBezier(rationals, keys, modes, options.tangents, options.interpolation === 'linear', segment);
+  const controls = step3.controls;
   const degree = controls.length - 1;
   const weights = exactBernsteinWeights(degree, u);
   let p = ZERO;
   weights.forEach((w, k) => {
     p = p.add(w.mul(controls[k] as Rational));
   });
-  const lookup: ExactLookup = { t, region, segment, t0, t1, u, controls, weights, p };
+  const lookup: ExactLookup = { t, region, segment, t0, t1, u, controls, weights, p, mode: step3.mode };
+  if (step3.tangents) lookup.tangents = step3.tangents;
+  if (step3.times) lookup.times = step3.times;
+  if (solvedU !== null) lookup.uFromSolve = true;
   if (region !== 'inside' && options.extrapolation === 'extrapolate') {
+    // dt/du at the end: the duration, or 3(a1 − a0) (3(a3 − a2)) when time is a cubic of u.
+    const times = step3.times;
+    const run = (a: number, b: number): Rational => (times ? (times[b] as Rational).sub(times[a] as Rational).mul(Rational.of(3n)) : t1.sub(t0));
     const slope =
-      table.count === 1
+      table.count === 1 || degree === 0
         ? ZERO
         : region === 'before'
-          ? (controls[1] as Rational).sub(controls[0] as Rational).mul(Rational.of(BigInt(degree))).div(t1.sub(t0))
+          ? (controls[1] as Rational).sub(controls[0] as Rational).mul(Rational.of(BigInt(degree))).div(run(0, 1))
           : (controls[degree] as Rational)
               .sub(controls[degree - 1] as Rational)
               .mul(Rational.of(BigInt(degree)))
-              .div(t1.sub(t0));
+              .div(run(2, 3));
     lookup.slope = slope;
     lookup.p = p.add(slope.mul(t.sub(region === 'before' ? t0 : t1)));
   }

@@ -1,8 +1,17 @@
 import { SplineError } from './errors.ts';
-import type { SplineOptions } from './types.ts';
+import { type ResolvedTangentRule, resolveTangents } from './tangent-rules.ts';
+import type { SplineOptions, Tangents } from './types.ts';
 
-export type OptionName = keyof SplineOptions;
-export type OptionValue<K extends OptionName> = Required<SplineOptions>[K];
+/**
+ * The options as the figure's menus offer them: every option of createSpline, with `tangents`
+ * narrowed to the rules the figure handles today. createSpline accepts more tangent rules
+ * (tangent-rules.ts); they join the menus when the figure can show them.
+ */
+export type MenuOptions = Omit<Required<SplineOptions>, 'tangents'> & { tangents: Tangents };
+export type OptionName = keyof MenuOptions;
+/** The options a spline was built with: every one filled in, a tangent rule in its normal form. */
+export type ResolvedOptions = Omit<Required<SplineOptions>, 'tangents'> & { tangents: ResolvedTangentRule };
+export type OptionValue<K extends OptionName> = MenuOptions[K];
 
 /** One option: each value with its label, in the order a menu lists them; the math's default. */
 export interface OptionChoices<V extends string> {
@@ -11,8 +20,9 @@ export interface OptionChoices<V extends string> {
 }
 
 /**
- * Every option of createSpline, the one list the math, the parser and the toolbar read. A
- * value without a label, or a label for no value, does not compile.
+ * Every option of createSpline, the one list the math, the parser and the toolbar read (for
+ * `tangents`, the menu's rules; the math also takes the others, see resolveTangents). A value
+ * without a label, or a label for no value, does not compile.
  */
 export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>> } = {
   interpolation: { labels: { linear: 'Linear', 'catmull-rom': 'Catmull-Rom' }, default: 'catmull-rom' },
@@ -26,16 +36,19 @@ export function optionValues<K extends OptionName>(name: K): readonly OptionValu
 }
 
 /** The options with their defaults filled in, or a SplineError that lists the default first. */
-export function resolveOptions(options: SplineOptions | undefined): Readonly<Required<SplineOptions>> {
+export function resolveOptions(options: SplineOptions | undefined): Readonly<ResolvedOptions> {
   if (options !== undefined && (options === null || typeof options !== 'object')) {
     throw new SplineError(`options must be an object, got ${String(options)}`);
   }
+  // Every value is a string but a parameterised tangent rule, a frozen object.
   const resolved: Record<string, string> = {};
   for (const name of Object.keys(OPTIONS) as OptionName[]) {
     const fallback = OPTIONS[name].default;
     const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback)];
     const value: unknown = options?.[name];
-    if (value === undefined) {
+    if (name === 'tangents' && value !== undefined && !allowed.includes(value as string)) {
+      resolved[name] = resolveTangents(value) as string;
+    } else if (value === undefined) {
       resolved[name] = fallback;
     } else if (allowed.includes(value as string)) {
       resolved[name] = value as string;
@@ -44,5 +57,5 @@ export function resolveOptions(options: SplineOptions | undefined): Readonly<Req
       throw new SplineError(`${name} must be ${allowed.map((a) => `'${a}'`).join(' or ')}, got ${JSON.stringify(value) ?? String(value)}`);
     }
   }
-  return Object.freeze(resolved) as Readonly<Required<SplineOptions>>;
+  return Object.freeze(resolved) as unknown as Readonly<ResolvedOptions>;
 }

@@ -140,4 +140,6 @@ export const rationals: Arithmetic<Rational> = {
   mul: (a, b) => a.mul(b),
   div: (a, b) => a.div(b),
   int: (n) => Rational.of(BigInt(n)),
+  num: (x) => Rational.from(x),
+  sign: (a) => a.sign(),
 };

@@ -1,8 +1,11 @@
 import { floats } from './arithmetic.ts';
 import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
+import { type KeyModes, hasWeights } from './key-modes.ts';
 import { type KeyTable, timeOf } from './keys.ts';
 import { linearControls } from './linear.ts';
-import type { Interpolation, Tangents } from './types.ts';
+import { type SegmentBezier, segmentBezier } from './segment-bezier.ts';
+import type { ResolvedTangentRule } from './tangent-rules.ts';
+import type { Interpolation } from './types.ts';
 
 export function floatKeys(table: KeyTable): KeyAccess<number> {
   return { count: table.count, p: (i) => table.values[i] as number, t: (i) => timeOf(table, i) };
@@ -12,15 +15,31 @@ export function floatKeys(table: KeyTable): KeyAccess<number> {
 export function segmentControls(
   table: KeyTable,
   interpolation: Interpolation,
-  tangents: Tangents,
+  tangents: ResolvedTangentRule,
   i: number,
   keys: KeyAccess<number> = floatKeys(table),
+  modes: KeyModes = null,
 ): number[] {
+  if (modes !== null || (tangents !== 'uniform' && tangents !== 'time-scaled')) {
+    return segmentStep3(table, interpolation, tangents, i, keys, modes).controls;
+  }
   if (table.count === 1) {
     const p = table.values[0] as number;
     return interpolation === 'linear' ? [p, p] : [p, p, p, p];
   }
   return interpolation === 'linear' ? linearControls(keys, i) : catmullRomControls(floats, keys, i, tangents);
+}
+
+/** Step 3 of segment i with its sources: the mode, the tangents per key, weighted time (segment-bezier.ts). */
+export function segmentStep3(
+  table: KeyTable,
+  interpolation: Interpolation,
+  tangents: ResolvedTangentRule,
+  i: number,
+  keys: KeyAccess<number> = floatKeys(table),
+  modes: KeyModes = null,
+): SegmentBezier<number> {
+  return segmentBezier(floats, keys, modes, tangents, interpolation === 'linear', i);
 }
 
 /*
@@ -36,17 +55,31 @@ export interface SegmentTable {
   readonly stride: number;
   /** Where c0 sits in a segment's record. */
   readonly offset: number;
+  /**
+   * When some handle is weighted: per segment, 1 if its time is a cubic of u, and then its time
+   * control points a0..a3 (4 per segment). Null when t is linear in u everywhere.
+   */
+  readonly weighted?: Uint8Array | null;
+  readonly times?: Float64Array | null;
 }
 
 export function powerCoefficients(
   table: KeyTable,
   interpolation: Interpolation,
-  tangents: Tangents,
+  tangents: ResolvedTangentRule,
+  modes: KeyModes = null,
 ): SegmentTable {
   const segments = Math.max(1, table.count - 1);
   const stride = table.times ? 6 : 4;
-  const out = { data: new Float64Array(stride * segments), stride, offset: table.times ? 2 : 0 };
-  fillSegments(out, table, interpolation, tangents, 0, segments - 1);
+  const weighted = hasWeights(modes);
+  const out = {
+    data: new Float64Array(stride * segments),
+    stride,
+    offset: table.times ? 2 : 0,
+    weighted: weighted ? new Uint8Array(segments) : null,
+    times: weighted ? new Float64Array(4 * segments) : null,
+  };
+  fillSegments(out, table, interpolation, tangents, 0, segments - 1, modes);
   return out;
 }
 
@@ -55,15 +88,27 @@ export function fillSegments(
   into: SegmentTable,
   table: KeyTable,
   interpolation: Interpolation,
-  tangents: Tangents,
+  tangents: ResolvedTangentRule,
   first: number,
   last: number,
+  modes: KeyModes = null,
 ): void {
   const { data: c, stride, offset } = into;
   const times = table.times;
   const keys = floatKeys(table);
+  const general = modes !== null || (tangents !== 'uniform' && tangents !== 'time-scaled');
   for (let i = first; i <= last; i++) {
-    const b = segmentControls(table, interpolation, tangents, i, keys);
+    let b: number[];
+    if (general) {
+      const step3 = segmentStep3(table, interpolation, tangents, i, keys, modes);
+      b = step3.controls;
+      if (into.weighted && into.times) {
+        into.weighted[i] = step3.times ? 1 : 0;
+        if (step3.times) into.times.set(step3.times, 4 * i);
+      }
+    } else {
+      b = segmentControls(table, interpolation, tangents, i, keys);
+    }
     const r = stride * i;
     if (times) {
       c[r] = times[i] as number;
@@ -71,9 +116,12 @@ export function fillSegments(
     }
     const j = r + offset;
     const b0 = b[0] as number;
-    if (b.length === 2) {
+    if (b.length < 4) {
+      // A constant segment (one control point) or a linear one; zeros above, where withKey's copy held a cubic's.
       c[j] = b0;
-      c[j + 1] = (b[1] as number) - b0;
+      c[j + 1] = b.length === 2 ? (b[1] as number) - b0 : 0;
+      c[j + 2] = 0;
+      c[j + 3] = 0;
     } else {
       const b1 = b[1] as number;
       const b2 = b[2] as number;
@@ -88,7 +136,10 @@ export function fillSegments(
 
 /**
  * The segments whose records depend on key k: a Catmull-Rom segment i reads keys i − 1 … i + 2
- * (and its times, which explicit records also hold), a linear one keys i and i + 1.
+ * (and its times, which explicit records also hold), a linear one keys i and i + 1. Every other
+ * tangent rule reads no further: a key's tangent depends on the keys next to it (monotone's end
+ * slope at key 0 on keys 0 … 2, still within reach of segment 0 = k − 2 for k = 2), and a key's
+ * own mode, tcb and handles on segments k − 1 and k only.
  */
 export function segmentsOfKey(k: number, count: number): [number, number] {
   const segments = Math.max(1, count - 1);

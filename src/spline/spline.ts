@@ -2,15 +2,17 @@ import { bernsteinWeights } from './bezier.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
 import { SplineError, requireFinite } from './errors.ts';
 import { type ExactLookup, exactLookup } from './exact-lookup.ts';
-import { type KeyTable, keyTable, replaceKey, timeOf } from './keys.ts';
-import { resolveOptions } from './options.ts';
+import { type KeyModes, hasWeights, keyModes, replaceMode } from './key-modes.ts';
+import { type KeyTable, isUniformKeys, keyTable, replaceKey, timeOf } from './keys.ts';
+import { type ResolvedOptions, resolveOptions } from './options.ts';
 import { GUESS_FIRST_HITS, type TimeGrid, evenGuessHits, moveKey, searchBucket, timeGrid } from './segment-search.ts';
-import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentsOfKey } from './segments.ts';
+import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentStep3, segmentsOfKey } from './segments.ts';
+import { type SolveStep, solveU } from './solve-u.ts';
 import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
 
 export interface Spline {
   readonly keys: readonly Key[];
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: Readonly<ResolvedOptions>;
   /** Set when the spline was built from values at uniform times. */
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   /** max(1, keys − 1): a one-key spline has one flat segment. */
@@ -29,7 +31,8 @@ export interface Spline {
   /**
    * A copy with key `index` set to `key` (the same count, still in time order; a uniform key
    * keeps its time): the segments that depend on that key are recomputed and the rest copied,
-   * for dragging one key of a long spline. Throws SplineError as createSpline would.
+   * for dragging one key of a long spline. The key's own fields (interpolation, tcb, handles)
+   * are the new key's: a key given as { t, p } has none. Throws SplineError as createSpline would.
    */
   withKey(index: number, key: Key): Spline;
   sample(times: ArrayLike<number>, out?: Float64Array): Float64Array;
@@ -43,7 +46,7 @@ const NO_BUCKETS = new Int32Array(0);
 const SNAP = 4.5e-16;
 
 class KeyedSpline implements Spline {
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: Readonly<ResolvedOptions>;
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   readonly segmentCount: number;
   readonly start: number;
@@ -75,16 +78,27 @@ class KeyedSpline implements Spline {
   private keyList: readonly Key[] | null;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
+  /** The keys' own modes (key-modes.ts), null when no key has any. */
+  private readonly modes: KeyModes;
+  /** Weighted handles: per segment 1 where time is a cubic of u, and its time control points; else null. */
+  private readonly weighted: Uint8Array | null;
+  private readonly timeControls: Float64Array | null;
+  /** The solve of step 2 behind the last locate() in a weighted segment, for the lookup's trace. */
+  private solved: readonly SolveStep[] | null = null;
 
   constructor(
-    options: Readonly<Required<SplineOptions>>,
+    options: Readonly<ResolvedOptions>,
     table: KeyTable,
     segments: SegmentTable,
     grid: TimeGrid | null,
     guessFirst: boolean,
     keyList: readonly Key[] | null,
+    modes: KeyModes,
   ) {
     this.options = options;
+    this.modes = modes;
+    this.weighted = segments.weighted ?? null;
+    this.timeControls = segments.times ?? null;
     this.table = table;
     this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
     this.segmentCount = Math.max(1, table.count - 1);
@@ -115,11 +129,24 @@ class KeyedSpline implements Spline {
 
   withKey(index: number, key: Key): Spline {
     const table = replaceKey(this.table, index, key);
+    const modes = replaceMode(this.modes, index, key, table.count, table.times !== null);
     const { interpolation, tangents } = this.options;
-    // The other segments' records are the same numbers: copied, and only key index's own recomputed.
-    const segments = { data: this.coefficients.slice(), stride: this.stride, offset: this.offset };
-    const [first, last] = segmentsOfKey(index, table.count);
-    fillSegments(segments, table, interpolation, tangents, first, last);
+    let segments: SegmentTable;
+    if (hasWeights(modes) !== (this.weighted !== null)) {
+      // The first weight, or the last one gone: the per-segment time records appear or go, built anew.
+      segments = powerCoefficients(table, interpolation, tangents, modes);
+    } else {
+      // The other segments' records are the same numbers: copied, and only key index's own recomputed.
+      segments = {
+        data: this.coefficients.slice(),
+        stride: this.stride,
+        offset: this.offset,
+        weighted: this.weighted?.slice() ?? null,
+        times: this.timeControls?.slice() ?? null,
+      };
+      const [first, last] = segmentsOfKey(index, table.count);
+      fillSegments(segments, table, interpolation, tangents, first, last, modes);
+    }
     const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
     // One key moves two segments' share of the guess's hits: keep the choice unless the grid was rebuilt.
     const rebuilt = grid !== null && (grid.origin !== this.grid?.origin || grid.limit !== this.grid.limit);
@@ -127,17 +154,17 @@ class KeyedSpline implements Spline {
     let keyList: Key[] | null = null;
     if (this.keyList) {
       keyList = this.keyList.slice();
-      keyList[index] = Object.freeze({ t: timeOf(table, index), p: table.values[index] as number });
+      keyList[index] = Object.freeze({ ...modes?.[index]?.fields, t: timeOf(table, index), p: table.values[index] as number });
       Object.freeze(keyList);
     }
-    return new KeyedSpline(this.options, table, segments, grid, guessFirst, keyList);
+    return new KeyedSpline(this.options, table, segments, grid, guessFirst, keyList, modes);
   }
 
   get keys(): readonly Key[] {
     if (this.keyList === null) {
       const list: Key[] = [];
       for (let i = 0; i < this.table.count; i++) {
-        list.push(Object.freeze({ t: timeOf(this.table, i), p: this.table.values[i] as number }));
+        list.push(Object.freeze({ ...this.modes?.[i]?.fields, t: timeOf(this.table, i), p: this.table.values[i] as number }));
       }
       this.keyList = Object.freeze(list);
     }
@@ -147,7 +174,8 @@ class KeyedSpline implements Spline {
   evaluate(t: number): number {
     // Inside the keys first: the hot path, one segment found and one Horner step, inlined
     // here (rather than calling locateInside) because a call per evaluation doubles its cost.
-    if (t > this.start && t < this.end) {
+    // A spline with weighted handles takes the slow path: step 2 there is a solve.
+    if (t > this.start && t < this.end && this.weighted === null) {
       const c = this.coefficients;
       const times = this.times;
       let j: number;
@@ -230,6 +258,7 @@ class KeyedSpline implements Spline {
     const region = this.regionOf(t);
     let segment = 0;
     let u = 0;
+    this.solved = null;
     if (region === 'after') {
       segment = this.segmentCount - 1;
       u = 1;
@@ -237,7 +266,9 @@ class KeyedSpline implements Spline {
       segment = this.locate(t);
       u = this.u;
     }
-    const controls = this.controls(segment);
+    const solve = this.solved;
+    const step3 = segmentStep3(this.table, this.options.interpolation, this.options.tangents, segment, undefined, this.modes);
+    const controls = step3.controls;
     const lookup: Lookup = {
       t,
       region,
@@ -248,17 +279,24 @@ class KeyedSpline implements Spline {
       controls,
       weights: bernsteinWeights(controls.length - 1, u),
       p: this.evaluate(t),
+      mode: step3.mode,
     };
     if (region !== 'inside' && this.extrapolates) lookup.slope = region === 'before' ? this.startSlope : this.endSlope;
+    if (step3.tangents) lookup.tangents = step3.tangents;
+    if (step3.times) lookup.times = step3.times;
+    if (solve) lookup.solve = solve;
     return lookup;
   }
 
   lookupExact(t: number): ExactLookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
+    this.solved = null;
     const segment =
       region === 'inside' && this.table.times && this.table.count > 1 ? this.locate(t) : null;
-    return exactLookup(this.table, this.options, t, region, segment);
+    // A weighted segment's u solves a cubic, irrational in general: the exact lookup takes the float solve's u.
+    const solvedU = this.solved ? this.u : null;
+    return exactLookup(this.table, this.options, t, region, segment, this.modes, solvedU);
   }
 
   controls(segment: number): readonly number[] {
@@ -267,7 +305,7 @@ class KeyedSpline implements Spline {
         `segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`,
       );
     }
-    return segmentControls(this.table, this.options.interpolation, this.options.tangents, segment);
+    return segmentControls(this.table, this.options.interpolation, this.options.tangents, segment, undefined, this.modes);
   }
 
   sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
@@ -297,6 +335,7 @@ class KeyedSpline implements Spline {
       (i) => this.duration(i),
       (i) => timeOf(this.table, i),
       this.table.count,
+      (i) => (this.weighted?.[i] ? (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4) : null),
     );
   }
 
@@ -337,6 +376,12 @@ class KeyedSpline implements Spline {
       const i = this.gridSegment(t, times);
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
+      if (this.weighted?.[i]) {
+        const c = this.timeControls as Float64Array;
+        const solved = solveU([c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number], t);
+        this.u = solved.u;
+        this.solved = solved.steps;
+      }
       return i;
     }
     const q = (t - this.start) / this.dt;
@@ -380,7 +425,15 @@ class KeyedSpline implements Spline {
   private endSlopeOf(i: number, end: 'start' | 'end'): number {
     const b = this.controls(i);
     const n = b.length - 1;
+    // A constant segment holds its value: flat at both ends.
+    if (n === 0) return 0;
     const rise = end === 'start' ? (b[1] as number) - (b[0] as number) : (b[n] as number) - (b[n - 1] as number);
+    if (this.weighted?.[i]) {
+      // dp/dt = (dp/du)/(dt/du) = 3(b1 − b0)/(3(a1 − a0)) at the start, likewise at the end.
+      const a = (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4);
+      const run = end === 'start' ? (a[1] as number) - (a[0] as number) : (a[3] as number) - (a[2] as number);
+      return rise / run;
+    }
     return (n * rise) / this.duration(i);
   }
 
@@ -388,11 +441,31 @@ class KeyedSpline implements Spline {
   private segmentDerivative(order: 1 | 2, i: number, u: number): number {
     const c = this.coefficients;
     const j = this.stride * i + this.offset;
+    if (this.weighted?.[i]) return this.weightedDerivative(order, i, u);
     const h = this.duration(i);
     if (order === 1) {
       return ((c[j + 1] as number) + u * (2 * (c[j + 2] as number) + 3 * u * (c[j + 3] as number))) / h;
     }
     return (2 * (c[j + 2] as number) + 6 * u * (c[j + 3] as number)) / (h * h);
+  }
+
+  /**
+   * A weighted segment is (t(u), p(u)), both cubic: dp/dt = p'/t' and d²p/dt² = (p''t' − p't'')/t'³,
+   * the chain rule with u as the parameter.
+   */
+  private weightedDerivative(order: 1 | 2, i: number, u: number): number {
+    const c = this.coefficients;
+    const j = this.stride * i + this.offset;
+    const [c1, c2, c3] = [c[j + 1] as number, c[j + 2] as number, c[j + 3] as number];
+    const a = (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4);
+    const [a0, a1, a2, a3] = [a[0] as number, a[1] as number, a[2] as number, a[3] as number];
+    const s = 1 - u;
+    const dp = c1 + u * (2 * c2 + 3 * u * c3);
+    const dt = 3 * (s * s * (a1 - a0) + 2 * s * u * (a2 - a1) + u * u * (a3 - a2));
+    if (order === 1) return dp / dt;
+    const ddp = 2 * c2 + 6 * u * c3;
+    const ddt = 6 * (s * (a2 - 2 * a1 + a0) + u * (a3 - 2 * a2 + a1));
+    return (ddp * dt - dp * ddt) / (dt * dt * dt);
   }
 }
 
@@ -403,8 +476,9 @@ class KeyedSpline implements Spline {
 export function createSpline(keys: readonly Key[] | UniformKeys, options?: SplineOptions): Spline {
   const resolved = resolveOptions(options);
   const table = keyTable(keys);
-  const segments = powerCoefficients(table, resolved.interpolation, resolved.tangents);
+  const modes = isUniformKeys(keys) ? null : keyModes(keys);
+  const segments = powerCoefficients(table, resolved.interpolation, resolved.tangents, modes);
   const grid = table.times ? timeGrid(table.times) : null;
   const guessFirst = table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : false;
-  return new KeyedSpline(resolved, table, segments, grid, guessFirst, null);
+  return new KeyedSpline(resolved, table, segments, grid, guessFirst, null, modes);
 }

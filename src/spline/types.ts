@@ -1,3 +1,8 @@
+import type { KeyFields, KeyInterpolation } from './key-modes.ts';
+import type { KeyTangents } from './key-tangents.ts';
+import type { SolveStep } from './solve-u.ts';
+import type { TangentRule } from './tangent-rules.ts';
+
 /** How a segment between two neighbouring keys is filled in. */
 export type Interpolation = 'linear' | 'catmull-rom';
 
@@ -11,8 +16,11 @@ export type Extrapolation = 'clamp' | 'extrapolate';
  */
 export type Tangents = 'uniform' | 'time-scaled';
 
-/** One keyframe: the value p at time t. */
-export interface Key {
+/**
+ * One keyframe: the value p at time t. Explicit keys may also carry a mode for the segment that
+ * starts at them, their own tcb, and handles (key-modes.ts).
+ */
+export interface Key extends KeyFields {
   readonly t: number;
   readonly p: number;
 }
@@ -27,7 +35,8 @@ export interface UniformKeys {
 export interface SplineOptions {
   interpolation?: Interpolation;
   extrapolation?: Extrapolation;
-  tangents?: Tangents;
+  /** A rule for b1 and b2: 'uniform' (the lecture's), 'time-scaled', cardinal, Kochanek-Bartels, 'monotone', 'auto-clamped', 'flat'. */
+  tangents?: TangentRule;
 }
 
 /** Where a time lies relative to the keys. */
@@ -58,4 +67,12 @@ export interface Lookup {
   p: number;
   /** For extrapolation: the end slope used (dp/dt). */
   slope?: number;
+  /** Which interpolation filled in this segment: its first key's own mode, or the spline's. */
+  mode: KeyInterpolation;
+  /** Step 3 of a cubic segment: the tangent rule and keys i and i + 1's d⁻/d⁺ that made b1 and b2. */
+  tangents?: readonly [KeyTangents<number>, KeyTangents<number>];
+  /** Step 3 of a weighted segment: time's control points [t_i, a1, a2, t_{i+1}]. */
+  times?: readonly number[];
+  /** Step 2 of a weighted segment: the iterations that solved t(u) = t, the linear guess first. */
+  solve?: readonly SolveStep[];
 }

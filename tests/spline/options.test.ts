@@ -23,6 +23,8 @@ describe('the option table', () => {
     // @ts-expect-error: testing a value outside the type
     expect(errorOf(() => createSpline({ values: [1] }, { extrapolation: 'wrap' })).message).toBe("extrapolation must be 'clamp' or 'extrapolate', got \"wrap\"");
     // @ts-expect-error: testing a value outside the type
-    expect(errorOf(() => createSpline({ values: [1] }, { tangents: 7 })).message).toBe("tangents must be 'uniform' or 'time-scaled', got 7");
+    expect(errorOf(() => createSpline({ values: [1] }, { tangents: 7 })).message).toBe(
+      "tangents must be 'uniform', 'time-scaled', 'monotone', 'auto-clamped', 'flat', { rule: 'cardinal', tension } or { rule: 'kochanek-bartels', tension, continuity, bias }, got 7",
+    );
   });
 });

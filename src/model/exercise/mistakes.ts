@@ -119,28 +119,32 @@ function controlMistakes(exercise: Exercise, keys: readonly ExactKey[], i: numbe
   const n = keys.length - 1;
   const names = controlFieldNames(exercise.options.interpolation === 'linear' ? 2 : 4);
   const out: WrongValue[] = [];
+  // The wrong methods known here are the lecture's two rules'; exercises use no other.
+  const rule = exercise.options.tangents;
+  const tangents = rule === 'uniform' || rule === 'time-scaled' ? rule : null;
+  if (exercise.options.interpolation !== 'linear' && tangents === null) return out;
   // The right control points of the neighbouring segments, field by field.
   for (const j of [i - 1, i + 1]) {
     if (j < 0 || j > n - 1) continue;
     const theirs =
-      exercise.options.interpolation === 'linear' ? [keys[j]!.p, keys[j + 1]!.p] : cubicControls(keys, j, exercise.options.tangents, 'end-key');
+      exercise.options.interpolation === 'linear' ? [keys[j]!.p, keys[j + 1]!.p] : cubicControls(keys, j, tangents!, 'end-key');
     theirs.forEach((value, k) => out.push({ mistake: 'controls-wrong-segment', field: names[k]!, value }));
   }
   if (exercise.options.interpolation === 'linear') return out;
 
   const b0 = keys[i]!.p;
   const b3 = keys[i + 1]!.p;
-  const [d1, d2] = offsets(keys, i, exercise.options.tangents, 'end-key');
+  const [d1, d2] = offsets(keys, i, tangents!, 'end-key');
   const scaled = (mistake: MistakeId, factor: Rational) => {
     out.push({ mistake, field: 'b1', value: b0.add(d1.mul(factor)) }, { mistake, field: 'b2', value: b3.sub(d2.mul(factor)) });
   };
   scaled('controls-third', int(2)); // 1/3 where the lecture has 1/6
   scaled('controls-half', int(3)); // 1/2: the whole slope, not a third of it
   scaled('controls-sign', int(-1));
-  const [r1, r2] = offsets(keys, i, exercise.options.tangents, 'reflected');
+  const [r1, r2] = offsets(keys, i, tangents!, 'reflected');
   if (i === 0) out.push({ mistake: 'controls-end-reflected', field: 'b1', value: b0.add(r1) });
   if (i === n - 1) out.push({ mistake: 'controls-end-reflected', field: 'b2', value: b3.sub(r2) });
-  const other = exercise.options.tangents === 'uniform' ? 'time-scaled' : 'uniform';
+  const other = tangents === 'uniform' ? 'time-scaled' : 'uniform';
   const [o1, o2] = offsets(keys, i, other, 'end-key');
   out.push({ mistake: 'controls-wrong-tangents', field: 'b1', value: b0.add(o1) }, { mistake: 'controls-wrong-tangents', field: 'b2', value: b3.sub(o2) });
   return out;

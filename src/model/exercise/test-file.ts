@@ -103,12 +103,15 @@ describe(${JSON.stringify(`spline lookup (${what})`)}, () => {
 export function formatTestCase(exercise: Exercise, options: { readonly lookup?: boolean } = {}): string {
   const e = expectedOf(exercise);
   const o = exercise.options;
-  const name = `keys ${keysText(exercise)}, ${o.interpolation}, ${o.extrapolation}${o.interpolation === 'catmull-rom' ? `, ${o.tangents} tangents` : ''}: p(${formatNumber(exercise.t)}) = ${e.p}`;
+  // A rule with parameters is an object: written as the code would write it.
+  const tangents = typeof o.tangents === 'string' ? o.tangents : JSON.stringify(o.tangents);
+  const tangentsCode = typeof o.tangents === 'string' ? `'${o.tangents}'` : tangents;
+  const name = `keys ${keysText(exercise)}, ${o.interpolation}, ${o.extrapolation}${o.interpolation === 'catmull-rom' ? `, ${tangents} tangents` : ''}: p(${formatNumber(exercise.t)}) = ${e.p}`;
   const keys = exercise.keys.map((k) => `{ t: ${formatNumber(k.t)}, p: ${formatNumber(k.p)} }`).join(', ');
   const lines = [
     `it(${JSON.stringify(name)}, () => {`,
     `  const keys = [${keys}];`,
-    `  const options = { interpolation: '${o.interpolation}', extrapolation: '${o.extrapolation}', tangents: '${o.tangents}' };`,
+    `  const options = { interpolation: '${o.interpolation}', extrapolation: '${o.extrapolation}', tangents: ${tangentsCode} };`,
     `  const t = ${formatNumber(exercise.t)};`,
   ];
   if (options.lookup) {
