@@ -18,7 +18,7 @@ export function requireFinite(name: string, x: number): void {
   }
 }
 
-/** A value as an error message shows it: as JSON would write it, else as a string (a function, a symbol). */
+/** A value as an error message shows it: a number as it prints (NaN too), else as JSON writes it, else as a string (a function, a symbol). */
 export function shown(value: unknown): string {
-  return JSON.stringify(value) ?? String(value);
+  return typeof value === 'number' ? String(value) : (JSON.stringify(value) ?? String(value));
 }
