@@ -3,6 +3,9 @@
 // Usage: node bench/math-job.mjs '{"n":1000,"pattern":"random","times":"explicit","spacing":"clustered","rounds":7}'
 // Patterns: sweep (sorted times), random (uniform in time), by-key (a random segment, then a
 // random u in it: as many queries in a short segment as in a long one), sample (the bulk calls).
+// "tangents" (a rule, as createSpline takes it) and "keys": "weighted" (every key with weighted
+// handles, issue 14) build the module's spline with that rule, measured beside the lecture's
+// Catmull-Rom on the same keys and queries ("lecture"), and nothing else.
 import { Bezier } from 'bezier-js';
 import { CatmullRomCurve3, Vector3 } from 'three';
 // BENCH_LIB: another build of the library (an older commit's lib/), to compare two builds alike.
@@ -75,10 +78,18 @@ function referenceFloor(t) {
 }
 
 // --- This module.
+const ruleRow = config.tangents !== undefined || config.keys === 'weighted';
+const plainKeys = () => Array.from(values, (p, i) => ({ t: keyTimes[i], p }));
+// Weighted handles: flat, a weight of 1/2 leaving each key and 1/4 arriving, so time is a cubic of u everywhere.
+const ruleKeys = () =>
+  config.keys === 'weighted' ? plainKeys().map((k) => ({ ...k, in: { slope: 0, weight: 0.25 }, out: { slope: 0, weight: 0.5 } })) : plainKeys();
 const spline =
   timing === 'uniform'
-    ? createSpline({ values: Array.from(values), t0: 0, dt: 1 })
-    : createSpline(Array.from(values, (p, i) => ({ t: keyTimes[i], p })));
+    ? createSpline({ values: Array.from(values), t0: 0, dt: 1 }, ruleRow ? { tangents: config.tangents } : undefined)
+    : ruleRow
+      ? createSpline(ruleKeys(), { tangents: config.tangents })
+      : createSpline(plainKeys());
+const lectureSpline = ruleRow ? (timing === 'uniform' ? createSpline({ values: Array.from(values), t0: 0, dt: 1 }) : createSpline(plainKeys())) : null;
 
 // --- three.js: uniform in the point index, so it serves uniform times only.
 const curve = new CatmullRomCurve3(Array.from(values, (p, i) => new Vector3(i, p, 0)), false, 'catmullrom', 0.5);
@@ -113,6 +124,11 @@ const loops = {
   module() {
     let s = 0;
     for (let k = 0; k < queryCount; k++) s += spline.evaluate(queries[k]);
+    sink += s;
+  },
+  lecture() {
+    let s = 0;
+    for (let k = 0; k < queryCount; k++) s += lectureSpline.evaluate(queries[k]);
     sink += s;
   },
   reference() {
@@ -160,7 +176,9 @@ if (pattern === 'sample') Object.assign(loops, bulkLoops);
 const contenders =
   pattern === 'sample'
     ? Object.keys(bulkLoops)
-    : Object.keys(loops).filter((name) => !(name === 'three' && timing !== 'uniform') && !(name === 'bezierjs' && segments.length === 0));
+    : ruleRow
+      ? ['module', 'lecture']
+      : Object.keys(loops).filter((name) => name !== 'lecture' && !(name === 'three' && timing !== 'uniform') && !(name === 'bezierjs' && segments.length === 0));
 
 // The clock is this process's CPU time, not the wall clock: on a shared machine with more
 // runnable processes than cores, wall time counts the time this process waits for a core

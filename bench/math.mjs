@@ -24,6 +24,24 @@ for (const spacing of chosenSpacings) {
   const ns = spacing === 'even' || spacing === 'near-even' ? sizes : spacingSizes;
   for (const pattern of patterns) for (const n of ns) configurations.push({ n, pattern, times, spacing });
 }
+// Issue 14's tangent rules, each beside the lecture's Catmull-Rom on the same keys and queries.
+// BENCH_RULES= (empty) leaves them out; BENCH_RULE_SIZES sets their key counts.
+const RULES = {
+  'time-scaled': { label: 'time-scaled', tangents: 'time-scaled' },
+  cardinal: { label: 'cardinal, tension 0.5', tangents: { rule: 'cardinal', tension: 0.5 } },
+  'kochanek-bartels': { label: 'Kochanek-Bartels 0.2, −0.4, 0.6', tangents: { rule: 'kochanek-bartels', tension: 0.2, continuity: -0.4, bias: 0.6 } },
+  monotone: { label: 'monotone', tangents: 'monotone' },
+  'auto-clamped': { label: 'auto-clamped', tangents: 'auto-clamped' },
+  flat: { label: 'flat', tangents: 'flat' },
+  weighted: { label: 'weighted handles (step 2 solves for u)', keys: 'weighted' },
+};
+const ruleConfigurations = [];
+for (const name of list('BENCH_RULES', Object.keys(RULES).join(',')).filter((r) => r in RULES)) {
+  const { label, ...rule } = RULES[name];
+  for (const n of list('BENCH_RULE_SIZES', '1000,100000').map(Number)) {
+    ruleConfigurations.push({ label, n, pattern: 'random', times: 'explicit', spacing: 'near-even', ...rule });
+  }
+}
 if (sampleKeys > 0) {
   for (const spacing of ['even', 'near-even']) {
     configurations.push({ n: sampleKeys, pattern: 'sample', times: spacing === 'even' ? 'uniform' : 'explicit', spacing });
@@ -64,6 +82,24 @@ for (const configuration of configurations) {
   if (row.pattern !== 'sample') printRow(row);
 }
 
+if (ruleConfigurations.length) {
+  console.log('');
+  console.log('Tangent rules (issue 14), explicit near-even times, random t, ns per evaluation: each rule beside the lecture’s Catmull-Rom in the same process, best of the processes:');
+  console.log('');
+  console.log('| rule | n | this rule | lecture Catmull-Rom | rule ÷ lecture |');
+  console.log('| --- | ---: | ---: | ---: | ---: |');
+}
+for (const { label, ...configuration } of ruleConfigurations) {
+  const runs = [];
+  for (let k = 0; k < processes; k++) {
+    const out = execFileSync(process.execPath, ['bench/math-job.mjs', JSON.stringify({ ...configuration, rounds })], { encoding: 'utf8', maxBuffer: 1 << 20 });
+    runs.push(JSON.parse(out.trim().split('\n').pop()));
+  }
+  const module = best(runs.map((r) => r.module));
+  const lecture = best(runs.map((r) => r.lecture));
+  console.log(`| ${label} | ${configuration.n.toLocaleString('en')} | ${f(module)} | ${f(lecture)} | ${ratio(module, lecture)} |`);
+}
+
 const bulk = rows.filter((x) => x.pattern === 'sample');
 if (bulk.length) {
   console.log('');
@@ -77,4 +113,4 @@ if (bulk.length) {
 }
 const seconds = Math.round((Date.now() - began) / 1000);
 console.log('');
-console.log(`Wall time: ${Math.floor(seconds / 60)} min ${seconds % 60} s for ${configurations.length} configurations × ${processes} processes.`);
+console.log(`Wall time: ${Math.floor(seconds / 60)} min ${seconds % 60} s for ${configurations.length + ruleConfigurations.length} configurations × ${processes} processes.`);

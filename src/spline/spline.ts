@@ -174,8 +174,7 @@ class KeyedSpline implements Spline {
   evaluate(t: number): number {
     // Inside the keys first: the hot path, one segment found and one Horner step, inlined
     // here (rather than calling locateInside) because a call per evaluation doubles its cost.
-    // A spline with weighted handles takes the slow path: step 2 there is a solve.
-    if (t > this.start && t < this.end && this.weighted === null) {
+    if (t > this.start && t < this.end) {
       const c = this.coefficients;
       const times = this.times;
       let j: number;
@@ -192,6 +191,8 @@ class KeyedSpline implements Spline {
         }
         j = 4 * i;
       } else {
+        // Weighted handles (explicit keys only): step 2 is a solve, off the hot path.
+        if (this.weighted !== null) return this.evaluateSlow(t);
         let r: number;
         let a: number;
         let b: number;
