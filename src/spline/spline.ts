@@ -164,7 +164,9 @@ class KeyedSpline implements Spline {
     if (this.keyList === null) {
       const list: Key[] = [];
       for (let i = 0; i < this.table.count; i++) {
-        list.push(Object.freeze({ ...this.modes?.[i]?.fields, t: timeOf(this.table, i), p: this.table.values[i] as number }));
+        const key = { t: timeOf(this.table, i), p: this.table.values[i] as number };
+        const fields = this.modes?.[i]?.fields;
+        list.push(Object.freeze(fields ? { ...fields, ...key } : key));
       }
       this.keyList = Object.freeze(list);
     }
