@@ -1,3 +1,5 @@
+import { timeDerivatives } from './handles.ts';
+
 /** How two segments meet at an interior key: the jump (right minus left) of p, dp/dt, d²p/dt². */
 export interface ContinuityJoin {
   key: number;
@@ -20,12 +22,6 @@ export interface ContinuityJoin {
 
 function negligible(jump: number, scale: number): boolean {
   return Math.abs(jump) <= 1e-9 * Math.max(1, scale);
-}
-
-/** t'(u) and t''(u) at u = 0 or 1 of a segment whose time is the cubic Bezier a0..a3 (weighted handles). */
-function timeDerivatives(a: ArrayLike<number>, u: 0 | 1): [number, number] {
-  const [a0, a1, a2, a3] = [a[0] as number, a[1] as number, a[2] as number, a[3] as number];
-  return u === 0 ? [3 * (a1 - a0), 6 * (a2 - 2 * a1 + a0)] : [3 * (a3 - a2), 6 * (a3 - 2 * a2 + a1)];
 }
 
 /**

@@ -25,3 +25,10 @@ export function handleTimes<T>(A: Arithmetic<T>, t0: T, t1: T, out: T | null, in
   const a2 = A.sub(t1, into === null ? third : A.mul(into, h));
   return [t0, a1, a2, t1];
 }
+
+/** t'(u) and t''(u) of a segment whose time is the cubic Bezier a0..a3, for the chain rule dp/dt = p'(u)/t'(u). */
+export function timeDerivatives(a: ArrayLike<number>, u: number): [number, number] {
+  const [a0, a1, a2, a3] = [a[0] as number, a[1] as number, a[2] as number, a[3] as number];
+  const s = 1 - u;
+  return [3 * (s * s * (a1 - a0) + 2 * s * u * (a2 - a1) + u * u * (a3 - a2)), 6 * (s * (a2 - 2 * a1 + a0) + u * (a3 - 2 * a2 + a1))];
+}

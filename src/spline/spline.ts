@@ -2,6 +2,7 @@ import { bernsteinWeights } from './bezier.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
 import { SplineError, requireFinite } from './errors.ts';
 import { type ExactLookup, exactLookup } from './exact-lookup.ts';
+import { timeDerivatives } from './handles.ts';
 import { type KeyModes, hasWeights, keyModes, replaceMode } from './key-modes.ts';
 import { type KeyTable, isUniformKeys, keyTable, replaceKey, timeOf } from './keys.ts';
 import { type ResolvedOptions, resolveOptions } from './options.ts';
@@ -460,14 +461,10 @@ class KeyedSpline implements Spline {
     const c = this.coefficients;
     const j = this.stride * i + this.offset;
     const [c1, c2, c3] = [c[j + 1] as number, c[j + 2] as number, c[j + 3] as number];
-    const a = (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4);
-    const [a0, a1, a2, a3] = [a[0] as number, a[1] as number, a[2] as number, a[3] as number];
-    const s = 1 - u;
+    const [dt, ddt] = timeDerivatives((this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4), u);
     const dp = c1 + u * (2 * c2 + 3 * u * c3);
-    const dt = 3 * (s * s * (a1 - a0) + 2 * s * u * (a2 - a1) + u * u * (a3 - a2));
     if (order === 1) return dp / dt;
     const ddp = 2 * c2 + 6 * u * c3;
-    const ddt = 6 * (s * (a2 - 2 * a1 + a0) + u * (a3 - 2 * a2 + a1));
     return (ddp * dt - dp * ddt) / (dt * dt * dt);
   }
 }

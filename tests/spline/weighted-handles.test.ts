@@ -52,6 +52,17 @@ describe('a weighted handle: time is a cubic of u, and step 2 solves t(u) = t', 
     expect(s.derivative(1)).toBeCloseTo(0.5, 14);
   });
 
+  it('continuity through a weighted join, by hand: keys 0:0 (out slope 1, weight 0.6), 2:2 (in slope 0, weight 0.2), 5:−4', () => {
+    const s = createSpline([{ t: 0, p: 0, out: { slope: 1, weight: 0.6 } }, { t: 2, p: 2, in: { slope: 0, weight: 0.2 } }, { t: 5, p: -4 }]);
+    // Segment 0: p controls 0, 1.2, 2, 2 and t controls 0, 1.2, 1.6, 2. At u = 1: t′ = 3(2 − 1.6) = 1.2, p′ = 0,
+    // p″ = 6(2 − 2·2 + 1.2) = −4.8, so d²p/dt² = p″/t′² = −10/3. Segment 1 (key 1 aligned, slope 0; the lecture's
+    // rule at key 2): 2, 2, −3, −4, d²p/dt² = 6(2 − 4 − 3)/3² = −10/3 as well.
+    expect(s.secondDerivative(2, 'left')).toBeCloseTo(-10 / 3, 12);
+    expect(s.secondDerivative(2, 'right')).toBeCloseTo(-10 / 3, 12);
+    // dp/du: (1.2, 0) against (3, 0): one direction, unequal lengths.
+    expect(s.continuity()[0]).toMatchObject({ key: 1, order: 'C2', geometric: 'G1' });
+  });
+
   it('the exact lookup: every control point exact, u from the float solve (flagged), p from that u', () => {
     const e = createSpline(WEIGHTED).lookupExact(9 / 16);
     expect(e.controls.map(String)).toEqual(['0', '1', '5/6', '1']);
