@@ -5,6 +5,7 @@ import type { KeyTable } from './keys.ts';
 import type { ResolvedOptions } from './options.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
 import { segmentBezier } from './segment-bezier.ts';
+import type { SolveStep, SolvedU } from './solve-u.ts';
 import type { Region } from './types.ts';
 
 /** The four-step lookup in exact fractions: what the lecture writes on the board. */
@@ -30,6 +31,8 @@ export interface ExactLookup {
    * solve's (read as the decimal it prints as) and p follows from it exactly; everything else is exact.
    */
   uFromSolve?: boolean;
+  /** That solve's iterations (floats), as the float lookup records them. */
+  solve?: readonly SolveStep[];
 }
 
 function exactKeys(table: KeyTable): KeyAccess<Rational> {
@@ -72,7 +75,7 @@ export function exactLookup(
   region: Region,
   floatSegment: number | null,
   modes: KeyModes = null,
-  solvedU: number | null = null,
+  solved: SolvedU | null = null,
 ): ExactLookup {
   const keys = exactKeys(table);
   const t = Rational.from(time);
@@ -89,7 +92,7 @@ export function exactLookup(
   const t0 = keys.t(segment);
   const t1 = keys.t(Math.min(segment + 1, table.count - 1));
   let u = region === 'after' ? ONE : ZERO;
-  if (region === 'inside' && table.count > 1) u = solvedU !== null ? Rational.from(solvedU) : t.sub(t0).div(t1.sub(t0));
+  if (region === 'inside' && table.count > 1) u = solved !== null ? Rational.from(solved.u) : t.sub(t0).div(t1.sub(t0));
 
   const step3 = segmentBezier(rationals, keys, modes, options.tangents, options.interpolation === 'linear', segment);
   const controls = step3.controls;
@@ -102,7 +105,10 @@ export function exactLookup(
   const lookup: ExactLookup = { t, region, segment, t0, t1, u, controls, weights, p, mode: step3.mode };
   if (step3.tangents) lookup.tangents = step3.tangents;
   if (step3.times) lookup.times = step3.times;
-  if (solvedU !== null) lookup.uFromSolve = true;
+  if (solved !== null) {
+    lookup.uFromSolve = true;
+    lookup.solve = solved.steps;
+  }
   if (region !== 'inside' && options.extrapolation === 'extrapolate') {
     // dt/du at the end: the duration, or 3(a1 − a0) (3(a3 − a2)) when time is a cubic of u.
     const times = step3.times;

@@ -299,8 +299,8 @@ class KeyedSpline implements Spline {
     const segment =
       region === 'inside' && this.table.times && this.table.count > 1 ? this.locate(t) : null;
     // A weighted segment's u solves a cubic, irrational in general: the exact lookup takes the float solve's u.
-    const solvedU = this.solved ? this.u : null;
-    return exactLookup(this.table, this.options, t, region, segment, this.modes, solvedU);
+    const solved = this.solved ? { u: this.u, steps: this.solved } : null;
+    return exactLookup(this.table, this.options, t, region, segment, this.modes, solved);
   }
 
   controls(segment: number): readonly number[] {

@@ -68,6 +68,7 @@ describe('a weighted handle: time is a cubic of u, and step 2 solves t(u) = t', 
     expect(e.controls.map(String)).toEqual(['0', '1', '5/6', '1']);
     expect(e.times?.map(String)).toEqual(['0', '1/2', '2/3', '1']);
     expect(e.uFromSolve).toBe(true);
+    expect(e.solve?.[0]?.u).toBe(9 / 16);
     expect(Math.abs(e.p.toNumber() - 13 / 16)).toBeLessThanOrEqual(1e-12);
   });
 
