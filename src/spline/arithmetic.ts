@@ -8,6 +8,8 @@ export interface Arithmetic<T> {
   mul(a: T, b: T): T;
   div(a: T, b: T): T;
   int(n: number): T;
+  /** −1, 0 or 1: comparisons, for the rules that branch on the numbers (cycles' wrap). */
+  sign(a: T): number;
 }
 
 export const floats: Arithmetic<number> = {
@@ -16,4 +18,5 @@ export const floats: Arithmetic<number> = {
   mul: (a, b) => a * b,
   div: (a, b) => a / b,
   int: (n) => n,
+  sign: (a) => Math.sign(a),
 };

@@ -7,6 +7,18 @@ export interface ContinuityJoin {
   curvatureJump: number;
   /** The highest order of continuity that holds here (up to rounding). */
   order: 'none' | 'C0' | 'C1' | 'C2';
+  /**
+   * Set on a cycle's seam (issue 15): 'end' is the join at t_n of one repetition into the next;
+   * 'start' the join at t_0, where ping-pong turns from backwards to forwards.
+   */
+  seam?: 'start' | 'end';
+}
+
+/** One side of a join: p, dp/dt and d²p/dt² as the curve arrives or leaves. */
+export interface JoinSide {
+  readonly value: number;
+  readonly slope: number;
+  readonly curvature: number;
 }
 
 function negligible(jump: number, scale: number): boolean {
@@ -33,19 +45,25 @@ export function continuityReport(
     const leftCurvature = (2 * l2 + 6 * l3) / (hl * hl);
     const rightSlope = r1 / hr;
     const rightCurvature = (2 * r2) / (hr * hr);
-    const valueJump = r0 - leftValue;
-    const slopeJump = rightSlope - leftSlope;
-    const curvatureJump = rightCurvature - leftCurvature;
     const scale = Math.max(Math.abs(r0), Math.abs(l0), Math.abs(r3));
-    let order: ContinuityJoin['order'] = 'none';
-    if (negligible(valueJump, scale)) {
-      order = 'C0';
-      if (negligible(slopeJump, Math.max(Math.abs(leftSlope), Math.abs(rightSlope)))) {
-        order = 'C1';
-        if (negligible(curvatureJump, Math.max(Math.abs(leftCurvature), Math.abs(rightCurvature)))) order = 'C2';
-      }
-    }
-    joins.push({ key, t: time(key), valueJump, slopeJump, curvatureJump, order });
+    const left = { value: leftValue, slope: leftSlope, curvature: leftCurvature };
+    joins.push(joinOf(key, time(key), left, { value: r0, slope: rightSlope, curvature: rightCurvature }, scale));
   }
   return joins;
+}
+
+/** The jumps right minus left, and the order that holds up to rounding (values judged against `valueScale`). */
+export function joinOf(key: number, t: number, left: JoinSide, right: JoinSide, valueScale: number): ContinuityJoin {
+  const valueJump = right.value - left.value;
+  const slopeJump = right.slope - left.slope;
+  const curvatureJump = right.curvature - left.curvature;
+  let order: ContinuityJoin['order'] = 'none';
+  if (negligible(valueJump, valueScale)) {
+    order = 'C0';
+    if (negligible(slopeJump, Math.max(Math.abs(left.slope), Math.abs(right.slope)))) {
+      order = 'C1';
+      if (negligible(curvatureJump, Math.max(Math.abs(left.curvature), Math.abs(right.curvature)))) order = 'C2';
+    }
+  }
+  return { key, t, valueJump, slopeJump, curvatureJump, order };
 }

@@ -1,4 +1,7 @@
 export type { Extrapolation, Interpolation, Key, Lookup, Region, Side, SplineOptions, Step, Tangents, UniformKeys } from './types.ts';
+export type { CreateSplineOptions, Cycle, CycleWrap, Ends, ResolvedOptions, Scheme } from './types.ts';
+export type { FigureOptions } from './options.ts';
+export type { NaturalTrace } from './exact-lookup.ts';
 export type { Spline } from './spline.ts';
 export type { ExactLookup } from './exact-lookup.ts';
 export type { ContinuityJoin } from './continuity.ts';

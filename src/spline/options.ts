@@ -1,8 +1,19 @@
+import { resolveEnds } from './ends.ts';
 import { SplineError } from './errors.ts';
-import type { SplineOptions } from './types.ts';
+import type { CreateSplineOptions, Extrapolation, Interpolation, ResolvedOptions, SplineOptions, Tangents } from './types.ts';
 
-export type OptionName = keyof SplineOptions;
-export type OptionValue<K extends OptionName> = Required<SplineOptions>[K];
+/**
+ * The options as the figure offers them (its menus, the URL parser, the element's attributes).
+ * createSpline accepts more: BEYOND_FIGURE, and `ends`.
+ */
+export interface FigureOptions {
+  interpolation: Interpolation;
+  extrapolation: Extrapolation;
+  tangents: Tangents;
+}
+
+export type OptionName = keyof FigureOptions;
+export type OptionValue<K extends OptionName> = FigureOptions[K];
 
 /** One option: each value with its label, in the order a menu lists them; the math's default. */
 export interface OptionChoices<V extends string> {
@@ -20,20 +31,30 @@ export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>
   tangents: { labels: { uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
 };
 
+/**
+ * Values createSpline also accepts, which the figure does not draw yet (issue 15's schemes and
+ * cycles): kept out of OPTIONS so that its menus, parser and attributes stay as they are.
+ */
+export const BEYOND_FIGURE: { readonly [K in OptionName]: readonly Exclude<Required<SplineOptions>[K], OptionValue<K>>[] } = {
+  interpolation: ['natural', 'b-spline'],
+  extrapolation: ['loop', 'ping-pong', 'cycle-offset'],
+  tangents: [],
+};
+
 /** An option's values in menu order (an object keeps the order its string keys were written in). */
 export function optionValues<K extends OptionName>(name: K): readonly OptionValue<K>[] {
   return Object.keys(OPTIONS[name].labels) as OptionValue<K>[];
 }
 
 /** The options with their defaults filled in, or a SplineError that lists the default first. */
-export function resolveOptions(options: SplineOptions | undefined): Readonly<Required<SplineOptions>> {
+export function resolveOptions(options: CreateSplineOptions | undefined): ResolvedOptions {
   if (options !== undefined && (options === null || typeof options !== 'object')) {
     throw new SplineError(`options must be an object, got ${String(options)}`);
   }
   const resolved: Record<string, string> = {};
   for (const name of Object.keys(OPTIONS) as OptionName[]) {
     const fallback = OPTIONS[name].default;
-    const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback)];
+    const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback), ...BEYOND_FIGURE[name]];
     const value: unknown = options?.[name];
     if (value === undefined) {
       resolved[name] = fallback;
@@ -44,5 +65,7 @@ export function resolveOptions(options: SplineOptions | undefined): Readonly<Req
       throw new SplineError(`${name} must be ${allowed.map((a) => `'${a}'`).join(' or ')}, got ${JSON.stringify(value) ?? String(value)}`);
     }
   }
-  return Object.freeze(resolved) as Readonly<Required<SplineOptions>>;
+  const ends = resolveEnds(resolved.interpolation as ResolvedOptions['interpolation'], options?.ends);
+  if (ends !== undefined) resolved.ends = ends;
+  return Object.freeze(resolved) as ResolvedOptions;
 }

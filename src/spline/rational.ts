@@ -140,4 +140,5 @@ export const rationals: Arithmetic<Rational> = {
   mul: (a, b) => a.mul(b),
   div: (a, b) => a.div(b),
   int: (n) => Rational.of(BigInt(n)),
+  sign: (a) => a.sign(),
 };

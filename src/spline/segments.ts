@@ -1,26 +1,10 @@
-import { floats } from './arithmetic.ts';
-import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
+import type { KeyAccess } from './catmull-rom.ts';
+import type { ControlRule } from './control-rule.ts';
 import { type KeyTable, timeOf } from './keys.ts';
-import { linearControls } from './linear.ts';
-import type { Interpolation, Tangents } from './types.ts';
+import type { ResolvedOptions } from './types.ts';
 
 export function floatKeys(table: KeyTable): KeyAccess<number> {
   return { count: table.count, p: (i) => table.values[i] as number, t: (i) => timeOf(table, i) };
-}
-
-/** Step 3: the control points of segment i. A one-key spline has one flat segment. */
-export function segmentControls(
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: Tangents,
-  i: number,
-  keys: KeyAccess<number> = floatKeys(table),
-): number[] {
-  if (table.count === 1) {
-    const p = table.values[0] as number;
-    return interpolation === 'linear' ? [p, p] : [p, p, p, p];
-  }
-  return interpolation === 'linear' ? linearControls(keys, i) : catmullRomControls(floats, keys, i, tangents);
 }
 
 /*
@@ -38,32 +22,20 @@ export interface SegmentTable {
   readonly offset: number;
 }
 
-export function powerCoefficients(
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: Tangents,
-): SegmentTable {
+export function powerCoefficients(table: KeyTable, rule: ControlRule<number>): SegmentTable {
   const segments = Math.max(1, table.count - 1);
   const stride = table.times ? 6 : 4;
   const out = { data: new Float64Array(stride * segments), stride, offset: table.times ? 2 : 0 };
-  fillSegments(out, table, interpolation, tangents, 0, segments - 1);
+  fillSegments(out, table, rule, 0, segments - 1);
   return out;
 }
 
-/** (Re)compute the records of segments first..last in place, from the keys in table. */
-export function fillSegments(
-  into: SegmentTable,
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: Tangents,
-  first: number,
-  last: number,
-): void {
+/** (Re)compute the records of segments first..last in place, from step 3's rule over the keys in table. */
+export function fillSegments(into: SegmentTable, table: KeyTable, rule: ControlRule<number>, first: number, last: number): void {
   const { data: c, stride, offset } = into;
   const times = table.times;
-  const keys = floatKeys(table);
   for (let i = first; i <= last; i++) {
-    const b = segmentControls(table, interpolation, tangents, i, keys);
+    const b = rule.controls(i);
     const r = stride * i;
     if (times) {
       c[r] = times[i] as number;
@@ -88,9 +60,13 @@ export function fillSegments(
 
 /**
  * The segments whose records depend on key k: a Catmull-Rom segment i reads keys i − 1 … i + 2
- * (and its times, which explicit records also hold), a linear one keys i and i + 1.
+ * (and its times, which explicit records also hold), a linear one keys i and i + 1. A closed
+ * Catmull-Rom also reads across the seam (and its period t_n − t_0), so a key next to an end
+ * moves every segment; so does any key of a natural spline, whose slopes come from one solve.
  */
-export function segmentsOfKey(k: number, count: number): [number, number] {
+export function segmentsOfKey(k: number, count: number, options?: ResolvedOptions): [number, number] {
   const segments = Math.max(1, count - 1);
+  const global = options?.interpolation === 'natural' || (options?.ends === 'closed' && (k <= 1 || k >= count - 2));
+  if (global) return [0, segments - 1];
   return [Math.max(0, k - 2), Math.min(segments - 1, k + 1)];
 }

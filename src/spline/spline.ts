@@ -1,16 +1,24 @@
+import { floats } from './arithmetic.ts';
+import { createBSpline } from './b-spline-spline.ts';
 import { bernsteinWeights } from './bezier.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
+import { type ControlRule, controlRule } from './control-rule.ts';
+import { cycleSeams, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { type CycleSpan, isCycle } from './cycles.ts';
+import { checkEnds } from './ends.ts';
 import { SplineError, requireFinite } from './errors.ts';
-import { type ExactLookup, exactLookup } from './exact-lookup.ts';
+import { type ExactLookup, exactKeys, exactLookup } from './exact-lookup.ts';
 import { type KeyTable, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
+import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { Rational, rationals } from './rational.ts';
 import { GUESS_FIRST_HITS, type TimeGrid, evenGuessHits, moveKey, searchBucket, timeGrid } from './segment-search.ts';
-import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentsOfKey } from './segments.ts';
-import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
+import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
+import type { CreateSplineOptions, Cycle, Key, Lookup, Region, ResolvedOptions, Side, UniformKeys } from './types.ts';
 
 export interface Spline {
   readonly keys: readonly Key[];
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: ResolvedOptions;
   /** Set when the spline was built from values at uniform times. */
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   /** max(1, keys − 1): a one-key spline has one flat segment. */
@@ -43,7 +51,7 @@ const NO_BUCKETS = new Int32Array(0);
 const SNAP = 4.5e-16;
 
 class KeyedSpline implements Spline {
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: ResolvedOptions;
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   readonly segmentCount: number;
   readonly start: number;
@@ -73,11 +81,18 @@ class KeyedSpline implements Spline {
   private readonly endSlope: number;
   private readonly extrapolates: boolean;
   private keyList: readonly Key[] | null;
+  /** Step 3's rule, in floats; its exact twin is made on the first lookupExact. */
+  private readonly rule: ControlRule<number>;
+  private exactRule: ControlRule<Rational> | null = null;
+  /** Loop, ping-pong or cycle-offset outside the keys; null for clamp and extrapolate. */
+  private readonly cycle: Cycle | null;
+  private readonly span: CycleSpan<number>;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
 
   constructor(
-    options: Readonly<Required<SplineOptions>>,
+    options: ResolvedOptions,
+    rule: ControlRule<number>,
     table: KeyTable,
     segments: SegmentTable,
     grid: TimeGrid | null,
@@ -85,6 +100,8 @@ class KeyedSpline implements Spline {
     keyList: readonly Key[] | null,
   ) {
     this.options = options;
+    this.rule = rule;
+    this.cycle = isCycle(options.extrapolation) && table.count > 1 ? options.extrapolation : null;
     this.table = table;
     this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
     this.segmentCount = Math.max(1, table.count - 1);
@@ -106,6 +123,7 @@ class KeyedSpline implements Spline {
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
     this.extrapolates = this.options.extrapolation === 'extrapolate';
+    this.span = { start: this.start, end: this.end, startValue: this.startValue, endValue: this.endValue };
     // The curve's own slope at its ends, in time units: p'(0) = n(b1 − b0)/h and p'(1) = n(bn − bn−1)/h,
     // from the control points themselves. The power form's c1 + 2c2 + 3c3 cancels to nothing when
     // a neighbouring key is huge (b1 ~ 1e298 beside b2, b3 ~ 5), where these differences stay exact.
@@ -115,11 +133,13 @@ class KeyedSpline implements Spline {
 
   withKey(index: number, key: Key): Spline {
     const table = replaceKey(this.table, index, key);
-    const { interpolation, tangents } = this.options;
-    // The other segments' records are the same numbers: copied, and only key index's own recomputed.
+    checkEnds(table, this.options);
+    // The other segments' records are the same numbers: copied, and only key index's own recomputed
+    // (a natural spline's are all recomputed: its one solve gives every segment new slopes, O(n)).
+    const rule = controlRule(floats, floatKeys(table), this.options);
     const segments = { data: this.coefficients.slice(), stride: this.stride, offset: this.offset };
-    const [first, last] = segmentsOfKey(index, table.count);
-    fillSegments(segments, table, interpolation, tangents, first, last);
+    const [first, last] = segmentsOfKey(index, table.count, this.options);
+    fillSegments(segments, table, rule, first, last);
     const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
     // One key moves two segments' share of the guess's hits: keep the choice unless the grid was rebuilt.
     const rebuilt = grid !== null && (grid.origin !== this.grid?.origin || grid.limit !== this.grid.limit);
@@ -130,7 +150,7 @@ class KeyedSpline implements Spline {
       keyList[index] = Object.freeze({ t: timeOf(table, index), p: table.values[index] as number });
       Object.freeze(keyList);
     }
-    return new KeyedSpline(this.options, table, segments, grid, guessFirst, keyList);
+    return new KeyedSpline(this.options, rule, table, segments, grid, guessFirst, keyList);
   }
 
   get keys(): readonly Key[] {
@@ -209,6 +229,10 @@ class KeyedSpline implements Spline {
   private evaluateSlow(t: number): number {
     if (t > this.start && t < this.end) return this.evaluateAt(this.locateInside(t), this.u);
     if (t - t !== 0) throw new SplineError(`t must be a finite number, got ${String(t)}`);
+    if (this.cycle !== null && (t < this.start || t > this.end)) {
+      const wrap = floatCycle(this.cycle, t, this.span);
+      return this.evaluate(wrap.wrapped) + wrap.offset;
+    }
     if (t <= this.start) {
       if (t === this.start) return this.startValue;
       return this.extrapolates ? this.startValue + this.startSlope * (t - this.start) : this.startValue;
@@ -228,6 +252,11 @@ class KeyedSpline implements Spline {
   lookup(t: number): Lookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
+    if (this.cycle !== null && region !== 'inside') {
+      const cycle = floatCycle(this.cycle, t, this.span);
+      const inner = this.lookup(cycle.wrapped);
+      return { ...inner, t, region, p: inner.p + cycle.offset, cycle };
+    }
     let segment = 0;
     let u = 0;
     if (region === 'after') {
@@ -256,9 +285,16 @@ class KeyedSpline implements Spline {
   lookupExact(t: number): ExactLookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
+    const keys = exactKeys(this.table);
+    this.exactRule ??= controlRule(rationals, keys, this.options);
+    if (this.cycle !== null && region !== 'inside') {
+      const cycle = exactCycle(this.cycle, Rational.from(t), keys);
+      const inner = exactLookup(this.table, this.options, cycle.wrapped, 'inside', null, this.exactRule, keys);
+      return { ...inner, t: Rational.from(t), region, p: inner.p.add(cycle.offset), cycle };
+    }
     const segment =
       region === 'inside' && this.table.times && this.table.count > 1 ? this.locate(t) : null;
-    return exactLookup(this.table, this.options, t, region, segment);
+    return exactLookup(this.table, this.options, Rational.from(t), region, segment, this.exactRule, keys);
   }
 
   controls(segment: number): readonly number[] {
@@ -267,37 +303,25 @@ class KeyedSpline implements Spline {
         `segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`,
       );
     }
-    return segmentControls(this.table, this.options.interpolation, this.options.tangents, segment);
+    return this.rule.controls(segment);
   }
 
   sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
-    if (out.length < times.length) {
-      throw new SplineError(`out has room for ${out.length} values, ${times.length} needed`);
-    }
-    for (let k = 0; k < times.length; k++) out[k] = this.evaluate(times[k] as number);
-    return out;
+    return sampleTimes(this, times, out);
   }
 
   sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
-    requireFinite('tStart', tStart);
-    requireFinite('tEnd', tEnd);
-    if (!Number.isInteger(count) || count < 1) {
-      throw new SplineError(`count must be a positive integer, got ${String(count)}`);
-    }
-    if (out.length < count) throw new SplineError(`out has room for ${out.length} values, ${count} needed`);
-    const step = count > 1 ? (tEnd - tStart) / (count - 1) : 0;
-    for (let k = 0; k < count - 1; k++) out[k] = this.evaluate(tStart + k * step);
-    out[count - 1] = this.evaluate(count > 1 ? tEnd : tStart);
-    return out;
+    return sampleEvenly(this, tStart, tEnd, count, out);
   }
 
   continuity(): ContinuityJoin[] {
-    return continuityReport(
+    const joins = continuityReport(
       (i) => this.coefficients.subarray(this.stride * i + this.offset, this.stride * i + this.offset + 4),
       (i) => this.duration(i),
       (i) => timeOf(this.table, i),
       this.table.count,
     );
+    return this.cycle === null ? joins : joins.concat(cycleSeams(this, this.span, this.cycle, this.table.count - 1));
   }
 
   private regionOf(t: number): Region {
@@ -362,6 +386,13 @@ class KeyedSpline implements Spline {
     requireFinite('t', t);
     const before = side === 'left' ? t <= this.start : t < this.start;
     const after = side === 'right' ? t >= this.end : t > this.end;
+    if (this.cycle !== null && (before || after)) {
+      const wrap = floatCycle(this.cycle, t, this.span, side);
+      // Backwards, time runs the other way: d/dt changes sign, a left limit is a right one inside.
+      const inner = wrap.backward && side !== undefined ? (side === 'left' ? 'right' : 'left') : side;
+      const d = this.derivativeOfOrder(order, wrap.wrapped, inner);
+      return wrap.backward && order === 1 ? -d : d;
+    }
     if (before || after) return this.extrapolates && order === 1 ? (before ? this.startSlope : this.endSlope) : 0;
     if (this.table.count === 1) return 0;
     let i = this.locate(t);
@@ -400,11 +431,14 @@ class KeyedSpline implements Spline {
  * A keyframe spline through the given keys: explicit { t, p } pairs, or values at uniform
  * times. Throws SplineError naming the key when the keys are not usable.
  */
-export function createSpline(keys: readonly Key[] | UniformKeys, options?: SplineOptions): Spline {
+export function createSpline(keys: readonly Key[] | UniformKeys, options?: CreateSplineOptions): Spline {
   const resolved = resolveOptions(options);
   const table = keyTable(keys);
-  const segments = powerCoefficients(table, resolved.interpolation, resolved.tangents);
+  checkEnds(table, resolved);
+  if (resolved.interpolation === 'b-spline') return createBSpline(table, resolved);
+  const rule = controlRule(floats, floatKeys(table), resolved);
+  const segments = powerCoefficients(table, rule);
   const grid = table.times ? timeGrid(table.times) : null;
   const guessFirst = table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : false;
-  return new KeyedSpline(resolved, table, segments, grid, guessFirst, null);
+  return new KeyedSpline(resolved, rule, table, segments, grid, guessFirst, null);
 }

@@ -1,8 +1,32 @@
-/** How a segment between two neighbouring keys is filled in. */
+import type { SolveStep } from './solve-u.ts';
+
+/** How a segment between two neighbouring keys is filled in: the rules the figure offers. */
 export type Interpolation = 'linear' | 'catmull-rom';
 
-/** What happens before the first key and after the last one. */
+/**
+ * Every scheme createSpline builds: the figure's, and the C2 ones of issue 15, which the figure
+ * does not offer yet. 'natural' is the C2 interpolating cubic (one tridiagonal solve); 'b-spline'
+ * the uniform cubic B-spline with the keys as de Boor points, which passes through the end keys only.
+ */
+export type Scheme = Interpolation | 'natural' | 'b-spline';
+
+/** What happens before the first key and after the last one: the rules the figure offers. */
 export type Extrapolation = 'clamp' | 'extrapolate';
+
+/**
+ * Repeating the keys outside them, with T = t_n − t_0 and k = ⌊(t − t_0)/T⌋: 'loop' repeats,
+ * 'ping-pong' plays the odd cycles backwards, 'cycle-offset' adds k·(p_n − p_0) (Blender's
+ * repeat with offset).
+ */
+export type Cycle = 'loop' | 'ping-pong' | 'cycle-offset';
+
+/**
+ * End conditions. A natural spline's: 'natural' (p″ = 0 at both ends, its default), 'not-a-knot'
+ * or 'periodic' (needs p_n = p_0), as SciPy's CubicSpline names them. Catmull-Rom's: 'closed'
+ * wraps the neighbours (p_{−1} = p_{n−1}, p_{n+1} = p_1; needs p_n = p_0); without it a missing
+ * neighbour is the end key itself, the lecture's rule.
+ */
+export type Ends = 'natural' | 'not-a-knot' | 'periodic' | 'closed';
 
 /**
  * How Catmull-Rom picks the slope at each key.
@@ -25,10 +49,21 @@ export interface UniformKeys {
 }
 
 export interface SplineOptions {
-  interpolation?: Interpolation;
-  extrapolation?: Extrapolation;
+  interpolation?: Scheme;
+  extrapolation?: Extrapolation | Cycle;
   tangents?: Tangents;
 }
+
+/** Everything createSpline takes: the options every scheme has, and the end condition of those that have one. */
+export interface CreateSplineOptions extends SplineOptions {
+  ends?: Ends;
+}
+
+/**
+ * The options a spline was built with, defaults filled in. `ends` is set where the scheme has an
+ * end condition to choose: always for 'natural' ('natural' by default), for Catmull-Rom when closed.
+ */
+export type ResolvedOptions = Readonly<Required<SplineOptions>> & { readonly ends?: Ends };
 
 /** Where a time lies relative to the keys. */
 export type Region = 'before' | 'inside' | 'after';
@@ -58,4 +93,25 @@ export interface Lookup {
   p: number;
   /** For extrapolation: the end slope used (dp/dt). */
   slope?: number;
+  /** Step 1 under a cycle (loop, ping-pong, cycle-offset): the wrap; the other steps are at `cycle.wrapped`. */
+  cycle?: CycleWrap<number>;
+  /** B-spline, step 2: the time control points of the segment (t(u) is their cubic Bezier) and the solve of t(u) = t. */
+  timeControls?: readonly number[];
+  solve?: readonly SolveStep[];
+  /** B-spline, step 3: the indices of the four de Boor points (keys, repeated at the ends) the segment uses. */
+  deBoor?: readonly number[];
 }
+
+/** Step 1 of a lookup outside the keys under a cycle, in floats or exact fractions. */
+export interface CycleWrap<T> {
+  readonly rule: Cycle;
+  /** k = ⌊(t − t_0)/T⌋: which repetition t is in (0 is the keys themselves). */
+  readonly k: number;
+  /** The time inside [t_0, t_n] the four steps run at. */
+  readonly wrapped: T;
+  /** Ping-pong's odd cycles run backwards: wrapped = t_n − (t − t_0) mod T. */
+  readonly backward: boolean;
+  /** What is added to the wrapped value: k·(p_n − p_0) for cycle-offset, else 0. */
+  readonly offset: T;
+}
+

@@ -65,7 +65,7 @@ describe('documented errors name the key and what is wrong', () => {
   it('unknown options', () => {
     // @ts-expect-error: testing a value outside the type
     expect(errorOf(() => createSpline({ values: [1] }, { interpolation: 'cubic' })).message).toBe(
-      "interpolation must be 'catmull-rom' or 'linear', got \"cubic\"",
+      "interpolation must be 'catmull-rom' or 'linear' or 'natural' or 'b-spline', got \"cubic\"",
     );
     // @ts-expect-error: testing a value outside the type
     expect(errorOf(() => createSpline({ values: [1] }, { extrapolation: 'wrap' })).message).toMatch(/^extrapolation must be/);

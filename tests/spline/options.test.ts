@@ -19,9 +19,9 @@ describe('the option table', () => {
       tangents: OPTIONS.tangents.default,
     });
     // @ts-expect-error: testing a value outside the type
-    expect(errorOf(() => createSpline({ values: [1] }, { interpolation: 'cubic' })).message).toBe("interpolation must be 'catmull-rom' or 'linear', got \"cubic\"");
+    expect(errorOf(() => createSpline({ values: [1] }, { interpolation: 'cubic' })).message).toBe("interpolation must be 'catmull-rom' or 'linear' or 'natural' or 'b-spline', got \"cubic\"");
     // @ts-expect-error: testing a value outside the type
-    expect(errorOf(() => createSpline({ values: [1] }, { extrapolation: 'wrap' })).message).toBe("extrapolation must be 'clamp' or 'extrapolate', got \"wrap\"");
+    expect(errorOf(() => createSpline({ values: [1] }, { extrapolation: 'wrap' })).message).toBe("extrapolation must be 'clamp' or 'extrapolate' or 'loop' or 'ping-pong' or 'cycle-offset', got \"wrap\"");
     // @ts-expect-error: testing a value outside the type
     expect(errorOf(() => createSpline({ values: [1] }, { tangents: 7 })).message).toBe("tangents must be 'uniform' or 'time-scaled', got 7");
   });

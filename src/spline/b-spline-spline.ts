@@ -1,0 +1,315 @@
+import { floats } from './arithmetic.ts';
+import { bSplineSegment, bSplineSegmentCount, deBoorIndices } from './b-spline.ts';
+import { bernsteinWeights } from './bezier.ts';
+import { type ContinuityJoin, type JoinSide, joinOf } from './continuity.ts';
+import { cycleSeams, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { type CycleSpan, isCycle } from './cycles.ts';
+import { SplineError, requireFinite } from './errors.ts';
+import { type ExactLookup, exactBernsteinWeights, exactKeys } from './exact-lookup.ts';
+import { type KeyTable, replaceKey, timeOf } from './keys.ts';
+import { ONE, Rational, ZERO, rationals } from './rational.ts';
+import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { floatKeys } from './segments.ts';
+import { solveU } from './solve-u.ts';
+import type { Spline } from './spline.ts';
+import type { Cycle, Key, Lookup, Region, ResolvedOptions, Side } from './types.ts';
+
+/*
+ * A uniform cubic B-spline over the keys (see b-spline.ts), as a Spline. Its segments are not the
+ * key intervals: segment j runs from its b0 to its b3 in time, and step 2 solves t(u) = t with
+ * solveU unless the segment's time is linear in u (four evenly spaced de Boor times).
+ * Per segment, the record is [t at b0, t at b3, the four time Bezier points, the four value
+ * power-form coefficients].
+ */
+const STRIDE = 10;
+
+function fillPiece(data: Float64Array, linear: Uint8Array, table: KeyTable, j: number): void {
+  const keys = floatKeys(table);
+  const { times, values } = bSplineSegment(floats, keys, j);
+  const [b0, b1, b2, b3] = values;
+  const r = STRIDE * j;
+  data[r] = times[0];
+  data[r + 1] = times[3];
+  data.set(times, r + 2);
+  data[r + 6] = b0;
+  data[r + 7] = 3 * (b1 - b0);
+  data[r + 8] = 3 * (b0 - 2 * b1 + b2);
+  data[r + 9] = b3 - b0 + 3 * (b1 - b2);
+  const [a, b, c, d] = deBoorIndices(j, table.count);
+  const gap = (x: number, y: number): number => timeOf(table, y) - timeOf(table, x);
+  const distinct = a < b && b < c && c < d;
+  linear[j] = distinct && (table.times === null || (gap(a, b) === gap(b, c) && gap(b, c) === gap(c, d))) ? 1 : 0;
+}
+
+class BSpline implements Spline {
+  readonly options: ResolvedOptions;
+  readonly uniform: { readonly start: number; readonly dt: number } | null;
+  readonly segmentCount: number;
+  readonly start: number;
+  readonly end: number;
+  private readonly table: KeyTable;
+  private readonly data: Float64Array;
+  private readonly linear: Uint8Array;
+  private readonly cycle: Cycle | null;
+  private readonly span: CycleSpan<number>;
+  private keyList: readonly Key[] | null = null;
+
+  constructor(options: ResolvedOptions, table: KeyTable, data: Float64Array, linear: Uint8Array) {
+    this.options = options;
+    this.table = table;
+    this.data = data;
+    this.linear = linear;
+    this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
+    this.segmentCount = bSplineSegmentCount(table.count);
+    this.start = timeOf(table, 0);
+    this.end = timeOf(table, table.count - 1);
+    this.cycle = isCycle(options.extrapolation) && table.count > 1 ? options.extrapolation : null;
+    const startValue = table.values[0] as number;
+    const endValue = table.values[table.count - 1] as number;
+    this.span = { start: this.start, end: this.end, startValue, endValue };
+  }
+
+  get keys(): readonly Key[] {
+    if (this.keyList === null) {
+      const list: Key[] = [];
+      for (let i = 0; i < this.table.count; i++) list.push(Object.freeze({ t: timeOf(this.table, i), p: this.table.values[i] as number }));
+      this.keyList = Object.freeze(list);
+    }
+    return this.keyList;
+  }
+
+  withKey(index: number, key: Key): Spline {
+    const table = replaceKey(this.table, index, key);
+    const data = this.data.slice();
+    const linear = this.linear.slice();
+    // Local: segment j reads keys j − 2 … j + 1, so key k moves segments k − 1 … k + 2 only.
+    if (table.count > 1) {
+      for (let j = Math.max(0, index - 1); j <= Math.min(this.segmentCount - 1, index + 2); j++) fillPiece(data, linear, table, j);
+    } else {
+      fillPiece(data, linear, table, 0);
+    }
+    return new BSpline(this.options, table, data, linear);
+  }
+
+  evaluate(t: number): number {
+    if (t > this.start && t < this.end) {
+      const j = this.segmentAt(t);
+      return this.valueAt(j, this.uOf(j, t).u);
+    }
+    requireFinite('t', t);
+    if (this.cycle !== null && (t < this.start || t > this.end)) {
+      const wrap = floatCycle(this.cycle, t, this.span);
+      return this.evaluate(wrap.wrapped) + wrap.offset;
+    }
+    const atStart = t <= this.start;
+    const value = atStart ? this.span.startValue : this.span.endValue;
+    if (this.options.extrapolation !== 'extrapolate' || t === this.start || t === this.end) return value;
+    return value + this.endSlope(atStart) * (t - (atStart ? this.start : this.end));
+  }
+
+  derivative(t: number, side?: Side): number {
+    return this.derivativeOfOrder(1, t, side);
+  }
+
+  secondDerivative(t: number, side?: Side): number {
+    return this.derivativeOfOrder(2, t, side);
+  }
+
+  lookup(t: number): Lookup {
+    requireFinite('t', t);
+    const region = this.regionOf(t);
+    if (this.cycle !== null && region !== 'inside') {
+      const cycle = floatCycle(this.cycle, t, this.span);
+      const inner = this.lookup(cycle.wrapped);
+      return { ...inner, t, region, p: inner.p + cycle.offset, cycle };
+    }
+    const j = region === 'before' || this.table.count === 1 ? 0 : region === 'after' ? this.segmentCount - 1 : this.segmentAt(t);
+    const r = STRIDE * j;
+    const timeControls = Array.from(this.data.subarray(r + 2, r + 6));
+    const solved = region === 'inside' ? this.uOf(j, t) : { u: region === 'after' ? 1 : 0, steps: [] };
+    const controls = this.controls(j);
+    const lookup: Lookup = {
+      t,
+      region,
+      segment: j,
+      t0: this.data[r] as number,
+      t1: this.data[r + 1] as number,
+      u: solved.u,
+      controls,
+      weights: bernsteinWeights(3, solved.u),
+      p: this.evaluate(t),
+      timeControls,
+      solve: solved.steps,
+      deBoor: deBoorIndices(j, this.table.count),
+    };
+    if (region !== 'inside' && this.options.extrapolation === 'extrapolate') lookup.slope = this.endSlope(region === 'before');
+    return lookup;
+  }
+
+  /**
+   * Exact de Boor and Bezier points in t and p. u is exact where time is linear in u; elsewhere it
+   * is a root of a cubic, so it is solveU's double read as its decimal, and p is exact for that u.
+   */
+  lookupExact(t: number): ExactLookup {
+    requireFinite('t', t);
+    const region = this.regionOf(t);
+    const keys = exactKeys(this.table);
+    if (this.cycle !== null && region !== 'inside') {
+      const cycle = exactCycle(this.cycle, Rational.from(t), keys);
+      const inner = this.exactAt(cycle.wrapped.toNumber(), 'inside', keys, cycle.wrapped);
+      return { ...inner, t: Rational.from(t), region, p: inner.p.add(cycle.offset), cycle };
+    }
+    return this.exactAt(t, region, keys, Rational.from(t));
+  }
+
+  controls(segment: number): readonly number[] {
+    if (!Number.isInteger(segment) || segment < 0 || segment >= this.segmentCount) {
+      throw new SplineError(`segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`);
+    }
+    return bSplineSegment(floats, floatKeys(this.table), segment).values;
+  }
+
+  sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
+    return sampleTimes(this, times, out);
+  }
+
+  sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
+    return sampleEvenly(this, tStart, tEnd, count, out);
+  }
+
+  /** The joins between segments (`key` numbers the join: segment key − 1 meets segment key), then any seams. */
+  continuity(): ContinuityJoin[] {
+    const joins: ContinuityJoin[] = [];
+    const sideAt = (t: number, side: Side): JoinSide => ({
+      value: this.valueAt(...this.place(t, side)),
+      slope: this.derivative(t, side),
+      curvature: this.secondDerivative(t, side),
+    });
+    for (let j = 1; j < this.segmentCount && this.table.count > 1; j++) {
+      const t = this.data[STRIDE * j] as number;
+      const left = sideAt(t, 'left');
+      const right = sideAt(t, 'right');
+      joins.push(joinOf(j, t, left, right, Math.max(Math.abs(left.value), Math.abs(right.value))));
+    }
+    return this.cycle === null ? joins : joins.concat(cycleSeams(this, this.span, this.cycle, this.table.count - 1));
+  }
+
+  private exactAt(t: number, region: Region, keys: ReturnType<typeof exactKeys>, exactT: Rational): ExactLookup {
+    const j = region === 'before' || this.table.count === 1 ? 0 : region === 'after' ? this.segmentCount - 1 : this.segmentAt(t);
+    const { times, values } = bSplineSegment(rationals, keys, j);
+    let u = region === 'after' ? ONE : ZERO;
+    let steps: ExactLookup['solve'] = [];
+    if (region === 'inside' && this.table.count > 1) {
+      if (this.linear[j] === 1) u = exactT.sub(times[0]).div(times[3].sub(times[0]));
+      else {
+        const solved = this.uOf(j, t);
+        steps = solved.steps;
+        u = Rational.from(solved.u);
+      }
+    }
+    const weights = exactBernsteinWeights(3, u);
+    let p = ZERO;
+    weights.forEach((w, k) => {
+      p = p.add(w.mul(values[k] as Rational));
+    });
+    const lookup: ExactLookup = { t: exactT, region, segment: j, t0: times[0], t1: times[3], u, controls: values, weights, p, timeControls: times, solve: steps };
+    if (region !== 'inside' && this.options.extrapolation === 'extrapolate') {
+      const last = this.table.count - 1;
+      const [a, b] = region === 'before' ? [0, Math.min(1, last)] : [Math.max(0, last - 1), last];
+      const slope = a === b ? ZERO : keys.p(b).sub(keys.p(a)).div(keys.t(b).sub(keys.t(a)));
+      lookup.slope = slope;
+      lookup.p = p.add(slope.mul(exactT.sub(region === 'before' ? times[0] : times[3])));
+    }
+    return lookup;
+  }
+
+  private regionOf(t: number): Region {
+    return t < this.start ? 'before' : t > this.end ? 'after' : 'inside';
+  }
+
+  /** Step 1 for start < t < end: the last segment starting at or before t, by bisection. */
+  private segmentAt(t: number): number {
+    const d = this.data;
+    let lo = 0;
+    let hi = this.segmentCount - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >>> 1;
+      if ((d[STRIDE * mid] as number) <= t) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo;
+  }
+
+  /** Step 2: u in segment j with t(u) = t. */
+  private uOf(j: number, t: number): { u: number; steps: ReturnType<typeof solveU>['steps'] } {
+    const r = STRIDE * j;
+    const d = this.data;
+    const a0 = d[r + 2] as number;
+    const a3 = d[r + 5] as number;
+    if (this.linear[j] === 1) return { u: Math.min(1, Math.max(0, (t - a0) / (a3 - a0))), steps: [] };
+    return solveU([a0, d[r + 3] as number, d[r + 4] as number, a3], t);
+  }
+
+  /** The segment and u of time t in [start, end]; with side 'left', a join belongs to the segment before. */
+  private place(t: number, side?: Side): [number, number] {
+    if (this.table.count === 1) return [0, 0];
+    if (t <= this.start) return [0, 0];
+    if (t >= this.end) return [this.segmentCount - 1, 1];
+    const j = this.segmentAt(t);
+    if (side === 'left' && j > 0 && (this.data[STRIDE * j] as number) === t) return [j - 1, 1];
+    return [j, this.uOf(j, t).u];
+  }
+
+  private valueAt(j: number, u: number): number {
+    const c = this.data;
+    const r = STRIDE * j + 6;
+    return (c[r] as number) + u * ((c[r + 1] as number) + u * ((c[r + 2] as number) + u * (c[r + 3] as number)));
+  }
+
+  /** dp/dt at the first or last key: the end pieces are straight, along P_0P_1 and P_{n−1}P_n. */
+  private endSlope(atStart: boolean): number {
+    const n = this.table.count - 1;
+    if (n < 1) return 0;
+    const [a, b] = atStart ? [0, 1] : [n - 1, n];
+    return ((this.table.values[b] as number) - (this.table.values[a] as number)) / (timeOf(this.table, b) - timeOf(this.table, a));
+  }
+
+  private derivativeOfOrder(order: 1 | 2, t: number, side: Side | undefined): number {
+    requireFinite('t', t);
+    const before = side === 'left' ? t <= this.start : t < this.start;
+    const after = side === 'right' ? t >= this.end : t > this.end;
+    if (this.cycle !== null && (before || after)) {
+      const wrap = floatCycle(this.cycle, t, this.span, side);
+      const inner = wrap.backward && side !== undefined ? (side === 'left' ? 'right' : 'left') : side;
+      const d = this.derivativeOfOrder(order, wrap.wrapped, inner);
+      return wrap.backward && order === 1 ? -d : d;
+    }
+    if (before || after) return this.options.extrapolation === 'extrapolate' && order === 1 ? this.endSlope(before) : 0;
+    if (this.table.count === 1) return 0;
+    const [j, u] = this.place(t, side);
+    // The end pieces are straight lines whose time starts (or stops) with zero speed: their slope is the chord's.
+    if (j === 0 || j === this.segmentCount - 1) return order === 1 ? this.endSlope(j === 0) : 0;
+    const r = STRIDE * j;
+    const d = this.data;
+    const a = [d[r + 2], d[r + 3], d[r + 4], d[r + 5]] as [number, number, number, number];
+    const c1 = d[r + 7] as number;
+    const c2 = d[r + 8] as number;
+    const c3 = d[r + 9] as number;
+    const s = 1 - u;
+    const dt = 3 * (s * s * (a[1] - a[0]) + 2 * s * u * (a[2] - a[1]) + u * u * (a[3] - a[2]));
+    const dp = c1 + u * (2 * c2 + 3 * u * c3);
+    if (order === 1) return dp / dt;
+    const ddt = 6 * (s * (a[2] - 2 * a[1] + a[0]) + u * (a[3] - 2 * a[2] + a[1]));
+    const ddp = 2 * c2 + 6 * u * c3;
+    return (ddp * dt - dp * ddt) / (dt * dt * dt);
+  }
+}
+
+/** A B-spline over validated keys (createSpline's 'b-spline'). */
+export function createBSpline(table: KeyTable, options: ResolvedOptions): Spline {
+  const segments = bSplineSegmentCount(table.count);
+  const data = new Float64Array(STRIDE * segments);
+  const linear = new Uint8Array(segments);
+  for (let j = 0; j < segments; j++) fillPiece(data, linear, table, j);
+  return new BSpline(options, table, data, linear);
+}
