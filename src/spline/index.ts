@@ -15,3 +15,5 @@ export { exactBernsteinWeights } from './exact-lookup.ts';
 export type { KeySlope } from './key-slope.ts';
 export { holdContinuity } from './hold.ts';
 export { keySlope } from './key-slope.ts';
+export { applyMatrix, basisFunctions, bezierConversion, characteristicMatrix, multiply, segmentMatrix } from './matrix.ts';
+export type { Matrix, MatrixScheme, SegmentMatrix } from './matrix.ts';

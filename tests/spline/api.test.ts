@@ -7,16 +7,22 @@ describe('the public surface of src/spline', () => {
       'OPTIONS',
       'Rational',
       'SplineError',
+      'applyMatrix',
+      'basisFunctions',
       'bernsteinWeights',
       'bezier',
+      'bezierConversion',
       'bezierDerivative',
+      'characteristicMatrix',
       'controlTime',
       'createSpline',
       'deCasteljau',
       'exactBernsteinWeights',
       'holdContinuity',
       'keySlope',
+      'multiply',
       'optionValues',
+      'segmentMatrix',
     ]);
   });
 

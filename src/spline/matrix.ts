@@ -1,0 +1,164 @@
+import { deBoorIndices } from './b-spline.ts';
+import { SplineError } from './errors.ts';
+import type { Spline } from './spline.ts';
+
+/*
+ * Every scheme is "the same thing with a different matrix": a segment is
+ *   p(u) = [1 u u² u³] · M · g,
+ * with a characteristic matrix M (row k holds the coefficients of u^k) and a geometry vector g of
+ * four numbers the scheme reads: Bezier its control points, Catmull-Rom and the B-spline four
+ * neighbouring keys, Hermite the two end values and the two end slopes (per segment, in u). The
+ * columns of [1 u u² u³]·M are the basis functions: their values at u weigh g. Linear is the 2×2
+ * case [1 u]·M·[p_i, p_{i+1}].
+ * Since Bezier points are what every scheme hands step 4, M = M_Bezier · C, where C turns the
+ * geometry into Bezier points (b = C·g). For Catmull-Rom C holds the lecture's 1/6 rule; for the
+ * B-spline the de Boor → Bezier rule (1, 4, 1)/6, (2, 1)/3, (1, 2)/3, (1, 4, 1)/6.
+ */
+
+export type MatrixScheme = 'linear' | 'bezier' | 'catmull-rom' | 'cardinal' | 'b-spline' | 'hermite';
+
+/** Row-major: 16 numbers (4 for linear). */
+export type Matrix = readonly number[];
+
+const BEZIER: Matrix = [1, 0, 0, 0, -3, 3, 0, 0, 3, -6, 3, 0, -1, 3, -3, 1];
+const B_SPLINE: Matrix = [1, 4, 1, 0, -3, 0, 3, 0, 3, -6, 3, 0, -1, 3, -3, 1].map((x) => x / 6);
+const HERMITE: Matrix = [1, 0, 0, 0, 0, 0, 1, 0, -3, 3, -2, -1, 2, -2, 1, 1];
+const LINEAR: Matrix = [1, 0, -1, 1];
+
+/**
+ * M for a scheme. Cardinal with tension c has the tangent s·(p_{i+1} − p_{i−1}) per segment,
+ * s = (1 − c)/2; c = 0 is Catmull-Rom, ½·[[0,2,0,0],[−1,0,1,0],[2,−5,4,−1],[−1,3,−3,1]].
+ */
+export function characteristicMatrix(scheme: MatrixScheme, tension = 0): Matrix {
+  switch (scheme) {
+    case 'linear':
+      return LINEAR;
+    case 'bezier':
+      return BEZIER;
+    case 'b-spline':
+      return B_SPLINE;
+    case 'hermite':
+      return HERMITE;
+    case 'catmull-rom':
+      return cardinalMatrix(0);
+    case 'cardinal':
+      return cardinalMatrix(tension);
+  }
+}
+
+function cardinalMatrix(tension: number): Matrix {
+  const s = (1 - tension) / 2;
+  return [0, 1, 0, 0, -s, 0, s, 0, 2 * s, s - 3, 3 - 2 * s, -s, -s, 2 - s, s - 2, s];
+}
+
+/** C with M = M_Bezier · C: the Bezier points from the geometry, b = C·g (linear: the 2×2 identity). */
+export function bezierConversion(scheme: MatrixScheme, tension = 0): Matrix {
+  switch (scheme) {
+    case 'linear':
+      return [1, 0, 0, 1];
+    case 'bezier':
+      return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+    case 'b-spline':
+      return [1, 4, 1, 0, 0, 4, 2, 0, 0, 2, 4, 0, 0, 1, 4, 1].map((x) => x / 6);
+    case 'hermite':
+      return [1, 0, 0, 0, 1, 0, 1 / 3, 0, 0, 1, 0, -1 / 3, 0, 1, 0, 0];
+    case 'catmull-rom':
+    case 'cardinal': {
+      const k = (1 - (scheme === 'cardinal' ? tension : 0)) / 6;
+      return [0, 1, 0, 0, -k, 1, k, 0, 0, k, 1, -k, 0, 0, 1, 0];
+    }
+  }
+}
+
+function size(m: Matrix): number {
+  return m.length === 4 ? 2 : 4;
+}
+
+/** The product of two square matrices of one size, row-major. */
+export function multiply(a: Matrix, b: Matrix): number[] {
+  const n = size(a);
+  const out: number[] = [];
+  for (let r = 0; r < n; r++) {
+    for (let c = 0; c < n; c++) {
+      let sum = 0;
+      for (let k = 0; k < n; k++) sum += (a[r * n + k] as number) * (b[k * n + c] as number);
+      out.push(sum);
+    }
+  }
+  return out;
+}
+
+/** M·g: the segment's power coefficients c_0 … c_3 (c_0, c_1 for linear), p(u) = Σ c_k u^k. */
+export function applyMatrix(m: Matrix, g: readonly number[]): number[] {
+  const n = size(m);
+  const out: number[] = [];
+  for (let r = 0; r < n; r++) {
+    let sum = 0;
+    for (let k = 0; k < n; k++) sum += (m[r * n + k] as number) * (g[k] as number);
+    out.push(sum);
+  }
+  return out;
+}
+
+/** The basis functions at u, [1 u u² u³]·M: the weight of each entry of g. */
+export function basisFunctions(m: Matrix, u: number): number[] {
+  const n = size(m);
+  const powers = [1, u, u * u, u * u * u];
+  const out: number[] = [];
+  for (let c = 0; c < n; c++) {
+    let sum = 0;
+    for (let r = 0; r < n; r++) sum += (powers[r] as number) * (m[r * n + c] as number);
+    out.push(sum);
+  }
+  return out;
+}
+
+/** A spline's segment in matrix form. */
+export interface SegmentMatrix {
+  readonly scheme: MatrixScheme;
+  readonly matrix: Matrix;
+  readonly geometry: readonly number[];
+  /** B-spline: the de Boor times, so that M·timeGeometry is t(u)'s power form. */
+  readonly timeGeometry?: readonly number[];
+  /** C with M = M_Bezier·C; C·geometry = the segment's control points. */
+  readonly conversion: Matrix;
+}
+
+/**
+ * Segment i of a spline as p(u) = [1 u u² u³]·M·g. Catmull-Rom with the lecture's tangents reads
+ * its neighbours p_{i−1} … p_{i+2} (held at the end keys, or wrapped when closed); time-scaled
+ * Catmull-Rom and natural splines are Hermite segments, g = [p_i, p_{i+1}, h·m_i, h·m_{i+1}] with
+ * the key slopes m in time units and h the segment's duration; a B-spline reads its de Boor points.
+ */
+export function segmentMatrix(spline: Spline, segment: number): SegmentMatrix {
+  const controls = spline.controls(segment);
+  const { interpolation, tangents, ends } = spline.options;
+  const keys = spline.keys;
+  const last = keys.length - 1;
+  const form = (scheme: MatrixScheme, geometry: readonly number[], timeGeometry?: readonly number[]): SegmentMatrix => ({
+    scheme,
+    matrix: characteristicMatrix(scheme),
+    geometry,
+    conversion: bezierConversion(scheme),
+    ...(timeGeometry ? { timeGeometry } : {}),
+  });
+  if (keys.length === 1) return controls.length === 2 ? form('linear', controls) : form('bezier', controls);
+  if (interpolation === 'linear') return form('linear', controls);
+  if (interpolation === 'b-spline') {
+    const indices = deBoorIndices(segment, keys.length);
+    return form('b-spline', indices.map((k) => (keys[k] as { p: number }).p), indices.map((k) => (keys[k] as { t: number }).t));
+  }
+  if (interpolation === 'catmull-rom' && tangents === 'uniform') {
+    const closed = ends === 'closed';
+    const at = (j: number): number => {
+      const k = closed ? (j < 0 ? j + last : j > last ? j - last : j) : Math.min(Math.max(j, 0), last);
+      return (keys[k] as { p: number }).p;
+    };
+    return form('catmull-rom', [at(segment - 1), at(segment), at(segment + 1), at(segment + 2)]);
+  }
+  if (interpolation === 'catmull-rom' || interpolation === 'natural') {
+    const [b0, b1, b2, b3] = controls as [number, number, number, number];
+    return form('hermite', [b0, b3, 3 * (b1 - b0), 3 * (b3 - b2)]);
+  }
+  throw new SplineError(`no matrix form for interpolation ${String(interpolation)}`);
+}
