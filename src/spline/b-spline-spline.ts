@@ -18,27 +18,41 @@ import type { Cycle, Key, Lookup, Region, ResolvedOptions, Side } from './types.
  * A uniform cubic B-spline over the keys (see b-spline.ts), as a Spline. Its segments are not the
  * key intervals: segment j runs from its b0 to its b3 in time, and step 2 solves t(u) = t with
  * solveU unless the segment's time is linear in u (four evenly spaced de Boor times).
- * Per segment, the record is [t at b0, t at b3, the four time Bezier points, the four value
- * power-form coefficients].
+ * Per segment, the record is [t at b0, t at b3, the four time Bezier points (for solveU), the value's
+ * power form c0 … c3, the time's d1 … d3]. The power forms are M_B·g on the de Boor points g,
+ *   c0 = (g0 + 4g1 + g2)/6, c1 = (Δ01 + Δ12)/2, c2 = (Δ12 − Δ01)/2, c3 = (Δ23 − 2Δ12 + Δ01)/6,
+ * written in the differences Δ of neighbouring de Boor points: one rounding each, so that dp/dt and
+ * d²p/dt² = (p″t′ − p′t″)/t′³ cancel where they should (at a join with a straight end piece).
  */
-const STRIDE = 10;
+const STRIDE = 13;
 
 function fillPiece(data: Float64Array, linear: Uint8Array, table: KeyTable, j: number): void {
   const keys = floatKeys(table);
-  const { times, values } = bSplineSegment(floats, keys, j);
-  const [b0, b1, b2, b3] = values;
+  const { times } = bSplineSegment(floats, keys, j);
+  const [a, b, c, d] = deBoorIndices(j, table.count);
   const r = STRIDE * j;
   data[r] = times[0];
   data[r + 1] = times[3];
   data.set(times, r + 2);
-  data[r + 6] = b0;
-  data[r + 7] = 3 * (b1 - b0);
-  data[r + 8] = 3 * (b0 - 2 * b1 + b2);
-  data[r + 9] = b3 - b0 + 3 * (b1 - b2);
-  const [a, b, c, d] = deBoorIndices(j, table.count);
-  const gap = (x: number, y: number): number => timeOf(table, y) - timeOf(table, x);
+  const v = table.values;
+  const p = (x: number): number => v[x] as number;
+  const gap = (x: number, y: number): number =>
+    x === y ? 0 : table.times ? (table.times[y] as number) - (table.times[x] as number) : (y - x) * table.dt;
+  const g01 = gap(a, b);
+  const g12 = gap(b, c);
+  const g23 = gap(c, d);
+  const d01 = p(b) - p(a);
+  const d12 = p(c) - p(b);
+  const d23 = p(d) - p(c);
+  data[r + 6] = (p(a) + 4 * p(b) + p(c)) / 6;
+  data[r + 7] = (d01 + d12) / 2;
+  data[r + 8] = (d12 - d01) / 2;
+  data[r + 9] = (d23 - 2 * d12 + d01) / 6;
+  data[r + 10] = (g01 + g12) / 2;
+  data[r + 11] = (g12 - g01) / 2;
+  data[r + 12] = (g23 - 2 * g12 + g01) / 6;
   const distinct = a < b && b < c && c < d;
-  linear[j] = distinct && (table.times === null || (gap(a, b) === gap(b, c) && gap(b, c) === gap(c, d))) ? 1 : 0;
+  linear[j] = distinct && (table.times === null || (g01 === g12 && g12 === g23)) ? 1 : 0;
 }
 
 class BSpline implements Spline {
@@ -291,16 +305,17 @@ class BSpline implements Spline {
     if (j === 0 || j === this.segmentCount - 1) return order === 1 ? this.endSlope(j === 0) : 0;
     const r = STRIDE * j;
     const d = this.data;
-    const a = [d[r + 2], d[r + 3], d[r + 4], d[r + 5]] as [number, number, number, number];
     const c1 = d[r + 7] as number;
     const c2 = d[r + 8] as number;
     const c3 = d[r + 9] as number;
-    const s = 1 - u;
-    const dt = 3 * (s * s * (a[1] - a[0]) + 2 * s * u * (a[2] - a[1]) + u * u * (a[3] - a[2]));
+    const e1 = d[r + 10] as number;
+    const e2 = d[r + 11] as number;
+    const e3 = d[r + 12] as number;
     const dp = c1 + u * (2 * c2 + 3 * u * c3);
+    const dt = e1 + u * (2 * e2 + 3 * u * e3);
     if (order === 1) return dp / dt;
-    const ddt = 6 * (s * (a[2] - 2 * a[1] + a[0]) + u * (a[3] - 2 * a[2] + a[1]));
     const ddp = 2 * c2 + 6 * u * c3;
+    const ddt = 2 * e2 + 6 * u * e3;
     return (ddp * dt - dp * ddt) / (dt * dt * dt);
   }
 }
