@@ -15,16 +15,18 @@ const rounds = Number(process.env.BENCH_ROUNDS ?? 7);
 // ticket. Every contender gets its best process (the minimum of the per-process medians), and the
 // ratios are taken between those.
 const processes = Number(process.env.BENCH_PROCESSES ?? 5);
+// BENCH_PARTS=schemes runs issue 15's table alone; the default runs both.
+const parts = list('BENCH_PARTS', 'math,schemes');
 const began = Date.now();
 
 const configurations = [];
-for (const spacing of chosenSpacings) {
+for (const spacing of parts.includes('math') ? chosenSpacings : []) {
   const times = spacing === 'even' ? 'uniform' : 'explicit';
   const patterns = spacing === 'exponential' ? ['sweep', 'random', 'by-key'] : ['sweep', 'random'];
   const ns = spacing === 'even' || spacing === 'near-even' ? sizes : spacingSizes;
   for (const pattern of patterns) for (const n of ns) configurations.push({ n, pattern, times, spacing });
 }
-if (sampleKeys > 0) {
+if (sampleKeys > 0 && parts.includes('math')) {
   for (const spacing of ['even', 'near-even']) {
     configurations.push({ n: sampleKeys, pattern: 'sample', times: spacing === 'even' ? 'uniform' : 'explicit', spacing });
   }
@@ -40,8 +42,8 @@ const ratio = (a, b, digits = 2) => (a != null && b != null ? f(a / b, digits) :
 const spread = (r) => (r.ratio < 100 ? r.ratio.toFixed(r.ratio < 10 ? 2 : 1) : r.ratio.toExponential(1));
 console.log(`Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} ×${cpus().length}; ns per evaluation: for each contender the best of ${processes} processes, each the median of ${rounds} rounds; ratios of those`);
 console.log('');
-console.log('| times | spacing (longest ÷ shortest gap) | pattern | n | this module | reference | floor ref | three.js | bezier-js | module ÷ reference | module ÷ floor | three.js ÷ module | bezier-js ÷ module |');
-console.log('| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+if (configurations.length) console.log('| times | spacing (longest ÷ shortest gap) | pattern | n | this module | reference | floor ref | three.js | bezier-js | module ÷ reference | module ÷ floor | three.js ÷ module | bezier-js ÷ module |');
+if (configurations.length) console.log('| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
 // Each row is printed as soon as it is measured, so a run cut short still shows its rows.
 const printRow = (r) => {
   console.log(
@@ -75,6 +77,30 @@ if (bulk.length) {
     console.log(`| ${r.times} (${r.spacing}) | ${r.n.toLocaleString('en')} | ${f(r.loop, 2)} | ${f(r.sampleRange, 2)} | ${f(r.sample, 2)} | ${ratio(r.sampleRange, r.loop)} | ${ratio(r.sample, r.loop)} |`);
   }
 }
+// Issue 15: natural and B-spline against today's Catmull-Rom, best process of each, random times.
+const schemeRuns = [];
+if (parts.includes('schemes')) {
+  console.log('');
+  console.log('Schemes (issue 15), random times: ns per evaluate, and ms per createSpline (CPU time); best of the processes:');
+  console.log('');
+  console.log('| times | n | Catmull-Rom | natural | B-spline | natural ÷ CR | B-spline ÷ CR | build CR (ms) | build natural (ms) | build B-spline (ms) |');
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+  const schemeSizes = process.env.BENCH_SIZES ? sizes.filter((n) => n <= 100000) : [1000, 100000];
+  for (const [times, spacing] of [['uniform', 'even'], ['explicit', 'near-even'], ['explicit', 'jitter']]) {
+    for (const n of schemeSizes) {
+      const runs = [];
+      for (let k = 0; k < processes; k++) {
+        const out = execFileSync(process.execPath, ['bench/schemes-job.mjs', JSON.stringify({ n, times, spacing, rounds })], { encoding: 'utf8' });
+        runs.push(JSON.parse(out.trim().split('\n').pop()));
+      }
+      const pick = (scheme, field) => best(runs.map((r) => r[scheme][field]));
+      const [cr, nat, bs] = ['catmull-rom', 'natural', 'b-spline'].map((s) => pick(s, 'evaluate'));
+      const [bcr, bnat, bbs] = ['catmull-rom', 'natural', 'b-spline'].map((s) => pick(s, 'build'));
+      schemeRuns.push(n);
+      console.log(`| ${times} (${spacing}) | ${n.toLocaleString('en')} | ${f(cr)} | ${f(nat)} | ${f(bs)} | ${ratio(nat, cr)} | ${ratio(bs, cr)} | ${f(bcr, 2)} | ${f(bnat, 2)} | ${f(bbs, 2)} |`);
+    }
+  }
+}
 const seconds = Math.round((Date.now() - began) / 1000);
 console.log('');
-console.log(`Wall time: ${Math.floor(seconds / 60)} min ${seconds % 60} s for ${configurations.length} configurations × ${processes} processes.`);
+console.log(`Wall time: ${Math.floor(seconds / 60)} min ${seconds % 60} s for ${configurations.length + schemeRuns.length} configurations × ${processes} processes.`);

@@ -9,6 +9,7 @@ import { type ExactLookup, exactBernsteinWeights, exactKeys } from './exact-look
 import { type KeyTable, replaceKey, timeOf } from './keys.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
 import { floatKeys } from './segments.ts';
 import { solveU } from './solve-u.ts';
 import type { Spline } from './spline.ts';
@@ -64,15 +65,20 @@ class BSpline implements Spline {
   private readonly table: KeyTable;
   private readonly data: Float64Array;
   private readonly linear: Uint8Array;
+  /** Step 1: the segments' start times (and the end), and the bucket grid over them (segment-search.ts). */
+  private readonly starts: Float64Array;
+  private readonly grid: TimeGrid;
   private readonly cycle: Cycle | null;
   private readonly span: CycleSpan<number>;
   private keyList: readonly Key[] | null = null;
 
-  constructor(options: ResolvedOptions, table: KeyTable, data: Float64Array, linear: Uint8Array) {
+  constructor(options: ResolvedOptions, table: KeyTable, data: Float64Array, linear: Uint8Array, starts: Float64Array, grid: TimeGrid) {
     this.options = options;
     this.table = table;
     this.data = data;
     this.linear = linear;
+    this.starts = starts;
+    this.grid = grid;
     this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
     this.segmentCount = bSplineSegmentCount(table.count);
     this.start = timeOf(table, 0);
@@ -96,19 +102,35 @@ class BSpline implements Spline {
     const table = replaceKey(this.table, index, key);
     const data = this.data.slice();
     const linear = this.linear.slice();
-    // Local: segment j reads keys j − 2 … j + 1, so key k moves segments k − 1 … k + 2 only.
-    if (table.count > 1) {
-      for (let j = Math.max(0, index - 1); j <= Math.min(this.segmentCount - 1, index + 2); j++) fillPiece(data, linear, table, j);
-    } else {
-      fillPiece(data, linear, table, 0);
+    const starts = this.starts.slice();
+    let grid = this.grid;
+    // Local: segment j reads keys j − 2 … j + 1, so key k moves segments k − 1 … k + 2 only, and
+    // their start times one at a time in the grid.
+    const first = table.count > 1 ? Math.max(0, index - 1) : 0;
+    const last = table.count > 1 ? Math.min(this.segmentCount - 1, index + 2) : 0;
+    for (let j = first; j <= last; j++) fillPiece(data, linear, table, j);
+    const end = this.segmentCount;
+    const moved = (j: number): number => (j === end ? timeOf(table, table.count - 1) : (data[STRIDE * j] as number));
+    // One start at a time, in the direction they move, so the starts stay in order at every step.
+    const later = timeOf(table, index) > timeOf(this.table, index);
+    const order = Array.from({ length: Math.min(end, last + 1) - first + 1 }, (_, k) => first + k);
+    for (const j of later ? order.reverse() : order) {
+      const was = starts[j] as number;
+      starts[j] = moved(j);
+      if (starts[j] !== was) grid = moveKey(grid, starts, j, was);
     }
-    return new BSpline(this.options, table, data, linear);
+    return new BSpline(this.options, table, data, linear, starts, grid);
   }
 
   evaluate(t: number): number {
     if (t > this.start && t < this.end) {
       const j = this.segmentAt(t);
-      return this.valueAt(j, this.uOf(j, t).u);
+      const d = this.data;
+      const r = STRIDE * j;
+      const a0 = d[r + 2] as number;
+      const a3 = d[r + 5] as number;
+      const u = this.linear[j] === 1 ? (t - a0) / (a3 - a0) : solveU([a0, d[r + 3] as number, d[r + 4] as number, a3], t).u;
+      return this.valueAt(j, u);
     }
     requireFinite('t', t);
     if (this.cycle !== null && (t < this.start || t > this.end)) {
@@ -241,17 +263,13 @@ class BSpline implements Spline {
     return t < this.start ? 'before' : t > this.end ? 'after' : 'inside';
   }
 
-  /** Step 1 for start < t < end: the last segment starting at or before t, by bisection. */
+  /** Step 1 for start < t < end: the last segment starting at or before t, from the grid. */
   private segmentAt(t: number): number {
-    const d = this.data;
-    let lo = 0;
-    let hi = this.segmentCount - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >>> 1;
-      if ((d[STRIDE * mid] as number) <= t) lo = mid;
-      else hi = mid - 1;
-    }
-    return lo;
+    const grid = this.grid;
+    const starts = this.starts;
+    const bucket = ((t - grid.origin) * grid.scale) | 0;
+    const i = grid.first[bucket] as number;
+    return t < (starts[i + 1] as number) ? i : searchBucket(starts, t, i + 1, grid.first[bucket + 1] as number);
   }
 
   /** Step 2: u in segment j with t(u) = t. */
@@ -325,6 +343,11 @@ export function createBSpline(table: KeyTable, options: ResolvedOptions): Spline
   const segments = bSplineSegmentCount(table.count);
   const data = new Float64Array(STRIDE * segments);
   const linear = new Uint8Array(segments);
-  for (let j = 0; j < segments; j++) fillPiece(data, linear, table, j);
-  return new BSpline(options, table, data, linear);
+  const starts = new Float64Array(segments + 1);
+  for (let j = 0; j < segments; j++) {
+    fillPiece(data, linear, table, j);
+    starts[j] = data[STRIDE * j] as number;
+  }
+  starts[segments] = timeOf(table, table.count - 1);
+  return new BSpline(options, table, data, linear, starts, timeGrid(starts));
 }

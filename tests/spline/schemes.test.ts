@@ -35,13 +35,16 @@ const timesOf = (spline: Spline): number[] => {
 describe('every operation works for natural, B-spline and closed Catmull-Rom under every out-of-range rule', () => {
   it('withKey equals a fresh build, bit for bit', () => {
     fc.assert(
-      fc.property(keySet, schemeOptions, fc.nat(), value, (raw, options, pick, p) => {
+      fc.property(keySet, schemeOptions, fc.nat(), value, fc.double({ min: 0.01, max: 0.99, noNaN: true }), (raw, options, pick, p, f) => {
         const { keys, spline } = build(raw, options);
         const i = pick % keys.length;
         const joined = options.ends === 'periodic' || options.ends === 'closed';
         // A joined curve keeps p_n = p_0: move an inner key (or skip two-key loops).
         if (joined && (i === 0 || i === keys.length - 1)) return;
-        const moved = { t: keys[i]!.t, p };
+        // A new time a fraction f of the way between its neighbours (or up to 5 beyond an end key).
+        const lo = i > 0 ? keys[i - 1]!.t : keys[i]!.t - 5;
+        const hi = i < keys.length - 1 ? keys[i + 1]!.t : keys[i]!.t + 5;
+        const moved = { t: lo + f * (hi - lo), p };
         const dragged = spline.withKey(i, moved);
         const fresh = createSpline(keys.map((k, j) => (j === i ? moved : k)), options);
         for (let s = 0; s < fresh.segmentCount; s++) expect(dragged.controls(s)).toEqual(fresh.controls(s));
