@@ -2,11 +2,11 @@ import { floats } from './arithmetic.ts';
 import { bSplineSegment, bSplineSegmentCount, deBoorIndices } from './b-spline.ts';
 import { bernsteinWeights } from './bezier.ts';
 import { type ContinuityJoin, type JoinSide, joinOf } from './continuity.ts';
-import { cycleSeams, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
 import { type CycleSpan, isCycle } from './cycles.ts';
-import { SplineError, requireFinite } from './errors.ts';
+import { requireFinite, requireSegment } from './errors.ts';
 import { type ExactLookup, exactBernsteinWeights, exactKeys } from './exact-lookup.ts';
-import { type KeyTable, replaceKey, timeOf } from './keys.ts';
+import { type KeyTable, keyList, replaceKey, timeOf } from './keys.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';
 import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
@@ -90,11 +90,7 @@ class BSpline implements Spline {
   }
 
   get keys(): readonly Key[] {
-    if (this.keyList === null) {
-      const list: Key[] = [];
-      for (let i = 0; i < this.table.count; i++) list.push(Object.freeze({ t: timeOf(this.table, i), p: this.table.values[i] as number }));
-      this.keyList = Object.freeze(list);
-    }
+    this.keyList ??= keyList(this.table);
     return this.keyList;
   }
 
@@ -154,11 +150,7 @@ class BSpline implements Spline {
   lookup(t: number): Lookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
-    if (this.cycle !== null && region !== 'inside') {
-      const cycle = floatCycle(this.cycle, t, this.span);
-      const inner = this.lookup(cycle.wrapped);
-      return { ...inner, t, region, p: inner.p + cycle.offset, cycle };
-    }
+    if (this.cycle !== null && region !== 'inside') return cycledLookup(this.cycle, t, region, this.span, (w) => this.lookup(w));
     const j = region === 'before' || this.table.count === 1 ? 0 : region === 'after' ? this.segmentCount - 1 : this.segmentAt(t);
     const r = STRIDE * j;
     const timeControls = Array.from(this.data.subarray(r + 2, r + 6));
@@ -199,9 +191,7 @@ class BSpline implements Spline {
   }
 
   controls(segment: number): readonly number[] {
-    if (!Number.isInteger(segment) || segment < 0 || segment >= this.segmentCount) {
-      throw new SplineError(`segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`);
-    }
+    requireSegment(segment, this.segmentCount);
     return bSplineSegment(floats, floatKeys(this.table), segment).values;
   }
 
@@ -311,10 +301,7 @@ class BSpline implements Spline {
     const before = side === 'left' ? t <= this.start : t < this.start;
     const after = side === 'right' ? t >= this.end : t > this.end;
     if (this.cycle !== null && (before || after)) {
-      const wrap = floatCycle(this.cycle, t, this.span, side);
-      const inner = wrap.backward && side !== undefined ? (side === 'left' ? 'right' : 'left') : side;
-      const d = this.derivativeOfOrder(order, wrap.wrapped, inner);
-      return wrap.backward && order === 1 ? -d : d;
+      return cycledDerivative(this.cycle, order, t, this.span, side, (o, w, s) => this.derivativeOfOrder(o, w, s));
     }
     if (before || after) return this.options.extrapolation === 'extrapolate' && order === 1 ? this.endSlope(before) : 0;
     if (this.table.count === 1) return 0;

@@ -3,7 +3,7 @@ import type { KeyAccess } from './catmull-rom.ts';
 import { type ContinuityJoin, type JoinSide, joinOf } from './continuity.ts';
 import { type CycleSpan, wrapTime } from './cycles.ts';
 import { type Rational, rationals } from './rational.ts';
-import type { Cycle, CycleWrap, Side } from './types.ts';
+import type { Cycle, CycleWrap, Lookup, Region, Side } from './types.ts';
 
 /** What a spline shows of itself to the cycles: its evaluation and its one-sided derivatives. */
 export interface CycledCurve {
@@ -47,4 +47,29 @@ export function cycleSeams(curve: CycledCurve, span: CycleSpan<number>, rule: Cy
   const seams = [join(lastKey, span.end, 'end')];
   if (rule === 'ping-pong') seams.unshift(join(0, span.start, 'start'));
   return seams;
+}
+
+/** The lookup at t outside the keys under a cycle: the four steps at the wrapped time, the offset added. */
+export function cycledLookup(rule: Cycle, t: number, region: Region, span: CycleSpan<number>, lookupAt: (t: number) => Lookup): Lookup {
+  const cycle = floatCycle(rule, t, span);
+  const inner = lookupAt(cycle.wrapped);
+  return { ...inner, t, region, p: inner.p + cycle.offset, cycle };
+}
+
+/**
+ * dp/dt or d²p/dt² outside the keys under a cycle, from `inside` at the wrapped time. Backwards,
+ * time runs the other way: d/dt changes sign, and a left limit is a right one inside.
+ */
+export function cycledDerivative(
+  rule: Cycle,
+  order: 1 | 2,
+  t: number,
+  span: CycleSpan<number>,
+  side: Side | undefined,
+  inside: (order: 1 | 2, t: number, side: Side | undefined) => number,
+): number {
+  const wrap = floatCycle(rule, t, span, side);
+  const flipped = wrap.backward && side !== undefined ? (side === 'left' ? 'right' : 'left') : side;
+  const d = inside(order, wrap.wrapped, flipped);
+  return wrap.backward && order === 1 ? -d : d;
 }

@@ -17,3 +17,9 @@ export function requireFinite(name: string, x: number): void {
     throw new SplineError(`${name} must be a finite number, got ${String(x)}`);
   }
 }
+
+export function requireSegment(segment: number, segmentCount: number): void {
+  if (!Number.isInteger(segment) || segment < 0 || segment >= segmentCount) {
+    throw new SplineError(`segment ${String(segment)} does not exist: this spline has segments 0 to ${segmentCount - 1}`);
+  }
+}

@@ -105,3 +105,10 @@ export function replaceKey(table: KeyTable, index: number, key: Key): KeyTable {
   if (!(after > t)) throw new SplineError(`key ${index + 1}: time ${after} is not after key ${index} (time ${t})`, index + 1);
   return { ...table, values, times, start: times[0] as number };
 }
+
+/** The keys as frozen { t, p } objects, for Spline.keys. */
+export function keyList(table: KeyTable): readonly Key[] {
+  const list: Key[] = [];
+  for (let i = 0; i < table.count; i++) list.push(Object.freeze({ t: timeOf(table, i), p: table.values[i] as number }));
+  return Object.freeze(list);
+}

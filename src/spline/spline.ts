@@ -3,12 +3,12 @@ import { createBSpline } from './b-spline-spline.ts';
 import { bernsteinWeights } from './bezier.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
 import { type ControlRule, controlRule } from './control-rule.ts';
-import { cycleSeams, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
 import { type CycleSpan, isCycle } from './cycles.ts';
 import { checkEnds } from './ends.ts';
-import { SplineError, requireFinite } from './errors.ts';
+import { SplineError, requireFinite, requireSegment } from './errors.ts';
 import { type ExactLookup, exactKeys, exactLookup } from './exact-lookup.ts';
-import { type KeyTable, keyTable, replaceKey, timeOf } from './keys.ts';
+import { type KeyTable, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';
 import { Rational, rationals } from './rational.ts';
@@ -154,13 +154,7 @@ class KeyedSpline implements Spline {
   }
 
   get keys(): readonly Key[] {
-    if (this.keyList === null) {
-      const list: Key[] = [];
-      for (let i = 0; i < this.table.count; i++) {
-        list.push(Object.freeze({ t: timeOf(this.table, i), p: this.table.values[i] as number }));
-      }
-      this.keyList = Object.freeze(list);
-    }
+    this.keyList ??= keyList(this.table);
     return this.keyList;
   }
 
@@ -252,11 +246,7 @@ class KeyedSpline implements Spline {
   lookup(t: number): Lookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
-    if (this.cycle !== null && region !== 'inside') {
-      const cycle = floatCycle(this.cycle, t, this.span);
-      const inner = this.lookup(cycle.wrapped);
-      return { ...inner, t, region, p: inner.p + cycle.offset, cycle };
-    }
+    if (this.cycle !== null && region !== 'inside') return cycledLookup(this.cycle, t, region, this.span, (w) => this.lookup(w));
     let segment = 0;
     let u = 0;
     if (region === 'after') {
@@ -298,11 +288,7 @@ class KeyedSpline implements Spline {
   }
 
   controls(segment: number): readonly number[] {
-    if (!Number.isInteger(segment) || segment < 0 || segment >= this.segmentCount) {
-      throw new SplineError(
-        `segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`,
-      );
-    }
+    requireSegment(segment, this.segmentCount);
     return this.rule.controls(segment);
   }
 
@@ -387,11 +373,7 @@ class KeyedSpline implements Spline {
     const before = side === 'left' ? t <= this.start : t < this.start;
     const after = side === 'right' ? t >= this.end : t > this.end;
     if (this.cycle !== null && (before || after)) {
-      const wrap = floatCycle(this.cycle, t, this.span, side);
-      // Backwards, time runs the other way: d/dt changes sign, a left limit is a right one inside.
-      const inner = wrap.backward && side !== undefined ? (side === 'left' ? 'right' : 'left') : side;
-      const d = this.derivativeOfOrder(order, wrap.wrapped, inner);
-      return wrap.backward && order === 1 ? -d : d;
+      return cycledDerivative(this.cycle, order, t, this.span, side, (o, w, s) => this.derivativeOfOrder(o, w, s));
     }
     if (before || after) return this.extrapolates && order === 1 ? (before ? this.startSlope : this.endSlope) : 0;
     if (this.table.count === 1) return 0;

@@ -186,6 +186,15 @@ describe('b-spline steps', () => {
     }
   });
 
+  it('a single key is one flat segment; two keys are the straight line between them', () => {
+    const one = createSpline([{ t: 2, p: 5 }], { interpolation: 'b-spline' });
+    expect([one.segmentCount, one.evaluate(0), one.evaluate(2), one.derivative(2), one.continuity().length]).toEqual([1, 5, 5, 0, 0]);
+    expect(one.lookupExact(2).p).toEqual(q(5));
+    // d3 draws two points as a line; the three segments all lie on it: p(t) = 1 + 2(t − 1).
+    const two = createSpline([{ t: 1, p: 1 }, { t: 4, p: 7 }], { interpolation: 'b-spline' });
+    for (const t of [1.2, 2, 2.5, 3.9]) expect(two.evaluate(t)).toBeCloseTo(1 + 2 * (t - 1), 12);
+  });
+
   it('extrapolates along its straight end pieces', () => {
     const line = createSpline({ values: [0, 6, 12] }, { interpolation: 'b-spline', extrapolation: 'extrapolate' });
     expect([line.evaluate(-1), line.evaluate(3), line.derivative(-1)]).toEqual([-6, 18, 6]);
