@@ -9,10 +9,12 @@ import { describe, expect, it } from 'vitest';
  * whose global setup has just built dist/ (the site, then dist/spline-lookup.js).
  */
 const DIST = resolve(import.meta.dirname, '../../dist');
-// Issue 12 asks for 45 KB each, not met yet: these hold today's size (52.1 and 53.4 KB with
-// Present mode, the other out-of-range rule and the Share dialog's test case) against growth.
-const DEMO_BUDGET = 53 * 1024;
-const EMBED_BUDGET = 54 * 1024;
+// Issue 12 asks for 45 KB each, not met yet: these hold today's size against growth. 52.1 and
+// 53.4 KB with Present mode, the other out-of-range rule and the Share dialog's test case; then
+// 55.4 and 56.7 KB with issue 15's math (natural and B-spline schemes, cycles: +3.3 KB), which
+// createSpline reaches, so the figure carries it before its menus offer it.
+const DEMO_BUDGET = 56 * 1024;
+const EMBED_BUDGET = 57 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
