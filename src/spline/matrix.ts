@@ -1,3 +1,4 @@
+import { type Arithmetic, floats } from './arithmetic.ts';
 import { deBoorIndices } from './b-spline.ts';
 import { SplineError } from './errors.ts';
 import type { Spline } from './spline.ts';
@@ -20,54 +21,69 @@ export type MatrixScheme = 'linear' | 'bezier' | 'catmull-rom' | 'cardinal' | 'b
 /** Row-major: 16 numbers (4 for linear). */
 export type Matrix = readonly number[];
 
-const BEZIER: Matrix = [1, 0, 0, 0, -3, 3, 0, 0, 3, -6, 3, 0, -1, 3, -3, 1];
-const B_SPLINE: Matrix = [1, 4, 1, 0, -3, 0, 3, 0, 3, -6, 3, 0, -1, 3, -3, 1].map((x) => x / 6);
-const HERMITE: Matrix = [1, 0, 0, 0, 0, 0, 1, 0, -3, 3, -2, -1, 2, -2, 1, 1];
-const LINEAR: Matrix = [1, 0, -1, 1];
+/** Integer entries over one denominator, as the literature writes them. */
+const over = <T>(A: Arithmetic<T>, denominator: number, entries: readonly number[]): T[] =>
+  entries.map((x) => A.div(A.int(x), A.int(denominator)));
 
 /**
- * M for a scheme. Cardinal with tension c has the tangent s·(p_{i+1} − p_{i−1}) per segment,
- * s = (1 − c)/2; c = 0 is Catmull-Rom, ½·[[0,2,0,0],[−1,0,1,0],[2,−5,4,−1],[−1,3,−3,1]].
+ * M for a scheme, in any arithmetic (rationals show the fractions). Cardinal with tension c has
+ * the tangent s·(p_{i+1} − p_{i−1}) per segment, s = (1 − c)/2; c = 0 is Catmull-Rom,
+ * ½·[[0,2,0,0],[−1,0,1,0],[2,−5,4,−1],[−1,3,−3,1]].
  */
-export function characteristicMatrix(scheme: MatrixScheme, tension = 0): Matrix {
+export function characteristicMatrixIn<T>(A: Arithmetic<T>, scheme: MatrixScheme, tension: T = A.int(0)): T[] {
   switch (scheme) {
     case 'linear':
-      return LINEAR;
+      return over(A, 1, [1, 0, -1, 1]);
     case 'bezier':
-      return BEZIER;
+      return over(A, 1, [1, 0, 0, 0, -3, 3, 0, 0, 3, -6, 3, 0, -1, 3, -3, 1]);
     case 'b-spline':
-      return B_SPLINE;
+      return over(A, 6, [1, 4, 1, 0, -3, 0, 3, 0, 3, -6, 3, 0, -1, 3, -3, 1]);
     case 'hermite':
-      return HERMITE;
-    case 'catmull-rom':
-      return cardinalMatrix(0);
-    case 'cardinal':
-      return cardinalMatrix(tension);
-  }
-}
-
-function cardinalMatrix(tension: number): Matrix {
-  const s = (1 - tension) / 2;
-  return [0, 1, 0, 0, -s, 0, s, 0, 2 * s, s - 3, 3 - 2 * s, -s, -s, 2 - s, s - 2, s];
-}
-
-/** C with M = M_Bezier · C: the Bezier points from the geometry, b = C·g (linear: the 2×2 identity). */
-export function bezierConversion(scheme: MatrixScheme, tension = 0): Matrix {
-  switch (scheme) {
-    case 'linear':
-      return [1, 0, 0, 1];
-    case 'bezier':
-      return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
-    case 'b-spline':
-      return [1, 4, 1, 0, 0, 4, 2, 0, 0, 2, 4, 0, 0, 1, 4, 1].map((x) => x / 6);
-    case 'hermite':
-      return [1, 0, 0, 0, 1, 0, 1 / 3, 0, 0, 1, 0, -1 / 3, 0, 1, 0, 0];
+      return over(A, 1, [1, 0, 0, 0, 0, 0, 1, 0, -3, 3, -2, -1, 2, -2, 1, 1]);
     case 'catmull-rom':
     case 'cardinal': {
-      const k = (1 - (scheme === 'cardinal' ? tension : 0)) / 6;
-      return [0, 1, 0, 0, -k, 1, k, 0, 0, k, 1, -k, 0, 0, 1, 0];
+      const s = A.div(A.sub(A.int(1), scheme === 'cardinal' ? tension : A.int(0)), A.int(2));
+      const [zero, one, two, three] = [0, 1, 2, 3].map((n) => A.int(n)) as [T, T, T, T];
+      const neg = (x: T): T => A.sub(zero, x);
+      return [
+        zero, one, zero, zero,
+        neg(s), zero, s, zero,
+        A.mul(two, s), A.sub(s, three), A.sub(three, A.mul(two, s)), neg(s),
+        neg(s), A.sub(two, s), A.sub(s, two), s,
+      ];
     }
   }
+}
+
+/** C with M = M_Bezier · C, in any arithmetic: the Bezier points from the geometry, b = C·g (linear: the identity). */
+export function bezierConversionIn<T>(A: Arithmetic<T>, scheme: MatrixScheme, tension: T = A.int(0)): T[] {
+  switch (scheme) {
+    case 'linear':
+      return over(A, 1, [1, 0, 0, 1]);
+    case 'bezier':
+      return over(A, 1, [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+    case 'b-spline':
+      return over(A, 6, [1, 4, 1, 0, 0, 4, 2, 0, 0, 2, 4, 0, 0, 1, 4, 1]);
+    case 'hermite':
+      return over(A, 3, [3, 0, 0, 0, 3, 0, 1, 0, 0, 3, 0, -1, 0, 3, 0, 0]);
+    case 'catmull-rom':
+    case 'cardinal': {
+      const k = A.div(A.sub(A.int(1), scheme === 'cardinal' ? tension : A.int(0)), A.int(6));
+      const [zero, one] = [A.int(0), A.int(1)];
+      const neg = A.sub(zero, k);
+      return [zero, one, zero, zero, neg, one, k, zero, zero, k, one, neg, zero, zero, one, zero];
+    }
+  }
+}
+
+/** M in floats (see characteristicMatrixIn). */
+export function characteristicMatrix(scheme: MatrixScheme, tension = 0): Matrix {
+  return characteristicMatrixIn(floats, scheme, tension);
+}
+
+/** C in floats (see bezierConversionIn). */
+export function bezierConversion(scheme: MatrixScheme, tension = 0): Matrix {
+  return bezierConversionIn(floats, scheme, tension);
 }
 
 function size(m: Matrix): number {

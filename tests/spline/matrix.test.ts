@@ -7,11 +7,15 @@ import {
   basisFunctions,
   bezier,
   bezierConversion,
+  bezierConversionIn,
   characteristicMatrix,
+  characteristicMatrixIn,
+  rationals,
   createSpline,
   multiply,
   segmentMatrix,
 } from '../../src/spline/index.ts';
+import { q } from '../support/lecture';
 import { prng } from '../support/prng.ts';
 
 // The matrices as the literature writes them (rows = powers of u), typed in by hand.
@@ -43,6 +47,25 @@ describe('the characteristic matrices', () => {
     }
     expectClose(bezierConversion('catmull-rom'), [0, 1, 0, 0, -1 / 6, 1, 1 / 6, 0, 0, 1 / 6, 1, -1 / 6, 0, 0, 1, 0], 15);
     expectClose(bezierConversion('b-spline'), [1 / 6, 4 / 6, 1 / 6, 0, 0, 2 / 3, 1 / 3, 0, 0, 1 / 3, 2 / 3, 0, 0, 1 / 6, 4 / 6, 1 / 6], 15);
+  });
+
+  it('in exact fractions: the 1/6 rule is C’s entries, and the float matrices are their nearest doubles', () => {
+    expect(bezierConversionIn(rationals, 'catmull-rom').map(String)).toEqual(
+      ['0', '1', '0', '0', '-1/6', '1', '1/6', '0', '0', '1/6', '1', '-1/6', '0', '0', '1', '0'],
+    );
+    expect(bezierConversionIn(rationals, 'b-spline').map(String)).toEqual(
+      ['1/6', '2/3', '1/6', '0', '0', '2/3', '1/3', '0', '0', '1/3', '2/3', '0', '0', '1/6', '2/3', '1/6'],
+    );
+    expect(characteristicMatrixIn(rationals, 'catmull-rom').map(String)).toEqual(
+      ['0', '1', '0', '0', '-1/2', '0', '1/2', '0', '1', '-5/2', '2', '-1/2', '-1/2', '3/2', '-3/2', '1/2'],
+    );
+    // Cardinal with c = 1/4: s = 3/8, k = 1/8.
+    expect(characteristicMatrixIn(rationals, 'cardinal', q(1, 4))[4]).toEqual(q(-3, 8));
+    expect(bezierConversionIn(rationals, 'cardinal', q(1, 4))[6]).toEqual(q(1, 8));
+    for (const scheme of SCHEMES) {
+      expect(characteristicMatrix(scheme, 0.25)).toEqual(characteristicMatrixIn(rationals, scheme, q(1, 4)).map((x) => x.toNumber()));
+      expect(bezierConversion(scheme, 0.25)).toEqual(bezierConversionIn(rationals, scheme, q(1, 4)).map((x) => x.toNumber()));
+    }
   });
 
   it('cardinal(c): C gives b1 = p_i + (1 − c)(p_{i+1} − p_{i−1})/6 and b2 = p_{i+1} − (1 − c)(p_{i+2} − p_i)/6', () => {
