@@ -20,6 +20,8 @@ export interface KeyAccess<T> {
  * 'time-scaled' takes the slope in time units, (p_{i+1} − p_{i−1})/(t_{i+1} − t_{i−1}), and puts
  * b1, b2 a third of the segment's duration along it: C1 in t for any spacing, and the same
  * points as the lecture's formula when the spacing is uniform.
+ * `closed` (for p_n = p_0) wraps the neighbours instead: p_{−1} = p_{n−1} and p_{n+1} = p_1, a period
+ * T = t_n − t_0 before or after, so the slope at the seam is the same from both sides and a loop is C1.
  */
 
 /** Key j's value, a missing neighbour being the end key itself. */
@@ -35,8 +37,17 @@ export function extendedTime<T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number)
   return keys.t(j);
 }
 
-/** The tangent at key j: per segment for 'uniform' (dp/du), in time units for 'time-scaled' (dp/dt). */
-export function catmullRomTangent<T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number, tangents: Tangents): T {
+/**
+ * The tangent at key j: per segment for 'uniform' (dp/du), in time units for 'time-scaled' (dp/dt).
+ * `closed`: the neighbours wrap across the seam (see wrappedKeys).
+ */
+export function catmullRomTangent<T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number, tangents: Tangents, closed = false): T {
+  if (closed) {
+    const wrapped = wrappedKeys(A, keys);
+    const rise = A.sub(wrapped.p(j + 1), wrapped.p(j - 1));
+    if (tangents === 'uniform') return A.div(rise, A.int(2));
+    return A.div(rise, A.sub(wrapped.t(j + 1), wrapped.t(j - 1)));
+  }
   const rise = A.sub(clampedValue(keys, j + 1), clampedValue(keys, j - 1));
   if (tangents === 'uniform') return A.div(rise, A.int(2));
   return A.div(rise, A.sub(extendedTime(A, keys, j + 1), extendedTime(A, keys, j - 1)));
@@ -47,12 +58,24 @@ export function catmullRomControls<T>(
   keys: KeyAccess<T>,
   i: number,
   tangents: Tangents,
+  closed = false,
 ): [T, T, T, T] {
   const b0 = clampedValue(keys, i);
   const b3 = clampedValue(keys, i + 1);
   const unit = tangents === 'uniform' ? 'u' : 't';
   const h = A.sub(extendedTime(A, keys, i + 1), keys.t(i));
-  const out = handleOffset(A, catmullRomTangent(A, keys, i, tangents), unit, h, null);
-  const into = handleOffset(A, catmullRomTangent(A, keys, i + 1, tangents), unit, h, null);
+  const out = handleOffset(A, catmullRomTangent(A, keys, i, tangents, closed), unit, h, null);
+  const into = handleOffset(A, catmullRomTangent(A, keys, i + 1, tangents, closed), unit, h, null);
   return [b0, A.add(b0, out), A.sub(b3, into), b3];
+}
+
+/** Keys −1 and n + 1 of a closed curve (p_n = p_0): key n − 1 a period earlier, key 1 a period later. */
+function wrappedKeys<T>(A: Arithmetic<T>, keys: KeyAccess<T>): KeyAccess<T> {
+  const last = keys.count - 1;
+  const period = A.sub(keys.t(last), keys.t(0));
+  return {
+    count: keys.count,
+    p: (j) => keys.p(j < 0 ? j + last : j > last ? j - last : j),
+    t: (j) => (j < 0 ? A.sub(keys.t(j + last), period) : j > last ? A.add(keys.t(j - last), period) : keys.t(j)),
+  };
 }

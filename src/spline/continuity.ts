@@ -18,6 +18,18 @@ export interface ContinuityJoin {
    * the lecture's uniform rule at uneven times); 'none' where the value jumps.
    */
   geometric?: 'none' | 'G0' | 'G1' | 'C1';
+  /**
+   * Set on a cycle's seam (issue 15): 'end' is the join at t_n of one repetition into the next;
+   * 'start' the join at t_0, where ping-pong turns from backwards to forwards.
+   */
+  seam?: 'start' | 'end';
+}
+
+/** One side of a join: p, dp/dt and d²p/dt² as the curve arrives or leaves. */
+export interface JoinSide {
+  readonly value: number;
+  readonly slope: number;
+  readonly curvature: number;
 }
 
 function negligible(jump: number, scale: number): boolean {
@@ -50,35 +62,41 @@ export function continuityReport(
     const tr = timeControls?.(key) ?? null;
     const [lt1, lt2] = tl ? timeDerivatives(tl, 1) : [hl, 0];
     const [rt1, rt2] = tr ? timeDerivatives(tr, 0) : [hr, 0];
-    let leftSlope = lp1 / hl;
-    let leftCurvature = lp2 / (hl * hl);
-    let rightSlope = rp1 / hr;
-    let rightCurvature = rp2 / (hr * hr);
-    if (tl) {
-      leftSlope = lp1 / lt1;
-      leftCurvature = (lp2 * lt1 - lp1 * lt2) / (lt1 * lt1 * lt1);
-    }
-    if (tr) {
-      rightSlope = rp1 / rt1;
-      rightCurvature = (rp2 * rt1 - rp1 * rt2) / (rt1 * rt1 * rt1);
-    }
-    const valueJump = r0 - leftValue;
-    const slopeJump = rightSlope - leftSlope;
-    const curvatureJump = rightCurvature - leftCurvature;
+    const left: JoinSide = {
+      value: leftValue,
+      slope: tl ? lp1 / lt1 : lp1 / hl,
+      curvature: tl ? (lp2 * lt1 - lp1 * lt2) / (lt1 * lt1 * lt1) : lp2 / (hl * hl),
+    };
+    const right: JoinSide = {
+      value: r0,
+      slope: tr ? rp1 / rt1 : rp1 / hr,
+      curvature: tr ? (rp2 * rt1 - rp1 * rt2) / (rt1 * rt1 * rt1) : rp2 / (hr * hr),
+    };
     const scale = Math.max(Math.abs(r0), Math.abs(l0), Math.abs(r3));
-    let order: ContinuityJoin['order'] = 'none';
+    const join = joinOf(key, time(key), left, right, scale);
     let geometric: ContinuityJoin['geometric'] = 'none';
-    if (negligible(valueJump, scale)) {
-      order = 'C0';
-      geometric = 'G0';
-      if (negligible(slopeJump, Math.max(Math.abs(leftSlope), Math.abs(rightSlope)))) {
-        order = 'C1';
-        const sameVector = negligible(rt1 - lt1, Math.max(lt1, rt1)) && negligible(rp1 - lp1, Math.max(Math.abs(lp1), Math.abs(rp1)));
-        geometric = sameVector ? 'C1' : 'G1';
-        if (negligible(curvatureJump, Math.max(Math.abs(leftCurvature), Math.abs(rightCurvature)))) order = 'C2';
-      }
+    if (join.order !== 'none') geometric = 'G0';
+    if (join.order === 'C1' || join.order === 'C2') {
+      const sameVector = negligible(rt1 - lt1, Math.max(lt1, rt1)) && negligible(rp1 - lp1, Math.max(Math.abs(lp1), Math.abs(rp1)));
+      geometric = sameVector ? 'C1' : 'G1';
     }
-    joins.push({ key, t: time(key), valueJump, slopeJump, curvatureJump, order, geometric });
+    joins.push({ ...join, geometric });
   }
   return joins;
+}
+
+/** The jumps right minus left, and the order that holds up to rounding (values judged against `valueScale`). */
+export function joinOf(key: number, t: number, left: JoinSide, right: JoinSide, valueScale: number): ContinuityJoin {
+  const valueJump = right.value - left.value;
+  const slopeJump = right.slope - left.slope;
+  const curvatureJump = right.curvature - left.curvature;
+  let order: ContinuityJoin['order'] = 'none';
+  if (negligible(valueJump, valueScale)) {
+    order = 'C0';
+    if (negligible(slopeJump, Math.max(Math.abs(left.slope), Math.abs(right.slope)))) {
+      order = 'C1';
+      if (negligible(curvatureJump, Math.max(Math.abs(left.curvature), Math.abs(right.curvature)))) order = 'C2';
+    }
+  }
+  return { key, t, valueJump, slopeJump, curvatureJump, order };
 }

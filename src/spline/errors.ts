@@ -22,3 +22,9 @@ export function requireFinite(name: string, x: number): void {
 export function shown(value: unknown): string {
   return typeof value === 'number' ? String(value) : (JSON.stringify(value) ?? String(value));
 }
+
+export function requireSegment(segment: number, segmentCount: number): void {
+  if (!Number.isInteger(segment) || segment < 0 || segment >= segmentCount) {
+    throw new SplineError(`segment ${String(segment)} does not exist: this spline has segments 0 to ${segmentCount - 1}`);
+  }
+}

@@ -1,11 +1,14 @@
 export type { Extrapolation, Interpolation, Key, Lookup, Region, Side, SplineOptions, Step, Tangents, UniformKeys } from './types.ts';
+export type { CreateSplineOptions, Cycle, CycleWrap, Ends, ResolvedOptions, Scheme } from './types.ts';
+export type { FigureOptions } from './options.ts';
+export type { NaturalTrace } from './exact-lookup.ts';
 export type { Spline } from './spline.ts';
 export type { ExactLookup } from './exact-lookup.ts';
 export type { ContinuityJoin } from './continuity.ts';
 export { createSpline } from './spline.ts';
 export { SplineError } from './errors.ts';
 export { OPTIONS, optionValues } from './options.ts';
-export type { MenuOptions, OptionChoices, OptionName, OptionValue, ResolvedOptions } from './options.ts';
+export type { OptionChoices, OptionName, OptionValue } from './options.ts';
 export { Rational } from './rational.ts';
 export { bernsteinWeights, bezier, bezierDerivative, controlTime, deCasteljau } from './bezier.ts';
 export { exactBernsteinWeights } from './exact-lookup.ts';
@@ -16,3 +19,8 @@ export type { CardinalRule, KochanekBartelsRule, PlainTangentRule, ResolvedTange
 export type { Handle, HandleMode, KeyFields, KeyInterpolation } from './key-modes.ts';
 export type { KeyTangents, SideTangent } from './key-tangents.ts';
 export type { SolveStep } from './solve-u.ts';
+export { applyMatrix, basisFunctions, bezierConversion, bezierConversionIn, characteristicMatrix, characteristicMatrixIn, multiply, segmentMatrix } from './matrix.ts';
+export { floats } from './arithmetic.ts';
+export { rationals } from './rational.ts';
+export type { Arithmetic } from './arithmetic.ts';
+export type { Matrix, MatrixScheme, SegmentMatrix } from './matrix.ts';

@@ -42,7 +42,7 @@ interface RawTangent<T> {
   weight: T | null;
 }
 
-function ruleTangents<T>(A: Arithmetic<T>, keys: KeyAccess<T>, rule: ResolvedTangentRule, j: number): [T, T, TangentUnit] {
+function ruleTangents<T>(A: Arithmetic<T>, keys: KeyAccess<T>, rule: ResolvedTangentRule, j: number, closed: boolean): [T, T, TangentUnit] {
   if (keys.count === 1) return [A.int(0), A.int(0), 't'];
   if (typeof rule !== 'string') {
     if (rule.rule === 'cardinal') {
@@ -55,11 +55,11 @@ function ruleTangents<T>(A: Arithmetic<T>, keys: KeyAccess<T>, rule: ResolvedTan
   let m: T;
   switch (rule) {
     case 'uniform': {
-      const d = catmullRomTangent(A, keys, j, 'uniform');
+      const d = catmullRomTangent(A, keys, j, 'uniform', closed);
       return [d, d, 'u'];
     }
     case 'time-scaled':
-      m = catmullRomTangent(A, keys, j, 'time-scaled');
+      m = catmullRomTangent(A, keys, j, 'time-scaled', closed);
       break;
     case 'monotone':
       m = monotoneSlope(A, keys, j);
@@ -81,6 +81,7 @@ function rawTangents<T>(
   modes: KeyModes,
   rule: ResolvedTangentRule,
   j: number,
+  closed: boolean,
 ): { in: RawTangent<T>; out: RawTangent<T>; source: KeyTangents<T>['source']; tcb: readonly [T, T, T] | null } {
   const mode = modes?.[j] ?? null;
   if (mode?.tcb) {
@@ -88,7 +89,7 @@ function rawTangents<T>(
     const [dIn, dOut] = kochanekBartelsTangents(A, keys, j, tcb);
     return { in: { value: dIn, unit: 'u', weight: null }, out: { value: dOut, unit: 'u', weight: null }, source: 'tcb', tcb };
   }
-  const ruled = mode?.in && mode.out ? null : ruleTangents(A, keys, rule, j);
+  const ruled = mode?.in && mode.out ? null : ruleTangents(A, keys, rule, j, closed);
   const side = (handle: { slope: number; weight?: number } | null, k: 0 | 1): RawTangent<T> => {
     if (handle) return { value: A.num(handle.slope), unit: 't', weight: handle.weight === undefined ? null : A.num(handle.weight) };
     const [dIn, dOut, unit] = ruled!;
@@ -104,15 +105,20 @@ function sideTangent<T>(A: Arithmetic<T>, raw: RawTangent<T>, h: T): SideTangent
   return { d, slope, weight: raw.weight, offset: handleOffset(A, raw.value, raw.unit, h, raw.weight) };
 }
 
-/** Key j's tangents on the sides that have a segment (both, unless j is an end key). */
+/**
+ * Key j's tangents on the sides that have a segment (both, unless j is an end key). `closed`
+ * (Catmull-Rom's ends: 'closed') wraps the neighbours of the lecture's two rules across the seam;
+ * the other rules are not offered with it (combinations.ts).
+ */
 export function keyTangents<T>(
   A: Arithmetic<T>,
   keys: KeyAccess<T>,
   modes: KeyModes,
   rule: ResolvedTangentRule,
   j: number,
+  closed = false,
 ): KeyTangents<T> {
-  const raw = rawTangents(A, keys, modes, rule, j);
+  const raw = rawTangents(A, keys, modes, rule, j, closed);
   const last = keys.count - 1;
   return {
     key: j,

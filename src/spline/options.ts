@@ -1,17 +1,22 @@
+import { checkOptionCombination } from './combinations.ts';
+import { resolveEnds } from './ends.ts';
 import { SplineError } from './errors.ts';
-import { type ResolvedTangentRule, resolveTangents } from './tangent-rules.ts';
-import type { SplineOptions, Tangents } from './types.ts';
+import { resolveTangents } from './tangent-rules.ts';
+import type { CreateSplineOptions, Extrapolation, Interpolation, ResolvedOptions, Tangents } from './types.ts';
 
 /**
- * The options as the figure's menus offer them: every option of createSpline, with `tangents`
- * narrowed to the rules the figure handles today. createSpline accepts more tangent rules
- * (tangent-rules.ts); they join the menus when the figure can show them.
+ * The options as the figure offers them (its menus, the URL parser, the element's attributes).
+ * createSpline accepts more: BEYOND_FIGURE, `ends`, and the tangent rules beyond the lecture's
+ * two (tangent-rules.ts, resolveTangents); they join the menus when the figure can show them.
  */
-export type MenuOptions = Omit<Required<SplineOptions>, 'tangents'> & { tangents: Tangents };
-export type OptionName = keyof MenuOptions;
-/** The options a spline was built with: every one filled in, a tangent rule in its normal form. */
-export type ResolvedOptions = Omit<Required<SplineOptions>, 'tangents'> & { tangents: ResolvedTangentRule };
-export type OptionValue<K extends OptionName> = MenuOptions[K];
+export interface FigureOptions {
+  interpolation: Interpolation;
+  extrapolation: Extrapolation;
+  tangents: Tangents;
+}
+
+export type OptionName = keyof FigureOptions;
+export type OptionValue<K extends OptionName> = FigureOptions[K];
 
 /** One option: each value with its label, in the order a menu lists them; the math's default. */
 export interface OptionChoices<V extends string> {
@@ -30,13 +35,23 @@ export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>
   tangents: { labels: { uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
 };
 
+/**
+ * Values createSpline also accepts, which the figure does not draw yet (issue 15's schemes and
+ * cycles): kept out of OPTIONS so that its menus, parser and attributes stay as they are.
+ */
+export const BEYOND_FIGURE: { readonly [K in OptionName]: readonly Exclude<Required<CreateSplineOptions>[K] & string, OptionValue<K>>[] } = {
+  interpolation: ['natural', 'b-spline'],
+  extrapolation: ['loop', 'ping-pong', 'cycle-offset'],
+  tangents: [],
+};
+
 /** An option's values in menu order (an object keeps the order its string keys were written in). */
 export function optionValues<K extends OptionName>(name: K): readonly OptionValue<K>[] {
   return Object.keys(OPTIONS[name].labels) as OptionValue<K>[];
 }
 
 /** The options with their defaults filled in, or a SplineError that lists the default first. */
-export function resolveOptions(options: SplineOptions | undefined): Readonly<ResolvedOptions> {
+export function resolveOptions(options: CreateSplineOptions | undefined): ResolvedOptions {
   if (options !== undefined && (options === null || typeof options !== 'object')) {
     throw new SplineError(`options must be an object, got ${String(options)}`);
   }
@@ -44,7 +59,7 @@ export function resolveOptions(options: SplineOptions | undefined): Readonly<Res
   const resolved: Record<string, string> = {};
   for (const name of Object.keys(OPTIONS) as OptionName[]) {
     const fallback = OPTIONS[name].default;
-    const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback)];
+    const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback), ...BEYOND_FIGURE[name]];
     const value: unknown = options?.[name];
     if (name === 'tangents' && value !== undefined && !allowed.includes(value as string)) {
       resolved[name] = resolveTangents(value) as string;
@@ -57,5 +72,9 @@ export function resolveOptions(options: SplineOptions | undefined): Readonly<Res
       throw new SplineError(`${name} must be ${allowed.map((a) => `'${a}'`).join(' or ')}, got ${JSON.stringify(value) ?? String(value)}`);
     }
   }
-  return Object.freeze(resolved) as unknown as Readonly<ResolvedOptions>;
+  const ends = resolveEnds(resolved.interpolation as ResolvedOptions['interpolation'], options?.ends);
+  if (ends !== undefined) resolved.ends = ends;
+  const checked = Object.freeze(resolved) as unknown as ResolvedOptions;
+  checkOptionCombination(checked);
+  return checked;
 }

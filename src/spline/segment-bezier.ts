@@ -12,14 +12,15 @@ export interface SegmentBezier<T> {
   /** Constant [p_i] (one control point: the value held), linear [p_i, p_{i+1}], cubic [b0, b1, b2, b3]. */
   readonly controls: T[];
   /** When a handle is weighted, time's control points [t_i, a1, a2, t_{i+1}]: t is then a cubic of u. */
-  readonly times: [T, T, T, T] | null;
+  readonly timeControls: [T, T, T, T] | null;
   /** A cubic segment's tangents at its two keys: b1 = p_i + d⁺_i/3, b2 = p_{i+1} − d⁻_{i+1}/3. */
   readonly tangents: readonly [KeyTangents<T>, KeyTangents<T>] | null;
 }
 
 /**
  * Segment i's control points under the per-key modes and the tangent rule. `linear` is the
- * spline's interpolation for keys that do not say. A one-key spline has one flat segment.
+ * spline's interpolation for keys that do not say; `closed`, Catmull-Rom's closed ends. A one-key
+ * spline has one flat segment.
  */
 export function segmentBezier<T>(
   A: Arithmetic<T>,
@@ -28,20 +29,21 @@ export function segmentBezier<T>(
   rule: ResolvedTangentRule,
   linear: boolean,
   i: number,
+  closed = false,
 ): SegmentBezier<T> {
   const mode = segmentMode(modes, i, linear);
   const last = keys.count - 1;
   const b0 = keys.p(i);
-  if (mode === 'constant') return { mode, controls: [b0], times: null, tangents: null };
+  if (mode === 'constant') return { mode, controls: [b0], timeControls: null, tangents: null };
   const b3 = keys.p(Math.min(i + 1, last));
-  if (mode === 'linear') return { mode, controls: [b0, b3], times: null, tangents: null };
-  if (last === 0) return { mode, controls: [b0, b0, b0, b0], times: null, tangents: null };
-  const start = keyTangents(A, keys, modes, rule, i);
-  const end = keyTangents(A, keys, modes, rule, i + 1);
+  if (mode === 'linear') return { mode, controls: [b0, b3], timeControls: null, tangents: null };
+  if (last === 0) return { mode, controls: [b0, b0, b0, b0], timeControls: null, tangents: null };
+  const start = keyTangents(A, keys, modes, rule, i, closed);
+  const end = keyTangents(A, keys, modes, rule, i + 1, closed);
   const out = start.out!;
   const into = end.in!;
   const controls = [b0, A.add(b0, out.offset), A.sub(b3, into.offset), b3];
   const weighted = out.weight !== null || into.weight !== null;
-  const times = weighted ? handleTimes(A, keys.t(i), keys.t(i + 1), out.weight, into.weight) : null;
-  return { mode, controls, times, tangents: [start, end] };
+  const timeControls = weighted ? handleTimes(A, keys.t(i), keys.t(i + 1), out.weight, into.weight) : null;
+  return { mode, controls, timeControls, tangents: [start, end] };
 }

@@ -1,51 +1,16 @@
-import { floats } from './arithmetic.ts';
-import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
-import { type KeyModes, hasWeights } from './key-modes.ts';
+import type { KeyAccess } from './catmull-rom.ts';
+import type { ControlRule } from './control-rule.ts';
 import { type KeyTable, timeOf } from './keys.ts';
-import { linearControls } from './linear.ts';
-import { type SegmentBezier, segmentBezier } from './segment-bezier.ts';
-import type { ResolvedTangentRule } from './tangent-rules.ts';
-import type { Interpolation } from './types.ts';
+import type { ResolvedOptions } from './types.ts';
 
 export function floatKeys(table: KeyTable): KeyAccess<number> {
   return { count: table.count, p: (i) => table.values[i] as number, t: (i) => timeOf(table, i) };
 }
 
-/** Step 3: the control points of segment i. A one-key spline has one flat segment. */
-export function segmentControls(
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: ResolvedTangentRule,
-  i: number,
-  keys: KeyAccess<number> = floatKeys(table),
-  modes: KeyModes = null,
-): number[] {
-  if (modes !== null || (tangents !== 'uniform' && tangents !== 'time-scaled')) {
-    return segmentStep3(table, interpolation, tangents, i, keys, modes).controls;
-  }
-  if (table.count === 1) {
-    const p = table.values[0] as number;
-    return interpolation === 'linear' ? [p, p] : [p, p, p, p];
-  }
-  return interpolation === 'linear' ? linearControls(keys, i) : catmullRomControls(floats, keys, i, tangents);
-}
-
-/** Step 3 of segment i with its sources: the mode, the tangents per key, weighted time (segment-bezier.ts). */
-export function segmentStep3(
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: ResolvedTangentRule,
-  i: number,
-  keys: KeyAccess<number> = floatKeys(table),
-  modes: KeyModes = null,
-): SegmentBezier<number> {
-  return segmentBezier(floats, keys, modes, tangents, interpolation === 'linear', i);
-}
-
 /*
  * Each segment in power form p(u) = c0 + u(c1 + u(c2 + u·c3)), for Horner evaluation:
  *   c0 = b0, c1 = 3(b1 − b0), c2 = 3(b0 − 2b1 + b2), c3 = b3 − b0 + 3(b1 − b2).
- * Linear is the degree-1 case: c1 = b1 − b0, c2 = c3 = 0.
+ * Linear is the degree-1 case: c1 = b1 − b0, c2 = c3 = 0; constant (a held key) the degree-0 one.
  * Explicit times are packed beside the coefficients, [t_i, t_{i+1}, c0, c1, c2, c3] per segment,
  * so a lookup that lands in the guessed segment reads one cache line, not two arrays.
  */
@@ -63,15 +28,10 @@ export interface SegmentTable {
   readonly times?: Float64Array | null;
 }
 
-export function powerCoefficients(
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: ResolvedTangentRule,
-  modes: KeyModes = null,
-): SegmentTable {
+/** The table of every segment from step 3's rule; `weighted` when some handle is (hasWeights). */
+export function powerCoefficients(table: KeyTable, rule: ControlRule<number>, weighted = false): SegmentTable {
   const segments = Math.max(1, table.count - 1);
   const stride = table.times ? 6 : 4;
-  const weighted = hasWeights(modes);
   const out = {
     data: new Float64Array(stride * segments),
     stride,
@@ -79,35 +39,23 @@ export function powerCoefficients(
     weighted: weighted ? new Uint8Array(segments) : null,
     times: weighted ? new Float64Array(4 * segments) : null,
   };
-  fillSegments(out, table, interpolation, tangents, 0, segments - 1, modes);
+  fillSegments(out, table, rule, 0, segments - 1);
   return out;
 }
 
-/** (Re)compute the records of segments first..last in place, from the keys in table. */
-export function fillSegments(
-  into: SegmentTable,
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: ResolvedTangentRule,
-  first: number,
-  last: number,
-  modes: KeyModes = null,
-): void {
+/** (Re)compute the records of segments first..last in place, from step 3's rule over the keys in table. */
+export function fillSegments(into: SegmentTable, table: KeyTable, rule: ControlRule<number>, first: number, last: number): void {
   const { data: c, stride, offset } = into;
   const times = table.times;
-  const keys = floatKeys(table);
-  const general = modes !== null || (tangents !== 'uniform' && tangents !== 'time-scaled');
   for (let i = first; i <= last; i++) {
     let b: number[];
-    if (general) {
-      const step3 = segmentStep3(table, interpolation, tangents, i, keys, modes);
+    if (into.weighted && into.times) {
+      const step3 = rule.step3(i);
       b = step3.controls;
-      if (into.weighted && into.times) {
-        into.weighted[i] = step3.times ? 1 : 0;
-        if (step3.times) into.times.set(step3.times, 4 * i);
-      }
+      into.weighted[i] = step3.timeControls ? 1 : 0;
+      if (step3.timeControls) into.times.set(step3.timeControls, 4 * i);
     } else {
-      b = segmentControls(table, interpolation, tangents, i, keys);
+      b = rule.controls(i);
     }
     const r = stride * i;
     if (times) {
@@ -139,9 +87,13 @@ export function fillSegments(
  * (and its times, which explicit records also hold), a linear one keys i and i + 1. Every other
  * tangent rule reads no further: a key's tangent depends on the keys next to it (monotone's end
  * slope at key 0 on keys 0 … 2, still within reach of segment 0 = k − 2 for k = 2), and a key's
- * own mode, tcb and handles on segments k − 1 and k only.
+ * own mode, tcb and handles on segments k − 1 and k only. A closed Catmull-Rom also reads across
+ * the seam (and its period t_n − t_0), so a key next to an end moves every segment; so does any
+ * key of a natural spline, whose slopes come from one solve.
  */
-export function segmentsOfKey(k: number, count: number): [number, number] {
+export function segmentsOfKey(k: number, count: number, options?: ResolvedOptions): [number, number] {
   const segments = Math.max(1, count - 1);
+  const global = options?.interpolation === 'natural' || (options?.ends === 'closed' && (k <= 1 || k >= count - 2));
+  if (global) return [0, segments - 1];
   return [Math.max(0, k - 2), Math.min(segments - 1, k + 1)];
 }

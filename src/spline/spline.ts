@@ -1,19 +1,28 @@
+import { floats } from './arithmetic.ts';
+import { createBSpline } from './b-spline-spline.ts';
 import { bernsteinWeights } from './bezier.ts';
+import { checkKeyModes } from './combinations.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
-import { SplineError, requireFinite } from './errors.ts';
-import { type ExactLookup, exactLookup } from './exact-lookup.ts';
+import { type ControlRule, controlRule } from './control-rule.ts';
+import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { type CycleSpan, isCycle } from './cycles.ts';
+import { checkEnds } from './ends.ts';
+import { SplineError, requireFinite, requireSegment } from './errors.ts';
+import { type ExactLookup, exactKeys, exactLookup } from './exact-lookup.ts';
 import { timeDerivatives } from './handles.ts';
 import { type KeyModes, hasWeights, keyModes, replaceMode } from './key-modes.ts';
-import { type KeyTable, isUniformKeys, keyTable, replaceKey, timeOf } from './keys.ts';
-import { type ResolvedOptions, resolveOptions } from './options.ts';
+import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
+import { resolveOptions } from './options.ts';
+import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { Rational, rationals } from './rational.ts';
 import { GUESS_FIRST_HITS, type TimeGrid, evenGuessHits, moveKey, searchBucket, timeGrid } from './segment-search.ts';
-import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentStep3, segmentsOfKey } from './segments.ts';
-import { type SolveStep, solveU } from './solve-u.ts';
-import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
+import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
+import { type SolveStep, type SolvedU, solveU } from './solve-u.ts';
+import type { CreateSplineOptions, Cycle, Key, Lookup, Region, ResolvedOptions, Side, UniformKeys } from './types.ts';
 
 export interface Spline {
   readonly keys: readonly Key[];
-  readonly options: Readonly<ResolvedOptions>;
+  readonly options: ResolvedOptions;
   /** Set when the spline was built from values at uniform times. */
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   /** max(1, keys − 1): a one-key spline has one flat segment. */
@@ -47,7 +56,7 @@ const NO_BUCKETS = new Int32Array(0);
 const SNAP = 4.5e-16;
 
 class KeyedSpline implements Spline {
-  readonly options: Readonly<ResolvedOptions>;
+  readonly options: ResolvedOptions;
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   readonly segmentCount: number;
   readonly start: number;
@@ -77,6 +86,12 @@ class KeyedSpline implements Spline {
   private readonly endSlope: number;
   private readonly extrapolates: boolean;
   private keyList: readonly Key[] | null;
+  /** Step 3's rule, in floats; its exact twin is made on the first lookupExact. */
+  private readonly rule: ControlRule<number>;
+  private exactRule: ControlRule<Rational> | null = null;
+  /** Loop, ping-pong or cycle-offset outside the keys; null for clamp and extrapolate. */
+  private readonly cycle: Cycle | null;
+  private readonly span: CycleSpan<number>;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
   /** The keys' own modes (key-modes.ts), null when no key has any. */
@@ -88,7 +103,8 @@ class KeyedSpline implements Spline {
   private solved: readonly SolveStep[] | null = null;
 
   constructor(
-    options: Readonly<ResolvedOptions>,
+    options: ResolvedOptions,
+    rule: ControlRule<number>,
     table: KeyTable,
     segments: SegmentTable,
     grid: TimeGrid | null,
@@ -97,9 +113,11 @@ class KeyedSpline implements Spline {
     modes: KeyModes,
   ) {
     this.options = options;
+    this.rule = rule;
     this.modes = modes;
     this.weighted = segments.weighted ?? null;
     this.timeControls = segments.times ?? null;
+    this.cycle = isCycle(options.extrapolation) && table.count > 1 ? options.extrapolation : null;
     this.table = table;
     this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
     this.segmentCount = Math.max(1, table.count - 1);
@@ -121,6 +139,7 @@ class KeyedSpline implements Spline {
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
     this.extrapolates = this.options.extrapolation === 'extrapolate';
+    this.span = { start: this.start, end: this.end, startValue: this.startValue, endValue: this.endValue };
     // The curve's own slope at its ends, in time units: p'(0) = n(b1 − b0)/h and p'(1) = n(bn − bn−1)/h,
     // from the control points themselves. The power form's c1 + 2c2 + 3c3 cancels to nothing when
     // a neighbouring key is huge (b1 ~ 1e298 beside b2, b3 ~ 5), where these differences stay exact.
@@ -130,14 +149,17 @@ class KeyedSpline implements Spline {
 
   withKey(index: number, key: Key): Spline {
     const table = replaceKey(this.table, index, key);
+    checkEnds(table, this.options);
     const modes = replaceMode(this.modes, index, key, table.count, table.times !== null);
-    const { interpolation, tangents } = this.options;
+    checkKeyModes(this.options, modes);
+    const rule = controlRule(floats, floatKeys(table), this.options, modes);
     let segments: SegmentTable;
     if (hasWeights(modes) !== (this.weighted !== null)) {
       // The first weight, or the last one gone: the per-segment time records appear or go, built anew.
-      segments = powerCoefficients(table, interpolation, tangents, modes);
+      segments = powerCoefficients(table, rule, hasWeights(modes));
     } else {
-      // The other segments' records are the same numbers: copied, and only key index's own recomputed.
+      // The other segments' records are the same numbers: copied, and only key index's own recomputed
+      // (a natural spline's are all recomputed: its one solve gives every segment new slopes, O(n)).
       segments = {
         data: this.coefficients.slice(),
         stride: this.stride,
@@ -145,8 +167,8 @@ class KeyedSpline implements Spline {
         weighted: this.weighted?.slice() ?? null,
         times: this.timeControls?.slice() ?? null,
       };
-      const [first, last] = segmentsOfKey(index, table.count);
-      fillSegments(segments, table, interpolation, tangents, first, last, modes);
+      const [first, last] = segmentsOfKey(index, table.count, this.options);
+      fillSegments(segments, table, rule, first, last);
     }
     const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
     // One key moves two segments' share of the guess's hits: keep the choice unless the grid was rebuilt.
@@ -158,19 +180,11 @@ class KeyedSpline implements Spline {
       keyList[index] = Object.freeze({ ...modes?.[index]?.fields, t: timeOf(table, index), p: table.values[index] as number });
       Object.freeze(keyList);
     }
-    return new KeyedSpline(this.options, table, segments, grid, guessFirst, keyList, modes);
+    return new KeyedSpline(this.options, rule, table, segments, grid, guessFirst, keyList, modes);
   }
 
   get keys(): readonly Key[] {
-    if (this.keyList === null) {
-      const list: Key[] = [];
-      for (let i = 0; i < this.table.count; i++) {
-        const key = { t: timeOf(this.table, i), p: this.table.values[i] as number };
-        const fields = this.modes?.[i]?.fields;
-        list.push(Object.freeze(fields ? { ...fields, ...key } : key));
-      }
-      this.keyList = Object.freeze(list);
-    }
+    this.keyList ??= keyList(this.table, this.modes);
     return this.keyList;
   }
 
@@ -241,6 +255,10 @@ class KeyedSpline implements Spline {
   private evaluateSlow(t: number): number {
     if (t > this.start && t < this.end) return this.evaluateAt(this.locateInside(t), this.u);
     if (t - t !== 0) throw new SplineError(`t must be a finite number, got ${String(t)}`);
+    if (this.cycle !== null && (t < this.start || t > this.end)) {
+      const wrap = floatCycle(this.cycle, t, this.span);
+      return this.evaluate(wrap.wrapped) + wrap.offset;
+    }
     if (t <= this.start) {
       if (t === this.start) return this.startValue;
       return this.extrapolates ? this.startValue + this.startSlope * (t - this.start) : this.startValue;
@@ -260,6 +278,7 @@ class KeyedSpline implements Spline {
   lookup(t: number): Lookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
+    if (this.cycle !== null && region !== 'inside') return cycledLookup(this.cycle, t, region, this.span, (w) => this.lookup(w));
     let segment = 0;
     let u = 0;
     this.solved = null;
@@ -271,7 +290,7 @@ class KeyedSpline implements Spline {
       u = this.u;
     }
     const solve = this.solved;
-    const step3 = segmentStep3(this.table, this.options.interpolation, this.options.tangents, segment, undefined, this.modes);
+    const step3 = this.rule.step3(segment);
     const controls = step3.controls;
     const lookup: Lookup = {
       t,
@@ -287,7 +306,7 @@ class KeyedSpline implements Spline {
     };
     if (region !== 'inside' && this.extrapolates) lookup.slope = region === 'before' ? this.startSlope : this.endSlope;
     if (step3.tangents) lookup.tangents = step3.tangents;
-    if (step3.times) lookup.times = step3.times;
+    if (step3.timeControls) lookup.timeControls = step3.timeControls;
     if (solve) lookup.solve = solve;
     return lookup;
   }
@@ -295,52 +314,48 @@ class KeyedSpline implements Spline {
   lookupExact(t: number): ExactLookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
-    this.solved = null;
+    const keys = exactKeys(this.table);
+    this.exactRule ??= controlRule(rationals, keys, this.options, this.modes);
+    // A weighted segment's u solves a cubic, irrational in general: the exact lookup takes the float solve's u.
+    const solveAt = (i: number, at: Rational): SolvedU | null => (this.weighted?.[i] ? this.solveTime(i, at.toNumber()) : null);
+    if (this.cycle !== null && region !== 'inside') {
+      const cycle = exactCycle(this.cycle, Rational.from(t), keys);
+      const inner = exactLookup(this.table, this.options, cycle.wrapped, 'inside', null, this.exactRule, keys, solveAt);
+      return { ...inner, t: Rational.from(t), region, p: inner.p.add(cycle.offset), cycle };
+    }
     const segment =
       region === 'inside' && this.table.times && this.table.count > 1 ? this.locate(t) : null;
-    // A weighted segment's u solves a cubic, irrational in general: the exact lookup takes the float solve's u.
-    const solved = this.solved ? { u: this.u, steps: this.solved } : null;
-    return exactLookup(this.table, this.options, t, region, segment, this.modes, solved);
+    return exactLookup(this.table, this.options, Rational.from(t), region, segment, this.exactRule, keys, solveAt);
+  }
+
+  /** Step 2 of weighted segment i: solve t(u) = t on its time control points. */
+  private solveTime(i: number, t: number): SolvedU {
+    const c = this.timeControls as Float64Array;
+    return solveU([c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number], t);
   }
 
   controls(segment: number): readonly number[] {
-    if (!Number.isInteger(segment) || segment < 0 || segment >= this.segmentCount) {
-      throw new SplineError(
-        `segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`,
-      );
-    }
-    return segmentControls(this.table, this.options.interpolation, this.options.tangents, segment, undefined, this.modes);
+    requireSegment(segment, this.segmentCount);
+    return this.rule.controls(segment);
   }
 
   sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
-    if (out.length < times.length) {
-      throw new SplineError(`out has room for ${out.length} values, ${times.length} needed`);
-    }
-    for (let k = 0; k < times.length; k++) out[k] = this.evaluate(times[k] as number);
-    return out;
+    return sampleTimes(this, times, out);
   }
 
   sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
-    requireFinite('tStart', tStart);
-    requireFinite('tEnd', tEnd);
-    if (!Number.isInteger(count) || count < 1) {
-      throw new SplineError(`count must be a positive integer, got ${String(count)}`);
-    }
-    if (out.length < count) throw new SplineError(`out has room for ${out.length} values, ${count} needed`);
-    const step = count > 1 ? (tEnd - tStart) / (count - 1) : 0;
-    for (let k = 0; k < count - 1; k++) out[k] = this.evaluate(tStart + k * step);
-    out[count - 1] = this.evaluate(count > 1 ? tEnd : tStart);
-    return out;
+    return sampleEvenly(this, tStart, tEnd, count, out);
   }
 
   continuity(): ContinuityJoin[] {
-    return continuityReport(
+    const joins = continuityReport(
       (i) => this.coefficients.subarray(this.stride * i + this.offset, this.stride * i + this.offset + 4),
       (i) => this.duration(i),
       (i) => timeOf(this.table, i),
       this.table.count,
       (i) => (this.weighted?.[i] ? (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4) : null),
     );
+    return this.cycle === null ? joins : joins.concat(cycleSeams(this, this.span, this.cycle, this.table.count - 1));
   }
 
   private regionOf(t: number): Region {
@@ -381,8 +396,7 @@ class KeyedSpline implements Spline {
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
       if (this.weighted?.[i]) {
-        const c = this.timeControls as Float64Array;
-        const solved = solveU([c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number], t);
+        const solved = this.solveTime(i, t);
         this.u = solved.u;
         this.solved = solved.steps;
       }
@@ -411,6 +425,9 @@ class KeyedSpline implements Spline {
     requireFinite('t', t);
     const before = side === 'left' ? t <= this.start : t < this.start;
     const after = side === 'right' ? t >= this.end : t > this.end;
+    if (this.cycle !== null && (before || after)) {
+      return cycledDerivative(this.cycle, order, t, this.span, side, (o, w, s) => this.derivativeOfOrder(o, w, s));
+    }
     if (before || after) return this.extrapolates && order === 1 ? (before ? this.startSlope : this.endSlope) : 0;
     if (this.table.count === 1) return 0;
     let i = this.locate(t);
@@ -473,12 +490,16 @@ class KeyedSpline implements Spline {
  * A keyframe spline through the given keys: explicit { t, p } pairs, or values at uniform
  * times. Throws SplineError naming the key when the keys are not usable.
  */
-export function createSpline(keys: readonly Key[] | UniformKeys, options?: SplineOptions): Spline {
+export function createSpline(keys: readonly Key[] | UniformKeys, options?: CreateSplineOptions): Spline {
   const resolved = resolveOptions(options);
   const table = keyTable(keys);
+  checkEnds(table, resolved);
   const modes = isUniformKeys(keys) ? null : keyModes(keys);
-  const segments = powerCoefficients(table, resolved.interpolation, resolved.tangents, modes);
+  checkKeyModes(resolved, modes);
+  if (resolved.interpolation === 'b-spline') return createBSpline(table, resolved);
+  const rule = controlRule(floats, floatKeys(table), resolved, modes);
+  const segments = powerCoefficients(table, rule, hasWeights(modes));
   const grid = table.times ? timeGrid(table.times) : null;
   const guessFirst = table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : false;
-  return new KeyedSpline(resolved, table, segments, grid, guessFirst, null, modes);
+  return new KeyedSpline(resolved, rule, table, segments, grid, guessFirst, null, modes);
 }

@@ -27,13 +27,13 @@ describe('a weighted handle: time is a cubic of u, and step 2 solves t(u) = t', 
     expect(s.evaluate(9 / 16)).toBe(l.p);
     expect(l.controls[1]).toBe(1);
     expect(l.controls[2]).toBeCloseTo(5 / 6, 15);
-    expect(l.times![1]).toBe(0.5);
-    expect(l.times![2]).toBeCloseTo(2 / 3, 15);
+    expect(l.timeControls![1]).toBe(0.5);
+    expect(l.timeControls![2]).toBeCloseTo(2 / 3, 15);
     expect(l.tangents?.[0].out).toMatchObject({ slope: 2, weight: 0.5 });
   });
 
   it('the trace records the solve: the linear guess u₀ = 9/16 first, with its residual t(u₀) − t', () => {
-    const { solve, times } = createSpline(WEIGHTED).lookup(9 / 16);
+    const { solve, timeControls: times } = createSpline(WEIGHTED).lookup(9 / 16);
     expect(solve![0]!.u).toBe(9 / 16);
     // t(9/16) = (3/2)(9/16) − (9/16)² + (9/16)³/2 = 0.637… : 0.075… past the target.
     const t0 = 1.5 * (9 / 16) - (9 / 16) ** 2 + (9 / 16) ** 3 / 2;
@@ -66,7 +66,7 @@ describe('a weighted handle: time is a cubic of u, and step 2 solves t(u) = t', 
   it('the exact lookup: every control point exact, u from the float solve (flagged), p from that u', () => {
     const e = createSpline(WEIGHTED).lookupExact(9 / 16);
     expect(e.controls.map(String)).toEqual(['0', '1', '5/6', '1']);
-    expect(e.times?.map(String)).toEqual(['0', '1/2', '2/3', '1']);
+    expect(e.timeControls?.map(String)).toEqual(['0', '1/2', '2/3', '1']);
     expect(e.uFromSolve).toBe(true);
     expect(e.solve?.[0]?.u).toBe(9 / 16);
     expect(Math.abs(e.p.toNumber() - 13 / 16)).toBeLessThanOrEqual(1e-12);
@@ -76,7 +76,7 @@ describe('a weighted handle: time is a cubic of u, and step 2 solves t(u) = t', 
     const l = createSpline([{ t: 0, p: 0, out: { slope: 2 } }, { t: 1, p: 1 }]).lookup(9 / 16);
     expect(l.u).toBe(9 / 16);
     expect(l.solve).toBeUndefined();
-    expect(l.times).toBeUndefined();
+    expect(l.timeControls).toBeUndefined();
   });
 
   it('refuses a weight outside (0, 1), naming the key: time would run backwards', () => {
@@ -128,8 +128,8 @@ describe('weighted segments, properties', () => {
         const time = s.start + at * (s.end - s.start);
         const l = s.lookup(time);
         if (time <= s.start || time >= s.end) return;
-        expect(l.times).toBeDefined();
-        expect(Math.abs(cubicAt(l.times!, l.u) - time)).toBeLessThanOrEqual(1e-9 * (l.t1 - l.t0));
+        expect(l.timeControls).toBeDefined();
+        expect(Math.abs(cubicAt(l.timeControls!, l.u) - time)).toBeLessThanOrEqual(1e-9 * (l.t1 - l.t0));
         expect(l.p).toBeCloseTo(cubicAt(l.controls, l.u), 9);
       }),
       { numRuns: 500 },
