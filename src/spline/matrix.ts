@@ -2,6 +2,7 @@ import { type Arithmetic, floats } from './arithmetic.ts';
 import { deBoorIndices } from './b-spline.ts';
 import { SplineError } from './errors.ts';
 import type { Spline } from './spline.ts';
+import type { Key } from './types.ts';
 
 /*
  * Every scheme is "the same thing with a different matrix": a segment is
@@ -159,12 +160,19 @@ export function segmentMatrix(spline: Spline, segment: number): SegmentMatrix {
     ...(timeGeometry ? { timeGeometry } : {}),
   });
   if (keys.length === 1) return controls.length === 2 ? form('linear', controls) : form('bezier', controls);
-  if (interpolation === 'linear') return form('linear', controls);
+  // A key's own mode decides its segment's degree: a held segment is the line between equal values.
+  if (controls.length === 1) return form('linear', [controls[0] as number, controls[0] as number]);
+  if (controls.length === 2) return form('linear', controls);
   if (interpolation === 'b-spline') {
     const indices = deBoorIndices(segment, keys.length);
     return form('b-spline', indices.map((k) => (keys[k] as { p: number }).p), indices.map((k) => (keys[k] as { t: number }).t));
   }
-  if (interpolation === 'catmull-rom' && tangents === 'uniform') {
+  // The lecture's uniform rule, unless key i or i + 1 gives its own tangents (tcb, handles).
+  const ownTangents = (k: number): boolean => {
+    const key = keys[k] as Key;
+    return key.tcb !== undefined || key.in !== undefined || key.out !== undefined;
+  };
+  if (interpolation === 'catmull-rom' && tangents === 'uniform' && !ownTangents(segment) && !ownTangents(segment + 1)) {
     const closed = ends === 'closed';
     const at = (j: number): number => {
       const k = closed ? (j < 0 ? j + last : j > last ? j - last : j) : Math.min(Math.max(j, 0), last);
@@ -172,9 +180,15 @@ export function segmentMatrix(spline: Spline, segment: number): SegmentMatrix {
     };
     return form('catmull-rom', [at(segment - 1), at(segment), at(segment + 1), at(segment + 2)]);
   }
-  if (interpolation === 'catmull-rom' || interpolation === 'natural') {
-    const [b0, b1, b2, b3] = controls as [number, number, number, number];
-    return form('hermite', [b0, b3, 3 * (b1 - b0), 3 * (b3 - b2)]);
+  if (interpolation === 'catmull-rom' || interpolation === 'natural' || interpolation === 'linear') {
+    // Any other tangent rule, a key's own tangents, natural: Hermite on the segment's own slopes.
+    const hermite = (b: readonly number[]): number[] => {
+      const [b0, b1, b2, b3] = b as [number, number, number, number];
+      return [b0, b3, 3 * (b1 - b0), 3 * (b3 - b2)];
+    };
+    // A weighted handle makes time a cubic of u too: its Hermite form beside the value's.
+    const times = spline.lookup(((keys[segment] as Key).t + (keys[segment + 1] as Key).t) / 2).timeControls;
+    return form('hermite', hermite(controls), times ? hermite(times) : undefined);
   }
   throw new SplineError(`no matrix form for interpolation ${String(interpolation)}`);
 }

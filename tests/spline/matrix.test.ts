@@ -119,6 +119,9 @@ describe('M·g reproduces controls and evaluate, for every scheme, at random u',
     ['B-spline (uniform keys)', uniform, { interpolation: 'b-spline' }, 'b-spline'],
     ['B-spline (uneven keys)', uneven, { interpolation: 'b-spline' }, 'b-spline'],
     ['one key', [{ t: 1, p: 4 }], {}, 'bezier'],
+    // Issue 14's tangent rules: each segment a Hermite on its own slopes.
+    ['Catmull-Rom monotone', uneven, { tangents: 'monotone' }, 'hermite'],
+    ['Catmull-Rom Kochanek-Bartels', uneven, { tangents: { rule: 'kochanek-bartels', tension: 0.3, continuity: -0.5, bias: 0.2 } }, 'hermite'],
   ];
   for (const [name, keys, options, scheme] of cases) {
     it(name, () => {
@@ -149,4 +152,39 @@ describe('M·g reproduces controls and evaluate, for every scheme, at random u',
       }
     });
   }
+});
+
+describe("the keys' own modes pick each segment's form", () => {
+  /*
+   * Keys 0:0 (held), 2:2 (cubic, its out handle slope 1 with weight 1/2), 5:−4, 6:−4 in a
+   * Catmull-Rom spline: segment 0 holds 0, the line 0 → 0; segment 1 is a Hermite whose time is a
+   * cubic of u too (a1 = 2 + (1/2)·3 = 7/2, a2 = 5 − 3/3 = 4); segment 2 runs between keys 2 and 3,
+   * neither with tangents of its own: the lecture's Catmull-Rom on p_1, p_2, p_3 and p_4 = p_3.
+   */
+  const spline = createSpline(
+    [
+      { t: 0, p: 0, interpolation: 'constant' },
+      { t: 2, p: 2, out: { slope: 1, weight: 0.5 } },
+      { t: 5, p: -4 },
+      { t: 6, p: -4 },
+    ],
+    {},
+  );
+
+  it('held: linear on [p, p]; weighted: Hermite in p and in t; untouched keys: the lecture\'s Catmull-Rom', () => {
+    const held = segmentMatrix(spline, 0);
+    expect([held.scheme, ...held.geometry]).toEqual(['linear', 0, 0]);
+    const weighted = segmentMatrix(spline, 1);
+    expect(weighted.scheme).toBe('hermite');
+    const [b0, b1, b2, b3] = spline.controls(1) as [number, number, number, number];
+    expectClose(weighted.geometry, [b0, b3, 3 * (b1 - b0), 3 * (b3 - b2)]);
+    // Time's Hermite form: t_1 = 2, t_2 = 5, and 3(a1 − t_1) = 3·(3/2), 3(t_2 − a2) = 3·1.
+    expectClose(weighted.timeGeometry!, [2, 5, 4.5, 3]);
+    const u = 0.3;
+    const at = (g: readonly number[]) => applyMatrix(weighted.matrix, g).reduce((sum, c, j) => sum + c * u ** j, 0);
+    expect(spline.evaluate(at(weighted.timeGeometry!))).toBeCloseTo(at(weighted.geometry), 9);
+    const lecture = segmentMatrix(spline, 2);
+    expect([lecture.scheme, ...lecture.geometry]).toEqual(['catmull-rom', 2, -4, -4, -4]);
+    expectClose(applyMatrix(lecture.conversion, lecture.geometry), spline.controls(2));
+  });
 });
