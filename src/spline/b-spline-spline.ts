@@ -220,7 +220,8 @@ class BSpline implements Spline {
       const t = this.data[STRIDE * j] as number;
       const left = sideAt(t, 'left');
       const right = sideAt(t, 'right');
-      joins.push(joinOf(j, t, left, right, Math.max(Math.abs(left.value), Math.abs(right.value))));
+      const curvatureScale = Math.max(this.curvatureTerms(j - 1, 1), this.curvatureTerms(j, 0));
+      joins.push(joinOf(j, t, left, right, Math.max(Math.abs(left.value), Math.abs(right.value)), curvatureScale));
     }
     return this.cycle === null ? joins : joins.concat(cycleSeams(this, this.span, this.cycle, this.table.count - 1));
   }
@@ -340,6 +341,23 @@ class BSpline implements Spline {
     const ddp = 2 * c2 + 6 * u * c3;
     const ddt = 2 * e2 + 6 * u * e3;
     return (ddp * dt - dp * ddt) / (dt * dt * dt);
+  }
+
+  /**
+   * The size of the two terms whose difference is d²p/dt² = (p″t′ − p′t″)/t′³ on segment j at u,
+   * |p″t′|/|t′|³ + |p′t″|/|t′|³: what its rounding scales with (0 on the straight end pieces).
+   * Where the terms cancel, at a join with an end piece, a curvature of 1e-9 can be rounding.
+   */
+  private curvatureTerms(j: number, u: number): number {
+    if (j === 0 || j === this.segmentCount - 1) return 0;
+    const d = this.data;
+    const r = STRIDE * j;
+    const [c1, c2, c3, e1, e2, e3] = [7, 8, 9, 10, 11, 12].map((k) => d[r + k] as number) as [number, number, number, number, number, number];
+    const dp = c1 + u * (2 * c2 + 3 * u * c3);
+    const dt = e1 + u * (2 * e2 + 3 * u * e3);
+    const ddp = 2 * c2 + 6 * u * c3;
+    const ddt = 2 * e2 + 6 * u * e3;
+    return (Math.abs(ddp * dt) + Math.abs(dp * ddt)) / Math.abs(dt * dt * dt);
   }
 }
 

@@ -85,8 +85,12 @@ export function continuityReport(
   return joins;
 }
 
-/** The jumps right minus left, and the order that holds up to rounding (values judged against `valueScale`). */
-export function joinOf(key: number, t: number, left: JoinSide, right: JoinSide, valueScale: number): ContinuityJoin {
+/**
+ * The jumps right minus left, and the order that holds up to rounding (values judged against
+ * `valueScale`; curvatures against the larger side's, or `curvatureScale` where the curvature is
+ * a difference of larger terms).
+ */
+export function joinOf(key: number, t: number, left: JoinSide, right: JoinSide, valueScale: number, curvatureScale = 0): ContinuityJoin {
   const valueJump = right.value - left.value;
   const slopeJump = right.slope - left.slope;
   const curvatureJump = right.curvature - left.curvature;
@@ -95,7 +99,7 @@ export function joinOf(key: number, t: number, left: JoinSide, right: JoinSide, 
     order = 'C0';
     if (negligible(slopeJump, Math.max(Math.abs(left.slope), Math.abs(right.slope)))) {
       order = 'C1';
-      if (negligible(curvatureJump, Math.max(Math.abs(left.curvature), Math.abs(right.curvature)))) order = 'C2';
+      if (negligible(curvatureJump, Math.max(Math.abs(left.curvature), Math.abs(right.curvature), curvatureScale))) order = 'C2';
     }
   }
   return { key, t, valueJump, slopeJump, curvatureJump, order };

@@ -168,6 +168,19 @@ describe('b-spline steps', () => {
     expect(joins.every((j) => j.order === 'C2')).toBe(true);
   });
 
+  it('is C2 at the join with a straight end piece even where rounding leaves a curvature of 1e-9 (a case schemes.test.ts found)', () => {
+    // Keys 0.05 apart beside a jump of 64: d²p/dt² there is the difference of terms near 10⁵ and
+    // more, so 1e-9 of it is rounding; the join is judged against those terms, not against 1.
+    const keys = [
+      { t: -2.95, p: 0 },
+      { t: -1.1264843749999998, p: 63.425433049913295 },
+      { t: -1.0764843749999997, p: -0.8618568070429334 },
+    ];
+    const joins = createSpline(keys, { interpolation: 'b-spline' }).continuity();
+    expect(joins.map((j) => j.order)).toEqual(['C2', 'C2', 'C2']);
+    expect(Math.abs(joins[2]!.curvatureJump)).toBeLessThan(1e-8);
+  });
+
   it('withKey is local: key k moves segments k − 1 … k + 2, and equals a fresh build', () => {
     const keys = randomKeys(12, 6);
     const before = createSpline(keys, { interpolation: 'b-spline' });
