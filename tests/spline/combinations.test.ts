@@ -1,5 +1,6 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { type Key, createSpline } from '../../src/spline/index.ts';
+import { type Key, type SplineOptions, createSpline } from '../../src/spline/index.ts';
 import { errorOf } from '../support/error-of.ts';
 import { WORKED_KEYS } from '../support/lecture.ts';
 
@@ -130,5 +131,69 @@ describe('cycles wrap t before the lookup, for every rule and mode', () => {
     expect(spline.evaluate(5 + 1)).toBe(-4);
     expect(spline.evaluate(-5 + 3)).toBeCloseTo(0 + 4, 12);
     expect(spline.lookup(6).mode).toBe('constant');
+  });
+});
+
+describe('properties over random keys: the two issues\' features together', () => {
+  const value = fc.double({ min: -50, max: 50, noNaN: true, noDefaultInfinity: true });
+  /** 4..9 keys at gaps in [0.2, 4], the last value equal to the first (so a closed curve may take them). */
+  const loopKeys = fc.array(fc.tuple(fc.double({ min: 0.2, max: 4, noNaN: true }), value), { minLength: 4, maxLength: 9 }).map((steps) => {
+    let t = 0;
+    const keys: Key[] = steps.map(([gap, p]) => ({ t: (t += gap), p }));
+    return keys.map((k, i) => (i === keys.length - 1 ? { t: k.t, p: keys[0]!.p } : k));
+  });
+  const cycle = fc.constantFrom('loop' as const, 'ping-pong' as const, 'cycle-offset' as const);
+  const rule = fc.constantFrom<NonNullable<SplineOptions['tangents']>>(
+    'uniform',
+    'time-scaled',
+    'monotone',
+    'auto-clamped',
+    'flat',
+    { rule: 'cardinal', tension: 0.4 },
+    { rule: 'kochanek-bartels', tension: -0.2, continuity: 0.3, bias: 0.5 },
+  );
+
+  it('closed Catmull-Rom with an inner key\'s handle: withKey equals a fresh build, bit for bit', () => {
+    fc.assert(
+      fc.property(loopKeys, fc.constantFrom('uniform' as const, 'time-scaled' as const), fc.nat(), value, value, (keys, tangents, pick, slope, p) => {
+        const inner = 1 + (pick % (keys.length - 2));
+        const withHandle = keys.map((k, j) => (j === inner ? { ...k, out: { slope, weight: 0.4 } } : k));
+        const options = { ends: 'closed' as const, tangents, extrapolation: 'loop' as const };
+        const spline = createSpline(withHandle, options);
+        const target = 1 + ((pick + 1) % (keys.length - 2));
+        const moved = { t: (keys[target - 1]!.t + keys[target + 1]!.t) / 2, p };
+        const fresh = createSpline(withHandle.map((k, j) => (j === target ? moved : k)), options);
+        const dragged = spline.withKey(target, moved);
+        for (let s = 0; s < fresh.segmentCount; s++) expect(dragged.controls(s)).toEqual(fresh.controls(s));
+        const span = fresh.end - fresh.start;
+        for (let k = 0; k <= 20; k++) {
+          const t = fresh.start - span + (3 * span * k) / 20 + 1e-3;
+          expect(dragged.evaluate(t)).toBe(fresh.evaluate(t));
+        }
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('every tangent rule under every cycle: p(t) is the keys\' curve at the wrapped time, plus k·(p_n − p_0) for cycle-offset', () => {
+    fc.assert(
+      fc.property(loopKeys, rule, cycle, fc.double({ min: -2, max: 3, noNaN: true }), (raw, tangents, extrapolation, x) => {
+        // Open keys (the last value moved), so cycle-offset has a rise to add.
+        const keys = raw.map((k, i) => (i === raw.length - 1 ? { t: k.t, p: k.p + 7 } : k));
+        const inside = createSpline(keys, { tangents });
+        const cycled = createSpline(keys, { tangents, extrapolation });
+        const t0 = keys[0]!.t;
+        const T = keys.at(-1)!.t - t0;
+        const t = t0 + x * T;
+        const k = Math.floor((t - t0) / T);
+        const r = t - t0 - k * T;
+        const backward = extrapolation === 'ping-pong' && Math.abs(k % 2) === 1;
+        const wrapped = backward ? t0 + T - r : t0 + r;
+        const offset = extrapolation === 'cycle-offset' ? k * (keys.at(-1)!.p - keys[0]!.p) : 0;
+        expect(cycled.evaluate(t)).toBeCloseTo(inside.evaluate(wrapped) + offset, 8);
+        expect(cycled.lookup(t).p).toBe(cycled.evaluate(t));
+      }),
+      { numRuns: 200 },
+    );
   });
 });
