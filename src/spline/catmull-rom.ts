@@ -1,4 +1,5 @@
 import type { Arithmetic } from './arithmetic.ts';
+import { handleOffset } from './handle-offset.ts';
 import type { Tangents } from './types.ts';
 
 /** Read access to the keys in some arithmetic (floats, or exact rationals for the exact lookup). */
@@ -19,27 +20,62 @@ export interface KeyAccess<T> {
  * 'time-scaled' takes the slope in time units, (p_{i+1} − p_{i−1})/(t_{i+1} − t_{i−1}), and puts
  * b1, b2 a third of the segment's duration along it: C1 in t for any spacing, and the same
  * points as the lecture's formula when the spacing is uniform.
+ * `closed` (for p_n = p_0) wraps the neighbours instead: p_{−1} = p_{n−1} and p_{n+1} = p_1, a period
+ * T = t_n − t_0 before or after, so the slope at the seam is the same from both sides and a loop is C1.
  */
+
+/** Key j's value, a missing neighbour being the end key itself. */
+export function clampedValue<T>(keys: KeyAccess<T>, j: number): T {
+  return keys.p(Math.min(Math.max(j, 0), keys.count - 1));
+}
+
+/** Key j's time; a missing neighbour lies one segment's duration beyond the end key. */
+export function extendedTime<T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number): T {
+  const last = keys.count - 1;
+  if (j < 0) return A.sub(A.mul(A.int(2), keys.t(0)), keys.t(1));
+  if (j > last) return A.sub(A.mul(A.int(2), keys.t(last)), keys.t(last - 1));
+  return keys.t(j);
+}
+
+/**
+ * The tangent at key j: per segment for 'uniform' (dp/du), in time units for 'time-scaled' (dp/dt).
+ * `closed`: the neighbours wrap across the seam (see wrappedKeys).
+ */
+export function catmullRomTangent<T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number, tangents: Tangents, closed = false): T {
+  if (closed) {
+    const wrapped = wrappedKeys(A, keys);
+    const rise = A.sub(wrapped.p(j + 1), wrapped.p(j - 1));
+    if (tangents === 'uniform') return A.div(rise, A.int(2));
+    return A.div(rise, A.sub(wrapped.t(j + 1), wrapped.t(j - 1)));
+  }
+  const rise = A.sub(clampedValue(keys, j + 1), clampedValue(keys, j - 1));
+  if (tangents === 'uniform') return A.div(rise, A.int(2));
+  return A.div(rise, A.sub(extendedTime(A, keys, j + 1), extendedTime(A, keys, j - 1)));
+}
+
 export function catmullRomControls<T>(
   A: Arithmetic<T>,
   keys: KeyAccess<T>,
   i: number,
   tangents: Tangents,
+  closed = false,
 ): [T, T, T, T] {
+  const b0 = clampedValue(keys, i);
+  const b3 = clampedValue(keys, i + 1);
+  const unit = tangents === 'uniform' ? 'u' : 't';
+  const h = A.sub(extendedTime(A, keys, i + 1), keys.t(i));
+  const out = handleOffset(A, catmullRomTangent(A, keys, i, tangents, closed), unit, h, null);
+  const into = handleOffset(A, catmullRomTangent(A, keys, i + 1, tangents, closed), unit, h, null);
+  return [b0, A.add(b0, out), A.sub(b3, into), b3];
+}
+
+/** Keys −1 and n + 1 of a closed curve (p_n = p_0): key n − 1 a period earlier, key 1 a period later. */
+function wrappedKeys<T>(A: Arithmetic<T>, keys: KeyAccess<T>): KeyAccess<T> {
   const last = keys.count - 1;
-  const p = (j: number): T => keys.p(Math.min(Math.max(j, 0), last));
-  const b0 = p(i);
-  const b3 = p(i + 1);
-  if (tangents === 'uniform') {
-    const six = A.int(6);
-    return [b0, A.add(b0, A.div(A.sub(p(i + 1), p(i - 1)), six)), A.sub(b3, A.div(A.sub(p(i + 2), p(i)), six)), b3];
-  }
-  const t = (j: number): T => {
-    if (j < 0) return A.sub(A.mul(A.int(2), keys.t(0)), keys.t(1));
-    if (j > last) return A.sub(A.mul(A.int(2), keys.t(last)), keys.t(last - 1));
-    return keys.t(j);
+  const period = A.sub(keys.t(last), keys.t(0));
+  return {
+    count: keys.count,
+    p: (j) => keys.p(j < 0 ? j + last : j > last ? j - last : j),
+    t: (j) => (j < 0 ? A.sub(keys.t(j + last), period) : j > last ? A.add(keys.t(j - last), period) : keys.t(j)),
   };
-  const slope = (j: number): T => A.div(A.sub(p(j + 1), p(j - 1)), A.sub(t(j + 1), t(j - 1)));
-  const third = A.div(A.sub(t(i + 1), t(i)), A.int(3));
-  return [b0, A.add(b0, A.mul(third, slope(i))), A.sub(b3, A.mul(third, slope(i + 1))), b3];
 }

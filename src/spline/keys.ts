@@ -1,4 +1,5 @@
 import { SplineError } from './errors.ts';
+import type { KeyModes } from './key-modes.ts';
 import type { Key, UniformKeys } from './types.ts';
 
 /**
@@ -104,4 +105,16 @@ export function replaceKey(table: KeyTable, index: number, key: Key): KeyTable {
   if (!(t > before)) throw new SplineError(`key ${index}: time ${t} is not after key ${index - 1} (time ${before})`, index);
   if (!(after > t)) throw new SplineError(`key ${index + 1}: time ${after} is not after key ${index} (time ${t})`, index + 1);
   return { ...table, values, times, start: times[0] as number };
+}
+
+/** The keys as frozen { t, p } objects, with their own fields where they have any, for Spline.keys. */
+export function keyList(table: KeyTable, modes: KeyModes = null): readonly Key[] {
+  const list: Key[] = [];
+  for (let i = 0; i < table.count; i++) {
+    // A key without fields is built without a spread: the common case, and the cheap one.
+    const key = { t: timeOf(table, i), p: table.values[i] as number };
+    const fields = modes?.[i]?.fields;
+    list.push(Object.freeze(fields ? { ...fields, ...key } : key));
+  }
+  return Object.freeze(list);
 }

@@ -1,8 +1,22 @@
+import { checkOptionCombination } from './combinations.ts';
+import { resolveEnds } from './ends.ts';
 import { SplineError } from './errors.ts';
-import type { SplineOptions } from './types.ts';
+import { resolveTangents } from './tangent-rules.ts';
+import type { CreateSplineOptions, Extrapolation, Interpolation, ResolvedOptions, Tangents } from './types.ts';
 
-export type OptionName = keyof SplineOptions;
-export type OptionValue<K extends OptionName> = Required<SplineOptions>[K];
+/**
+ * The options as the figure offers them (its menus, the URL parser, the element's attributes).
+ * createSpline accepts more: BEYOND_FIGURE, `ends`, and the tangent rules beyond the lecture's
+ * two (tangent-rules.ts, resolveTangents); they join the menus when the figure can show them.
+ */
+export interface FigureOptions {
+  interpolation: Interpolation;
+  extrapolation: Extrapolation;
+  tangents: Tangents;
+}
+
+export type OptionName = keyof FigureOptions;
+export type OptionValue<K extends OptionName> = FigureOptions[K];
 
 /** One option: each value with its label, in the order a menu lists them; the math's default. */
 export interface OptionChoices<V extends string> {
@@ -11,13 +25,24 @@ export interface OptionChoices<V extends string> {
 }
 
 /**
- * Every option of createSpline, the one list the math, the parser and the toolbar read. A
- * value without a label, or a label for no value, does not compile.
+ * Every option of createSpline, the one list the math, the parser and the toolbar read (for
+ * `tangents`, the menu's rules; the math also takes the others, see resolveTangents). A value
+ * without a label, or a label for no value, does not compile.
  */
 export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>> } = {
   interpolation: { labels: { linear: 'Linear', 'catmull-rom': 'Catmull-Rom' }, default: 'catmull-rom' },
   extrapolation: { labels: { clamp: 'Clamp', extrapolate: 'Extrapolate' }, default: 'clamp' },
   tangents: { labels: { uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
+};
+
+/**
+ * Values createSpline also accepts, which the figure does not draw yet (issue 15's schemes and
+ * cycles): kept out of OPTIONS so that its menus, parser and attributes stay as they are.
+ */
+export const BEYOND_FIGURE: { readonly [K in OptionName]: readonly Exclude<Required<CreateSplineOptions>[K] & string, OptionValue<K>>[] } = {
+  interpolation: ['natural', 'b-spline'],
+  extrapolation: ['loop', 'ping-pong', 'cycle-offset'],
+  tangents: [],
 };
 
 /** An option's values in menu order (an object keeps the order its string keys were written in). */
@@ -26,16 +51,19 @@ export function optionValues<K extends OptionName>(name: K): readonly OptionValu
 }
 
 /** The options with their defaults filled in, or a SplineError that lists the default first. */
-export function resolveOptions(options: SplineOptions | undefined): Readonly<Required<SplineOptions>> {
+export function resolveOptions(options: CreateSplineOptions | undefined): ResolvedOptions {
   if (options !== undefined && (options === null || typeof options !== 'object')) {
     throw new SplineError(`options must be an object, got ${String(options)}`);
   }
+  // Every value is a string but a parameterised tangent rule, a frozen object.
   const resolved: Record<string, string> = {};
   for (const name of Object.keys(OPTIONS) as OptionName[]) {
     const fallback = OPTIONS[name].default;
-    const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback)];
+    const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback), ...BEYOND_FIGURE[name]];
     const value: unknown = options?.[name];
-    if (value === undefined) {
+    if (name === 'tangents' && value !== undefined && !allowed.includes(value as string)) {
+      resolved[name] = resolveTangents(value) as string;
+    } else if (value === undefined) {
       resolved[name] = fallback;
     } else if (allowed.includes(value as string)) {
       resolved[name] = value as string;
@@ -44,5 +72,9 @@ export function resolveOptions(options: SplineOptions | undefined): Readonly<Req
       throw new SplineError(`${name} must be ${allowed.map((a) => `'${a}'`).join(' or ')}, got ${JSON.stringify(value) ?? String(value)}`);
     }
   }
-  return Object.freeze(resolved) as Readonly<Required<SplineOptions>>;
+  const ends = resolveEnds(resolved.interpolation as ResolvedOptions['interpolation'], options?.ends);
+  if (ends !== undefined) resolved.ends = ends;
+  const checked = Object.freeze(resolved) as unknown as ResolvedOptions;
+  checkOptionCombination(checked);
+  return checked;
 }

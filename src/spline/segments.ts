@@ -1,32 +1,16 @@
-import { floats } from './arithmetic.ts';
-import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
+import type { KeyAccess } from './catmull-rom.ts';
+import type { ControlRule } from './control-rule.ts';
 import { type KeyTable, timeOf } from './keys.ts';
-import { linearControls } from './linear.ts';
-import type { Interpolation, Tangents } from './types.ts';
+import type { ResolvedOptions } from './types.ts';
 
 export function floatKeys(table: KeyTable): KeyAccess<number> {
   return { count: table.count, p: (i) => table.values[i] as number, t: (i) => timeOf(table, i) };
 }
 
-/** Step 3: the control points of segment i. A one-key spline has one flat segment. */
-export function segmentControls(
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: Tangents,
-  i: number,
-  keys: KeyAccess<number> = floatKeys(table),
-): number[] {
-  if (table.count === 1) {
-    const p = table.values[0] as number;
-    return interpolation === 'linear' ? [p, p] : [p, p, p, p];
-  }
-  return interpolation === 'linear' ? linearControls(keys, i) : catmullRomControls(floats, keys, i, tangents);
-}
-
 /*
  * Each segment in power form p(u) = c0 + u(c1 + u(c2 + u·c3)), for Horner evaluation:
  *   c0 = b0, c1 = 3(b1 − b0), c2 = 3(b0 − 2b1 + b2), c3 = b3 − b0 + 3(b1 − b2).
- * Linear is the degree-1 case: c1 = b1 − b0, c2 = c3 = 0.
+ * Linear is the degree-1 case: c1 = b1 − b0, c2 = c3 = 0; constant (a held key) the degree-0 one.
  * Explicit times are packed beside the coefficients, [t_i, t_{i+1}, c0, c1, c2, c3] per segment,
  * so a lookup that lands in the guessed segment reads one cache line, not two arrays.
  */
@@ -36,34 +20,43 @@ export interface SegmentTable {
   readonly stride: number;
   /** Where c0 sits in a segment's record. */
   readonly offset: number;
+  /**
+   * When some handle is weighted: per segment, 1 if its time is a cubic of u, and then its time
+   * control points a0..a3 (4 per segment). Null when t is linear in u everywhere.
+   */
+  readonly weighted?: Uint8Array | null;
+  readonly times?: Float64Array | null;
 }
 
-export function powerCoefficients(
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: Tangents,
-): SegmentTable {
+/** The table of every segment from step 3's rule; `weighted` when some handle is (hasWeights). */
+export function powerCoefficients(table: KeyTable, rule: ControlRule<number>, weighted = false): SegmentTable {
   const segments = Math.max(1, table.count - 1);
   const stride = table.times ? 6 : 4;
-  const out = { data: new Float64Array(stride * segments), stride, offset: table.times ? 2 : 0 };
-  fillSegments(out, table, interpolation, tangents, 0, segments - 1);
+  const out = {
+    data: new Float64Array(stride * segments),
+    stride,
+    offset: table.times ? 2 : 0,
+    weighted: weighted ? new Uint8Array(segments) : null,
+    times: weighted ? new Float64Array(4 * segments) : null,
+  };
+  fillSegments(out, table, rule, 0, segments - 1);
   return out;
 }
 
-/** (Re)compute the records of segments first..last in place, from the keys in table. */
-export function fillSegments(
-  into: SegmentTable,
-  table: KeyTable,
-  interpolation: Interpolation,
-  tangents: Tangents,
-  first: number,
-  last: number,
-): void {
+/** (Re)compute the records of segments first..last in place, from step 3's rule over the keys in table. */
+export function fillSegments(into: SegmentTable, table: KeyTable, rule: ControlRule<number>, first: number, last: number): void {
   const { data: c, stride, offset } = into;
   const times = table.times;
-  const keys = floatKeys(table);
   for (let i = first; i <= last; i++) {
-    const b = segmentControls(table, interpolation, tangents, i, keys);
+    let b: number[];
+    if (into.weighted && into.times) {
+      const step3 = rule.step3(i);
+      b = step3.controls;
+      into.weighted[i] = step3.timeControls ? 1 : 0;
+      if (step3.timeControls) into.times.set(step3.timeControls, 4 * i);
+    } else {
+      b = rule.controls(i);
+    }
     const r = stride * i;
     if (times) {
       c[r] = times[i] as number;
@@ -71,9 +64,12 @@ export function fillSegments(
     }
     const j = r + offset;
     const b0 = b[0] as number;
-    if (b.length === 2) {
+    if (b.length < 4) {
+      // A constant segment (one control point) or a linear one; zeros above, where withKey's copy held a cubic's.
       c[j] = b0;
-      c[j + 1] = (b[1] as number) - b0;
+      c[j + 1] = b.length === 2 ? (b[1] as number) - b0 : 0;
+      c[j + 2] = 0;
+      c[j + 3] = 0;
     } else {
       const b1 = b[1] as number;
       const b2 = b[2] as number;
@@ -88,9 +84,16 @@ export function fillSegments(
 
 /**
  * The segments whose records depend on key k: a Catmull-Rom segment i reads keys i − 1 … i + 2
- * (and its times, which explicit records also hold), a linear one keys i and i + 1.
+ * (and its times, which explicit records also hold), a linear one keys i and i + 1. Every other
+ * tangent rule reads no further: a key's tangent depends on the keys next to it (monotone's end
+ * slope at key 0 on keys 0 … 2, still within reach of segment 0 = k − 2 for k = 2), and a key's
+ * own mode, tcb and handles on segments k − 1 and k only. A closed Catmull-Rom also reads across
+ * the seam (and its period t_n − t_0), so a key next to an end moves every segment; so does any
+ * key of a natural spline, whose slopes come from one solve.
  */
-export function segmentsOfKey(k: number, count: number): [number, number] {
+export function segmentsOfKey(k: number, count: number, options?: ResolvedOptions): [number, number] {
   const segments = Math.max(1, count - 1);
+  const global = options?.interpolation === 'natural' || (options?.ends === 'closed' && (k <= 1 || k >= count - 2));
+  if (global) return [0, segments - 1];
   return [Math.max(0, k - 2), Math.min(segments - 1, k + 1)];
 }

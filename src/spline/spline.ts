@@ -1,16 +1,28 @@
+import { floats } from './arithmetic.ts';
+import { createBSpline } from './b-spline-spline.ts';
 import { bernsteinWeights } from './bezier.ts';
+import { checkKeyModes } from './combinations.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
-import { SplineError, requireFinite } from './errors.ts';
-import { type ExactLookup, exactLookup } from './exact-lookup.ts';
-import { type KeyTable, keyTable, replaceKey, timeOf } from './keys.ts';
+import { type ControlRule, controlRule } from './control-rule.ts';
+import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { type CycleSpan, isCycle } from './cycles.ts';
+import { checkEnds } from './ends.ts';
+import { SplineError, requireFinite, requireSegment } from './errors.ts';
+import { type ExactLookup, exactKeys, exactLookup } from './exact-lookup.ts';
+import { timeDerivatives } from './handles.ts';
+import { type KeyModes, hasWeights, keyModes, replaceMode } from './key-modes.ts';
+import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
+import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { Rational, rationals } from './rational.ts';
 import { GUESS_FIRST_HITS, type TimeGrid, evenGuessHits, moveKey, searchBucket, timeGrid } from './segment-search.ts';
-import { type SegmentTable, fillSegments, powerCoefficients, segmentControls, segmentsOfKey } from './segments.ts';
-import type { Key, Lookup, Region, Side, SplineOptions, UniformKeys } from './types.ts';
+import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
+import { type SolveStep, type SolvedU, solveU } from './solve-u.ts';
+import type { CreateSplineOptions, Cycle, Key, Lookup, Region, ResolvedOptions, Side, UniformKeys } from './types.ts';
 
 export interface Spline {
   readonly keys: readonly Key[];
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: ResolvedOptions;
   /** Set when the spline was built from values at uniform times. */
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   /** max(1, keys − 1): a one-key spline has one flat segment. */
@@ -29,7 +41,8 @@ export interface Spline {
   /**
    * A copy with key `index` set to `key` (the same count, still in time order; a uniform key
    * keeps its time): the segments that depend on that key are recomputed and the rest copied,
-   * for dragging one key of a long spline. Throws SplineError as createSpline would.
+   * for dragging one key of a long spline. The key's own fields (interpolation, tcb, handles)
+   * are the new key's: a key given as { t, p } has none. Throws SplineError as createSpline would.
    */
   withKey(index: number, key: Key): Spline;
   sample(times: ArrayLike<number>, out?: Float64Array): Float64Array;
@@ -43,7 +56,7 @@ const NO_BUCKETS = new Int32Array(0);
 const SNAP = 4.5e-16;
 
 class KeyedSpline implements Spline {
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: ResolvedOptions;
   readonly uniform: { readonly start: number; readonly dt: number } | null;
   readonly segmentCount: number;
   readonly start: number;
@@ -73,18 +86,38 @@ class KeyedSpline implements Spline {
   private readonly endSlope: number;
   private readonly extrapolates: boolean;
   private keyList: readonly Key[] | null;
+  /** Step 3's rule, in floats; its exact twin is made on the first lookupExact. */
+  private readonly rule: ControlRule<number>;
+  private exactRule: ControlRule<Rational> | null = null;
+  /** Loop, ping-pong or cycle-offset outside the keys; null for clamp and extrapolate. */
+  private readonly cycle: Cycle | null;
+  private readonly span: CycleSpan<number>;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
+  /** The keys' own modes (key-modes.ts), null when no key has any. */
+  private readonly modes: KeyModes;
+  /** Weighted handles: per segment 1 where time is a cubic of u, and its time control points; else null. */
+  private readonly weighted: Uint8Array | null;
+  private readonly timeControls: Float64Array | null;
+  /** The solve of step 2 behind the last locate() in a weighted segment, for the lookup's trace. */
+  private solved: readonly SolveStep[] | null = null;
 
   constructor(
-    options: Readonly<Required<SplineOptions>>,
+    options: ResolvedOptions,
+    rule: ControlRule<number>,
     table: KeyTable,
     segments: SegmentTable,
     grid: TimeGrid | null,
     guessFirst: boolean,
     keyList: readonly Key[] | null,
+    modes: KeyModes,
   ) {
     this.options = options;
+    this.rule = rule;
+    this.modes = modes;
+    this.weighted = segments.weighted ?? null;
+    this.timeControls = segments.times ?? null;
+    this.cycle = isCycle(options.extrapolation) && table.count > 1 ? options.extrapolation : null;
     this.table = table;
     this.uniform = table.times ? null : Object.freeze({ start: table.start, dt: table.dt });
     this.segmentCount = Math.max(1, table.count - 1);
@@ -106,6 +139,7 @@ class KeyedSpline implements Spline {
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
     this.extrapolates = this.options.extrapolation === 'extrapolate';
+    this.span = { start: this.start, end: this.end, startValue: this.startValue, endValue: this.endValue };
     // The curve's own slope at its ends, in time units: p'(0) = n(b1 − b0)/h and p'(1) = n(bn − bn−1)/h,
     // from the control points themselves. The power form's c1 + 2c2 + 3c3 cancels to nothing when
     // a neighbouring key is huge (b1 ~ 1e298 beside b2, b3 ~ 5), where these differences stay exact.
@@ -115,11 +149,27 @@ class KeyedSpline implements Spline {
 
   withKey(index: number, key: Key): Spline {
     const table = replaceKey(this.table, index, key);
-    const { interpolation, tangents } = this.options;
-    // The other segments' records are the same numbers: copied, and only key index's own recomputed.
-    const segments = { data: this.coefficients.slice(), stride: this.stride, offset: this.offset };
-    const [first, last] = segmentsOfKey(index, table.count);
-    fillSegments(segments, table, interpolation, tangents, first, last);
+    checkEnds(table, this.options);
+    const modes = replaceMode(this.modes, index, key, table.count, table.times !== null);
+    checkKeyModes(this.options, modes);
+    const rule = controlRule(floats, floatKeys(table), this.options, modes);
+    let segments: SegmentTable;
+    if (hasWeights(modes) !== (this.weighted !== null)) {
+      // The first weight, or the last one gone: the per-segment time records appear or go, built anew.
+      segments = powerCoefficients(table, rule, hasWeights(modes));
+    } else {
+      // The other segments' records are the same numbers: copied, and only key index's own recomputed
+      // (a natural spline's are all recomputed: its one solve gives every segment new slopes, O(n)).
+      segments = {
+        data: this.coefficients.slice(),
+        stride: this.stride,
+        offset: this.offset,
+        weighted: this.weighted?.slice() ?? null,
+        times: this.timeControls?.slice() ?? null,
+      };
+      const [first, last] = segmentsOfKey(index, table.count, this.options);
+      fillSegments(segments, table, rule, first, last);
+    }
     const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
     // One key moves two segments' share of the guess's hits: keep the choice unless the grid was rebuilt.
     const rebuilt = grid !== null && (grid.origin !== this.grid?.origin || grid.limit !== this.grid.limit);
@@ -127,20 +177,14 @@ class KeyedSpline implements Spline {
     let keyList: Key[] | null = null;
     if (this.keyList) {
       keyList = this.keyList.slice();
-      keyList[index] = Object.freeze({ t: timeOf(table, index), p: table.values[index] as number });
+      keyList[index] = Object.freeze({ ...modes?.[index]?.fields, t: timeOf(table, index), p: table.values[index] as number });
       Object.freeze(keyList);
     }
-    return new KeyedSpline(this.options, table, segments, grid, guessFirst, keyList);
+    return new KeyedSpline(this.options, rule, table, segments, grid, guessFirst, keyList, modes);
   }
 
   get keys(): readonly Key[] {
-    if (this.keyList === null) {
-      const list: Key[] = [];
-      for (let i = 0; i < this.table.count; i++) {
-        list.push(Object.freeze({ t: timeOf(this.table, i), p: this.table.values[i] as number }));
-      }
-      this.keyList = Object.freeze(list);
-    }
+    this.keyList ??= keyList(this.table, this.modes);
     return this.keyList;
   }
 
@@ -164,6 +208,8 @@ class KeyedSpline implements Spline {
         }
         j = 4 * i;
       } else {
+        // Weighted handles (explicit keys only): step 2 is a solve, off the hot path.
+        if (this.weighted !== null) return this.evaluateSlow(t);
         let r: number;
         let a: number;
         let b: number;
@@ -209,6 +255,10 @@ class KeyedSpline implements Spline {
   private evaluateSlow(t: number): number {
     if (t > this.start && t < this.end) return this.evaluateAt(this.locateInside(t), this.u);
     if (t - t !== 0) throw new SplineError(`t must be a finite number, got ${String(t)}`);
+    if (this.cycle !== null && (t < this.start || t > this.end)) {
+      const wrap = floatCycle(this.cycle, t, this.span);
+      return this.evaluate(wrap.wrapped) + wrap.offset;
+    }
     if (t <= this.start) {
       if (t === this.start) return this.startValue;
       return this.extrapolates ? this.startValue + this.startSlope * (t - this.start) : this.startValue;
@@ -228,8 +278,10 @@ class KeyedSpline implements Spline {
   lookup(t: number): Lookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
+    if (this.cycle !== null && region !== 'inside') return cycledLookup(this.cycle, t, region, this.span, (w) => this.lookup(w));
     let segment = 0;
     let u = 0;
+    this.solved = null;
     if (region === 'after') {
       segment = this.segmentCount - 1;
       u = 1;
@@ -237,7 +289,9 @@ class KeyedSpline implements Spline {
       segment = this.locate(t);
       u = this.u;
     }
-    const controls = this.controls(segment);
+    const solve = this.solved;
+    const step3 = this.rule.step3(segment);
+    const controls = step3.controls;
     const lookup: Lookup = {
       t,
       region,
@@ -248,56 +302,60 @@ class KeyedSpline implements Spline {
       controls,
       weights: bernsteinWeights(controls.length - 1, u),
       p: this.evaluate(t),
+      mode: step3.mode,
     };
     if (region !== 'inside' && this.extrapolates) lookup.slope = region === 'before' ? this.startSlope : this.endSlope;
+    if (step3.tangents) lookup.tangents = step3.tangents;
+    if (step3.timeControls) lookup.timeControls = step3.timeControls;
+    if (solve) lookup.solve = solve;
     return lookup;
   }
 
   lookupExact(t: number): ExactLookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
+    const keys = exactKeys(this.table);
+    this.exactRule ??= controlRule(rationals, keys, this.options, this.modes);
+    // A weighted segment's u solves a cubic, irrational in general: the exact lookup takes the float solve's u.
+    const solveAt = (i: number, at: Rational): SolvedU | null => (this.weighted?.[i] ? this.solveTime(i, at.toNumber()) : null);
+    if (this.cycle !== null && region !== 'inside') {
+      const cycle = exactCycle(this.cycle, Rational.from(t), keys);
+      const inner = exactLookup(this.table, this.options, cycle.wrapped, 'inside', null, this.exactRule, keys, solveAt);
+      return { ...inner, t: Rational.from(t), region, p: inner.p.add(cycle.offset), cycle };
+    }
     const segment =
       region === 'inside' && this.table.times && this.table.count > 1 ? this.locate(t) : null;
-    return exactLookup(this.table, this.options, t, region, segment);
+    return exactLookup(this.table, this.options, Rational.from(t), region, segment, this.exactRule, keys, solveAt);
+  }
+
+  /** Step 2 of weighted segment i: solve t(u) = t on its time control points. */
+  private solveTime(i: number, t: number): SolvedU {
+    const c = this.timeControls as Float64Array;
+    return solveU([c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number], t);
   }
 
   controls(segment: number): readonly number[] {
-    if (!Number.isInteger(segment) || segment < 0 || segment >= this.segmentCount) {
-      throw new SplineError(
-        `segment ${String(segment)} does not exist: this spline has segments 0 to ${this.segmentCount - 1}`,
-      );
-    }
-    return segmentControls(this.table, this.options.interpolation, this.options.tangents, segment);
+    requireSegment(segment, this.segmentCount);
+    return this.rule.controls(segment);
   }
 
   sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
-    if (out.length < times.length) {
-      throw new SplineError(`out has room for ${out.length} values, ${times.length} needed`);
-    }
-    for (let k = 0; k < times.length; k++) out[k] = this.evaluate(times[k] as number);
-    return out;
+    return sampleTimes(this, times, out);
   }
 
   sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
-    requireFinite('tStart', tStart);
-    requireFinite('tEnd', tEnd);
-    if (!Number.isInteger(count) || count < 1) {
-      throw new SplineError(`count must be a positive integer, got ${String(count)}`);
-    }
-    if (out.length < count) throw new SplineError(`out has room for ${out.length} values, ${count} needed`);
-    const step = count > 1 ? (tEnd - tStart) / (count - 1) : 0;
-    for (let k = 0; k < count - 1; k++) out[k] = this.evaluate(tStart + k * step);
-    out[count - 1] = this.evaluate(count > 1 ? tEnd : tStart);
-    return out;
+    return sampleEvenly(this, tStart, tEnd, count, out);
   }
 
   continuity(): ContinuityJoin[] {
-    return continuityReport(
+    const joins = continuityReport(
       (i) => this.coefficients.subarray(this.stride * i + this.offset, this.stride * i + this.offset + 4),
       (i) => this.duration(i),
       (i) => timeOf(this.table, i),
       this.table.count,
+      (i) => (this.weighted?.[i] ? (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4) : null),
     );
+    return this.cycle === null ? joins : joins.concat(cycleSeams(this, this.span, this.cycle, this.table.count - 1));
   }
 
   private regionOf(t: number): Region {
@@ -337,6 +395,11 @@ class KeyedSpline implements Spline {
       const i = this.gridSegment(t, times);
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
+      if (this.weighted?.[i]) {
+        const solved = this.solveTime(i, t);
+        this.u = solved.u;
+        this.solved = solved.steps;
+      }
       return i;
     }
     const q = (t - this.start) / this.dt;
@@ -362,6 +425,9 @@ class KeyedSpline implements Spline {
     requireFinite('t', t);
     const before = side === 'left' ? t <= this.start : t < this.start;
     const after = side === 'right' ? t >= this.end : t > this.end;
+    if (this.cycle !== null && (before || after)) {
+      return cycledDerivative(this.cycle, order, t, this.span, side, (o, w, s) => this.derivativeOfOrder(o, w, s));
+    }
     if (before || after) return this.extrapolates && order === 1 ? (before ? this.startSlope : this.endSlope) : 0;
     if (this.table.count === 1) return 0;
     let i = this.locate(t);
@@ -380,7 +446,15 @@ class KeyedSpline implements Spline {
   private endSlopeOf(i: number, end: 'start' | 'end'): number {
     const b = this.controls(i);
     const n = b.length - 1;
+    // A constant segment holds its value: flat at both ends.
+    if (n === 0) return 0;
     const rise = end === 'start' ? (b[1] as number) - (b[0] as number) : (b[n] as number) - (b[n - 1] as number);
+    if (this.weighted?.[i]) {
+      // dp/dt = (dp/du)/(dt/du) = 3(b1 − b0)/(3(a1 − a0)) at the start, likewise at the end.
+      const a = (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4);
+      const run = end === 'start' ? (a[1] as number) - (a[0] as number) : (a[3] as number) - (a[2] as number);
+      return rise / run;
+    }
     return (n * rise) / this.duration(i);
   }
 
@@ -388,11 +462,27 @@ class KeyedSpline implements Spline {
   private segmentDerivative(order: 1 | 2, i: number, u: number): number {
     const c = this.coefficients;
     const j = this.stride * i + this.offset;
+    if (this.weighted?.[i]) return this.weightedDerivative(order, i, u);
     const h = this.duration(i);
     if (order === 1) {
       return ((c[j + 1] as number) + u * (2 * (c[j + 2] as number) + 3 * u * (c[j + 3] as number))) / h;
     }
     return (2 * (c[j + 2] as number) + 6 * u * (c[j + 3] as number)) / (h * h);
+  }
+
+  /**
+   * A weighted segment is (t(u), p(u)), both cubic: dp/dt = p'/t' and d²p/dt² = (p''t' − p't'')/t'³,
+   * the chain rule with u as the parameter.
+   */
+  private weightedDerivative(order: 1 | 2, i: number, u: number): number {
+    const c = this.coefficients;
+    const j = this.stride * i + this.offset;
+    const [c1, c2, c3] = [c[j + 1] as number, c[j + 2] as number, c[j + 3] as number];
+    const [dt, ddt] = timeDerivatives((this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4), u);
+    const dp = c1 + u * (2 * c2 + 3 * u * c3);
+    if (order === 1) return dp / dt;
+    const ddp = 2 * c2 + 6 * u * c3;
+    return (ddp * dt - dp * ddt) / (dt * dt * dt);
   }
 }
 
@@ -400,11 +490,16 @@ class KeyedSpline implements Spline {
  * A keyframe spline through the given keys: explicit { t, p } pairs, or values at uniform
  * times. Throws SplineError naming the key when the keys are not usable.
  */
-export function createSpline(keys: readonly Key[] | UniformKeys, options?: SplineOptions): Spline {
+export function createSpline(keys: readonly Key[] | UniformKeys, options?: CreateSplineOptions): Spline {
   const resolved = resolveOptions(options);
   const table = keyTable(keys);
-  const segments = powerCoefficients(table, resolved.interpolation, resolved.tangents);
+  checkEnds(table, resolved);
+  const modes = isUniformKeys(keys) ? null : keyModes(keys);
+  checkKeyModes(resolved, modes);
+  if (resolved.interpolation === 'b-spline') return createBSpline(table, resolved);
+  const rule = controlRule(floats, floatKeys(table), resolved, modes);
+  const segments = powerCoefficients(table, rule, hasWeights(modes));
   const grid = table.times ? timeGrid(table.times) : null;
   const guessFirst = table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : false;
-  return new KeyedSpline(resolved, table, segments, grid, guessFirst, null);
+  return new KeyedSpline(resolved, rule, table, segments, grid, guessFirst, null, modes);
 }
