@@ -1,10 +1,11 @@
-import { Rational, type Key, type SplineOptions } from '../../spline/index.ts';
+import { Rational, type FigureOptions, type Key } from '../../spline/index.ts';
 
 /** One exercise: the keys, the spline's options and the time t whose value the student looks up. */
 export interface Exercise {
   /** Explicit `<t, p>` keys, strictly increasing in t (uniform keys are written out as explicit ones). */
   readonly keys: readonly Key[];
-  readonly options: Readonly<Required<SplineOptions>>;
+  /** The figure's options: an exercise asks about what the figure can show. */
+  readonly options: Readonly<FigureOptions>;
   readonly t: number;
 }
 

@@ -1,4 +1,4 @@
-import type { Key, Region, SplineOptions } from '../../spline/index.ts';
+import type { FigureOptions, Key, Region } from '../../spline/index.ts';
 import type { Exercise } from './exercise.ts';
 import { generateExercises, LEVELS, type ExerciseKind, type Level } from './generate.ts';
 import { exerciseTrace } from './trace.ts';
@@ -13,7 +13,7 @@ export interface FixtureCase {
   readonly level: Level;
   readonly kind: ExerciseKind;
   readonly keys: readonly Key[];
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: Readonly<FigureOptions>;
   readonly t: number;
   readonly expected: {
     readonly region: Region;

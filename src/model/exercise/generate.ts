@@ -1,4 +1,4 @@
-import type { Key, SplineOptions } from '../../spline/index.ts';
+import type { FigureOptions, Key } from '../../spline/index.ts';
 import type { Exercise } from './exercise.ts';
 import { pick, prng, randomInt } from './prng.ts';
 
@@ -73,7 +73,7 @@ function insideSegment(next: Next, denominators: readonly number[], spanCount: n
   return { spans, t: (keys) => keys[i]!.t + (a * span) / d };
 }
 
-const catmullRom = (extrapolation: SplineOptions['extrapolation'] = 'clamp', tangents: SplineOptions['tangents'] = 'uniform') =>
+const catmullRom = (extrapolation: FigureOptions['extrapolation'] = 'clamp', tangents: FigureOptions['tangents'] = 'uniform') =>
   ({ interpolation: 'catmull-rom', extrapolation, tangents }) as const;
 
 function make(next: Next, kind: ExerciseKind): GeneratedExercise {

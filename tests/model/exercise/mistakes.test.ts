@@ -1,15 +1,15 @@
 import { describe, expect, it } from 'vitest';
-import type { Key, SplineOptions } from '../../../src/spline/index.ts';
+import type { FigureOptions, Key } from '../../../src/spline/index.ts';
 import type { Exercise } from '../../../src/model/exercise/exercise.ts';
 import { diagnose, wrongValues, type MistakeId } from '../../../src/model/exercise/mistakes.ts';
 import type { NumberFieldName } from '../../../src/model/exercise/trace.ts';
 import { q, WORKED_KEYS } from '../../support/lecture.ts';
 
-function exercise(keys: readonly Key[], t: number, options: SplineOptions = {}): Exercise {
+function exercise(keys: readonly Key[], t: number, options: Partial<FigureOptions> = {}): Exercise {
   return { keys, t, options: { interpolation: 'catmull-rom', extrapolation: 'clamp', tangents: 'uniform', ...options } };
 }
 const linear = (t: number, extrapolation: 'clamp' | 'extrapolate' = 'clamp') => exercise(WORKED_KEYS, t, { interpolation: 'linear', extrapolation });
-const cubic = (t: number, options: SplineOptions = {}) => exercise(WORKED_KEYS, t, options);
+const cubic = (t: number, options: Partial<FigureOptions> = {}) => exercise(WORKED_KEYS, t, options);
 
 /** Each id's values for one field, as strings, sorted. */
 function valuesOf(ex: Exercise, mistake: MistakeId, field: NumberFieldName): string[] {
