@@ -173,13 +173,11 @@ export function stateProblems(state: AppState): string[] {
 }
 
 /**
- * Read a whole state from named parameters: URLSearchParams.get or element.getAttribute both fit.
- * A missing parameter takes its default silently; a malformed one takes its default and adds an error,
- * and the other parameters are kept. Given both keys and values, keys wins.
+ * Reads one parameter with its parser: undefined when it is missing, or when it is malformed, which
+ * adds an error naming the parameter to `errors`.
  */
-export function parseState(get: (name: string) => string | null): { state: AppState; errors: Problem<Param>[] } {
-  const errors: Problem<Param>[] = [];
-  const read = <T>(param: Param, parse: (text: string) => Parsed<T>): T | undefined => {
+function reader<P extends string>(get: (name: string) => string | null, errors: Problem<P>[]) {
+  return <T>(param: P, parse: (text: string) => Parsed<T>): T | undefined => {
     const text = get(param);
     if (text === null || text === undefined) return undefined;
     const r = parse(text);
@@ -187,6 +185,16 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
     errors.push({ param, message: `${param}: ${r.message}` });
     return undefined;
   };
+}
+
+/**
+ * Read a whole state from named parameters: URLSearchParams.get or element.getAttribute both fit.
+ * A missing parameter takes its default silently; a malformed one takes its default and adds an error,
+ * and the other parameters are kept. Given both keys and values, keys wins.
+ */
+export function parseState(get: (name: string) => string | null): { state: AppState; errors: Problem<Param>[] } {
+  const errors: Problem<Param>[] = [];
+  const read = reader(get, errors);
 
   let keys: KeySource = DEFAULT_STATE.keys;
   if (get('keys') !== null && get('keys') !== undefined) {
@@ -310,14 +318,7 @@ export const parseCount = wholeIn(1, MAX_COUNT, 'how many exercises');
  */
 export function parseExerciseParams(get: (name: string) => string | null): { mode: Mode; set: ExerciseSet | null; errors: Problem<ExerciseParam>[] } {
   const errors: Problem<ExerciseParam>[] = [];
-  const read = <T>(param: ExerciseParam, parse: (text: string) => Parsed<T>): T | undefined => {
-    const text = get(param);
-    if (text === null || text === undefined) return undefined;
-    const r = parse(text);
-    if (r.ok) return r.value;
-    errors.push({ param, message: `${param}: ${r.message}` });
-    return undefined;
-  };
+  const read = reader(get, errors);
   const mode = read('mode', parseMode) ?? 'explore';
   const seed = read('exercise', parseSeed);
   const level = read('level', parseLevel) ?? 1;
