@@ -10,20 +10,14 @@ import { Bezier } from 'bezier-js';
 import { CatmullRomCurve3, Vector3 } from 'three';
 // BENCH_LIB: another build of the library (an older commit's lib/), to compare two builds alike.
 const { createSpline } = await import(process.env.BENCH_LIB ?? '../lib/spline/index.js');
-import { spacingRatio, spacings } from './spacings.mjs';
+import { benchKeys, spacingRatio } from './spacings.mjs';
 
 const config = JSON.parse(process.argv[2] ?? '{}');
 const { n = 1000, pattern = 'random', times: timing = 'uniform', rounds = 7 } = config;
 const spacing = timing === 'uniform' ? 'even' : (config.spacing ?? 'near-even');
 
-// Deterministic data: a small LCG, so every run measures the same keys and queries.
-let seed = 12345;
-const random = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
-
-const values = Float64Array.from({ length: n }, () => random() * 200 - 100);
-const keyTimes = spacings[spacing](n, random);
-const start = keyTimes[0];
-const end = keyTimes[n - 1];
+// Deterministic data: the same keys and queries every run.
+const { random, values, keyTimes, start, end } = benchKeys(n, spacing);
 
 const queryCount = pattern === 'sample' ? 1_000_000 : Math.max(200_000, 2 * n);
 const queries = new Float64Array(queryCount);

@@ -5,18 +5,13 @@
 // segments (n + 1 of them, not on the key times) found by bisection, and solves t(u) = t where time
 // is not linear in u.
 const { createSpline } = await import(process.env.BENCH_LIB ?? '../lib/spline/index.js');
-import { spacings } from './spacings.mjs';
+import { benchKeys } from './spacings.mjs';
 
 const config = JSON.parse(process.argv[2] ?? '{}');
 const { n = 1000, times: timing = 'uniform', rounds = 7 } = config;
 const spacing = timing === 'uniform' ? 'even' : (config.spacing ?? 'near-even');
 
-let seed = 12345;
-const random = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
-const values = Float64Array.from({ length: n }, () => random() * 200 - 100);
-const keyTimes = spacings[spacing](n, random);
-const start = keyTimes[0];
-const end = keyTimes[n - 1];
+const { random, values, keyTimes, start, end } = benchKeys(n, spacing);
 const queryCount = Math.max(200_000, 2 * n);
 const queries = Float64Array.from({ length: queryCount }, () => start + random() * (end - start));
 const keys = timing === 'uniform' ? { values: Array.from(values), start: 0, dt: 1 } : Array.from(values, (p, i) => ({ t: keyTimes[i], p }));

@@ -44,3 +44,15 @@ export function spacingRatio(times) {
   }
   return times.length > 1 ? longest / shortest : 1;
 }
+
+/**
+ * The keys every benchmark job measures: n values in [−100, 100) at times of `spacing`, from a small
+ * LCG so every run measures the same keys; `random` goes on from there for the job's queries.
+ */
+export function benchKeys(n, spacing) {
+  let seed = 12345;
+  const random = () => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
+  const values = Float64Array.from({ length: n }, () => random() * 200 - 100);
+  const keyTimes = spacings[spacing](n, random);
+  return { random, values, keyTimes, start: keyTimes[0], end: keyTimes[n - 1] };
+}
