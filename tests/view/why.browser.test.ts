@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, hookNumber, hookSelector, openPage, screenshotPath, withDemo } from '../support/page';
+import { closeBrowser, hookNumber, hookSelector, openPage, ready, screenshotPath, withDemo } from '../support/page';
 import { horizontalOverflow } from '../support/geometry';
 
 afterAll(closeBrowser);
@@ -225,6 +225,8 @@ describe('the views in the URL, the embed and on a phone', () => {
       await page.click('button[data-control="view-continuity"]');
       await page.click('button[data-control="view-derivative"]');
       expect(page.url()).toContain('views=derivative,continuity');
+      // The views' code is a chunk of its own: their place is aria-busy until it has loaded.
+      await ready(page);
       expect(await page.locator('[data-plot="continuity"]').isVisible()).toBe(true);
       await page.click('button[data-control="view-continuity"]');
       expect(await page.locator('[data-plot="continuity"]').isVisible()).toBe(false);
