@@ -13,14 +13,20 @@ export interface PlotModel extends Scene {
    * Absent in explore mode, where the steps up to state.step are drawn.
    */
   readonly answered?: number;
-  /** Exercise mode: a diagnosed wrong answer drawn on the plot (the segment the student named), or absent. */
+  /** Exercise mode: the diagnosed wrong answers drawn on the plot as the student's (see PlotMistake), or absent. */
   readonly mistake?: PlotMistake;
 }
 
-/** What a wrong answer looks like on the plot: only the student's own answer, never the right one. */
+/** What diagnosed wrong answers look like on the plot: only the student's own answers, never the right ones. */
 export interface PlotMistake {
   /** The segment the student named (a neighbour of the right one), outlined. */
-  readonly segment: number;
+  readonly segment?: number;
+  /** The student's u, ticked on the segment (answered by then), labelled with the text they typed. */
+  readonly u?: { readonly value: Num; readonly given: string };
+  /** The student's control points b_k, hollow at their places on the segment. */
+  readonly controls?: readonly { readonly k: number; readonly value: Num }[];
+  /** The student's p, hollow on the t line. */
+  readonly p?: Num;
 }
 
 /** The last step whose layers and labels are drawn: the one shown, or in exercise mode the last one answered (0: none). */

@@ -36,7 +36,7 @@ export const plotBoxesInPage: InPage<null, PlotBoxes> = () => {
   const labels = [...svg.querySelectorAll('text')]
     .filter((t) => (t.textContent ?? '').trim() !== '' && shown(t) && !t.closest('.sl-axis'))
     .map((t) => textBox(t, `"${t.textContent}"`));
-  const markers = [...svg.querySelectorAll('.sl-key circle, .sl-control circle, circle.sl-point, circle.sl-dc-point')]
+  const markers = [...svg.querySelectorAll('.sl-key circle, .sl-control circle, circle.sl-point, circle.sl-dc-point, circle.sl-mistake-point')]
     .filter(shown)
     .map((c) => clientBox(c, `${c.parentElement?.getAttribute('class') ?? ''} ${c.getAttribute('class') ?? 'circle'}`));
   // The faint squares are one path of `M x,y h12v12h-12z` pieces: each square's box, via the plot's screen matrix.

@@ -2,11 +2,15 @@ import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { seriousViolations } from '../support/axe';
 import { closeBrowser, openPage, ready, screenshotPath, withDemo, type Session } from '../support/page';
+import { mistakeMarksInPage, pixelOf, plotScalesInPage } from '../support/exercise';
+import { collisions, plotBoxes } from '../support/plot-boxes';
 
 afterAll(closeBrowser);
 
 /** The level 3 set of seed 7, as the demo's query. */
 const SET3 = '?mode=exercise&exercise=7&level=3&count=5';
+/** Keys set for the slips on an interior Catmull-Rom segment (worked below and in tests/engines/exercise.browser.test.ts). */
+const SLIPS = '?mode=exercise&keys=0:0,1:6,3:12,4:0,6:6&interpolation=catmull-rom&tangents=uniform&t=1.5';
 
 /*
  * Exercise mode in Chromium: nothing gives an answer away before it is answered, axe, the
@@ -203,6 +207,90 @@ describe('exercise mode: a diagnosed mistake on the plot', () => {
       await check(page, 'segment', '2');
       expect(await page.locator('rect.sl-mistake-segment').count()).toBe(0);
     }));
+  /*
+   * Keys chosen for the slips (the same as tests/engines/exercise.browser.test.ts, worked there):
+   * ⟨0, 0⟩ ⟨1, 6⟩ ⟨3, 12⟩ ⟨4, 0⟩ ⟨6, 6⟩, Catmull-Rom, uniform tangents, t = 1.5: segment 1 = [1, 3],
+   * u = 1/4; b0 = 6, b1 = 6 + 12/6 = 8, b2 = 12 − (0 − 6)/6 = 13, b3 = 12, p = 507/64.
+   * The student's u = 3/4 (u-from-end) lies at t = 1 + (3/4)·2 = 2.5; their b1 = 12 (controls-half) at
+   * t = 1 + 2/3 = 5/3 and their b2 = 11 (controls-sign) at t = 1 + 4/3 = 7/3; their p = 753/64
+   * (p-weights-swapped) on the t line at t = 1.5.
+   */
+  it('a wrong u is ticked at its place on the segment, wrong control points and p drawn hollow where the student put them, labelled clear of the rest', () =>
+    withDemo(SLIPS, async ({ page }) => {
+      const marks = () => page.evaluate(mistakeMarksInPage, null);
+      const near = (a: number, b: number, what: string) => expect(Math.abs(a - b), `${what}: ${a} vs ${b}`).toBeLessThan(1.5);
+      const clear = async () => {
+        const bad = collisions(await plotBoxes(page)).filter((c) => c.includes('your'));
+        expect(bad).toEqual([]);
+      };
+      await check(page, 'segment', '1');
+      await check(page, 'u', '3/4', 'incorrect');
+      const { x, y } = await page.evaluate(plotScalesInPage, null);
+      const [u] = await marks();
+      expect(u).toMatchObject({ kind: 'u', label: 'your u = 3/4' });
+      near(u!.x, pixelOf(x, 2.5), 'the tick at t = 2.5');
+      await clear();
+      // The student's u on the plot; the right one, 1/4, nowhere, nor anything of step 2's or later.
+      await expectHidden(page, { u: [1, 4], p: [507, 64] });
+      expect(await plotMarks(page)).toMatchObject({ ruler: 0, controls: 0, point: 0 });
+      await page.screenshot({ path: screenshotPath('exercise-mistake-u-1280') });
+
+      await check(page, 'u', '1/4');
+      expect(await marks()).toEqual([]);
+      await check(page, 'b0', '6');
+      // Both wrong at once, checked with the step's button: both drawn.
+      await page.fill('[data-answer="b1"]', '12');
+      await page.fill('[data-answer="b2"]', '11');
+      await page.click('[data-check="3"]');
+      await page.waitForSelector('[data-feedback="b2"][data-mistake="controls-sign"]', { state: 'attached' });
+      expect(await page.getAttribute('[data-feedback="b1"]', 'data-mistake')).toBe('controls-half');
+      const [b1, b2] = await marks();
+      expect(b1).toMatchObject({ kind: 'control', label: 'your b₁' });
+      near(b1!.x, pixelOf(x, 5 / 3), 'b₁ at t = 5/3');
+      near(b1!.y, pixelOf(y, 12), 'b₁ at p = 12');
+      expect(b2).toMatchObject({ kind: 'control', label: 'your b₂' });
+      near(b2!.x, pixelOf(x, 7 / 3), 'b₂ at t = 7/3');
+      near(b2!.y, pixelOf(y, 11), 'b₂ at p = 11');
+      await clear();
+      await expectHidden(page, { p: [507, 64] });
+      expect(await plotMarks(page)).toMatchObject({ controls: 0, point: 0 });
+      await page.screenshot({ path: screenshotPath('exercise-mistake-controls-1280') });
+
+      // b1 right: its mark goes, b2's stays while b2 is still wrong.
+      await check(page, 'b1', '8');
+      expect((await marks()).map((m) => m.label)).toEqual(['your b₂']);
+      await check(page, 'b2', '13');
+      await check(page, 'b3', '12');
+      expect(await marks()).toEqual([]);
+      await check(page, 'p', '753/64', 'incorrect');
+      expect(await page.getAttribute('[data-feedback="p"]', 'data-mistake')).toBe('p-weights-swapped');
+      const [p] = await marks();
+      expect(p).toMatchObject({ kind: 'p', label: 'your p' });
+      // The scales again: the plot's p range may have grown to take in the control points now drawn.
+      const now = await page.evaluate(plotScalesInPage, null);
+      near(p!.x, pixelOf(now.x, 1.5), 'p on the t line');
+      near(p!.y, pixelOf(now.y, 753 / 64), 'p at 753/64');
+      await clear();
+      await expectHidden(page, { p: [507, 64] });
+      expect((await plotMarks(page)).point).toBe(0);
+      await check(page, 'p', '507/64');
+      expect(await marks()).toEqual([]);
+    }));
+
+  it('on a phone (390×844) the marks and their labels stay inside the plot and clear of the other labels', () =>
+    withDemo(SLIPS, async ({ page }) => {
+      await check(page, 'segment', '1');
+      await check(page, 'u', '-3/2', 'incorrect');
+      // u on segment 2, (1.5 − 3)/(4 − 3): t = 1 + (−3/2)·2 = −2 is off the plot, so the tick is pinned to its left edge.
+      expect(await page.getAttribute('[data-feedback="u"]', 'data-mistake')).toBe('u-wrong-segment');
+      const [u] = await page.evaluate(mistakeMarksInPage, null);
+      expect(u!.label).toBe('◂ your u = −3/2');
+      const plot = (await page.locator('svg[data-plot="main"]').boundingBox())!;
+      expect(u!.x).toBeGreaterThan(plot.x);
+      expect(u!.x).toBeLessThan(plot.x + plot.width);
+      expect(collisions(await plotBoxes(page)).filter((c) => c.includes('your'))).toEqual([]);
+      await page.screenshot({ path: screenshotPath('exercise-mistake-u-390') });
+    }, { width: 390, height: 844, touch: true }));
 });
 
 describe('exercise mode: the page around the answers', () => {

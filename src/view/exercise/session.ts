@@ -22,10 +22,10 @@ import {
 } from '../../model/exercise/index.ts';
 import type { AnswerDetail, CompleteDetail } from '../../model/exercise/events.ts';
 import { mountFigure, type Figure } from '../figure';
-import type { PlotMistake } from '../model';
 import { button, el } from '../kit/dom';
 import { createExerciseCards, type Feedback } from './cards';
 import { feedbackOf, gradeField, hintsOf } from './feedback';
+import { mistakeMarks } from './marks';
 import { statementOf } from './statement';
 
 export type { AnswerDetail, CompleteDetail };
@@ -163,10 +163,10 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
     refresh();
   }
 
-  /** After any change: which steps are open, what the plot may draw, the score; the first field to answer. */
-  function refresh(mistake?: PlotMistake): HTMLElement | null {
+  /** After any change: which steps are open, what the plot may draw (with the diagnosed mistakes on record), the score; the first field to answer. */
+  function refresh(): HTMLElement | null {
     const answered = answeredSteps(trace, record());
-    figure.setAnswered(answered, mistake);
+    figure.setAnswered(answered, mistakeMarks(trace, record()));
     const first = cards.open(answered, record());
     const s = paintScore();
     if (!completed && s.done === s.total) {
@@ -189,7 +189,6 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
   function check(step: number, given: readonly { name: FieldName; given: string }[]): void {
     const spoken: string[] = [];
     let focus: HTMLElement | null = null;
-    let mark: PlotMistake | undefined;
     for (const { name, given: text } of given) {
       const existing = record()[name];
       if (existing && (existing.verdict === 'correct' || existing.verdict === 'revealed')) continue;
@@ -198,12 +197,10 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
       const fb = paintField(name);
       spoken.push(`${fieldWords(name)}: ${fb?.text ?? ''}`);
       options.onAnswer?.({ exercise: progress.current, step, field: name, given: text, verdict: graded.verdict, mistake: graded.mistakes, attempt: record()[name]!.attempts });
-      // A diagnosed wrong segment has a place on the plot: outline it as the student's.
-      if (name === 'segment' && graded.mistakes.length > 0 && graded.value) mark = { segment: graded.value.toNumber() };
       if (graded.verdict !== 'correct' && !focus) focus = cards.root.querySelector<HTMLElement>(`[data-answer="${name}"]`);
     }
     save();
-    const first = refresh(mark);
+    const first = refresh();
     if (spoken.length > 0) figure.say(spoken.join(' '));
     (focus ?? first ?? next)?.focus();
   }

@@ -5,6 +5,7 @@ import { casteljauPoints } from '../why/casteljau-points';
 import type { Group } from './layer';
 import { around, placeLabels, spotsAround, textBox, textWidth, type Box, type LabelSpec, type Spot } from './place-labels';
 import { handlesOf } from './tangents';
+import type { MistakeLabelAt } from './mistake-layer';
 
 /*
  * Once per redraw, after the layers drew their labels where each would like them: every label
@@ -14,7 +15,7 @@ import { handlesOf } from './tangents';
  */
 
 /** Font sizes (px) of the plot's labels: figure.css fixes them; the estimate must know them. */
-const SIZE = { key: 17, control: 19, result: 21, ruler: 18, interval: 17, tline: 18, outside: 16, rulerEnd: 15, legend: 15, other: 17 };
+const SIZE = { key: 17, control: 19, result: 21, ruler: 18, interval: 17, tline: 18, outside: 16, rulerEnd: 15, legend: 15, other: 17, mistake: 17 };
 
 interface Item extends LabelSpec {
   node: SVGElement;
@@ -71,6 +72,10 @@ function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
       for (const [t, p] of handlesOf(spline, i).pts.slice(1, 3)) out.push(around(x(t), y(p), 7));
     }
   }
+  for (const n of svg.querySelectorAll<SVGGElement>('g.sl-mistake-mark')) {
+    const d = select<SVGGElement, MistakeLabelAt>(n).datum();
+    out.push(around(d.x, d.y, d.r + 2));
+  }
   if (state.views.includes('casteljau') && lookup.region === 'inside') {
     const levels = casteljauPoints(model);
     levels.slice(1).forEach((lv, j) => lv.forEach(([t, p]) => out.push(around(x(t), y(p), j + 2 === levels.length ? 10 : 7))));
@@ -92,6 +97,8 @@ function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
   if (text(tline)) items.push(fixed(tline, SIZE.tline, true));
   const layer = (n: number) => svg.querySelector(`g[data-layer-step="${n}"]`);
   if (step >= 2) for (const t of layer(2)!.querySelectorAll<SVGTextElement>('text.sl-ruler-end')) items.push(fixed(t, SIZE.rulerEnd, false));
+  // A diagnosed mistake is what the student looks at now: its labels come before the steps'.
+  for (const t of svg.querySelectorAll<SVGTextElement>('text.sl-mistake-label')) items.push(mistakeItem(t, model));
   const byStep: Record<number, () => void> = {
     1: () => {
       const t = layer(1)!.querySelector<SVGTextElement>('text.sl-interval-label');
@@ -163,6 +170,18 @@ function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
     items.push({ node: legend, width: w, size: SIZE.legend, spots, point: null, origin: [0, 0], optional: true, group: true });
   }
   return items;
+}
+
+/** A mark's label beside the point it names; the segment's along the bottom or the top of the plot, inside it. */
+function mistakeItem(t: SVGTextElement, { frame }: PlotModel): Item {
+  const d = select<SVGTextElement, MistakeLabelAt>(t).datum();
+  const width = textWidth(t.textContent ?? '', SIZE.mistake);
+  const size = SIZE.mistake;
+  if (d.r > 0) return { node: t, width, size, spots: spotsAround(d.x, d.y, d.r, size, [spotOf(t)]), point: [d.x, d.y], near: [d.x, d.y], origin: [0, 0] };
+  const { margin, height } = frame;
+  const rows = [d.y, d.y - 22, margin.top + 22, margin.top + 44];
+  const spots = rows.map((row): Spot => ({ x: d.x, y: row, anchor: 'middle' }));
+  return { node: t, width, size, spots, point: null, near: [d.x, height - margin.bottom - 12], origin: [0, 0] };
 }
 
 /** Only a changed value is written: a t move leaves the keys' labels (and their layer) untouched. */

@@ -9,7 +9,8 @@ import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
 import { SVG_NS, type Group } from './layer';
 import { currentTangent, HANDLE_LEGEND, hasHandles, tangents, updateTangents } from './tangents';
-import { controlsLayer, intervalLayer, mistakeLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
+import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
+import { mistakeLayer, mistakeMarksLayer } from './mistake-layer';
 
 export interface Plot {
   readonly svg: SVGSVGElement;
@@ -80,6 +81,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const gStep2 = layer('sl-layer sl-step-layer').attr('data-layer-step', '2');
   const gTime = layer('sl-layer-time');
   const gStep4 = layer('sl-layer sl-step-layer').attr('data-layer-step', '4');
+  const gMistakeMarks = layer('sl-layer-mistake-marks');
   const stepGroups = [gStep1, gStep2, gStep3, gStep4];
 
   let shownStep = 0;
@@ -95,6 +97,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     });
     shownStep = step;
     mistakeLayer(gMistake, model);
+    mistakeMarksLayer(gMistakeMarks, model);
     currentTangent(gCurrent, model);
     timeLayer(gTime, model);
     desc.text(describe(model));

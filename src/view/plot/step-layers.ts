@@ -189,29 +189,3 @@ function otherRuleLayer(g: Group, model: PlotModel): void {
   one<SVGCircleElement>(g, 'circle', 'sl-other-point').attr('cx', px).attr('cy', py).attr('r', 8);
   label.attr('x', px + 14).attr('y', py + 6).attr('text-anchor', 'start').text(`${other.rule} gives ${formatText(other.p)}`);
 }
-
-/**
- * Exercise mode: the segment a student named when it was a diagnosed neighbour of the right one,
- * outlined and labelled as theirs. It shows their answer only; the right one stays unsaid.
- */
-export const mistakeLayer: Layer = (g, { frame, spline, mistake }) => {
-  const shown = mistake !== undefined && mistake.segment >= 0 && mistake.segment < spline.segmentCount;
-  const data = shown ? [mistake.segment] : [];
-  const { x, margin, height } = frame;
-  g.selectAll<SVGRectElement, number>('rect.sl-mistake-segment')
-    .data(data)
-    .join('rect')
-    .attr('class', 'sl-mistake-segment')
-    .attr('x', (j) => x(spline.keys[j]!.t))
-    .attr('width', (j) => Math.max(2, x(spline.keys[j + 1]!.t) - x(spline.keys[j]!.t)))
-    .attr('y', margin.top)
-    .attr('height', height - margin.top - margin.bottom);
-  g.selectAll<SVGTextElement, number>('text.sl-mistake-label')
-    .data(data)
-    .join('text')
-    .attr('class', 'sl-mistake-label')
-    .attr('x', (j) => (x(spline.keys[j]!.t) + x(spline.keys[j + 1]!.t)) / 2)
-    .attr('y', height - margin.bottom - 12)
-    .attr('text-anchor', 'middle')
-    .text((j) => `your segment ${j}`);
-};
