@@ -1,6 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
 import { focusIs, ready, tabTo } from '../support/engines/figure.ts';
+import { mistakeMarksInPage } from '../support/exercise.ts';
 
 /*
  * A student works through the level 3 set of seed 7 by keyboard alone, in every engine (BROWSER
@@ -25,6 +26,8 @@ import { focusIs, ready, tabTo } from '../support/engines/figure.ts';
 
 const DESKTOP = { width: 1280, height: 720 };
 const SET = 'index.html?mode=exercise&exercise=7&level=3&count=5';
+/** Keys set for the other slips (worked at the test). */
+const SLIPS = 'index.html?mode=exercise&keys=0:0,1:6,3:12,4:0,6:6&interpolation=catmull-rom&tangents=uniform&t=1.5';
 
 interface Shown {
   statement: string;
@@ -71,16 +74,37 @@ for (const name of selectedEngines()) {
       await page.waitFor(`${field} to be ${verdict}`, ({ field, verdict }) => document.querySelector(`[data-feedback="${field}"]`)?.getAttribute('data-verdict') === verdict, { field, verdict });
     }
 
-    it('right answers, diagnosed mistakes, hints and a reveal; a reload restores it all; Start over clears it', async () => {
+    /** Type a wrong answer; it must be incorrect with exactly these mistake ids (space separated, in the model's order). */
+    async function wrong(page: EnginePage, field: string, text: string, mistake: string): Promise<void> {
+      await answer(page, field, text);
+      const seen = ({ field, mistake }: { field: string; mistake: string }) => {
+        const n = document.querySelector(`[data-feedback="${field}"]`);
+        return n?.getAttribute('data-verdict') === 'incorrect' && n.getAttribute('data-mistake') === mistake;
+      };
+      // Another wrong answer before this one leaves the verdict incorrect: wait for this one's ids; on a timeout say what is there.
+      await page.waitFor(`${field} = ${text} to be ${mistake}`, seen, { field, mistake }, 3000).catch(() => undefined);
+      const f = await verdictOf(page, field);
+      expect({ given: text, verdict: f?.verdict, mistake: f?.mistake }).toEqual({ given: text, verdict: 'incorrect', mistake });
+    }
+
+    /** The set from its start, with nothing stored from an earlier run. */
+    async function freshSet(): Promise<EnginePage> {
       const page = await engine.open(SET, DESKTOP);
+      await ready(page);
+      await page.evaluate(() => {
+        localStorage.clear();
+        return null;
+      }, null);
+      await page.goto(SET);
+      await ready(page);
+      return page;
+    }
+
+    const marks = async (page: EnginePage) => (await page.evaluate(mistakeMarksInPage, null)).map((m) => `${m.kind}: ${m.label}`);
+
+    it('right answers, diagnosed mistakes, hints and a reveal; a reload restores it all; Start over clears it', async () => {
+      const page = await freshSet();
       try {
-        await ready(page);
-        await page.evaluate(() => {
-          localStorage.clear();
-          return null;
-        }, null);
-        await page.goto(SET);
-        await ready(page);
         expect((await shown(page)).statement).toContain('⟨1, 1⟩, ⟨2, −2⟩, ⟨3, −3⟩. Look up p at t = 3');
 
         // Exercise 1: every answer right first time; Enter moves focus to the next field.
@@ -183,21 +207,18 @@ for (const name of selectedEngines()) {
     });
 
     /*
+     * Exercise 5 (t on a key): keys ⟨2, 2⟩ ⟨3, 6⟩ ⟨4, 5⟩ ⟨5, 0⟩, t = 4 = t₂: segment 2, the one that starts at the key;
+     * segment 1 ends there (segment-ends-here). u = 0; 1 is both 1 − u (u-from-end) and u on segment 1,
+     * (4 − 3)/(4 − 3) = 1 (u-wrong-segment): both ids. (t − t₂ = 0 is the right u, so no u-not-normalised.)
+     *
      * Exercise 4 (extrapolate): keys ⟨1, 1⟩ ⟨2, 1⟩ ⟨3, 2⟩ ⟨4, 1⟩, t = 4.5, after the last key: segment 2, u held
      * at 1. Not held, (4.5 − 3)/(4 − 3) = 3/2, which is also t − t₂ = 3/2: both ids. b0 = 2,
      * b1 = 2 + (1 − 1)/6 = 2, b2 = 1 − (1 − 2)/6 = 7/6 (p₄ missing: p₃ stands in), b3 = 1; the end slope
      * 3(b3 − b2)/(t₃ − t₂) = 3·(−1/6) = −1/2, so p = 1 − (1/2)(4.5 − 4) = 3/4; clamp would give 1 (p-wrong-rule).
      */
-    it('outside the keys: where t lies and the rule chosen from menus by keyboard, u held, the other rule named', async () => {
-      const page = await engine.open(SET, DESKTOP);
+    it('outside the keys: where t lies and the rule chosen from menus by keyboard, u held, the other rule named; t on a key', async () => {
+      const page = await freshSet();
       try {
-        await ready(page);
-        await page.evaluate(() => {
-          localStorage.clear();
-          return null;
-        }, null);
-        await page.goto(SET);
-        await ready(page);
         await tabTo(page, '[data-exercise-nav="next"]');
         for (let k = 0; k < 3; k++) await page.press('Enter');
         await page.waitFor('exercise 4', () => document.querySelector('[data-exercise-statement]')?.textContent?.includes('t = 4.5') ?? false, null);
@@ -229,6 +250,80 @@ for (const name of selectedEngines()) {
         await answer(page, 'p', '0.75');
         await waitVerdict(page, 'p', 'correct');
         expect((await shown(page)).score).toMatchObject({ firstTime: '0', afterHints: '1', revealed: '0', done: '1' });
+
+        // Exercise 5 (t on a key, worked above): the segment that ends at the key; a u that two slips give.
+        await page.press('Enter'); // Next
+        await page.waitFor('exercise 5', () => document.querySelector('[data-exercise-statement]')?.textContent?.includes('t = 4,') ?? false, null);
+        expect((await shown(page)).statement).toContain('⟨2, 2⟩, ⟨3, 6⟩, ⟨4, 5⟩, ⟨5, 0⟩. Look up p at t = 4');
+        await tabTo(page, '[data-answer="segment"]');
+        await wrong(page, 'segment', '1', 'segment-ends-here');
+        expect(await page.evaluate(() => document.querySelector('text.sl-mistake-label')?.textContent ?? null, null)).toBe('your segment 1');
+        await answer(page, 'segment', '2');
+        await waitVerdict(page, 'segment', 'correct');
+        await wrong(page, 'u', '1', 'u-from-end u-wrong-segment');
+        expect(await marks(page)).toEqual(['u: your u = 1']);
+        await answer(page, 'u', '0');
+        await waitVerdict(page, 'u', 'correct');
+        expect(await marks(page)).toEqual([]);
+        expect(await page.problems()).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    });
+
+    /*
+     * Keys set for the slips on an interior Catmull-Rom segment (uniform tangents; uneven times, so the
+     * time-scaled rule gives other control points): ⟨0, 0⟩ ⟨1, 6⟩ ⟨3, 12⟩ ⟨4, 0⟩ ⟨6, 6⟩, t = 1.5. No seed:
+     * the exercise is the figure's own state. Segment 1 = [1, 3], u = (1.5 − 1)/2 = 1/4.
+     *   u: 1 − u = 3/4 (u-from-end); on segment 0, (1.5 − 0)/(1 − 0) = 3/2, on segment 2, (1.5 − 3)/(4 − 3) = −3/2
+     *     (u-wrong-segment). The others differ: t − t₁ = 1/2, and the whole range, 1.5/6 = 1/4, is right here.
+     *   b0 = p₁ = 6; segment 2's b0 is p₂ = 12 (controls-wrong-segment).
+     *   b1 = 6 + (12 − 0)/6 = 8. With 1/2 for 1/6: 6 + 12/2 = 12 (controls-half); the sign flipped: 6 − 2 = 4
+     *     (controls-sign); time-scaled: 6 + ((3 − 1)/3)·(12 − 0)/(3 − 0) = 6 + 8/3 = 26/3 (controls-wrong-tangents);
+     *     segment 0's b1, p₋₁ standing in as p₀: 0 + (6 − 0)/6 = 1 (controls-wrong-segment). With 1/3 it is 10.
+     *   b2 = 12 − (0 − 6)/6 = 13. With 1/2: 12 + 6/2 = 15 (controls-half); the sign flipped: 12 − 1 = 11 (controls-sign).
+     *   b3 = p₂ = 12.
+     *   p at u = 1/4: weights 27/64, 27/64, 9/64, 1/64, so p = (27·6 + 27·8 + 9·13 + 12)/64 = 507/64; at 1 − u = 3/4
+     *     the weights are reversed: (6 + 9·8 + 27·13 + 27·12)/64 = 753/64 (p-weights-swapped). The straight line
+     *     gives 6 + (12 − 6)/4 = 15/2 (p-linear-for-cubic).
+     * No two slips give the same number in one field here, so each answer has one id.
+     */
+    it('the other slips on keys set for them: u from the end or on a neighbour, half and sign and the other rule and segment for the controls, p with its weights swapped', async () => {
+      const page = await engine.open(SLIPS, DESKTOP);
+      try {
+        await ready(page);
+        expect((await shown(page)).statement).toContain('⟨0, 0⟩, ⟨1, 6⟩, ⟨3, 12⟩, ⟨4, 0⟩, ⟨6, 6⟩. Look up p at t = 1.5');
+        await tabTo(page, '[data-answer="segment"]');
+        await answer(page, 'segment', '1');
+        await waitVerdict(page, 'segment', 'correct');
+        await wrong(page, 'u', '3/4', 'u-from-end');
+        expect(await marks(page)).toEqual(['u: your u = 3/4']);
+        await wrong(page, 'u', '3/2', 'u-wrong-segment');
+        await wrong(page, 'u', '-3/2', 'u-wrong-segment');
+        await answer(page, 'u', '1/4');
+        await waitVerdict(page, 'u', 'correct');
+        await wrong(page, 'b0', '12', 'controls-wrong-segment');
+        expect(await marks(page)).toEqual(['control: your b₀']);
+        await answer(page, 'b0', '6');
+        await waitVerdict(page, 'b0', 'correct');
+        for (const [text, mistake] of [['12', 'controls-half'], ['4', 'controls-sign'], ['26/3', 'controls-wrong-tangents'], ['1', 'controls-wrong-segment']] as const) {
+          await wrong(page, 'b1', text, mistake);
+        }
+        expect(await marks(page)).toEqual(['control: your b₁']);
+        await answer(page, 'b1', '8');
+        await waitVerdict(page, 'b1', 'correct');
+        await wrong(page, 'b2', '15', 'controls-half');
+        await wrong(page, 'b2', '11', 'controls-sign');
+        await answer(page, 'b2', '13');
+        await waitVerdict(page, 'b2', 'correct');
+        await answer(page, 'b3', '12');
+        await waitVerdict(page, 'b3', 'correct');
+        await wrong(page, 'p', '753/64', 'p-weights-swapped');
+        expect(await marks(page)).toEqual(['p: your p']);
+        await wrong(page, 'p', '7.5', 'p-linear-for-cubic');
+        await answer(page, 'p', '507/64');
+        await waitVerdict(page, 'p', 'correct');
+        expect(await marks(page)).toEqual([]);
         expect(await page.problems()).toEqual([]);
       } finally {
         await page.close();
