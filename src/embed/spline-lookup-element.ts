@@ -1,6 +1,7 @@
 /// <reference types="vite/client" />
 import { OPTIONS, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
-import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
+import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Mode, type Param } from '../model/parse.ts';
+import type { Level } from '../model/exercise/generate.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import { browserStorage, mountExercise } from '../view/exercise/session.ts';
 import type { Problem } from '../model/problem.ts';
@@ -217,7 +218,42 @@ export class SplineLookupElement extends HTMLElement {
     this.#set('height', px === null ? null : formatNumber(px));
   }
 
+  /**
+   * Exercise mode (issue 13). `mode` is what the element shows: explore or exercise (worksheet is
+   * a page of its own, reported). `exercise`, `level` and `count` are the generated set's seed, level
+   * and size, null without a seed (the exercise is then the figure's own state). A bad value set here
+   * is reported in the figure, as a bad attribute is.
+   */
+  get mode(): Exclude<Mode, 'worksheet'> {
+    return this.#readExercise().mode === 'exercise' ? 'exercise' : 'explore';
+  }
+  set mode(value: string | null) {
+    this.#set('mode', value);
+  }
+  get exercise(): number | null {
+    return this.#readExercise().set?.seed ?? null;
+  }
+  set exercise(seed: number | null) {
+    this.#set('exercise', seed === null ? null : formatNumber(seed));
+  }
+  get level(): Level | null {
+    return this.#readExercise().set?.level ?? null;
+  }
+  set level(value: number | null) {
+    this.#set('level', value === null ? null : formatNumber(value));
+  }
+  get count(): number | null {
+    return this.#readExercise().set?.count ?? null;
+  }
+  set count(value: number | null) {
+    this.#set('count', value === null ? null : formatNumber(value));
+  }
+
   // ---- internals ----
+
+  #readExercise() {
+    return parseExerciseParams((n) => this.getAttribute(n));
+  }
 
   #set(name: string, value: string | null): void {
     if (value === null) this.removeAttribute(name);
@@ -246,7 +282,7 @@ export class SplineLookupElement extends HTMLElement {
     const previous = this.#state;
     const parsed = readState(get, previous);
     const { layout, errors: layoutErrors } = this.#readLayout();
-    const page = parseExerciseParams(get);
+    const page = this.#readExercise();
     const errors: Problem<Param | LayoutAttribute | ExerciseParam>[] = [...parsed.errors, ...layoutErrors, ...page.errors];
     const state = parsed.state;
     if (page.mode === 'worksheet') errors.push({ param: 'mode', message: 'mode: worksheet is a page of its own (index.html?mode=worksheet&exercise=…), not a mode of the element; showing the figure' });

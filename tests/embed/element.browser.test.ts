@@ -176,6 +176,84 @@ describe('<spline-lookup> attributes, properties and events', () => {
     });
   });
 
+  it('mode, exercise, level and count are properties too: set, they write the attribute and the figure follows; a bad value is shown in the figure', async () => {
+    const root = (sel: string) => s.page.locator(`#ex ${sel}`);
+    await s.page.evaluate(() => {
+      const el = document.createElement('spline-lookup');
+      el.id = 'ex';
+      el.setAttribute('keys', '0:0,2:2,5:-4');
+      el.setAttribute('interpolation', 'linear');
+      el.setAttribute('t', '3');
+      document.body.append(el);
+    });
+    await ready(s.page, '#ex');
+    const read = () =>
+      s.page.evaluate(() => {
+        const el = document.querySelector<SplineLookupElement>('#ex')!;
+        const attrs = Object.fromEntries(['mode', 'exercise', 'level', 'count'].map((n) => [n, el.getAttribute(n)]));
+        return { mode: el.mode, exercise: el.exercise, level: el.level, count: el.count, attrs, errors: el.errors.map((e) => e.message) };
+      });
+    // Nothing set: the explore figure, no set.
+    expect(await read()).toEqual({ mode: 'explore', exercise: null, level: null, count: null, attrs: { mode: null, exercise: null, level: null, count: null }, errors: [] });
+
+    // The worked example as an exercise of its own: keys ⟨0, 0⟩ ⟨2, 2⟩ ⟨5, −4⟩, t = 3.
+    await s.page.evaluate(() => {
+      document.querySelector<SplineLookupElement>('#ex')!.mode = 'exercise';
+    });
+    await root('[data-exercise-statement]').waitFor();
+    expect(await root('[data-exercise-statement]').textContent()).toBe('A linear spline through the keys ⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩. Look up p at t = 3, step by step.');
+    expect((await read()).attrs.mode).toBe('exercise');
+
+    // A generated set: seed 7, level 1, two exercises (seed 7's first linear exercise asks t = 5.5).
+    await s.page.evaluate(() => {
+      const el = document.querySelector<SplineLookupElement>('#ex')!;
+      el.exercise = 7;
+      el.level = 1;
+      el.count = 2;
+    });
+    await s.page.waitForFunction(() => document.querySelector('#ex')!.shadowRoot!.querySelector('[data-exercise-statement]')?.textContent?.startsWith('Exercise 1 of 2 (level 1)'));
+    expect(await root('[data-exercise-statement]').textContent()).toContain('⟨2, 2⟩, ⟨5, 5⟩, ⟨7, −2⟩, ⟨9, 0⟩. Look up p at t = 5.5');
+    expect(await read()).toEqual({ mode: 'exercise', exercise: 7, level: 1, count: 2, attrs: { mode: 'exercise', exercise: '7', level: '1', count: '2' }, errors: [] });
+
+    // A bad level: written as given, reported in the figure's alert and by spline-error; the set falls back to level 1.
+    const event = await s.page.evaluate(async () => {
+      const el = document.querySelector<SplineLookupElement>('#ex')!;
+      const rejected = new Promise<string[]>((r) => el.addEventListener('spline-error', (e) => r(e.detail.errors.map((x) => x.message)), { once: true }));
+      el.level = 9;
+      return rejected;
+    });
+    expect(event).toEqual(['level: 9 is not allowed; expected a whole number from 1 to 3 (the exercise level)']);
+    expect(await alertsOf(s.page, '#ex')).toContain('level: 9 is not allowed');
+    expect(await read()).toMatchObject({ level: 1, attrs: { level: '9' } });
+    await s.page.evaluate(() => {
+      document.querySelector<SplineLookupElement>('#ex')!.count = 0;
+    });
+    await s.page.waitForFunction(() => document.querySelector('#ex')!.shadowRoot!.querySelector('[role=alert]')?.textContent?.includes('count'));
+    expect(await alertsOf(s.page, '#ex')).toMatch(/count: 0 is not allowed; expected a whole number from 1 to \d+ \(how many exercises\)/);
+
+    // null removes: no seed, so the figure's own exercise again; then explore.
+    await s.page.evaluate(() => {
+      const el = document.querySelector<SplineLookupElement>('#ex')!;
+      el.exercise = null;
+      el.level = null;
+      el.count = null;
+    });
+    await s.page.waitForFunction(() => document.querySelector('#ex')!.shadowRoot!.querySelector('[data-exercise-statement]')?.textContent?.startsWith('A linear spline'));
+    expect(await read()).toEqual({ mode: 'exercise', exercise: null, level: null, count: null, attrs: { mode: 'exercise', exercise: null, level: null, count: null }, errors: [] });
+    expect(await alertsOf(s.page, '#ex')).toBe('');
+    await s.page.evaluate(() => {
+      document.querySelector<SplineLookupElement>('#ex')!.mode = 'explore';
+    });
+    await s.page.waitForFunction(() => document.querySelector('#ex')!.shadowRoot!.querySelectorAll('[data-answer]').length === 0);
+    expect(await root('.sl-card').count()).toBe(4);
+    expect(await read()).toMatchObject({ mode: 'explore', attrs: { mode: 'explore' } });
+    await s.page.evaluate(() => {
+      document.querySelector('#ex')!.remove();
+      localStorage.clear();
+    });
+    expect(s.problems).toEqual([]);
+  });
+
   it('shows a bad attribute inside the element, keeps the last good figure and leaves the page alone', async () => {
     const before = await hooksOf(s.page, '#a');
     const bodyBefore = await s.page.evaluate(() => document.body.children.length);
