@@ -9,7 +9,7 @@ import { createKeymapView } from './keymap';
 import { button, el } from './kit/dom';
 import { createLayout } from './layout';
 import type { PlotMistake, PlotModel } from './model';
-import { createPlot } from './plot/plot';
+import { createPlot, type MistakeLayers } from './plot/plot';
 import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
 import { createKeyTable } from './table';
@@ -28,7 +28,7 @@ export interface FigureOptions {
    * drags, no figure keys, no t control); `aside` (the exercise's cards) goes where the steps go,
    * and setAnswered says how many steps' answers the plot may draw.
    */
-  exercise?: { aside: HTMLElement };
+  exercise?: { aside: HTMLElement; marks?: MistakeLayers };
   height?: number;
   onChange?: (state: AppState) => void;
   /**
@@ -100,7 +100,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const plotWrap = el('div', 'sl-plot-wrap');
   plotCol.append(plotWrap);
   main.append(plotCol);
-  const plot = createPlot(plotWrap, uid);
+  const plot = createPlot(plotWrap, uid, exercise?.marks);
   // The why views (issue 5): derivatives right under the plot, the rest below the steps.
   const why = createWhyViews(uid, plot.svg, emit, options.loadViews);
   plotCol.append(why.under);

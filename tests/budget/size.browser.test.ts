@@ -15,9 +15,13 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // which the figure's menus do not offer yet) and the exercise page's figure side (+4.6 KB) came
 // in: 56.2 KB first, 78.2 KB with every chunk, 72.3 KB for the one-file embed. The way back: the
 // figure loading a scheme's or rule's code when it is chosen, and the exercise cards with their page.
+// Issue 13's marks of every diagnosed mistake on the plot (u, control points, p) and the element's
+// mode/exercise/level/count properties: measured +0.1 KB first load (the label placer's part; the
+// layers come with the exercise's chunk), +1.0 KB with every chunk (78.2 → 79.15 KB) and +1.0 KB
+// for the embed (72.3 → 73.28 KB); the budgets below rose by that.
 const DEMO_FIRST_BUDGET = 57 * 1024;
-const DEMO_ALL_BUDGET = 79 * 1024;
-const EMBED_BUDGET = 73 * 1024;
+const DEMO_ALL_BUDGET = 79.2 * 1024;
+const EMBED_BUDGET = 73.3 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;

@@ -438,11 +438,13 @@ describe('mode=worksheet: a print layout with the answer key on a page of its ow
       for (const form of [...formsOf([13, 6]), ...formsOf([9, 16])]) {
         expect(exercisesText.some((t) => token(form).test(t)), `${form} outside the key`).toBe(false);
       }
-      for (const format of ['A4', 'Letter'] as const) {
+      // The page's CSP refuses a style tag; the CSSOM is allowed.
+      const show = (selectors: string, display: string) =>
+        page.evaluate(([sel, d]) => document.querySelectorAll<HTMLElement>(sel!).forEach((n) => n.style.setProperty('display', d!, 'important')), [selectors, display]);
+      /** Pages of the whole sheet, of the exercises alone and of the key alone; `before` runs after each reload. */
+      const counts = async (format: 'A4' | 'Letter', before: () => Promise<void>) => {
+        await before();
         const all = pages(await page.pdf({ format }));
-        // The page's CSP refuses a style tag; the CSSOM is allowed.
-        const show = (selectors: string, display: string) =>
-          page.evaluate(([sel, d]) => document.querySelectorAll<HTMLElement>(sel!).forEach((n) => n.style.setProperty('display', d!, 'important')), [selectors, display]);
         await show('[data-answer-key]', 'none');
         const exercisesOnly = pages(await page.pdf({ format }));
         await show('[data-answer-key]', 'block');
@@ -450,10 +452,21 @@ describe('mode=worksheet: a print layout with the answer key on a page of its ow
         const keyOnly = pages(await page.pdf({ format }));
         await page.reload();
         await ready(page);
-        // The key begins on a page of its own: its pages and the exercises' add up, none shared.
-        expect(exercisesOnly, format).toBeGreaterThanOrEqual(1);
-        expect(keyOnly, format).toBeGreaterThanOrEqual(1);
-        expect(all, format).toBe(exercisesOnly + keyOnly);
+        return { all, exercisesOnly, keyOnly };
+      };
+      for (const format of ['A4', 'Letter'] as const) {
+        // As printed, and cut short (the exercises without plots and boxes, the key with its first exercise only):
+        // then both fit on one page, and share it unless the key is made to start a page of its own. As
+        // printed, the exercises nearly fill their last page, so a key without its page break would
+        // move on to the next page anyway and the count alone could not tell (tried: it passed so).
+        const cut = () => show('.sl-ws-plot, .sl-ws-boxes, .sl-ws-key-exercise ~ .sl-ws-key-exercise', 'none');
+        for (const [how, before] of [['as printed', async () => {}], ['cut short', cut]] as const) {
+          const { all, exercisesOnly, keyOnly } = await counts(format, before);
+          // The key begins on a page of its own: its pages and the exercises' add up, none shared.
+          expect(exercisesOnly, `${format} ${how}`).toBeGreaterThanOrEqual(1);
+          expect(keyOnly, `${format} ${how}`).toBeGreaterThanOrEqual(1);
+          expect(all, `${format} ${how}: ${exercisesOnly} + ${keyOnly}`).toBe(exercisesOnly + keyOnly);
+        }
       }
     }));
 });

@@ -26,6 +26,7 @@ import { button, el } from '../kit/dom';
 import { createExerciseCards, type Feedback } from './cards';
 import { feedbackOf, gradeField, hintsOf } from './feedback';
 import { mistakeMarks } from './marks';
+import { mistakeLayer, mistakeMarksLayer } from '../plot/mistake-layer';
 import { statementOf } from './statement';
 
 export type { AnswerDetail, CompleteDetail };
@@ -113,7 +114,7 @@ export function mountExercise(container: HTMLElement, options: ExerciseOptions):
   const figure = mountFigure(container, stateOfExercise(exercises[progress.current]!), {
     panels: [],
     editable: false,
-    exercise: { aside },
+    exercise: { aside, marks: { under: mistakeLayer, over: mistakeMarksLayer } },
     height: options.height,
     deferDraw: options.deferDraw,
   });

@@ -7,10 +7,9 @@ import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
 import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
-import { SVG_NS, type Group } from './layer';
+import { SVG_NS, type Group, type Layer } from './layer';
 import { currentTangent, HANDLE_LEGEND, hasHandles, tangents, updateTangents } from './tangents';
 import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
-import { mistakeLayer, mistakeMarksLayer } from './mistake-layer';
 
 export interface Plot {
   readonly svg: SVGSVGElement;
@@ -26,6 +25,15 @@ export interface Plot {
   renderKeys(model: PlotModel, indices: readonly number[]): void;
   /** The selected key changed from or to one of `indices`: only those keys are redrawn. */
   renderSelection(model: PlotModel, indices: readonly number[]): void;
+}
+
+/**
+ * Exercise mode's marks of a diagnosed mistake (src/view/plot/mistake-layer.ts), drawn under the
+ * curve and over everything; handed in by the exercise, so the explore figure does not load them.
+ */
+export interface MistakeLayers {
+  readonly under: Layer;
+  readonly over: Layer;
 }
 
 /** Step layers in drawing order; layer k belongs to step k. */
@@ -55,7 +63,7 @@ function describeExercise(model: PlotModel): string {
   return parts.join(' ');
 }
 
-export function createPlot(container: HTMLElement, uid: string): Plot {
+export function createPlot(container: HTMLElement, uid: string, marks?: MistakeLayers): Plot {
   const svgEl = document.createElementNS(SVG_NS, 'svg');
   container.append(svgEl);
   const svg = select(svgEl)
@@ -96,8 +104,8 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
       else if (model.answered !== undefined) g.selectChildren().remove();
     });
     shownStep = step;
-    mistakeLayer(gMistake, model);
-    mistakeMarksLayer(gMistakeMarks, model);
+    marks?.under(gMistake, model);
+    marks?.over(gMistakeMarks, model);
     currentTangent(gCurrent, model);
     timeLayer(gTime, model);
     desc.text(describe(model));
