@@ -308,6 +308,11 @@ describe('exercise mode: the page around the answers', () => {
         await check(page, 'u', '1');
         await check(page, 'b0', '-2');
         await check(page, 'b1', '-2.7', 'close');
+        // A diagnosed mistake left on the plot: b2 = −3 − (−3 − (−2))/6 = −17/6 (p₃ stands in for the missing
+        // key); with 1/2 for 1/6 it is −3 + 1/2 = −5/2 (controls-half alone: 1/3 and the reflected end give −8/3).
+        await check(page, 'b2', '-5/2', 'incorrect');
+        expect(await page.getAttribute('[data-feedback="b2"]', 'data-mistake')).toBe('controls-half');
+        expect(await page.locator('g.sl-mistake-control').count()).toBe(1);
         const bad = await seriousViolations(page);
         expect(bad, JSON.stringify(bad, null, 1)).toEqual([]);
         await page.screenshot({ path: screenshotPath(`exercise-1280-${colorScheme}`) });
