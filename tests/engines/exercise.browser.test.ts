@@ -26,7 +26,8 @@ import { mistakeMarksInPage } from '../support/exercise.ts';
 
 const DESKTOP = { width: 1280, height: 720 };
 const SET = 'index.html?mode=exercise&exercise=7&level=3&count=5';
-/** Keys set for the other slips (worked at the test). */
+/** Keys set for the other slips, and the lecture's keys before their start (worked at the tests). */
+const BEFORE = 'index.html?mode=exercise&keys=0:0,2:2,5:-4&interpolation=linear&extrapolation=extrapolate&t=-1';
 const SLIPS = 'index.html?mode=exercise&keys=0:0,1:6,3:12,4:0,6:6&interpolation=catmull-rom&tangents=uniform&t=1.5';
 
 interface Shown {
@@ -323,6 +324,42 @@ for (const name of selectedEngines()) {
         await wrong(page, 'p', '7.5', 'p-linear-for-cubic');
         await answer(page, 'p', '507/64');
         await waitVerdict(page, 'p', 'correct');
+        expect(await marks(page)).toEqual([]);
+        expect(await page.problems()).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    });
+
+    /*
+     * Before the keys, linear: the lecture's keys ⟨0, 0⟩ ⟨2, 2⟩ ⟨5, −4⟩, extrapolate, t = −1: segment 0, before the
+     * keys, u held at 0. The formula not held, (−1 − 0)/(2 − 0) = −1/2, is u-not-held alone; t − t₀ = −1 is also u on
+     * segment 1, (−1 − 2)/(5 − 2) = −1: u-not-normalised and u-wrong-segment both. (1 − u = 1, the whole range −1/5.)
+     * b0 = p₀ = 0, b1 = p₁ = 2; segment 1's b0 would be p₁ = 2 (controls-wrong-segment).
+     */
+    it('before the keys, linear: u not held, two slips with one number, a neighbour’s control point', async () => {
+      const page = await engine.open(BEFORE, DESKTOP);
+      try {
+        await ready(page);
+        expect((await shown(page)).statement).toContain('⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩. Look up p at t = −1');
+        await tabTo(page, '[data-answer="segment"]');
+        await answer(page, 'segment', '0');
+        await waitVerdict(page, 'segment', 'correct');
+        expect(await page.evaluate(focusIs, '[data-answer="region"]')).toBe(true);
+        await page.type('b');
+        await page.press('Enter');
+        await waitVerdict(page, 'region', 'correct');
+        await page.type('e');
+        await page.press('Enter');
+        await waitVerdict(page, 'rule', 'correct');
+        await wrong(page, 'u', '-1/2', 'u-not-held');
+        await wrong(page, 'u', '-1', 'u-not-normalised u-wrong-segment');
+        await answer(page, 'u', '0');
+        await waitVerdict(page, 'u', 'correct');
+        await wrong(page, 'b0', '2', 'controls-wrong-segment');
+        expect(await marks(page)).toEqual(['control: your b₀']);
+        await answer(page, 'b0', '0');
+        await waitVerdict(page, 'b0', 'correct');
         expect(await marks(page)).toEqual([]);
         expect(await page.problems()).toEqual([]);
       } finally {
