@@ -75,6 +75,12 @@ for (const name of selectedEngines()) {
       await page.waitFor(`${field} to be ${verdict}`, ({ field, verdict }) => document.querySelector(`[data-feedback="${field}"]`)?.getAttribute('data-verdict') === verdict, { field, verdict });
     }
 
+    /** Type a right answer; it must be graded so. */
+    async function right(page: EnginePage, field: string, text: string): Promise<void> {
+      await answer(page, field, text);
+      await waitVerdict(page, field, 'correct');
+    }
+
     /** Type a wrong answer; it must be incorrect with exactly these mistake ids (space separated, in the model's order). */
     async function wrong(page: EnginePage, field: string, text: string, mistake: string): Promise<void> {
       await answer(page, field, text);
@@ -99,6 +105,18 @@ for (const name of selectedEngines()) {
       await page.goto(SET);
       await ready(page);
       return page;
+    }
+
+    /** `body` on the exercise at `path` (no seed: nothing stored), drawn; it must report no problem. */
+    async function withExercise(path: string, body: (page: EnginePage) => Promise<void>): Promise<void> {
+      const page = await engine.open(path, DESKTOP);
+      try {
+        await ready(page);
+        await body(page);
+        expect(await page.problems()).toEqual([]);
+      } finally {
+        await page.close();
+      }
     }
 
     const marks = async (page: EnginePage) => (await page.evaluate(mistakeMarksInPage, null)).map((m) => `${m.kind}: ${m.label}`);
@@ -259,12 +277,10 @@ for (const name of selectedEngines()) {
         await tabTo(page, '[data-answer="segment"]');
         await wrong(page, 'segment', '1', 'segment-ends-here');
         expect(await page.evaluate(() => document.querySelector('text.sl-mistake-label')?.textContent ?? null, null)).toBe('your segment 1');
-        await answer(page, 'segment', '2');
-        await waitVerdict(page, 'segment', 'correct');
+        await right(page, 'segment', '2');
         await wrong(page, 'u', '1', 'u-from-end u-wrong-segment');
         expect(await marks(page)).toEqual(['u: your u = 1']);
-        await answer(page, 'u', '0');
-        await waitVerdict(page, 'u', 'correct');
+        await right(page, 'u', '0');
         expect(await marks(page)).toEqual([]);
         expect(await page.problems()).toEqual([]);
       } finally {
@@ -289,47 +305,34 @@ for (const name of selectedEngines()) {
      *     gives 6 + (12 − 6)/4 = 15/2 (p-linear-for-cubic).
      * No two slips give the same number in one field here, so each answer has one id.
      */
-    it('the other slips on keys set for them: u from the end or on a neighbour, half and sign and the other rule and segment for the controls, p with its weights swapped', async () => {
-      const page = await engine.open(SLIPS, DESKTOP);
-      try {
-        await ready(page);
+    it('the other slips on keys set for them: u from the end or on a neighbour, half and sign and the other rule and segment for the controls, p with its weights swapped', () =>
+      withExercise(SLIPS, async (page) => {
         expect((await shown(page)).statement).toContain('⟨0, 0⟩, ⟨1, 6⟩, ⟨3, 12⟩, ⟨4, 0⟩, ⟨6, 6⟩. Look up p at t = 1.5');
         await tabTo(page, '[data-answer="segment"]');
-        await answer(page, 'segment', '1');
-        await waitVerdict(page, 'segment', 'correct');
+        await right(page, 'segment', '1');
         await wrong(page, 'u', '3/4', 'u-from-end');
         expect(await marks(page)).toEqual(['u: your u = 3/4']);
         await wrong(page, 'u', '3/2', 'u-wrong-segment');
         await wrong(page, 'u', '-3/2', 'u-wrong-segment');
-        await answer(page, 'u', '1/4');
-        await waitVerdict(page, 'u', 'correct');
+        await right(page, 'u', '1/4');
         await wrong(page, 'b0', '12', 'controls-wrong-segment');
         expect(await marks(page)).toEqual(['control: your b₀']);
-        await answer(page, 'b0', '6');
-        await waitVerdict(page, 'b0', 'correct');
+        await right(page, 'b0', '6');
         for (const [text, mistake] of [['12', 'controls-half'], ['4', 'controls-sign'], ['26/3', 'controls-wrong-tangents'], ['1', 'controls-wrong-segment']] as const) {
           await wrong(page, 'b1', text, mistake);
         }
         expect(await marks(page)).toEqual(['control: your b₁']);
-        await answer(page, 'b1', '8');
-        await waitVerdict(page, 'b1', 'correct');
+        await right(page, 'b1', '8');
         await wrong(page, 'b2', '15', 'controls-half');
         await wrong(page, 'b2', '11', 'controls-sign');
-        await answer(page, 'b2', '13');
-        await waitVerdict(page, 'b2', 'correct');
-        await answer(page, 'b3', '12');
-        await waitVerdict(page, 'b3', 'correct');
+        await right(page, 'b2', '13');
+        await right(page, 'b3', '12');
         await wrong(page, 'p', '753/64', 'p-weights-swapped');
         expect(await marks(page)).toEqual(['p: your p']);
         await wrong(page, 'p', '7.5', 'p-linear-for-cubic');
-        await answer(page, 'p', '507/64');
-        await waitVerdict(page, 'p', 'correct');
+        await right(page, 'p', '507/64');
         expect(await marks(page)).toEqual([]);
-        expect(await page.problems()).toEqual([]);
-      } finally {
-        await page.close();
-      }
-    });
+      }));
 
     /*
      * Before the keys, linear: the lecture's keys ⟨0, 0⟩ ⟨2, 2⟩ ⟨5, −4⟩, extrapolate, t = −1: segment 0, before the
@@ -337,14 +340,11 @@ for (const name of selectedEngines()) {
      * segment 1, (−1 − 2)/(5 − 2) = −1: u-not-normalised and u-wrong-segment both. (1 − u = 1, the whole range −1/5.)
      * b0 = p₀ = 0, b1 = p₁ = 2; segment 1's b0 would be p₁ = 2 (controls-wrong-segment).
      */
-    it('before the keys, linear: u not held, two slips with one number, a neighbour’s control point', async () => {
-      const page = await engine.open(BEFORE, DESKTOP);
-      try {
-        await ready(page);
+    it('before the keys, linear: u not held, two slips with one number, a neighbour’s control point', () =>
+      withExercise(BEFORE, async (page) => {
         expect((await shown(page)).statement).toContain('⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩. Look up p at t = −1');
         await tabTo(page, '[data-answer="segment"]');
-        await answer(page, 'segment', '0');
-        await waitVerdict(page, 'segment', 'correct');
+        await right(page, 'segment', '0');
         expect(await page.evaluate(focusIs, '[data-answer="region"]')).toBe(true);
         await page.type('b');
         await page.press('Enter');
@@ -354,17 +354,11 @@ for (const name of selectedEngines()) {
         await waitVerdict(page, 'rule', 'correct');
         await wrong(page, 'u', '-1/2', 'u-not-held');
         await wrong(page, 'u', '-1', 'u-not-normalised u-wrong-segment');
-        await answer(page, 'u', '0');
-        await waitVerdict(page, 'u', 'correct');
+        await right(page, 'u', '0');
         await wrong(page, 'b0', '2', 'controls-wrong-segment');
         expect(await marks(page)).toEqual(['control: your b₀']);
-        await answer(page, 'b0', '0');
-        await waitVerdict(page, 'b0', 'correct');
+        await right(page, 'b0', '0');
         expect(await marks(page)).toEqual([]);
-        expect(await page.problems()).toEqual([]);
-      } finally {
-        await page.close();
-      }
-    });
+      }));
   });
 }
