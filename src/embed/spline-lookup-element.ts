@@ -1,7 +1,6 @@
 /// <reference types="vite/client" />
 import { OPTIONS, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
-import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Mode, type Param } from '../model/parse.ts';
-import type { Level } from '../model/exercise/generate.ts';
+import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import { browserStorage, mountExercise } from '../view/exercise/session.ts';
 import type { Problem } from '../model/problem.ts';
@@ -222,9 +221,10 @@ export class SplineLookupElement extends HTMLElement {
    * Exercise mode (issue 13). `mode` is what the element shows: explore or exercise (worksheet is
    * a page of its own, reported). `exercise`, `level` and `count` are the generated set's seed, level
    * and size, null without a seed (the exercise is then the figure's own state). A bad value set here
-   * is reported in the figure, as a bad attribute is.
+   * is reported in the figure, as a bad attribute is. Plain types here: the package's declarations
+   * ship the math's and model/exercise's, not the parser's.
    */
-  get mode(): Exclude<Mode, 'worksheet'> {
+  get mode(): 'explore' | 'exercise' {
     return this.#readExercise().mode === 'exercise' ? 'exercise' : 'explore';
   }
   set mode(value: string | null) {
@@ -236,7 +236,7 @@ export class SplineLookupElement extends HTMLElement {
   set exercise(seed: number | null) {
     this.#set('exercise', seed === null ? null : formatNumber(seed));
   }
-  get level(): Level | null {
+  get level(): number | null {
     return this.#readExercise().set?.level ?? null;
   }
   set level(value: number | null) {
