@@ -2,6 +2,7 @@ import type { Arithmetic } from './arithmetic.ts';
 import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
 import type { KeyModes } from './key-modes.ts';
 import { linearControls } from './linear.ts';
+import type { PlainRule } from './plain-fill.ts';
 import { naturalControls, naturalSlopes, naturalSystem } from './natural.ts';
 import { type SegmentBezier, segmentBezier } from './segment-bezier.ts';
 import type { Tridiagonal } from './tridiagonal.ts';
@@ -20,6 +21,8 @@ export interface ControlRule<T> {
   /** Natural splines: the system for the key slopes, and its solution m_0 … m_n. */
   readonly system: Tridiagonal<T> | null;
   readonly slopes: readonly T[] | null;
+  /** Set for the lecture's rules: fillSegments writes their coefficient table without control-point arrays (plain-fill.ts). */
+  readonly plain: PlainRule | null;
 }
 
 export function controlRule<T>(A: Arithmetic<T>, keys: KeyAccess<T>, options: ResolvedOptions, modes: KeyModes = null): ControlRule<T> {
@@ -36,12 +39,13 @@ export function controlRule<T>(A: Arithmetic<T>, keys: KeyAccess<T>, options: Re
   const step3 = (i: number): SegmentBezier<T> => segmentBezier(A, keys, modes, tangents, linear, i, closed);
   // The lecture's two rules with no key of its own say: the kernels directly, without the sources.
   const lecture = modes === null && (tangents === 'uniform' || tangents === 'time-scaled') && keys.count > 1;
-  if (!lecture) return { controls: (i) => step3(i).controls, step3, system: null, slopes: null };
+  if (!lecture) return { controls: (i) => step3(i).controls, step3, system: null, slopes: null, plain: null };
   const controls = linear ? (i: number) => linearControls(keys, i) : (i: number) => catmullRomControls(A, keys, i, tangents, closed);
-  return { controls, step3, system: null, slopes: null };
+  const plain = linear ? 'linear' : closed ? null : tangents;
+  return { controls, step3, system: null, slopes: null, plain };
 }
 
 /** A rule whose every segment is a cubic from its own solve (natural): no tangent rule or key modes to report. */
 function cubicRule<T>(controls: (i: number) => T[], system: Tridiagonal<T> | null, slopes: readonly T[] | null): ControlRule<T> {
-  return { controls, step3: (i) => ({ mode: 'cubic', controls: controls(i), timeControls: null, tangents: null }), system, slopes };
+  return { controls, step3: (i) => ({ mode: 'cubic', controls: controls(i), timeControls: null, tangents: null }), system, slopes, plain: null };
 }

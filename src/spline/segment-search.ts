@@ -35,14 +35,15 @@ export function timeGrid(times: Float64Array): TimeGrid {
   let scale = m / (limit - origin);
   // A span so short that the scale overflows: one bucket, searched (b·scale stays below 2³¹ otherwise).
   if (!Number.isFinite(scale)) scale = 0;
-  const grid = { origin, scale, limit, first: new Int32Array(m + 2) };
-  const first = grid.first;
-  let k = 0;
-  for (let b = 1; b < first.length; b++) {
-    while (k + 1 < segments && bucketOf(grid, times[k + 1] as number) < b) k++;
-    first[b] = k;
+  const first = new Int32Array(m + 2);
+  // Key k's bucket, once per key: the buckets after key k − 1's up to key k's start in segment k − 1.
+  let b = 1;
+  for (let k = 1; k < segments; k++) {
+    const bucket = (((times[k] as number) - origin) * scale) | 0;
+    for (; b <= bucket && b < first.length; b++) first[b] = k - 1;
   }
-  return grid;
+  first.fill(segments - 1, b);
+  return { origin, scale, limit, first };
 }
 
 /**
@@ -94,9 +95,15 @@ export function evenGuessHits(times: Float64Array): number {
   const span = (times[segments] as number) - t0;
   const h = span / segments;
   let hits = 0;
+  let keyStart = t0;
+  let cellStart = t0;
   for (let i = 0; i < segments; i++) {
-    const overlap = Math.min(times[i + 1] as number, t0 + (i + 1) * h) - Math.max(times[i] as number, t0 + i * h);
+    const keyEnd = times[i + 1] as number;
+    const cellEnd = t0 + (i + 1) * h;
+    const overlap = Math.min(keyEnd, cellEnd) - Math.max(keyStart, cellStart);
     if (overlap > 0) hits += overlap;
+    keyStart = keyEnd;
+    cellStart = cellEnd;
   }
   return hits / span;
 }
