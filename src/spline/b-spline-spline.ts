@@ -13,7 +13,7 @@ import { ONE, Rational, ZERO, rationals } from './rational.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';
 import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
 import { floatKeys } from './segments.ts';
-import { solveU } from './solve-u.ts';
+import { solveU, solveUValue } from './solve-u.ts';
 import type { Spline } from './spline.ts';
 import type { Cycle, Key, Lookup, Region, ResolvedOptions, Side } from './types.ts';
 
@@ -129,7 +129,7 @@ class BSpline implements Spline {
       const r = STRIDE * j;
       const a0 = d[r + 2] as number;
       const a3 = d[r + 5] as number;
-      const u = this.linear[j] === 1 ? (t - a0) / (a3 - a0) : solveU([a0, d[r + 3] as number, d[r + 4] as number, a3], t).u;
+      const u = this.linear[j] === 1 ? (t - a0) / (a3 - a0) : solveUValue(a0, d[r + 3] as number, d[r + 4] as number, a3, t);
       return this.valueAt(j, u);
     }
     requireFinite('t', t);
@@ -298,7 +298,10 @@ class BSpline implements Spline {
     if (t >= this.end) return [this.segmentCount - 1, 1];
     const j = this.segmentAt(t);
     if (side === 'left' && j > 0 && (this.data[STRIDE * j] as number) === t) return [j - 1, 1];
-    return [j, this.uOf(j, t).u];
+    const d = this.data;
+    const r = STRIDE * j;
+    if (this.linear[j] === 1) return [j, this.uOf(j, t).u];
+    return [j, solveUValue(d[r + 2] as number, d[r + 3] as number, d[r + 4] as number, d[r + 5] as number, t)];
   }
 
   private valueAt(j: number, u: number): number {

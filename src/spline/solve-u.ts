@@ -44,18 +44,34 @@ function cubicSlope(a0: number, a1: number, a2: number, a3: number, u: number): 
  * A t outside [a0, a3] gives the nearer end. The caller checks that time does not run backwards.
  */
 export function solveU(times: readonly [number, number, number, number], t: number): SolvedU {
-  const [a0, a1, a2, a3] = times;
-  if (!(t > a0)) return { u: 0, steps: [{ u: 0, residual: a0 - t, method: 'newton' }] };
-  if (!(t < a3)) return { u: 1, steps: [{ u: 1, residual: a3 - t, method: 'newton' }] };
+  const steps: SolveStep[] = [];
+  const u = solve(times[0], times[1], times[2], times[3], t, steps);
+  return { u, steps };
+}
+
+/** solveU's u alone, the same iterations with nothing recorded: step 2 of evaluate, where the trace is not read. */
+export function solveUValue(a0: number, a1: number, a2: number, a3: number, t: number): number {
+  return solve(a0, a1, a2, a3, t, null);
+}
+
+/** The solve, recording its steps into `steps` when given one. */
+function solve(a0: number, a1: number, a2: number, a3: number, t: number, steps: SolveStep[] | null): number {
+  if (!(t > a0)) {
+    steps?.push({ u: 0, residual: a0 - t, method: 'newton' });
+    return 0;
+  }
+  if (!(t < a3)) {
+    steps?.push({ u: 1, residual: a3 - t, method: 'newton' });
+    return 1;
+  }
   let lo = 0;
   let hi = 1;
   let u = (t - a0) / (a3 - a0);
   let method: SolveStep['method'] = 'newton';
   let lastMove = 1;
-  const steps: SolveStep[] = [];
   for (let k = 0; k < MAX_STEPS; k++) {
     const residual = cubic(a0, a1, a2, a3, u) - t;
-    steps.push({ u, residual, method });
+    steps?.push({ u, residual, method });
     if (residual === 0) break;
     if (residual < 0) lo = u;
     else hi = u;
@@ -73,9 +89,9 @@ export function solveU(times: readonly [number, number, number, number], t: numb
     lastMove = moved;
     u = next;
     if (moved <= U_TOLERANCE || hi - lo <= U_TOLERANCE) {
-      steps.push({ u, residual: cubic(a0, a1, a2, a3, u) - t, method });
+      steps?.push({ u, residual: cubic(a0, a1, a2, a3, u) - t, method });
       break;
     }
   }
-  return { u, steps };
+  return u;
 }

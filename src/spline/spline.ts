@@ -17,7 +17,7 @@ import { sampleEvenly, sampleTimes } from './sampling.ts';
 import { Rational, rationals } from './rational.ts';
 import { GUESS_FIRST_HITS, type TimeGrid, evenGuessHits, moveKey, searchBucket, timeGrid } from './segment-search.ts';
 import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
-import { type SolveStep, type SolvedU, solveU } from './solve-u.ts';
+import { type SolveStep, type SolvedU, solveU, solveUValue } from './solve-u.ts';
 import type { CreateSplineOptions, Cycle, Key, Lookup, Region, ResolvedOptions, Side, UniformKeys } from './types.ts';
 
 export interface Spline {
@@ -99,8 +99,6 @@ class KeyedSpline implements Spline {
   /** Weighted handles: per segment 1 where time is a cubic of u, and its time control points; else null. */
   private readonly weighted: Uint8Array | null;
   private readonly timeControls: Float64Array | null;
-  /** The solve of step 2 behind the last locate() in a weighted segment, for the lookup's trace. */
-  private solved: readonly SolveStep[] | null = null;
 
   constructor(
     options: ResolvedOptions,
@@ -281,15 +279,16 @@ class KeyedSpline implements Spline {
     if (this.cycle !== null && region !== 'inside') return cycledLookup(this.cycle, t, region, this.span, (w) => this.lookup(w));
     let segment = 0;
     let u = 0;
-    this.solved = null;
+    let solve: readonly SolveStep[] | null = null;
     if (region === 'after') {
       segment = this.segmentCount - 1;
       u = 1;
     } else if (region === 'inside' && this.table.count > 1) {
       segment = this.locate(t);
       u = this.u;
+      // The trace records the solve that evaluate does without a record (the same iterations, the same u).
+      if (t > this.start && t < this.end && this.weighted?.[segment]) solve = this.solveTime(segment, t).steps;
     }
-    const solve = this.solved;
     const step3 = this.rule.step3(segment);
     const controls = step3.controls;
     const lookup: Lookup = {
@@ -396,9 +395,8 @@ class KeyedSpline implements Spline {
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
       if (this.weighted?.[i]) {
-        const solved = this.solveTime(i, t);
-        this.u = solved.u;
-        this.solved = solved.steps;
+        const c = this.timeControls as Float64Array;
+        this.u = solveUValue(c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number, t);
       }
       return i;
     }

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { U_TOLERANCE, solveU } from '../../src/spline/solve-u.ts';
+import { U_TOLERANCE, solveU, solveUValue } from '../../src/spline/solve-u.ts';
 
 /** t(u) on the time control points, in Bernstein form written out here, not the solver's. */
 const timeAt = ([a0, a1, a2, a3]: readonly number[], u: number) =>
@@ -47,6 +47,21 @@ describe('solveU: u with t(u) = t when time is a cubic of u', () => {
         expect(u).toBeLessThanOrEqual(1);
         expect(Math.abs(timeAt(a, u) - t)).toBeLessThanOrEqual(1e-9 * (a[3] - a[0]));
         expect(steps.length).toBeLessThanOrEqual(60);
+      }),
+      { numRuns: 2000 },
+    );
+  });
+
+  it('solveUValue (evaluate’s solve, no record) lands on the u of the step solveU records last, for t inside, at and beyond the ends (property)', () => {
+    const time = fc.double({ min: -1e3, max: 1e3, noNaN: true });
+    fc.assert(
+      fc.property(fc.array(time, { minLength: 4, maxLength: 4 }), fc.double({ min: -0.5, max: 1.5, noNaN: true }), (raw, f) => {
+        const a = [...raw].sort((x, y) => x - y) as [number, number, number, number];
+        fc.pre(a[3] - a[0] > 1e-6);
+        const t = a[0] + f * (a[3] - a[0]);
+        const { u, steps } = solveU(a, t);
+        expect(steps.at(-1)?.u).toBe(u);
+        expect(solveUValue(a[0], a[1], a[2], a[3], t)).toBe(u);
       }),
       { numRuns: 2000 },
     );
