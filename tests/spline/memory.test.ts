@@ -1,0 +1,72 @@
+import { describe, expect, it } from 'vitest';
+import { type Key, type Spline, createSpline } from '../../src/spline/index.ts';
+
+/*
+ * Issue 16: at most 10 Float64 per key, any index included. Counted without knowing the spline's
+ * fields: every typed array reachable from the spline object (fields, and the objects they hold),
+ * each buffer once, so a new table or index anywhere in the spline shows up here.
+ */
+function typedArrayBytes(root: object): number {
+  const buffers = new Set<ArrayBufferLike>();
+  const seen = new Set<object>();
+  const visit = (value: unknown): void => {
+    if (value === null || typeof value !== 'object' || seen.has(value)) return;
+    seen.add(value);
+    if (ArrayBuffer.isView(value)) {
+      buffers.add(value.buffer);
+      return;
+    }
+    for (const field of Object.values(value)) visit(field);
+  };
+  visit(root);
+  let bytes = 0;
+  for (const buffer of buffers) bytes += buffer.byteLength;
+  return bytes;
+}
+
+const float64PerKey = (spline: Spline, n: number): number => typedArrayBytes(spline) / 8 / n;
+
+const n = 1000;
+const values = Array.from({ length: n }, (_, i) => Math.sin(i));
+const explicitKeys: Key[] = values.map((p, i) => ({ t: i + 0.3 * Math.sin(7 * i), p }));
+
+describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => {
+  it('explicit times: 9n − 6 Float64 = 8.994 per key at n = 1000', () => {
+    // n values + n times (the key table) + 6 per segment [t_i, t_{i+1}, c0..c3] + the grid's
+    // 2(n − 1) + 2 Int32 (two buckets a segment, and two past the end) = half as many Float64.
+    const expected = n + n + 6 * (n - 1) + (2 * (n - 1) + 2) / 2;
+    expect(expected).toBe(9 * n - 6);
+    const spline = createSpline(explicitKeys);
+    expect(typedArrayBytes(spline)).toBe(8 * expected);
+    expect(float64PerKey(spline, n)).toBeLessThanOrEqual(10);
+  });
+
+  it('the same for near-even times (the even-spacing guess goes first) and after withKey', () => {
+    const nearEven = values.map((p, i) => ({ t: i + (i % 3 === 0 ? 0.05 : -0.05), p }));
+    nearEven[0] = { t: 0, p: values[0] as number };
+    const spline = createSpline(nearEven);
+    expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 6));
+    expect(typedArrayBytes(spline.withKey(500, { t: 500.02, p: 3 }))).toBe(8 * (9 * n - 6));
+  });
+
+  it('uniform times: n values + 4 coefficients per segment = 5n − 4 Float64, no index', () => {
+    const spline = createSpline({ values, start: 0, dt: 0.5 });
+    expect(typedArrayBytes(spline)).toBe(8 * (5 * n - 4));
+    expect(float64PerKey(spline, n)).toBeLessThanOrEqual(10);
+  });
+
+  it('weighted handles add 1 byte and 4 time control points per segment: 13n − 10 Float64 and n − 1 bytes', () => {
+    const weighted = explicitKeys.map((k) => ({ ...k, out: { slope: 0, weight: 0.5 } }));
+    const spline = createSpline(weighted);
+    expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 6 + 4 * (n - 1)) + (n - 1));
+  });
+
+  it('a B-spline keeps its own records (n + 1 segments of 13) and segment starts: 17n + 17 Float64, above the lookup’s 10', () => {
+    // n values + n times + 13(n + 1) records + (n + 2) starts + n + 1 bytes (linear flags) + the grid
+    // over n + 1 segments: 2(n + 1) + 2 Int32 = n + 2 Float64.
+    const spline = createSpline(explicitKeys, { interpolation: 'b-spline' });
+    const float64 = n + n + 13 * (n + 1) + (n + 2) + (n + 2);
+    expect(float64).toBe(17 * n + 17);
+    expect(typedArrayBytes(spline)).toBe(8 * float64 + (n + 1));
+  });
+});
