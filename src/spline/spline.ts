@@ -208,35 +208,28 @@ class KeyedSpline implements Spline {
       } else {
         // Weighted handles (explicit keys only): step 2 is a solve, off the hot path.
         if (this.weighted !== null) return this.evaluateSlow(t);
-        let r: number;
-        let a: number;
-        let b: number;
+        let r = -1;
         if (this.guessFirst) {
           // Near-even keyframe times: the segment an even spacing gives, else the grid.
           let i = ((t - this.start) * this.guessScale) | 0;
           if (i >= this.segmentCount) i = this.segmentCount - 1;
           r = 6 * i;
-          a = c[r] as number;
-          b = c[r + 1] as number;
-          if (a > t || t >= b) {
-            r = 6 * this.gridSegment(t, times);
-            a = c[r] as number;
-            b = c[r + 1] as number;
-          }
-        } else {
-          // The segment at the start of t's bucket; a later one when a key falls between the two.
+          if ((c[r] as number) > t || t >= (c[r + 1] as number)) r = -1;
+        }
+        if (r < 0) {
+          // The segment at the start of t's bucket; the next record (beside it in memory) when a
+          // key falls between the two, and a search of the bucket's keys when more than one does.
           const first = this.gridFirst;
           const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
-          let i = first[bucket] as number;
+          const i = first[bucket] as number;
           r = 6 * i;
-          b = c[r + 1] as number;
-          if (t >= b) {
-            i = searchBucket(times, t, i + 1, first[bucket + 1] as number);
-            r = 6 * i;
-            b = c[r + 1] as number;
+          if (t >= (c[r + 1] as number)) {
+            r += 6;
+            if (t >= (c[r + 1] as number)) r = 6 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
           }
-          a = c[r] as number;
         }
+        const a = c[r] as number;
+        const b = c[r + 1] as number;
         u = (t - a) / (b - a);
         j = r + 2;
       }
