@@ -107,6 +107,3 @@ export function evenGuessHits(times: Float64Array): number {
   }
   return hits / span;
 }
-
-/** The guess goes first when it is right for this much of the span, the grid otherwise. */
-export const GUESS_FIRST_HITS = 0.8;

@@ -15,7 +15,8 @@ import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } f
 import { resolveOptions } from './options.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';
 import { Rational, rationals } from './rational.ts';
-import { GUESS_FIRST_HITS, type TimeGrid, evenGuessHits, moveKey, searchBucket, timeGrid } from './segment-search.ts';
+import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
+import { type GuessMode, type TimeGuess, guessMode, moveGuessKey, timeGuess } from './time-guess.ts';
 import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
 import { type SolveStep, type SolvedU, solveU, solveUValue } from './solve-u.ts';
 import type { CreateSplineOptions, Cycle, Key, Lookup, Region, ResolvedOptions, Side, UniformKeys } from './types.ts';
@@ -51,6 +52,7 @@ export interface Spline {
 }
 
 const NO_BUCKETS = new Int32Array(0);
+const NO_KNOTS = new Float64Array(0);
 
 /** How close (relative) q = (t − start)/dt must come to a whole number to count as on the key. */
 const SNAP = 4.5e-16;
@@ -74,10 +76,15 @@ class KeyedSpline implements Spline {
   private readonly gridOrigin: number;
   private readonly gridScale: number;
   private readonly gridFirst: Int32Array;
-  /** Near-even times: try the segment an even spacing gives before the grid (see evenGuessHits). */
-  private readonly guessFirst: boolean;
-  /** Segments per unit of time: turns t into the segment an even spacing would give. */
+  /** Explicit times: the model of the keys' times that step 1 tries first (time-guess.ts), and its fields again. */
+  private readonly guess: TimeGuess | null;
+  private readonly guessOrigin: number;
   private readonly guessScale: number;
+  private readonly guessKnots: Float64Array;
+  /** What step 1 tries before the grid: nothing, the even spacing's segment, or the model's (see guessMode). */
+  private readonly guessFirst: GuessMode;
+  /** Segments per unit of time: turns t into the segment an even spacing would give. */
+  private readonly evenScale: number;
   /** An upper bound of q·SNAP over the keys' range, for the uniform hot path's snap test. */
   private readonly snapU: number;
   private readonly startValue: number;
@@ -106,7 +113,8 @@ class KeyedSpline implements Spline {
     table: KeyTable,
     segments: SegmentTable,
     grid: TimeGrid | null,
-    guessFirst: boolean,
+    guess: TimeGuess | null,
+    guessFirst: GuessMode,
     keyList: readonly Key[] | null,
     modes: KeyModes,
   ) {
@@ -128,8 +136,12 @@ class KeyedSpline implements Spline {
     this.gridOrigin = grid ? grid.origin : 0;
     this.gridScale = grid ? grid.scale : 0;
     this.gridFirst = grid ? grid.first : NO_BUCKETS;
-    this.guessFirst = guessFirst;
-    this.guessScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
+    this.guess = guess;
+    this.guessOrigin = guess ? guess.origin : 0;
+    this.guessScale = guess ? guess.scale : 0;
+    this.guessKnots = guess ? guess.knots : NO_KNOTS;
+    this.guessFirst = guess !== null ? guessFirst : 'grid';
+    this.evenScale = table.count > 1 ? (table.count - 1) / (this.end - this.start) : 0;
     this.coefficients = segments.data;
     this.stride = segments.stride;
     this.offset = segments.offset;
@@ -169,16 +181,17 @@ class KeyedSpline implements Spline {
       fillSegments(segments, table, rule, first, last);
     }
     const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
-    // One key moves two segments' share of the guess's hits: keep the choice unless the grid was rebuilt.
-    const rebuilt = grid !== null && (grid.origin !== this.grid?.origin || grid.limit !== this.grid.limit);
-    const guessFirst = rebuilt && table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : this.guessFirst;
+    const guess = this.guess && table.times ? moveGuessKey(this.guess, table.times, index) : null;
+    // One key moves two segments' share of the guess's hits: keep the choice unless the guess was rebuilt.
+    const rebuilt = guess !== null && (guess.origin !== this.guess?.origin || guess.scale !== this.guess.scale);
+    const guessFirst = rebuilt && table.times ? guessMode(table.times, guess) : this.guessFirst;
     let keyList: Key[] | null = null;
     if (this.keyList) {
       keyList = this.keyList.slice();
       keyList[index] = Object.freeze({ ...modes?.[index]?.fields, t: timeOf(table, index), p: table.values[index] as number });
       Object.freeze(keyList);
     }
-    return new KeyedSpline(this.options, rule, table, segments, grid, guessFirst, keyList, modes);
+    return new KeyedSpline(this.options, rule, table, segments, grid, guess, guessFirst, keyList, modes);
   }
 
   get keys(): readonly Key[] {
@@ -208,26 +221,7 @@ class KeyedSpline implements Spline {
       } else {
         // Weighted handles (explicit keys only): step 2 is a solve, off the hot path.
         if (this.weighted !== null) return this.evaluateSlow(t);
-        let r = -1;
-        if (this.guessFirst) {
-          // Near-even keyframe times: the segment an even spacing gives, else the grid.
-          let i = ((t - this.start) * this.guessScale) | 0;
-          if (i >= this.segmentCount) i = this.segmentCount - 1;
-          r = 6 * i;
-          if ((c[r] as number) > t || t >= (c[r + 1] as number)) r = -1;
-        }
-        if (r < 0) {
-          // The segment at the start of t's bucket; the next record (beside it in memory) when a
-          // key falls between the two, and a search of the bucket's keys when more than one does.
-          const first = this.gridFirst;
-          const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
-          const i = first[bucket] as number;
-          r = 6 * i;
-          if (t >= (c[r + 1] as number)) {
-            r += 6;
-            if (t >= (c[r + 1] as number)) r = 6 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
-          }
-        }
+        const r = this.recordAt(t, times);
         const a = c[r] as number;
         const b = c[r + 1] as number;
         u = (t - a) / (b - a);
@@ -236,6 +230,51 @@ class KeyedSpline implements Spline {
       return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
     }
     return this.evaluateSlow(t);
+  }
+
+  /**
+   * Step 1 for explicit times, start < t < end: where segment(t)'s record starts in the table. Its
+   * own method, small enough that V8 inlines it into evaluate and evaluate into the caller's loop.
+   */
+  private recordAt(t: number, times: Float64Array): number {
+    const c = this.coefficients;
+    let r = -1;
+    if (this.guessFirst !== 'grid') {
+      // The segment an even spacing or the model of the keys' times gives, or a neighbour (its
+      // record beside it), else the grid.
+      let i: number;
+      if (this.guessFirst === 'even') {
+        i = ((t - this.start) * this.evenScale) | 0;
+      } else {
+        const knots = this.guessKnots;
+        const y = (t - this.guessOrigin) * this.guessScale;
+        const k = y | 0;
+        const x0 = knots[k] as number;
+        i = (x0 + (y - k) * ((knots[k + 1] as number) - x0)) | 0;
+      }
+      if (i >= this.segmentCount) i = this.segmentCount - 1;
+      r = 6 * i;
+      if (t >= (c[r + 1] as number)) {
+        r += 6;
+        if (t >= (c[r + 1] as number)) r = -1;
+      } else if ((c[r] as number) > t) {
+        r -= 6;
+        if ((c[r] as number) > t) r = -1;
+      }
+    }
+    if (r < 0) {
+      // The segment at the start of t's bucket; the next record (beside it in memory) when a
+      // key falls between the two, and a search of the bucket's keys when more than one does.
+      const first = this.gridFirst;
+      const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
+      const i = first[bucket] as number;
+      r = 6 * i;
+      if (t >= (c[r + 1] as number)) {
+        r += 6;
+        if (t >= (c[r + 1] as number)) r = 6 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
+      }
+    }
+    return r;
   }
 
   /**
@@ -372,19 +411,11 @@ class KeyedSpline implements Spline {
     return this.segmentCount - 1;
   }
 
-  /** Step 1 for explicit times, start < t < end, from the bucket grid. */
-  private gridSegment(t: number, times: Float64Array): number {
-    const first = this.gridFirst;
-    const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
-    const i = first[bucket] as number;
-    return t < (times[i + 1] as number) ? i : searchBucket(times, t, i + 1, first[bucket + 1] as number);
-  }
-
   /** Steps 1 and 2 for start < t < end. */
   private locateInside(t: number): number {
     const times = this.times;
     if (times !== null) {
-      const i = this.gridSegment(t, times);
+      const i = this.recordAt(t, times) / 6;
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
       if (this.weighted?.[i]) {
@@ -491,6 +522,7 @@ export function createSpline(keys: readonly Key[] | UniformKeys, options?: Creat
   const rule = controlRule(floats, floatKeys(table), resolved, modes);
   const segments = powerCoefficients(table, rule, hasWeights(modes));
   const grid = table.times ? timeGrid(table.times) : null;
-  const guessFirst = table.times ? evenGuessHits(table.times) >= GUESS_FIRST_HITS : false;
-  return new KeyedSpline(resolved, rule, table, segments, grid, guessFirst, null, modes);
+  const guess = table.times && table.count > 1 ? timeGuess(table.times) : null;
+  const guessFirst = guess !== null && table.times ? guessMode(table.times, guess) : 'grid';
+  return new KeyedSpline(resolved, rule, table, segments, grid, guess, guessFirst, null, modes);
 }

@@ -1,0 +1,106 @@
+import { evenGuessHits } from './segment-search.ts';
+
+/*
+ * Step 1's first try for explicit key times: the segment a coarse model of the keys' times gives.
+ * The model is the key index as a function of time, x(t) (x(t_i) = i, linear between keys),
+ * sampled at K + 1 evenly spaced knots τ_k = origin + k/scale and interpolated linearly between
+ * them: guess(t) = ⌊x_k + f·(x_{k+1} − x_k)⌋ with k + f = (t − origin)·scale. Even spacing is the
+ * case K = 1. Clustered or geometric keys, whose density changes slowly, are modelled as well as
+ * near-even ones by an even guess; the table is small (one Float64 per SEGMENTS_PER_KNOT segments),
+ * so a right guess reads one segment record and nothing else from main memory. A wrong guess is
+ * caught by the record's own times, and the bucket grid (segment-search.ts) answers instead.
+ */
+export interface TimeGuess {
+  readonly origin: number;
+  /** Knots per unit of time. */
+  readonly scale: number;
+  /** x at the knots, K + 2 of them: the last one repeated, for a t that rounds onto knot K. */
+  readonly knots: Float64Array;
+}
+
+export const SEGMENTS_PER_KNOT = 32;
+
+/**
+ * What step 1 tries first: the segment an even spacing gives (near-even keyframe data, where it
+ * is right for ≥ 80 % of the span and costs two operations), the model's (right for ≥ 50 %:
+ * clustered, geometric, jittered keys at 10³ keys and more), or the grid alone.
+ */
+export type GuessMode = 'even' | 'model' | 'grid';
+
+export function guessMode(times: Float64Array, guess: TimeGuess): GuessMode {
+  if (evenGuessHits(times) >= 0.8) return 'even';
+  return guessHits(guess, times) >= 0.5 ? 'model' : 'grid';
+}
+
+/** x(τ), walking on from segment `from` (at or before τ's segment). */
+function indexAt(times: Float64Array, tau: number, from: number): number {
+  const segments = times.length - 1;
+  let i = from;
+  while (i < segments - 1 && (times[i + 1] as number) <= tau) i++;
+  const a = times[i] as number;
+  const x = i + (tau - a) / ((times[i + 1] as number) - a);
+  return Math.min(Math.max(x, i), i + 1);
+}
+
+/** The knots over times[0] … times[last] (at least two keys), in one walk: O(n). */
+export function timeGuess(times: Float64Array): TimeGuess {
+  const segments = times.length - 1;
+  const origin = times[0] as number;
+  const count = Math.max(1, Math.ceil(segments / SEGMENTS_PER_KNOT));
+  let scale = count / ((times[segments] as number) - origin);
+  // A span so short that the scale overflows: every t guesses segment 0.
+  if (!Number.isFinite(scale)) scale = 0;
+  const knots = new Float64Array(count + 2);
+  let i = 0;
+  for (let k = 1; k < count && scale > 0; k++) {
+    const x = indexAt(times, origin + k / scale, i);
+    knots[k] = x;
+    i = Math.min(x | 0, segments - 1);
+  }
+  knots[count] = segments;
+  knots[count + 1] = segments;
+  return { origin, scale, knots };
+}
+
+/** The guessed segment of t in [times[0], times[last]]: evaluate's arithmetic, for the tests and the hit count. */
+export function guessOf(guess: TimeGuess, t: number, segments: number): number {
+  const y = (t - guess.origin) * guess.scale;
+  const k = y | 0;
+  const x0 = guess.knots[k] as number;
+  const i = (x0 + (y - k) * ((guess.knots[k + 1] as number) - x0)) | 0;
+  return i < segments ? i : segments - 1;
+}
+
+/** How much of the span the guess gets right, from HIT_SAMPLES evenly spread times (or 8 per segment, if fewer). */
+export function guessHits(guess: TimeGuess, times: Float64Array): number {
+  const segments = times.length - 1;
+  const origin = times[0] as number;
+  const span = (times[segments] as number) - origin;
+  const samples = Math.min(HIT_SAMPLES, 8 * segments);
+  let hits = 0;
+  let i = 0;
+  for (let s = 0; s < samples; s++) {
+    const t = origin + ((s + 0.5) / samples) * span;
+    while (i < segments - 1 && (times[i + 1] as number) <= t) i++;
+    if (guessOf(guess, t, segments) === i) hits++;
+  }
+  return hits / samples;
+}
+
+const HIT_SAMPLES = 1 << 12;
+
+/**
+ * The knots after key k (not an end key) moved, times holding its new time: x changes between
+ * keys k − 1 and k + 1 only, so only the knots there are recomputed. A copy; an end key moved
+ * (which moves the span) gives a new model.
+ */
+export function moveGuessKey(guess: TimeGuess, times: Float64Array, k: number): TimeGuess {
+  const segments = times.length - 1;
+  if (k === 0 || k === segments || guess.scale === 0) return timeGuess(times);
+  const knots = guess.knots.slice();
+  const count = knots.length - 2;
+  const from = Math.max(1, Math.ceil(((times[k - 1] as number) - guess.origin) * guess.scale));
+  const to = Math.min(count - 1, Math.floor(((times[k + 1] as number) - guess.origin) * guess.scale));
+  for (let j = from; j <= to; j++) knots[j] = indexAt(times, guess.origin + j / guess.scale, k - 1);
+  return { ...guess, knots };
+}
