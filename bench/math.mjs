@@ -120,8 +120,8 @@ if (parts.includes('schemes')) {
   console.log('');
   console.log('Schemes (issue 15), random times: ns per evaluate, and ms per createSpline (CPU time); best of the processes:');
   console.log('');
-  console.log('| times | n | Catmull-Rom | natural | B-spline | natural ÷ CR | B-spline ÷ CR | build CR (ms) | build natural (ms) | build B-spline (ms) |');
-  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+  console.log('| times | n | Catmull-Rom | natural | B-spline | natural ÷ CR | B-spline ÷ CR | build CR (ms) | build natural (ms) | build B-spline (ms) | build CR beside the reference (ms) | reference build (ms) | CR ÷ reference build |');
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
   const schemeSizes = process.env.BENCH_SIZES ? sizes.filter((n) => n <= 100000) : [1000, 100000];
   for (const [times, spacing] of [['uniform', 'even'], ['explicit', 'near-even'], ['explicit', 'jitter']]) {
     for (const n of schemeSizes) {
@@ -133,8 +133,12 @@ if (parts.includes('schemes')) {
       const pick = (scheme, field) => best(runs.map((r) => r[scheme][field]));
       const [cr, nat, bs] = ['catmull-rom', 'natural', 'b-spline'].map((s) => pick(s, 'evaluate'));
       const [bcr, bnat, bbs] = ['catmull-rom', 'natural', 'b-spline'].map((s) => pick(s, 'build'));
+      // The reference build and CR's build beside it from the same process: the process whose CR build was fastest.
+      const pair = runs.reduce((a, b) => (b.buildBeside < a.buildBeside ? b : a));
       schemeRuns.push(n);
-      console.log(`| ${times} (${spacing}) | ${n.toLocaleString('en')} | ${f(cr)} | ${f(nat)} | ${f(bs)} | ${ratio(nat, cr)} | ${ratio(bs, cr)} | ${f(bcr, 2)} | ${f(bnat, 2)} | ${f(bbs, 2)} |`);
+      console.log(
+        `| ${times} (${spacing}) | ${n.toLocaleString('en')} | ${f(cr)} | ${f(nat)} | ${f(bs)} | ${ratio(nat, cr)} | ${ratio(bs, cr)} | ${f(bcr, 2)} | ${f(bnat, 2)} | ${f(bbs, 2)} | ${f(pair.buildBeside, 2)} | ${f(pair.buildReference, 2)} | ${ratio(pair.buildBeside, pair.buildReference)} |`,
+      );
     }
   }
 }

@@ -42,11 +42,40 @@ const LOOPS = {
   },
 };
 
+// The minimal construction, for a side-by-side figure: the keys read into two Float64Arrays and the
+// lecture's power-form records [t_i, t_{i+1}, c0..c3] written in one loop (no index, no checks).
+function referenceBuild() {
+  const count = values.length;
+  const p = new Float64Array(count);
+  const t = new Float64Array(count);
+  if (timing === 'uniform') for (let i = 0; i < count; i++) (p[i] = keys.values[i]), (t[i] = i);
+  else for (let i = 0; i < count; i++) (p[i] = keys[i].p), (t[i] = keys[i].t);
+  const c = new Float64Array(6 * (count - 1));
+  for (let i = 0; i < count - 1; i++) {
+    const b0 = p[i];
+    const b3 = p[i + 1];
+    const b1 = b0 + (b3 - p[i > 0 ? i - 1 : 0]) / 6;
+    const b2 = b3 - (p[i + 2 < count ? i + 2 : count - 1] - b0) / 6;
+    const r = 6 * i;
+    c[r] = t[i];
+    c[r + 1] = t[i + 1];
+    c[r + 2] = b0;
+    c[r + 3] = 3 * (b1 - b0);
+    c[r + 4] = 3 * (b0 - 2 * b1 + b2);
+    c[r + 5] = b3 - b0 + 3 * (b1 - b2);
+  }
+  return c;
+}
+
 let sink = 0;
 const result = { n, times: timing, spacing };
+// Construction is timed warm: WARM_BUILDS untimed first (the JIT, and the allocator's reuse of
+// freed tables: a fresh 5 MB table on this VM costs ~10 ms of page faults the first times).
+const WARM_BUILDS = 15;
 for (const [name, options] of Object.entries(SCHEMES)) {
   const builds = [];
   let spline;
+  for (let round = 0; round < WARM_BUILDS; round++) sink += createSpline(keys, options).evaluate(start);
   for (let round = 0; round < rounds; round++) {
     const t0 = cpuNs();
     spline = createSpline(keys, options);
@@ -62,6 +91,22 @@ for (const [name, options] of Object.entries(SCHEMES)) {
     evals.push((cpuNs() - t0) / (repeat * queryCount));
   }
   result[name] = { evaluate: median(evals), build: median(builds) };
+}
+{
+  // The reference build beside Catmull-Rom's, interleaved, in the same process.
+  const reference = [];
+  const module = [];
+  for (let round = 0; round < WARM_BUILDS + rounds; round++) {
+    let t0 = cpuNs();
+    sink += referenceBuild()[2];
+    const r = (cpuNs() - t0) / 1e6;
+    t0 = cpuNs();
+    sink += createSpline(keys).evaluate(start);
+    const m = (cpuNs() - t0) / 1e6;
+    if (round >= WARM_BUILDS) reference.push(r), module.push(m);
+  }
+  result.buildReference = median(reference);
+  result.buildBeside = median(module);
 }
 result.sink = Number.isFinite(sink);
 console.log(JSON.stringify(result));
