@@ -48,8 +48,10 @@ function referenceBuild() {
   const count = values.length;
   const p = new Float64Array(count);
   const t = new Float64Array(count);
-  if (timing === 'uniform') for (let i = 0; i < count; i++) (p[i] = keys.values[i]), (t[i] = i);
-  else for (let i = 0; i < count; i++) (p[i] = keys[i].p), (t[i] = keys[i].t);
+  for (let i = 0; i < count; i++) {
+    p[i] = timing === 'uniform' ? keys.values[i] : keys[i].p;
+    t[i] = timing === 'uniform' ? i : keys[i].t;
+  }
   const c = new Float64Array(6 * (count - 1));
   for (let i = 0; i < count - 1; i++) {
     const b0 = p[i];
@@ -103,7 +105,9 @@ for (const [name, options] of Object.entries(SCHEMES)) {
     t0 = cpuNs();
     sink += createSpline(keys).evaluate(start);
     const m = (cpuNs() - t0) / 1e6;
-    if (round >= WARM_BUILDS) reference.push(r), module.push(m);
+    if (round < WARM_BUILDS) continue;
+    reference.push(r);
+    module.push(m);
   }
   result.buildReference = median(reference);
   result.buildBeside = median(module);
