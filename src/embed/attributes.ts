@@ -35,7 +35,12 @@ export function readState(get: Get, lastGood: AppState | null): { state: AppStat
   if (keysBad) state = withKeys(state, lastGood.keys);
   if (bad.has('interpolation')) state = { ...state, interpolation: lastGood.interpolation };
   if (bad.has('extrapolation')) state = { ...state, extrapolation: lastGood.extrapolation };
-  if (bad.has('tangents')) state = { ...state, tangents: lastGood.tangents };
+  // A bad tension or tcb of the rule asked for keeps the whole rule the figure had, not that rule at 0
+  // (an ignored one, beside a rule without it, changes nothing).
+  const rule = typeof parsed.tangents === 'string' ? parsed.tangents : parsed.tangents.rule;
+  if (bad.has('tangents') || (bad.has('tension') && rule === 'cardinal') || (bad.has('tcb') && rule === 'kochanek-bartels')) {
+    state = { ...state, tangents: lastGood.tangents };
+  }
   if (bad.has('step')) state = { ...state, step: lastGood.step };
   if (bad.has('views')) state = { ...state, views: lastGood.views };
   if (bad.has('slope-key') || bad.has('slope-line')) {

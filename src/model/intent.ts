@@ -1,4 +1,4 @@
-import type { Extrapolation, Interpolation, Tangents } from '../spline';
+import type { Extrapolation, Interpolation, ResolvedTangentRule } from '../spline';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
 import {
@@ -32,7 +32,8 @@ export type Intent =
   | { readonly kind: 'goto-step'; readonly step: number }
   | { readonly kind: 'interpolation'; readonly value: Interpolation }
   | { readonly kind: 'extrapolation'; readonly value: Extrapolation }
-  | { readonly kind: 'tangents'; readonly value: Tangents }
+  /** A rule from the menu, or a tension/TCB slider moved (the rule with its new parameters). */
+  | { readonly kind: 'tangents'; readonly value: ResolvedTangentRule }
   | { readonly kind: 'toggle-view'; readonly view: View }
   /** The slope view's key i and how many of its derivation lines show. */
   | { readonly kind: 'slope'; readonly key: number; readonly line: number };

@@ -4,12 +4,13 @@ import type { Problem } from './problem';
 import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/generate';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, keysOf, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
+import { parseTcb, parseTension, ruleShape, tangentParams, tangentRule } from './tangents';
 
 export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
 export type { Parsed } from './number';
 
 /** Every parameter name, in the order serializeState writes them. */
-export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 't', 'step', 'views', 'slope-key', 'slope-line'] as const;
+export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 'tension', 'tcb', 't', 'step', 'views', 'slope-key', 'slope-line'] as const;
 export type Param = (typeof PARAMS)[number];
 
 const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
@@ -160,7 +161,8 @@ export function stateProblems(state: AppState): string[] {
   }
   if (!parseInterpolation(state.interpolation).ok) problems.push('interpolation: unknown');
   if (!parseExtrapolation(state.extrapolation).ok) problems.push('extrapolation: unknown');
-  if (!parseTangents(state.tangents).ok) problems.push('tangents: unknown');
+  if (!parseTangents(typeof state.tangents === 'string' ? state.tangents : state.tangents.rule).ok) problems.push('tangents: unknown');
+  else if (ruleShape(state.tangents)?.some((x) => !parseTension(String(x)).ok)) problems.push('tangents: a tension, continuity or bias outside −1 to 1');
   if (![1, 2, 3, 4].includes(state.step)) problems.push('step: not 1..4');
   const views = parseViews(state.views.join(','));
   if (!views.ok || views.value.join() !== state.views.join()) problems.push('views: unknown or out of order');
@@ -185,6 +187,22 @@ function reader<P extends string>(get: (name: string) => string | null, errors: 
     errors.push({ param, message: `${param}: ${r.message}` });
     return undefined;
   };
+}
+
+/**
+ * `tangents` and its parameters: `tension` for cardinal, `tcb` for Kochanek-Bartels (a missing one
+ * is 0, the lecture's rule). A parameter the rule does not take is reported as ignored.
+ */
+function readTangents(get: (name: string) => string | null, read: ReturnType<typeof reader<Param>>, errors: Problem<Param>[]): AppState['tangents'] {
+  const name = read('tangents', parseTangents);
+  const tension = read('tension', parseTension);
+  const tcb = read('tcb', parseTcb);
+  for (const [param, rule] of [['tension', 'cardinal'], ['tcb', 'kochanek-bartels']] as const) {
+    if (get(param) != null && name !== undefined && name !== rule) {
+      errors.push({ param, message: `${param}: ignored, because tangents is ${name}, not ${rule} (tangents=${rule}&${param}=…)` });
+    }
+  }
+  return name === undefined ? DEFAULT_STATE.tangents : tangentRule(name, { ...(tension === undefined ? {} : { tension }), ...(tcb === undefined ? {} : { tcb }) });
 }
 
 /**
@@ -230,7 +248,7 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
     keys,
     interpolation: read('interpolation', parseInterpolation) ?? DEFAULT_STATE.interpolation,
     extrapolation: read('extrapolation', parseExtrapolation) ?? DEFAULT_STATE.extrapolation,
-    tangents: read('tangents', parseTangents) ?? DEFAULT_STATE.tangents,
+    tangents: readTangents(get, read, errors),
     t: read('t', (text) => parseT(text, materialised)) ?? defaultT,
     step: read('step', parseStep) ?? DEFAULT_STATE.step,
     views: read('views', parseViews) ?? DEFAULT_STATE.views,
@@ -270,7 +288,7 @@ function keyParams(k: KeySource): string {
 export function serializeState(state: AppState): string {
   const f = formatNumber;
   const parts: [Param, string][] = [['interpolation', state.interpolation], ['extrapolation', state.extrapolation]];
-  if (state.tangents !== 'uniform') parts.push(['tangents', state.tangents]);
+  if (state.tangents !== 'uniform') parts.push(...tangentParams(state.tangents));
   parts.push(['t', f(state.t)], ['step', String(state.step)]);
   if (state.views.length > 0) parts.push(['views', state.views.join(',')]);
   if (state.slope) parts.push(['slope-key', String(state.slope.key)], ['slope-line', String(state.slope.line)]);

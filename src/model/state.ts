@@ -1,5 +1,5 @@
 import { createSpline } from '../spline';
-import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Step, Tangents, UniformKeys } from '../spline';
+import type { Extrapolation, Interpolation, Key, ResolvedTangentRule, Spline, SplineOptions, Step, UniformKeys } from '../spline';
 import { parseNumber } from './number';
 import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 
@@ -19,7 +19,8 @@ export interface AppState {
   readonly keys: KeySource;
   readonly interpolation: Interpolation;
   readonly extrapolation: Extrapolation;
-  readonly tangents: Tangents;
+  /** Every rule the math has: a name, or a frozen { rule, … } with the cardinal or Kochanek-Bartels parameters. */
+  readonly tangents: ResolvedTangentRule;
   readonly t: number;
   /** Which of the four lookup steps is shown. */
   readonly step: Step;
@@ -123,8 +124,18 @@ export function differingKeys(a: KeySource, b: KeySource, limit = Infinity): num
   return out;
 }
 
+/** The same tangent rule with the same parameters (rule objects compare by value). */
+export function sameTangents(a: ResolvedTangentRule, b: ResolvedTangentRule): boolean {
+  if (a === b) return true;
+  if (typeof a === 'string' || typeof b === 'string') return false;
+  if (a.rule === 'kochanek-bartels' && b.rule === 'kochanek-bartels') {
+    return a.tension === b.tension && a.continuity === b.continuity && a.bias === b.bias;
+  }
+  return a.rule === b.rule && a.tension === b.tension;
+}
+
 const sameOptions = (a: AppState, b: AppState) =>
-  a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && a.tangents === b.tangents;
+  a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && sameTangents(a.tangents, b.tangents);
 
 /** The same key source object and options: the same spline, without comparing n keys (a t or step change). */
 export const sameSplineInput = (a: AppState, b: AppState): boolean => a.keys === b.keys && sameOptions(a, b);
@@ -148,7 +159,7 @@ export function statesEqual(a: AppState, b: AppState): boolean {
     sameKeys &&
     a.interpolation === b.interpolation &&
     a.extrapolation === b.extrapolation &&
-    a.tangents === b.tangents &&
+    sameTangents(a.tangents, b.tangents) &&
     a.t === b.t &&
     a.step === b.step &&
     a.views.length === b.views.length &&
@@ -189,7 +200,7 @@ export const prevStep = (state: AppState): AppState => setStep(state, state.step
 
 export const setInterpolation = (state: AppState, interpolation: Interpolation): AppState => ({ ...state, interpolation });
 export const setExtrapolation = (state: AppState, extrapolation: Extrapolation): AppState => ({ ...state, extrapolation });
-export const setTangents = (state: AppState, tangents: Tangents): AppState => ({ ...state, tangents });
+export const setTangents = (state: AppState, tangents: ResolvedTangentRule): AppState => ({ ...state, tangents });
 
 export function setViews(state: AppState, views: readonly string[]): AppState {
   return { ...state, views: VIEWS.filter((v) => views.includes(v)) };

@@ -16,6 +16,7 @@ export type { KeySlope } from './key-slope.ts';
 export { holdContinuity } from './hold.ts';
 export { keySlope } from './key-slope.ts';
 export type { CardinalRule, KochanekBartelsRule, PlainTangentRule, ResolvedTangentRule, TangentRule, TangentRuleName } from './tangent-rules.ts';
+export { SHAPE_RANGE } from './tangent-rules.ts';
 export type { Handle, HandleMode, KeyFields, KeyInterpolation } from './key-modes.ts';
 export type { KeyTangents, SideTangent } from './key-tangents.ts';
 export type { SolveStep } from './solve-u.ts';

@@ -1,22 +1,24 @@
 import { checkOptionCombination } from './combinations.ts';
 import { resolveEnds } from './ends.ts';
 import { SplineError } from './errors.ts';
-import { resolveTangents } from './tangent-rules.ts';
-import type { CreateSplineOptions, Extrapolation, Interpolation, ResolvedOptions, Tangents } from './types.ts';
+import { resolveTangents, type ResolvedTangentRule, type TangentRuleName } from './tangent-rules.ts';
+import type { CreateSplineOptions, Extrapolation, Interpolation, ResolvedOptions } from './types.ts';
 
 /**
  * The options as the figure offers them (its menus, the URL parser, the element's attributes).
- * createSpline accepts more: BEYOND_FIGURE, `ends`, and the tangent rules beyond the lecture's
- * two (tangent-rules.ts, resolveTangents); they join the menus when the figure can show them.
+ * createSpline accepts more: BEYOND_FIGURE and `ends`; they join the menus when the figure can
+ * show them. The figure's tangents are every rule, in normal form (a cardinal or
+ * Kochanek-Bartels rule carries its parameters).
  */
 export interface FigureOptions {
   interpolation: Interpolation;
   extrapolation: Extrapolation;
-  tangents: Tangents;
+  tangents: ResolvedTangentRule;
 }
 
 export type OptionName = keyof FigureOptions;
-export type OptionValue<K extends OptionName> = FigureOptions[K];
+/** A value a menu lists: the option's own value, or for `tangents` the rule's name. */
+export type OptionValue<K extends OptionName> = K extends 'tangents' ? TangentRuleName : FigureOptions[K];
 
 /** One option: each value with its label, in the order a menu lists them; the math's default. */
 export interface OptionChoices<V extends string> {
@@ -32,7 +34,18 @@ export interface OptionChoices<V extends string> {
 export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>> } = {
   interpolation: { labels: { linear: 'Linear', 'catmull-rom': 'Catmull-Rom' }, default: 'catmull-rom' },
   extrapolation: { labels: { clamp: 'Clamp', extrapolate: 'Extrapolate' }, default: 'clamp' },
-  tangents: { labels: { uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
+  tangents: {
+    labels: {
+      uniform: 'Lecture (uniform)',
+      'time-scaled': 'Time-scaled',
+      cardinal: 'Cardinal (tension)',
+      'kochanek-bartels': 'Kochanek-Bartels (TCB)',
+      monotone: 'Monotone',
+      'auto-clamped': 'Auto clamped',
+      flat: 'Flat',
+    },
+    default: 'uniform',
+  },
 };
 
 /**
@@ -61,7 +74,8 @@ export function resolveOptions(options: CreateSplineOptions | undefined): Resolv
     const fallback = OPTIONS[name].default;
     const allowed: readonly string[] = [fallback, ...optionValues(name).filter((v) => v !== fallback), ...BEYOND_FIGURE[name]];
     const value: unknown = options?.[name];
-    if (name === 'tangents' && value !== undefined && !allowed.includes(value as string)) {
+    // The menu's 'cardinal' and 'kochanek-bartels' are names, not rules: resolveTangents wants their parameters.
+    if (name === 'tangents' && value !== undefined) {
       resolved[name] = resolveTangents(value) as string;
     } else if (value === undefined) {
       resolved[name] = fallback;

@@ -115,7 +115,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   if (!exercise) plotCol.append(time.root);
   if (steps) main.append(steps.root);
   if (exercise) main.append(exercise.aside);
-  const toolbar = has('toolbar') ? createToolbar(uid, { emit, act }) : null;
+  const toolbar = has('toolbar') ? createToolbar(uid, { emit, act, gesture: (active) => controller.gesture(active) }) : null;
   const table = has('table')
     ? createKeyTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;

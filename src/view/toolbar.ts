@@ -1,6 +1,8 @@
 import { button, el } from './kit/dom';
 import type { AppState } from '../model/state';
-import { OPTIONS, optionValues, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type Tangents } from '../spline';
+import { tangentRule } from '../model/tangents';
+import { OPTIONS, optionValues, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type TangentRuleName } from '../spline';
+import { createTangentSliders } from './tangent-control';
 import type { Action, Emit } from './action';
 
 export interface ToolbarHandlers {
@@ -8,6 +10,8 @@ export interface ToolbarHandlers {
   emit: Emit;
   /** Undo, redo and the keymap. */
   act(action: Action): void;
+  /** A slider's pointer drag begins or ends: one undo entry. */
+  gesture(active: boolean): void;
 }
 
 export interface Toolbar {
@@ -40,7 +44,11 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   root.setAttribute('aria-label', 'Spline options');
   const interp = choice<Interpolation>(uid, 'interpolation', 'Interpolation', menu('interpolation'), (value) => h.emit({ kind: 'interpolation', value }));
   const extra = choice<Extrapolation>(uid, 'extrapolation', 'Outside the keys', menu('extrapolation'), (value) => h.emit({ kind: 'extrapolation', value }));
-  const tang = choice<Tangents>(uid, 'tangents', 'Tangents', menu('tangents'), (value) => h.emit({ kind: 'tangents', value }));
+  let shown: AppState | null = null;
+  // A rule with parameters keeps those it had (Kochanek-Bartels's tension becomes cardinal's), else 0.
+  const tang = choice<TangentRuleName>(uid, 'tangents', 'Tangents', menu('tangents'), (name) =>
+    h.emit({ kind: 'tangents', value: tangentRule(name, {}, shown?.tangents) }));
+  const sliders = createTangentSliders(uid, h.emit, h.gesture);
   const undo = button('↶ Undo', 'Undo (Ctrl+Z)', () => h.act('undo'));
   const redo = button('↷ Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', () => h.act('redo'));
   const help = button('?', 'Keyboard shortcuts (?)', () => h.act('help'));
@@ -52,14 +60,17 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   redo.dataset.control = 'redo';
   const history = el('div', 'sl-toolbar-buttons');
   history.append(undo, redo, help);
-  root.append(interp.wrap, extra.wrap, tang.wrap, history);
+  root.append(interp.wrap, extra.wrap, tang.wrap, sliders.root, history);
 
   function render(state: AppState, canUndo: boolean, canRedo: boolean): void {
     // A select's value setter searches its options even when nothing changes.
-    for (const [c, v] of [[interp, state.interpolation], [extra, state.extrapolation], [tang, state.tangents]] as const) {
+    shown = state;
+    const rule = typeof state.tangents === 'string' ? state.tangents : state.tangents.rule;
+    for (const [c, v] of [[interp, state.interpolation], [extra, state.extrapolation], [tang, rule]] as const) {
       if (c.select.value !== v) c.select.value = v;
     }
     tang.wrap.hidden = state.interpolation !== 'catmull-rom';
+    sliders.render(state);
     undo.setAttribute('aria-disabled', String(!canUndo));
     redo.setAttribute('aria-disabled', String(!canRedo));
   }

@@ -53,8 +53,14 @@ describe('attributesFor: a user change written back', () => {
     const state: AppState = { ...DEFAULT_STATE, t: 4 };
     const out = attributesFor(state, (n) => n === 'values' || n === 'step');
     expect(Object.fromEntries(out)).toEqual({
-      keys: '0:0,2:2,5:-4', values: null, t0: null, dt: null, tangents: null, t: '4', step: '1', views: null, 'slope-key': null, 'slope-line': null,
+      keys: '0:0,2:2,5:-4', values: null, t0: null, dt: null, tangents: null, tension: null, tcb: null, t: '4', step: '1', views: null, 'slope-key': null, 'slope-line': null,
     });
+  });
+
+  it('writes a tangent rule with its parameters, and removes the parameter a rule has not', () => {
+    const tcb: AppState = { ...DEFAULT_STATE, interpolation: 'catmull-rom', tangents: { rule: 'kochanek-bartels', tension: 0.5, continuity: 0, bias: -0.5 } };
+    const out = Object.fromEntries(attributesFor(tcb, (n) => n === 'tension'));
+    expect([out.tangents, out.tension, out.tcb]).toEqual(['kochanek-bartels', null, '0.5,0,-0.5']);
   });
 
   it('writes the slope view’s key and line when they are not the defaults (key 1, line 7)', () => {

@@ -145,7 +145,7 @@ describe('enumerated parameters', () => {
   it('list the allowed values when rejecting', () => {
     expect(message(parseInterpolation('cubic'))).toBe('"cubic" is not one of linear, catmull-rom');
     expect(message(parseExtrapolation('hold'))).toBe('"hold" is not one of clamp, extrapolate');
-    expect(message(parseTangents(''))).toBe('"" is not one of uniform, time-scaled');
+    expect(message(parseTangents(''))).toBe('"" is not one of uniform, time-scaled, cardinal, kochanek-bartels, monotone, auto-clamped, flat');
   });
   it('step is a whole number 1..4', () => {
     expect(value(parseStep('4'))).toBe(4);

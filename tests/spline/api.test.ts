@@ -6,6 +6,7 @@ describe('the public surface of src/spline', () => {
     expect(Object.keys(api).sort()).toEqual([
       'OPTIONS',
       'Rational',
+      'SHAPE_RANGE',
       'SplineError',
       'applyMatrix',
       'basisFunctions',

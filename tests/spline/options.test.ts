@@ -6,10 +6,24 @@ describe('the option table', () => {
   it('lists each option’s values in menu order, with the labels the toolbar shows', () => {
     expect(optionValues('interpolation')).toEqual(['linear', 'catmull-rom']);
     expect(optionValues('extrapolation')).toEqual(['clamp', 'extrapolate']);
-    expect(optionValues('tangents')).toEqual(['uniform', 'time-scaled']);
+    // Issue 14: the figure's menu lists every rule the math has.
+    expect(optionValues('tangents')).toEqual(['uniform', 'time-scaled', 'cardinal', 'kochanek-bartels', 'monotone', 'auto-clamped', 'flat']);
     expect(OPTIONS.interpolation.labels).toEqual({ linear: 'Linear', 'catmull-rom': 'Catmull-Rom' });
     expect(OPTIONS.extrapolation.labels).toEqual({ clamp: 'Clamp', extrapolate: 'Extrapolate' });
-    expect(OPTIONS.tangents.labels).toEqual({ uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' });
+    expect(OPTIONS.tangents.labels).toEqual({
+      uniform: 'Lecture (uniform)',
+      'time-scaled': 'Time-scaled',
+      cardinal: 'Cardinal (tension)',
+      'kochanek-bartels': 'Kochanek-Bartels (TCB)',
+      monotone: 'Monotone',
+      'auto-clamped': 'Auto clamped',
+      flat: 'Flat',
+    });
+  });
+
+  it('takes the menu’s cardinal and kochanek-bartels only with their parameters', () => {
+    // @ts-expect-error: a name the menu lists, not a rule createSpline takes
+    expect(errorOf(() => createSpline({ values: [1, 2] }, { tangents: 'cardinal' })).message).toMatch(/^tangents must be .*got "cardinal"$/);
   });
 
   it('gives the math its defaults, and its messages list the default first', () => {
