@@ -4,6 +4,7 @@ import { subscript } from '../plot/step-layers';
 import { hookValues } from '../model';
 import type { VElement } from '../vnode';
 import { dot, hook, type Row, type StepBuilder } from './content';
+import { tangentRuleStep } from './tangent-rows';
 
 /** "2, 4/3, −3, −4" */
 const listText = (xs: readonly Num[]): string => xs.map(formatText).join(', ');
@@ -35,6 +36,9 @@ function catmullRomRows(i: number, last: number, timeScaled: boolean, c: readonl
 
 /** Step 3: the control points of segment i, each with the formula that made it. */
 export const controlsStep: StepBuilder = (model, n) => {
+  // Issue 14's rules, a key's own tangents or mode: their own rows (tangent-rows.ts).
+  const ruled = tangentRuleStep(model, n);
+  if (ruled) return ruled;
   const { lookup: l, spline, state } = model;
   const v = hookValues(model);
   const i = l.segment;
