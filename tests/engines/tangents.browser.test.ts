@@ -133,10 +133,12 @@ for (const name of selectedEngines()) {
     it('axe-core finds no serious or critical violation with the sliders shown, at 1280×720 and 390×844', async () => {
       for (const viewport of [DESKTOP, PHONE]) {
         await withDemo(`${WORKED}&tangents=kochanek-bartels&tcb=0.5,0,-0.5`, async (page) => {
+          await page.screenshot(join(SCREENSHOTS, `${name}-tcb-${viewport.width}.png`));
+          await page.evaluate(() => document.querySelector('li[data-step="3"]')!.scrollIntoView(), null);
+          await page.screenshot(join(SCREENSHOTS, `${name}-tcb-${viewport.width}-card.png`));
           await page.addScript(AXE_SOURCE);
           const bad = await page.evaluate(axeSerious, null);
-          expect(bad, JSON.stringify(bad, null, 1)).toEqual([]);
-          await page.screenshot(join(SCREENSHOTS, `${name}-tcb-${viewport.width}.png`));
+          expect(bad, `${viewport.width}: ${JSON.stringify(bad, null, 1)}`).toEqual([]);
         }, viewport);
       }
     });

@@ -1,4 +1,5 @@
-import type { KeyTangents, SideTangent } from '../../spline';
+import { formatNumber } from '../../model/number';
+import { Rational, type KeyTangents, type SideTangent } from '../../spline';
 import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
 import { math, mfrac, mi, mn, mrow, paren, sub, type MathChild } from '../mathml';
 import type { PlotModel, LookupNumbers } from '../model';
@@ -41,11 +42,30 @@ function tcbOf(k: KeyTangents<Num>, model: PlotModel): [number, number, number] 
   return rule.rule === 'cardinal' ? null : [rule.tension, rule.continuity, rule.bias];
 }
 
+/** A decimal parameter as the exact decimal it was typed as (0.1 is 1/10, not the double's binary fraction). */
+const exact = (x: number) => Rational.from(formatNumber(x));
+
+/** Kochanek-Bartels's weight (1 − T)(1 ± B)(1 ± C)/2 of one segment's difference, exactly. */
+function weight(T: number, B: number, C: number, b: '+' | '−', c: '+' | '−'): Rational {
+  const one = Rational.from(1);
+  const side = (op: '+' | '−', x: number) => (op === '+' ? one.add(exact(x)) : one.sub(exact(x)));
+  return one.sub(exact(T)).mul(side(b, B)).mul(side(c, C)).div(Rational.from(2));
+}
+
+/** α⁺ = (1 − T)(1 + B)(1 + C)/2 = (1 − 0.5)(1 + (−0.5))(1 + 0)/2 = 1/8, and its three siblings. */
+function weightRow(letter: 'α' | 'β', sign: string, b: '+' | '−', c: '+' | '−', T: number, B: number, C: number): Row {
+  return [
+    math([mrow(mi(letter), mn(sign)), '=', mfrac(mrow(paren(mn('1'), '−', mi('T')), paren(mn('1'), b, mi('B')), paren(mn('1'), c, mi('C'))), mn('2'))]),
+    math(['=', mfrac(mrow(onePlus('−', T), onePlus(b, B), onePlus(c, C)), mn('2'))]),
+    math(['=', N(weight(T, B, C, b, c))]),
+  ];
+}
+
 /**
  * Key j's tangent on one side with its rule's formula and the numbers substituted, e.g.
  * d⁺₁ = ((1 − T)(1 + B)(1 + C)/2)(p₁ − p₀) + ((1 − T)(1 − B)(1 − C)/2)(p₂ − p₁) = … for TCB.
  */
-function tangentRow(model: PlotModel, k: KeyTangents<Num>, side: SideTangent<Num>, leaving: boolean): Row {
+function tangentRows(model: PlotModel, k: KeyTangents<Num>, side: SideTangent<Num>, leaving: boolean): Row[] {
   const keys = model.spline.keys;
   const last = keys.length - 1;
   const j = k.key;
@@ -58,34 +78,39 @@ function tangentRow(model: PlotModel, k: KeyTangents<Num>, side: SideTangent<Num
   const end = j === 0 || j === last ? ['(end rule: the end key stands in for the missing neighbour)'] : [];
   if (tcb) {
     const [T, C, B] = tcb;
-    // d⁺ weighs (1+C) on the segment before and (1−C) after; d⁻ the other way round.
+    // d⁺ weighs (1 + C) on the segment before and (1 − C) after; d⁻ the other way round.
     const [c0, c1]: ['+' | '−', '+' | '−'] = leaving ? ['+', '−'] : ['−', '+'];
-    const coefficient = (b: '+' | '−', c: '+' | '−', symbols: boolean) =>
-      symbols
-        ? mfrac(mrow(paren(mn('1'), '−', mi('T')), paren(mn('1'), b, mi('B')), paren(mn('1'), c, mi('C'))), mn('2'))
-        : mfrac(mrow(onePlus('−', T), onePlus(b, B), onePlus(c, C)), mn('2'));
-    const first = (symbols: boolean): MathChild[] => [coefficient('+', c0, symbols), symbols ? minus(p(j), p(j - 1)) : minus(pv(j), pv(j - 1))];
-    const second = (symbols: boolean): MathChild[] => ['+', coefficient('−', c1, symbols), symbols ? minus(p(j + 1), p(j)) : minus(pv(j + 1), pv(j))];
-    // Chunks, which wrap apart on a narrow card.
-    return [
-      math([name, '=', ...first(true)]), math(second(true)),
-      math(['=', ...first(false)]), math(second(false)), math(['=', N(side.d)]), ...end,
+    const sign = leaving ? '⁺' : '⁻';
+    const rows: Row[] = [
+      weightRow('α', sign, '+', c0, T, B, C),
+      weightRow('β', sign, '−', c1, T, B, C),
     ];
+    const alpha = mrow(mi('α'), mn(sign));
+    const beta = mrow(mi('β'), mn(sign));
+    const [a, b] = [weight(T, B, C, '+', c0), weight(T, B, C, '−', c1)];
+    rows.push([
+      math([name, '=', alpha, minus(p(j), p(j - 1)), '+', beta, minus(p(j + 1), p(j))]),
+      math(['=', N(a), dot, minus(pv(j), pv(j - 1))]),
+      math(['+', N(b), dot, minus(pv(j + 1), pv(j))]),
+      math(['=', N(side.d)]),
+      ...end,
+    ]);
+    return rows;
   }
   if (k.source === 'rule' && typeof rule !== 'string' && rule.rule === 'cardinal') {
     const c = rule.tension;
-    return [
+    return [[
       math([name, '=', mfrac(mrow(paren(mn('1'), '−', mi('c')), minus(p(j + 1), p(j - 1))), mn('2'))]),
       math(['=', mfrac(mrow(onePlus('−', c), minus(pv(j + 1), pv(j - 1))), mn('2')), '=', N(side.d)]),
       ...end,
-    ];
+    ]];
   }
   // The rules in time units: the slope m, and d = m·Δt in the segment's units.
   const m = mrow(sub('m', j), mn(leaving ? '⁺' : '⁻'));
   const words = k.source === 'handles'
     ? `: key ${j}'s ${leaving ? 'out' : 'in'} handle${side.weight === null ? '' : `, weight ${formatText(side.weight)}`}`
     : slopeWords(rule, j, last);
-  return [math([m, '=', N(side.slope)]), words];
+  return [[math([m, '=', N(side.slope)]), words]];
 }
 
 function slopeWords(rule: PlotModel['spline']['options']['tangents'], j: number, last: number): string {
@@ -161,8 +186,8 @@ export function tangentRuleStep(model: PlotModel, n: LookupNumbers): StepContent
   const v = hookValues(model);
   const rows: Row[] = [
     [`key ${from.key}: ${ruleWords(from, model)}` + (to.source === from.source && ruleWords(to, model) === ruleWords(from, model) ? '' : `; key ${to.key}: ${ruleWords(to, model)}`)],
-    tangentRow(model, from, out, true),
-    tangentRow(model, to, arriving, false),
+    ...tangentRows(model, from, out, true),
+    ...tangentRows(model, to, arriving, false),
     [math([sub('b', 0), '=', sub('p', i), '=', N(c[0]!)])],
     controlRow(model, n, from, out, true),
     controlRow(model, n, to, arriving, false),
