@@ -1,4 +1,6 @@
-import type { Extrapolation, Interpolation, ResolvedTangentRule } from '../spline';
+import type { Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline';
+import { setKeyHandles, setKeyInterpolation, setKeyTcb } from './key-edits';
+import type { Tcb } from './tangents';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
 import {
@@ -34,6 +36,12 @@ export type Intent =
   | { readonly kind: 'extrapolation'; readonly value: Extrapolation }
   /** A rule from the menu, or a tension/TCB slider moved (the rule with its new parameters). */
   | { readonly kind: 'tangents'; readonly value: ResolvedTangentRule }
+  /** The key table's mode column: the segment starting at key i (null: the spline's own interpolation). */
+  | { readonly kind: 'key-interpolation'; readonly index: number; readonly mode: KeyInterpolation | null }
+  /** The key table's handles column. */
+  | { readonly kind: 'key-handles'; readonly index: number; readonly mode: HandleMode }
+  /** Key i's own T, C, B (null: the spline's rule). */
+  | { readonly kind: 'key-tcb'; readonly index: number; readonly tcb: Tcb | null }
   | { readonly kind: 'toggle-view'; readonly view: View }
   /** The slope view's key i and how many of its derivation lines show. */
   | { readonly kind: 'slope'; readonly key: number; readonly line: number };
@@ -95,6 +103,12 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
       return ok(setExtrapolation(state, intent.value));
     case 'tangents':
       return ok(setTangents(state, intent.value));
+    case 'key-interpolation':
+      return setKeyInterpolation(state, intent.index, intent.mode);
+    case 'key-handles':
+      return setKeyHandles(state, intent.index, intent.mode);
+    case 'key-tcb':
+      return setKeyTcb(state, intent.index, intent.tcb);
     case 'toggle-view':
       return ok(toggleView(state, intent.view));
     case 'slope':

@@ -5,6 +5,7 @@ import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/generate';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, keysOf, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
 import { parseTcb, parseTension, ruleShape, tangentParams, tangentRule } from './tangents';
+import { formatKeyFields, keyFieldsProblem, parseKeyFields } from './key-fields';
 
 export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
 export type { Parsed } from './number';
@@ -48,7 +49,9 @@ export function parseKeys(text: string): Parsed<Key[]> {
   const keys: Key[] = [];
   for (const [i, item] of items.value.entries()) {
     const where = `key ${i} (${quote(item)})`;
-    const parts = item.split(':');
+    // A key's own modes follow its t:p after "~" (key-fields.ts).
+    const [pair, ...modes] = item.split('~') as [string, ...string[]];
+    const parts = pair.split(':');
     if (parts.length === 1) return fail(`${where}: expected time:value like 2:-4`);
     if (parts.length > 2) return fail(`${where}: expected one ":" between time and value, like 2:-4`);
     const [tText, pText] = parts as [string, string];
@@ -58,9 +61,15 @@ export function parseKeys(text: string): Parsed<Key[]> {
     if (!t.ok) return fail(`${where}: time ${t.message}`);
     const p = parseNumber(pText);
     if (!p.ok) return fail(`${where}: value ${p.message}`);
-    keys.push({ t: t.value, p: p.value });
+    if (modes.length === 0) {
+      keys.push({ t: t.value, p: p.value });
+      continue;
+    }
+    const fields = parseKeyFields(modes);
+    if (!fields.ok) return fail(`${where}: ${fields.message}`);
+    keys.push({ t: t.value, p: p.value, ...fields.value });
   }
-  const problem = keysProblem(keys);
+  const problem = keysProblem(keys) ?? keyFieldsProblem(keys);
   return problem ? fail(problem) : ok(keys);
 }
 
@@ -263,8 +272,9 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
   return { state, errors };
 }
 
-// ":" and "," are left readable: URLSearchParams reads them back unchanged.
-const param = (name: Param, value: string) => `${name}=${encodeURIComponent(value).replace(/%3A/g, ':').replace(/%2C/g, ',')}`;
+// ":" and "," (and a key mode's ";" and "@") are left readable: URLSearchParams reads them back unchanged.
+const param = (name: Param, value: string) =>
+  `${name}=${encodeURIComponent(value).replace(/%3A/g, ':').replace(/%2C/g, ',').replace(/%3B/g, ';').replace(/%40/g, '@')}`;
 
 /**
  * The key parameters of a key source, encoded, kept per source object (states are immutable):
@@ -276,7 +286,7 @@ function keyParams(k: KeySource): string {
   if (text === undefined) {
     const f = formatNumber;
     const parts: [Param, string][] = k.kind === 'explicit'
-      ? [['keys', k.keys.map((key) => `${f(key.t)}:${f(key.p)}`).join(',')]]
+      ? [['keys', k.keys.map((key) => `${f(key.t)}:${f(key.p)}${formatKeyFields(key)}`).join(',')]]
       : [['values', k.values.map(f).join(',')], ['t0', f(k.start)], ['dt', f(k.dt)]];
     text = parts.map(([name, value]) => param(name, value)).join('&');
     keyParamsCache.set(k, text);

@@ -1,5 +1,6 @@
 import { createSpline } from '../spline';
 import type { Extrapolation, Interpolation, Key, ResolvedTangentRule, Spline, SplineOptions, Step, UniformKeys } from '../spline';
+import { sameKeyFields } from './key-fields';
 import { parseNumber } from './number';
 import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 
@@ -115,7 +116,7 @@ export function differingKeys(a: KeySource, b: KeySource, limit = Infinity): num
     for (let i = 0; i < a.keys.length; i++) {
       const x = a.keys[i]!;
       const y = b.keys[i]!;
-      if (x !== y && (x.t !== y.t || x.p !== y.p) && !differ(i)) return null;
+      if (x !== y && (x.t !== y.t || x.p !== y.p || !sameKeyFields(x, y)) && !differ(i)) return null;
     }
   } else if (a.kind === 'uniform' && b.kind === 'uniform') {
     if (a.values.length !== b.values.length || a.start !== b.start || a.dt !== b.dt) return null;
@@ -256,7 +257,8 @@ export function moveKey(state: AppState, index: number, t: number, p: number): A
     if ((prev === undefined || clamped > prev) && (next === undefined || clamped < next)) time = clamped;
   }
   const moved = keys.slice();
-  moved[index] = { t: time, p: p + 0 };
+  // The key keeps its own mode, tcb and handles.
+  moved[index] = { ...key, t: time, p: p + 0 };
   return withKeys(state, { kind: 'explicit', keys: moved });
 }
 
@@ -342,11 +344,11 @@ export function editKey(state: AppState, index: number, field: 't' | 'p', text: 
       values[index] = parsed.value;
       return { state: withKeys(state, { ...k, values }), error: null };
     }
-    keys[index] = { t: keys[index]!.t, p: parsed.value };
+    keys[index] = { ...keys[index]!, p: parsed.value };
     return { state: withKeys(state, { kind: 'explicit', keys }), error: null };
   }
   if (k.kind === 'uniform') return { state, error: `key ${index}: uniform key times follow from t0 and dt; change those instead` };
-  keys[index] = { t: parsed.value, p: keys[index]!.p };
+  keys[index] = { ...keys[index]!, t: parsed.value };
   const problem = keysProblem(keys);
   if (problem) return { state, error: problem };
   return { state: withKeys(state, { kind: 'explicit', keys }), error: null };
