@@ -1,5 +1,7 @@
 import { formatNumber, parseNumber } from '../model/number';
 import { keyAt, keyCount, type AppState } from '../model/state';
+import type { Intent } from '../model/intent';
+import type { HandleMode, Key, KeyInterpolation } from '../spline';
 import type { Emit } from './action';
 import { formatDecimal, MINUS } from './format';
 import { button, el, titledSection } from './kit/dom';
@@ -30,6 +32,32 @@ const FIRST_ROWS = 24;
 
 const sameKey = (a: { t: number; p: number }, b: { t: number; p: number }) => a.t === b.t && a.p === b.p;
 
+type ModeField = 'mode' | 'handles';
+
+/** The mode columns: the segment that starts at the key ('' the spline's own), and its handles. */
+const KEY_MODE_COLUMNS: readonly [ModeField, readonly [string, string][]][] = [
+  ['mode', [['', 'spline’s'], ['constant', 'constant'], ['linear', 'linear'], ['cubic', 'cubic']]],
+  ['handles', [['auto', 'auto'], ['aligned', 'aligned'], ['broken', 'broken']]],
+];
+
+function modeIntent(index: number, field: ModeField, value: string): Intent {
+  return field === 'mode'
+    ? { kind: 'key-interpolation', index, mode: value === '' ? null : (value as KeyInterpolation) }
+    : { kind: 'key-handles', index, mode: value as HandleMode };
+}
+
+/** A key's handles as the math reads them: slopes without a mode are aligned. */
+const handlesOf = (key: Key): HandleMode => key.handles ?? (key.in || key.out ? 'aligned' : 'auto');
+
+/** The row's two selects show the key's mode and handles. */
+function fillModes(row: HTMLTableRowElement, key: Key): void {
+  const [mode, handles] = row.querySelectorAll<HTMLSelectElement>('select');
+  const values = [key.interpolation ?? '', handlesOf(key)];
+  [mode, handles].forEach((select, k) => {
+    if (select && select.value !== values[k]) select.value = values[k]!;
+  });
+}
+
 /** A draft's message names its key: "key 3: …" becomes "key 4: …" when the row moves. */
 const renumber = (message: string, from: number, to: number) => message.replace(`key ${from}`, `key ${to}`);
 
@@ -43,7 +71,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   const note = el('p', 'sl-table-note');
   const table = el('table');
   const head = table.createTHead().insertRow();
-  for (const h of ['key i', 'time tᵢ', 'value pᵢ', '']) {
+  for (const h of ['key i', 'time tᵢ', 'value pᵢ', 'segment from i', 'handles', '']) {
     const th = el('th', '', h);
     th.scope = 'col';
     head.append(th);
@@ -115,6 +143,18 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       td.append(input, el('span', 'sl-cell-error'));
       template.append(td);
     }
+    for (const [field, options] of KEY_MODE_COLUMNS) {
+      const select = el('select', 'sl-select sl-key-mode');
+      select.dataset.field = field;
+      for (const [value, label] of options) {
+        const o = el('option', '', label);
+        o.value = value;
+        select.append(o);
+      }
+      const td = el('td');
+      td.append(select, el('span', 'sl-cell-error'));
+      template.append(td);
+    }
     const td = el('td');
     if (editable) {
       // No listener of its own: the body's click listener serves every row's button.
@@ -127,6 +167,20 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   body.addEventListener('input', (e) => {
     const input = e.target as HTMLInputElement;
     if (input.classList?.contains('sl-cell')) onInput(input, Number(input.dataset.key), input.dataset.field as Field);
+  });
+  body.addEventListener('change', (e) => {
+    const select = e.target as HTMLSelectElement;
+    if (!select.classList?.contains('sl-key-mode') || !current) return;
+    const i = Number(select.dataset.key);
+    const error = handlers.emit(modeIntent(i, select.dataset.field as ModeField, select.value));
+    // A refused mode shows the state's again, with the math's reason under it and in the alert.
+    const msg = select.nextSibling as HTMLElement;
+    select.setAttribute('aria-invalid', String(error !== null));
+    msg.textContent = error ?? '';
+    if (error) {
+      fillModes(select.closest('tr')!, keyAt(current, i));
+      handlers.problems([...[...drafts.values()].map((d) => d.message), error]);
+    } else report();
   });
   body.addEventListener('click', (e) => {
     const rm = (e.target as Element).closest?.<HTMLButtonElement>('button.sl-remove');
@@ -156,6 +210,14 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
         (input.nextSibling as HTMLElement).id = msgId;
       }
       cells.push({ t: fields[0]!, p: fields[1]! });
+      for (const select of row.querySelectorAll<HTMLSelectElement>('select')) {
+        const msgId = `${uid}-k${i}${select.dataset.field}-err`;
+        select.dataset.key = String(i);
+        select.disabled = !editable;
+        select.setAttribute('aria-label', `key ${i} ${select.dataset.field === 'mode' ? `segment ${i}’s interpolation` : 'handles'}`);
+        select.setAttribute('aria-describedby', msgId);
+        (select.nextSibling as HTMLElement).id = msgId;
+      }
       const rm = row.querySelector<HTMLButtonElement>('button.sl-remove');
       if (rm) {
         rm.dataset.key = String(i);
@@ -243,6 +305,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       const key = keyAt(state, i);
       fill(cells[i]!.t, i, 't', key.t);
       fill(cells[i]!.p, i, 'p', key.p);
+      fillModes(cells[i]!.t.closest('tr')!, key);
     }
     for (const b of removes) b.disabled = count <= 1;
   }
@@ -256,6 +319,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       const key = keyAt(state, i);
       fill(row.t, i, 't', key.t);
       fill(row.p, i, 'p', key.p);
+      fillModes(row.t.closest('tr')!, key);
     }
   }
 

@@ -130,6 +130,30 @@ for (const name of selectedEngines()) {
         expect(Number((await hooks(page)).p)).toBeCloseTo(10 / 27, 12);
       }));
 
+    it('the key table’s mode column by keyboard: segment 1 constant holds p1 = 2 at t = 3; Undo gives the lecture’s 10/27 back; broken handles keep the curve', () =>
+      withDemo(WORKED, async (page) => {
+        const mode = 'select[data-key="1"][data-field="mode"]';
+        await tabTo(page, mode, 80);
+        // spline’s → constant.
+        await page.press('ArrowDown');
+        await waitForP(page, 2, 'the constant segment');
+        expect(controls(await hooks(page))).toEqual([2]);
+        expect((await currentUrl(page)).searchParams.get('keys')).toBe('0:0,2:2~constant,5:-4');
+        await page.evaluate(() => document.querySelector('button[data-control="undo"]')!.scrollIntoView(), null);
+        await click(page, 'button[data-control="undo"]');
+        await waitForP(page, 10 / 27, 'the undone mode');
+        // Broken handles take key 1's slopes as they are (−1 in, −2/3 out): b1 = 2 − (2/3)·3/3 = 4/3, p stays 10/27.
+        await tabTo(page, 'select[data-key="1"][data-field="handles"]', 80);
+        await page.press('ArrowDown');
+        await page.press('ArrowDown');
+        await page.waitFor('broken handles', () => new URL(location.href).searchParams.get('keys')?.includes('~broken') ?? false, null);
+        const h = await hooks(page);
+        expect(Number(h.p)).toBeCloseTo(10 / 27, 12);
+        expect(controls(h)[1]).toBeCloseTo(4 / 3, 12);
+        await page.evaluate(() => document.querySelector('.sl-table')!.scrollIntoView(), null);
+        await page.screenshot(join(SCREENSHOTS, `${name}-table.png`));
+      }));
+
     it('axe-core finds no serious or critical violation with the sliders shown, at 1280×720 and 390×844', async () => {
       for (const viewport of [DESKTOP, PHONE]) {
         await withDemo(`${WORKED}&tangents=kochanek-bartels&tcb=0.5,0,-0.5`, async (page) => {

@@ -32,8 +32,14 @@ function segmentCommand(spline: Spline, i: number, X: (v: number) => number, Y: 
   const t0 = keys[i]!.t;
   const t1 = keys[i + 1]!.t;
   const c = spline.controls(i);
-  if (spline.options.interpolation !== 'catmull-rom') return `L${r(X(t1))},${r(Y(c[1]!))}`;
-  return `C${r(X(controlTime(t0, t1, 1, 3)))},${r(Y(c[1]!))} ${r(X(controlTime(t0, t1, 2, 3)))},${r(Y(c[2]!))} ${r(X(t1))},${r(Y(c[3]!))}`;
+  // A key's own constant segment: p_i held until t_{i+1}, then the jump (a gap, not a line) to p_{i+1}.
+  if (c.length === 1) return `H${r(X(t1))}M${r(X(t1))},${r(Y(keys[i + 1]!.p))}`;
+  if (c.length === 2 || spline.options.interpolation !== 'catmull-rom') return `L${r(X(t1))},${r(Y(c[c.length - 1]!))}`;
+  // Weighted handles put b1 and b2 at other times than the thirds: the lookup's time controls say where.
+  const weighted = keys[i]!.out?.weight !== undefined || keys[i + 1]!.in?.weight !== undefined;
+  const times = weighted ? spline.lookup((t0 + t1) / 2).timeControls : undefined;
+  const [a1, a2] = times ? [times[1]!, times[2]!] : [controlTime(t0, t1, 1, 3), controlTime(t0, t1, 2, 3)];
+  return `C${r(X(a1))},${r(Y(c[1]!))} ${r(X(a2))},${r(Y(c[2]!))} ${r(X(t1))},${r(Y(c[3]!))}`;
 }
 
 /** Path data of segments from … to − 1: the `M` to key `from`, then one command per segment. */

@@ -21,6 +21,8 @@ export function handlesOf(spline: Spline, segment: number): Handle {
   return { segment, pts: c.map((v, k) => [controlTime(t0, t1, k, 3), v] as [number, number]) };
 }
 
+const cubic = (h: Handle): boolean => h.pts.length === 4;
+
 function paint<P extends BaseType, PD>(seg: Selection<SVGGElement, Handle, P, PD>, { x, y }: Frame): void {
   const X = (p: [number, number]) => x(p[0]);
   const Y = (p: [number, number]) => y(p[1]);
@@ -61,7 +63,8 @@ export const tangents: Layer = (g, model) => {
   const { spline, frame } = model;
   // In exercise mode the handles are step 3's answer (and their neighbours' keys): drawn once it is answered.
   const on = hasHandles(spline) && stepAnswered(model, 3);
-  const all = on ? Array.from({ length: spline.segmentCount }, (_, i) => handlePaths(handlesOf(spline, i), frame)) : [];
+  // A key's own constant or linear segment has no handles (issue 14's per-key modes).
+  const all = on ? Array.from({ length: spline.segmentCount }, (_, i) => handlesOf(spline, i)).filter(cubic).map((h) => handlePaths(h, frame)) : [];
   const group = g.selectAll<SVGGElement, null>('g.sl-tangent')
     .data(on ? [null] : [])
     .join((enter) => {
@@ -104,5 +107,5 @@ export const updateTangents = (g: Group, model: PlotModel): void => tangents(g, 
 export const currentTangent: Layer = (g, model) => {
   const { spline, frame, lookup } = model;
   const on = spline.options.interpolation === 'catmull-rom' && spline.keys.length > 1 && stepAnswered(model, 3);
-  draw(g, on ? [handlesOf(spline, lookup.segment)] : [], frame, 'sl-tangent-current');
+  draw(g, on ? [handlesOf(spline, lookup.segment)].filter(cubic) : [], frame, 'sl-tangent-current');
 };
