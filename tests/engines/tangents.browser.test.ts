@@ -108,6 +108,23 @@ for (const name of selectedEngines()) {
         await page.screenshot(join(SCREENSHOTS, `${name}-tcb-desktop.png`));
       }));
 
+    it('the sliders on one key: “key 1 only”, tension 0.5 at key 1 alone: d⁺1 = (0.5/2)(2 − 0) + (0.5/2)(−4 − 2) = −1, b1 = 5/3; key 2 keeps the lecture’s d⁻2 = −3, b2 = −3; p = 14/27', () =>
+      withDemo(`${WORKED}&tangents=kochanek-bartels`, async (page) => {
+        await waitForP(page, 10 / 27, 'TCB 0, 0, 0: the lecture’s rule');
+        await tabTo(page, 'select[data-control="tangent-scope"]');
+        // all keys → key 0 only → key 1 only.
+        await page.press('ArrowDown');
+        await page.press('ArrowDown');
+        await tabTo(page, tension);
+        for (let k = 0; k < 5; k++) await page.press('ArrowRight');
+        // p = (16 + 12·5/3 + 6·(−3) − 4)/27 = (16 + 20 − 18 − 4)/27 = 14/27.
+        await waitForP(page, 14 / 27, 'key 1’s own tension 0.5');
+        const h = await hooks(page);
+        expect(Number(h['tangent-out'])).toBe(-1);
+        expect(Number(h['tangent-in'])).toBe(-3);
+        expect((await currentUrl(page)).searchParams.get('keys')).toBe('0:0,2:2~tcb(0.5;0;0),5:-4');
+      }));
+
     it('monotone, auto-clamped and flat from the address, each p by hand', async () => {
       // Monotone: key 1 is an extremum (secants 1 and −2): m1 = 0; key 2, an end: (3·(−2) − 0)/2 = −3;
       // b1 = 2, b2 = −4 − (−3)·3/3 = −1, p = (16 + 24 − 6 − 4)/27 = 10/9.

@@ -1,6 +1,6 @@
 import { formatNumber } from '../../model/number';
 import { Rational, type KeyTangents, type SideTangent } from '../../spline';
-import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
+import { formatText, mathNumber as N, spokenNumber as say, toNumber, type Num } from '../format';
 import { math, mfrac, mi, mn, mrow, paren, sub, type MathChild } from '../mathml';
 import type { PlotModel, LookupNumbers } from '../model';
 import { hookValues } from '../model';
@@ -36,7 +36,7 @@ function ruleWords(k: KeyTangents<Num>, model: PlotModel): string {
 
 /** The T, C, B that made key j's tangents under Kochanek-Bartels (its own, or the spline's); null for another rule. */
 function tcbOf(k: KeyTangents<Num>, model: PlotModel): [number, number, number] | null {
-  if (k.source === 'tcb') return k.tcb!.map(Number) as [number, number, number];
+  if (k.source === 'tcb') return k.tcb!.map(toNumber) as [number, number, number];
   const rule = model.spline.options.tangents;
   if (k.source !== 'rule' || typeof rule === 'string') return null;
   return rule.rule === 'cardinal' ? null : [rule.tension, rule.continuity, rule.bias];
