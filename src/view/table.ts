@@ -86,7 +86,13 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   });
   moreButton.dataset.control = 'table-all';
   more.append(moreText, ' ', moreButton);
-  root.append(note, table, more);
+  // Focusable, so a keyboard can scroll the columns a phone cannot show (axe: scrollable-region-focusable).
+  const scroll = el('div', 'sl-table-scroll');
+  scroll.tabIndex = 0;
+  scroll.setAttribute('role', 'group');
+  scroll.setAttribute('aria-label', 'Keys table (scrolls sideways on a narrow screen)');
+  scroll.append(table);
+  root.append(note, scroll, more);
   if (editable) root.append(add);
 
   /** Text the user typed that is not (yet) a valid key, per "row:field". */

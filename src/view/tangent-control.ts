@@ -41,7 +41,7 @@ export function createTangentSliders(uid: string, emit: Emit, gesture: (active: 
   const sliders = TCB_PARTS.map((part, k) => {
     const wrap = el('label', 'sl-field sl-shape');
     const name = el('span', '', part[0]!.toUpperCase() + part.slice(1));
-    const range = el('input', 'sl-range sl-shape-range');
+    const range = el('input', 'sl-shape-range');
     range.type = 'range';
     range.id = `${uid}-${part}`;
     range.min = String(SHAPE_RANGE.min);

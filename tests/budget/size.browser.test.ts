@@ -15,9 +15,15 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // which the figure's menus do not offer yet) and the exercise page's figure side (+4.6 KB) came
 // in: 56.2 KB first, 78.2 KB with every chunk, 72.3 KB for the one-file embed. The way back: the
 // figure loading a scheme's or rule's code when it is chosen, and the exercise cards with their page.
-const DEMO_FIRST_BUDGET = 57 * 1024;
-const DEMO_ALL_BUDGET = 79 * 1024;
-const EMBED_BUDGET = 73 * 1024;
+// Issue 14's figure side (fig14) then measured +5.1 KB first (61.3), +5.0 all (83.2), +5.0 embed
+// (77.3): every rule in the parser and the toolbar with its sliders, step 3's rule rows
+// (tangent-rows.ts, the largest part), the key table's mode and handle columns, per-key modes in
+// the keys syntax and their edits. Budgets at those sizes rounded up to 0.1 KB. The way back: step
+// 3's rule rows and the key-mode edits as a chunk loaded when a rule other than the lecture's two
+// (or a key's own mode) is first shown.
+const DEMO_FIRST_BUDGET = 61.4 * 1024;
+const DEMO_ALL_BUDGET = 83.3 * 1024;
+const EMBED_BUDGET = 77.4 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;

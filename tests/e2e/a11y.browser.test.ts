@@ -90,7 +90,8 @@ describe('keyboard', () => {
     try {
       await ready(s.page);
       const seen: Focused[] = [];
-      for (let i = 0; i < 40; i++) {
+      // 50: issue 14's mode and handle columns add two stops per key row.
+      for (let i = 0; i < 50; i++) {
         await s.page.keyboard.press('Tab');
         const f = await focused(s.page);
         if (f.region === 'body') break;
