@@ -19,9 +19,15 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // mode/exercise/level/count properties: measured +0.1 KB first load (the label placer's part; the
 // layers come with the exercise's chunk), +1.0 KB with every chunk (78.2 → 79.15 KB) and +1.0 KB
 // for the embed (72.3 → 73.28 KB); the budgets below rose by that.
-const DEMO_FIRST_BUDGET = 57 * 1024;
-const DEMO_ALL_BUDGET = 79.2 * 1024;
-const EMBED_BUDGET = 73.3 * 1024;
+// Issue 14's figure side (fig14) then measured +5.1 KB first (61.3), +5.0 all (83.2), +5.0 embed
+// (77.3): every rule in the parser and the toolbar with its sliders, step 3's rule rows
+// (tangent-rows.ts, the largest part), the key table's mode and handle columns, per-key modes in
+// the keys syntax and their edits. Budgets at those sizes rounded up to 0.1 KB. The way back: step
+// 3's rule rows and the key-mode edits as a chunk loaded when a rule other than the lecture's two
+// (or a key's own mode) is first shown.
+const DEMO_FIRST_BUDGET = 61.4 * 1024;
+const DEMO_ALL_BUDGET = 83.3 * 1024;
+const EMBED_BUDGET = 77.4 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
