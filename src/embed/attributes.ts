@@ -1,5 +1,5 @@
 import { parseState, PARAMS, serializeState, stateProblems, type Param } from '../model/parse';
-import { DEFAULT_STATE, setSlope, setT, slopeOf, withKeys, type AppState } from '../model/state';
+import { DEFAULT_STATE, endsProblem, setEnds, setSlope, setT, slopeOf, withKeys, type AppState } from '../model/state';
 import { formatNumber, parseNumber } from '../model/number';
 import type { Problem } from '../model/problem';
 
@@ -36,6 +36,11 @@ export function readState(get: Get, lastGood: AppState | null): { state: AppStat
   if (bad.has('interpolation')) state = { ...state, interpolation: lastGood.interpolation };
   if (bad.has('extrapolation')) state = { ...state, extrapolation: lastGood.extrapolation };
   if (bad.has('tangents')) state = { ...state, tangents: lastGood.tangents };
+  if (bad.has('ends')) {
+    // The last good end condition where it still fits the scheme and the keys, else the scheme's default.
+    const kept = setEnds(state, lastGood.ends);
+    state = endsProblem(kept) === null ? kept : setEnds(state, undefined);
+  }
   if (bad.has('step')) state = { ...state, step: lastGood.step };
   if (bad.has('views')) state = { ...state, views: lastGood.views };
   if (bad.has('slope-key') || bad.has('slope-line')) {

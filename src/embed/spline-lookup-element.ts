@@ -1,5 +1,5 @@
 /// <reference types="vite/client" />
-import { OPTIONS, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
+import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
 import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import { browserStorage, mountExercise } from '../view/exercise/session.ts';
@@ -21,7 +21,7 @@ export const DEFAULT_PANELS: readonly PanelName[] = ['steps'];
 /** What `spline-change` carries: enough to rebuild the spline with createSpline(keys, options). */
 export interface SplineChangeDetail {
   readonly keys: readonly Key[];
-  readonly options: Readonly<Required<SplineOptions>>;
+  readonly options: Readonly<Required<SplineOptions>> & { readonly ends?: Ends };
   readonly t: number;
   readonly step: Step;
   /** 'user' for a drag, key press or table edit; 'attribute' for a changed attribute or property. */
@@ -184,6 +184,13 @@ export class SplineLookupElement extends HTMLElement {
         },
       });
     }
+  }
+  /** The end condition (natural, Catmull-Rom), or null for the scheme's default. */
+  get ends(): Ends | null {
+    return this.#current().ends ?? null;
+  }
+  set ends(value: Ends | null) {
+    this.#set('ends', value);
   }
   get t(): number {
     return this.#current().t;

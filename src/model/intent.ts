@@ -1,8 +1,8 @@
-import type { Extrapolation, Interpolation, Tangents } from '../spline';
+import type { Ends, Extrapolation, Interpolation, Tangents } from '../spline';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
 import {
-  addKey, editKey, endKeys, keyAt, keyCount, moveKey, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation,
+  addKey, editKey, endKeys, endsProblem, joinsEnds, keyAt, keyCount, moveKey, setEnds, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation,
   setSlope, setStep, setT, setTangents, snap, toggleView, type AppState, type View,
 } from './state';
 
@@ -33,6 +33,8 @@ export type Intent =
   | { readonly kind: 'interpolation'; readonly value: Interpolation }
   | { readonly kind: 'extrapolation'; readonly value: Extrapolation }
   | { readonly kind: 'tangents'; readonly value: Tangents }
+  /** The end condition menu: undefined is the scheme's default (natural ends; Catmull-Rom open). */
+  | { readonly kind: 'ends'; readonly value: Ends | undefined }
   | { readonly kind: 'toggle-view'; readonly view: View }
   /** The slope view's key i and how many of its derivation lines show. */
   | { readonly kind: 'slope'; readonly key: number; readonly line: number };
@@ -63,6 +65,24 @@ function nudgeKey(state: AppState, i: number, dt: number, dp: number): AppState 
   return moveKey(state, i, snap(key.t + dt, 0.1), snap(key.p + dp, 0.1));
 }
 
+/**
+ * Under periodic or closed ends the first and last keys are one point of the loop (p_n = p_0):
+ * moving the value of one moves the other's, so a drag never breaks the loop.
+ */
+function keepLoopJoined(state: AppState, index: number): AppState {
+  const last = keyCount(state) - 1;
+  if (!joinsEnds(state) || last < 1 || (index !== 0 && index !== last)) return state;
+  const other = index === 0 ? last : 0;
+  const p = keyAt(state, index).p;
+  return keyAt(state, other).p === p ? state : moveKey(state, other, keyAt(state, other).t, p);
+}
+
+function setEndsChecked(state: AppState, ends: Ends | undefined): Applied {
+  const next = setEnds(state, ends);
+  const problem = endsProblem(next);
+  return problem === null ? ok(next) : { state, problem: `ends: ${problem.replace(/^ends: /, '')}` };
+}
+
 /** The intent applied to state, by the pure updates of state.ts; O(1) in the key count for t and step. */
 export function applyIntent(state: AppState, intent: Intent): Applied {
   switch (intent.kind) {
@@ -73,16 +93,16 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
     case 'nudge-t':
       return ok(setT(state, snap(state.t + intent.by, 0.1)));
     case 'move-key':
-      return ok(moveKey(state, intent.index, place(intent.t, intent.place), place(intent.p, intent.place)));
+      return ok(keepLoopJoined(moveKey(state, intent.index, place(intent.t, intent.place), place(intent.p, intent.place)), intent.index));
     case 'nudge-key':
-      return ok(nudgeKey(state, intent.index, intent.dt, intent.dp));
+      return ok(keepLoopJoined(nudgeKey(state, intent.index, intent.dt, intent.dp), intent.index));
     case 'add-key':
       return ok(addKey(state));
     case 'remove-key':
       return ok(removeKey(state, intent.index));
     case 'edit-key': {
       const { state: next, error } = editKey(state, intent.index, intent.field, intent.text);
-      return { state: next, problem: error };
+      return { state: error === null ? keepLoopJoined(next, intent.index) : next, problem: error };
     }
     case 'step':
       return ok(intent.by > 0 ? nextStep(state) : prevStep(state));
@@ -94,6 +114,8 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
       return ok(setExtrapolation(state, intent.value));
     case 'tangents':
       return ok(setTangents(state, intent.value));
+    case 'ends':
+      return setEndsChecked(state, intent.value);
     case 'toggle-view':
       return ok(toggleView(state, intent.view));
     case 'slope':

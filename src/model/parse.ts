@@ -1,15 +1,15 @@
-import { optionValues, type Key } from '../spline';
+import { endsOf, optionValues, type Ends, type Key } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import type { Problem } from './problem';
 import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/generate';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
-import { DEFAULT_STATE, keysOf, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
+import { DEFAULT_STATE, endsProblem, keysOf, setEnds, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
 
 export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
 export type { Parsed } from './number';
 
 /** Every parameter name, in the order serializeState writes them. */
-export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 't', 'step', 'views', 'slope-key', 'slope-line'] as const;
+export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 'ends', 't', 'step', 'views', 'slope-key', 'slope-line'] as const;
 export type Param = (typeof PARAMS)[number];
 
 const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
@@ -106,6 +106,8 @@ function oneOf<T extends string>(allowed: readonly T[]): (text: string) => Parse
 export const parseInterpolation = oneOf(optionValues('interpolation'));
 export const parseExtrapolation = oneOf(optionValues('extrapolation'));
 export const parseTangents = oneOf(optionValues('tangents'));
+/** Every end condition some scheme takes (natural's three, Catmull-Rom's closed); which scheme takes which, the math checks. */
+export const parseEnds = oneOf([...new Set(optionValues('interpolation').flatMap((s) => endsOf(s).allowed))] as Ends[]);
 
 export function parseStep(text: string): Parsed<Step> {
   const n = parseLimitedNumber(text);
@@ -161,6 +163,7 @@ export function stateProblems(state: AppState): string[] {
   if (!parseInterpolation(state.interpolation).ok) problems.push('interpolation: unknown');
   if (!parseExtrapolation(state.extrapolation).ok) problems.push('extrapolation: unknown');
   if (!parseTangents(state.tangents).ok) problems.push('tangents: unknown');
+  if (state.ends !== undefined && !endsOf(state.interpolation).allowed.includes(state.ends)) problems.push(`ends: ${state.interpolation} does not take '${state.ends}'`);
   if (![1, 2, 3, 4].includes(state.step)) problems.push('step: not 1..4');
   const views = parseViews(state.views.join(','));
   if (!views.ok || views.value.join() !== state.views.join()) problems.push('views: unknown or out of order');
@@ -226,7 +229,7 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
   const materialised = keysOf(base);
   // The default t = 3 may not suit other keys; then t starts at the first key.
   const defaultT = tProblem(DEFAULT_STATE.t, materialised) === null ? DEFAULT_STATE.t : materialised[0]!.t;
-  const state: AppState = {
+  const parsed: AppState = {
     keys,
     interpolation: read('interpolation', parseInterpolation) ?? DEFAULT_STATE.interpolation,
     extrapolation: read('extrapolation', parseExtrapolation) ?? DEFAULT_STATE.extrapolation,
@@ -235,6 +238,7 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
     step: read('step', parseStep) ?? DEFAULT_STATE.step,
     views: read('views', parseViews) ?? DEFAULT_STATE.views,
   };
+  const state = withEnds(parsed, read('ends', parseEnds), errors);
   const last = materialised.length - 1;
   const slopeKey = read('slope-key', wholeIn(0, last, `the keys are 0 to ${last}`));
   const slopeLine = read('slope-line', wholeIn(1, SLOPE_LINES, 'the lines of the derivation'));
@@ -243,6 +247,16 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
     return { state: setSlope(state, slopeKey ?? fallback.key, slopeLine ?? fallback.line), errors };
   }
   return { state, errors };
+}
+
+/** The state with the end condition given, or without it and an error in the math's words when the spline would not build. */
+function withEnds(state: AppState, ends: Ends | undefined, errors: Problem<Param>[]): AppState {
+  if (ends === undefined) return state;
+  const next = setEnds(state, ends);
+  const problem = endsProblem({ ...state, ends });
+  if (problem === null) return next;
+  errors.push({ param: 'ends', message: `ends: ${problem.replace(/^ends: /, '')}` });
+  return state;
 }
 
 // ":" and "," are left readable: URLSearchParams reads them back unchanged.
@@ -271,6 +285,7 @@ export function serializeState(state: AppState): string {
   const f = formatNumber;
   const parts: [Param, string][] = [['interpolation', state.interpolation], ['extrapolation', state.extrapolation]];
   if (state.tangents !== 'uniform') parts.push(['tangents', state.tangents]);
+  if (state.ends !== undefined) parts.push(['ends', state.ends]);
   parts.push(['t', f(state.t)], ['step', String(state.step)]);
   if (state.views.length > 0) parts.push(['views', state.views.join(',')]);
   if (state.slope) parts.push(['slope-key', String(state.slope.key)], ['slope-line', String(state.slope.line)]);

@@ -1,5 +1,5 @@
-import { createSpline } from '../spline';
-import type { Extrapolation, Interpolation, Key, Spline, SplineOptions, Step, Tangents, UniformKeys } from '../spline';
+import { createSpline, endsOf } from '../spline';
+import type { CreateSplineOptions, Ends, Extrapolation, Interpolation, Key, Spline, Step, Tangents, UniformKeys } from '../spline';
 import { parseNumber } from './number';
 import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 
@@ -20,6 +20,8 @@ export interface AppState {
   readonly interpolation: Interpolation;
   readonly extrapolation: Extrapolation;
   readonly tangents: Tangents;
+  /** The end condition, where the scheme has one to choose (natural, Catmull-Rom); absent: the scheme's default. */
+  readonly ends?: Ends;
   readonly t: number;
   /** Which of the four lookup steps is shown. */
   readonly step: Step;
@@ -88,13 +90,30 @@ export function keysOf(state: AppState): Key[] {
 }
 
 /** The arguments for createSpline(keys, options). */
-export function splineInput(state: AppState): { keys: Key[] | UniformKeys; options: Required<SplineOptions> } {
+export function splineInput(state: AppState): { keys: Key[] | UniformKeys; options: CreateSplineOptions & Required<Omit<CreateSplineOptions, 'ends'>> } {
   const k = state.keys;
   return {
     keys: k.kind === 'explicit' ? k.keys.slice() : { values: k.values.slice(), start: k.start, dt: k.dt },
-    options: { interpolation: state.interpolation, extrapolation: state.extrapolation, tangents: state.tangents },
+    options: { interpolation: state.interpolation, extrapolation: state.extrapolation, tangents: state.tangents, ...(state.ends ? { ends: state.ends } : {}) },
   };
 }
+
+/**
+ * What the math says is wrong with the state's end condition (periodic or closed ends without
+ * p_n = p_0, an end condition the scheme does not take), in its own words; null when it builds.
+ */
+export function endsProblem(state: AppState): string | null {
+  if (state.ends === undefined) return null;
+  try {
+    splineOf(state);
+    return null;
+  } catch (e) {
+    return e instanceof Error ? e.message : String(e);
+  }
+}
+
+/** True when the state's ends join the last key to the first (periodic, closed): p_n = p_0 must hold. */
+export const joinsEnds = (state: AppState): boolean => state.ends === 'periodic' || state.ends === 'closed';
 
 export function splineOf(state: AppState): Spline {
   const { keys, options } = splineInput(state);
@@ -124,7 +143,7 @@ export function differingKeys(a: KeySource, b: KeySource, limit = Infinity): num
 }
 
 const sameOptions = (a: AppState, b: AppState) =>
-  a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && a.tangents === b.tangents;
+  a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && a.tangents === b.tangents && a.ends === b.ends;
 
 /** The same key source object and options: the same spline, without comparing n keys (a t or step change). */
 export const sameSplineInput = (a: AppState, b: AppState): boolean => a.keys === b.keys && sameOptions(a, b);
@@ -149,6 +168,7 @@ export function statesEqual(a: AppState, b: AppState): boolean {
     a.interpolation === b.interpolation &&
     a.extrapolation === b.extrapolation &&
     a.tangents === b.tangents &&
+    a.ends === b.ends &&
     a.t === b.t &&
     a.step === b.step &&
     a.views.length === b.views.length &&
@@ -187,7 +207,16 @@ export function setStep(state: AppState, step: number): AppState {
 export const nextStep = (state: AppState): AppState => setStep(state, state.step + 1);
 export const prevStep = (state: AppState): AppState => setStep(state, state.step - 1);
 
-export const setInterpolation = (state: AppState, interpolation: Interpolation): AppState => ({ ...state, interpolation });
+/** A new scheme; an end condition the new scheme does not take is dropped (natural's 'periodic' means nothing to linear). */
+export function setInterpolation(state: AppState, interpolation: Interpolation): AppState {
+  const { ends, ...rest } = state;
+  return ends !== undefined && endsOf(interpolation).allowed.includes(ends) ? { ...rest, ends, interpolation } : { ...rest, interpolation };
+}
+/** The end condition; undefined (or the scheme's default) is stored as absent. */
+export function setEnds(state: AppState, ends: Ends | undefined): AppState {
+  const { ends: _drop, ...rest } = state;
+  return ends === undefined || ends === endsOf(state.interpolation).default ? rest : { ...rest, ends };
+}
 export const setExtrapolation = (state: AppState, extrapolation: Extrapolation): AppState => ({ ...state, extrapolation });
 export const setTangents = (state: AppState, tangents: Tangents): AppState => ({ ...state, tangents });
 

@@ -10,6 +10,11 @@ const ENDS: Readonly<Record<Scheme, { readonly allowed: readonly Ends[]; readonl
   'b-spline': { allowed: [] },
 };
 
+/** The end conditions `scheme` takes, its default first, and that default (undefined: none unless asked for). */
+export function endsOf(scheme: Scheme): { readonly allowed: readonly Ends[]; readonly default?: Ends } {
+  return ENDS[scheme];
+}
+
 /** The end condition for `scheme`: the given one if the scheme has it, its default, or a SplineError. */
 export function resolveEnds(scheme: Scheme, ends: unknown): Ends | undefined {
   const { allowed, default: fallback } = ENDS[scheme];

@@ -8,6 +8,7 @@ export type { ContinuityJoin } from './continuity.ts';
 export { createSpline } from './spline.ts';
 export { SplineError } from './errors.ts';
 export { OPTIONS, optionValues } from './options.ts';
+export { endsOf } from './ends.ts';
 export type { OptionChoices, OptionName, OptionValue } from './options.ts';
 export { Rational } from './rational.ts';
 export { bernsteinWeights, bezier, bezierDerivative, controlTime, deCasteljau } from './bezier.ts';

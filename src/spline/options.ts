@@ -30,8 +30,8 @@ export interface OptionChoices<V extends string> {
  * without a label, or a label for no value, does not compile.
  */
 export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>> } = {
-  interpolation: { labels: { linear: 'Linear', 'catmull-rom': 'Catmull-Rom' }, default: 'catmull-rom' },
-  extrapolation: { labels: { clamp: 'Clamp', extrapolate: 'Extrapolate' }, default: 'clamp' },
+  interpolation: { labels: { linear: 'Linear', 'catmull-rom': 'Catmull-Rom', natural: 'Natural (C2)', 'b-spline': 'B-spline' }, default: 'catmull-rom' },
+  extrapolation: { labels: { clamp: 'Clamp', extrapolate: 'Extrapolate', loop: 'Loop', 'ping-pong': 'Ping-pong', 'cycle-offset': 'Cycle with offset' }, default: 'clamp' },
   tangents: { labels: { uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' }, default: 'uniform' },
 };
 
@@ -40,8 +40,8 @@ export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>
  * cycles): kept out of OPTIONS so that its menus, parser and attributes stay as they are.
  */
 export const BEYOND_FIGURE: { readonly [K in OptionName]: readonly Exclude<Required<CreateSplineOptions>[K] & string, OptionValue<K>>[] } = {
-  interpolation: ['natural', 'b-spline'],
-  extrapolation: ['loop', 'ping-pong', 'cycle-offset'],
+  interpolation: [],
+  extrapolation: [],
   tangents: [],
 };
 

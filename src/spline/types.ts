@@ -3,18 +3,18 @@ import type { KeyTangents } from './key-tangents.ts';
 import type { SolveStep } from './solve-u.ts';
 import type { ResolvedTangentRule, TangentRule } from './tangent-rules.ts';
 
-/** How a segment between two neighbouring keys is filled in: the rules the figure offers. */
-export type Interpolation = 'linear' | 'catmull-rom';
-
 /**
- * Every scheme createSpline builds: the figure's, and the C2 ones of issue 15, which the figure
- * does not offer yet. 'natural' is the C2 interpolating cubic (one tridiagonal solve); 'b-spline'
- * the uniform cubic B-spline with the keys as de Boor points, which passes through the end keys only.
+ * How the curve is filled in between the keys: the lecture's linear and Catmull-Rom, and issue 15's
+ * C2 schemes: 'natural' is the C2 interpolating cubic (one tridiagonal solve); 'b-spline' the
+ * uniform cubic B-spline with the keys as de Boor points, which passes through the end keys only.
  */
-export type Scheme = Interpolation | 'natural' | 'b-spline';
+export type Interpolation = 'linear' | 'catmull-rom' | 'natural' | 'b-spline';
 
-/** What happens before the first key and after the last one: the rules the figure offers. */
-export type Extrapolation = 'clamp' | 'extrapolate';
+/** Every scheme createSpline builds (the figure offers them all). */
+export type Scheme = Interpolation;
+
+/** What happens before the first key and after the last one: hold, follow the end slope, or a cycle. */
+export type Extrapolation = 'clamp' | 'extrapolate' | Cycle;
 
 /**
  * Repeating the keys outside them, with T = t_n − t_0 and k = ⌊(t − t_0)/T⌋: 'loop' repeats,
@@ -56,7 +56,7 @@ export interface UniformKeys {
 
 export interface SplineOptions {
   interpolation?: Scheme;
-  extrapolation?: Extrapolation | Cycle;
+  extrapolation?: Extrapolation;
   /**
    * A rule for b1 and b2 of 'linear' and 'catmull-rom' splines: 'uniform' (the lecture's),
    * 'time-scaled', cardinal, Kochanek-Bartels, 'monotone', 'auto-clamped', 'flat'. 'natural' and

@@ -73,7 +73,8 @@ export function hookValues(model: Pick<PlotModel, 'lookup' | 'exact'>): Record<'
  */
 export function otherRuleAt(model: Pick<PlotModel, 'lookup' | 'compare' | 'spline'>): { rule: string; p: Num } | null {
   const { lookup } = model;
-  if (lookup.region === 'inside' || model.spline.keys.length < 2) return null;
+  // A cycle has no other rule to set beside it: its repetitions are drawn instead.
+  if (lookup.region === 'inside' || lookup.cycle || model.spline.keys.length < 2) return null;
   const other = model.compare.otherRule;
   let p: Num;
   try {

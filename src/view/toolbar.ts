@@ -1,6 +1,6 @@
 import { button, el } from './kit/dom';
 import type { AppState } from '../model/state';
-import { OPTIONS, optionValues, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type Tangents } from '../spline';
+import { endsOf, OPTIONS, optionValues, type Ends, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type Tangents } from '../spline';
 import type { Action, Emit } from './action';
 
 export interface ToolbarHandlers {
@@ -33,6 +33,22 @@ function choice<T extends string>(uid: string, name: string, label: string, opti
 const menu = <K extends OptionName>(name: K): [OptionValue<K>, string][] =>
   optionValues(name).map((v) => [v, OPTIONS[name].labels[v]]);
 
+/** The end conditions' menu labels; Catmull-Rom's default (no `ends`) is the lecture's open curve, value ''. */
+const ENDS_LABELS: Readonly<Record<Ends | '', string>> = {
+  '': 'Open (end key repeated)',
+  closed: 'Closed loop (p₋₁ = pₙ₋₁)',
+  natural: 'Natural (p″ = 0)',
+  'not-a-knot': 'Not-a-knot',
+  periodic: 'Periodic (pₙ = p₀)',
+};
+
+/** The end conditions of a scheme in menu order: its default first ('' where it has none). */
+function endsMenu(state: AppState): [Ends | '', string][] {
+  const { allowed, default: fallback } = endsOf(state.interpolation);
+  const values: (Ends | '')[] = fallback === undefined ? ['', ...allowed] : [...allowed];
+  return values.map((v) => [v, ENDS_LABELS[v]]);
+}
+
 /** Interpolation, out-of-range rule, tangents (Catmull-Rom only), undo/redo and the keymap. */
 export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   const root = el('div', 'sl-toolbar');
@@ -41,6 +57,20 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   const interp = choice<Interpolation>(uid, 'interpolation', 'Interpolation', menu('interpolation'), (value) => h.emit({ kind: 'interpolation', value }));
   const extra = choice<Extrapolation>(uid, 'extrapolation', 'Outside the keys', menu('extrapolation'), (value) => h.emit({ kind: 'extrapolation', value }));
   const tang = choice<Tangents>(uid, 'tangents', 'Tangents', menu('tangents'), (value) => h.emit({ kind: 'tangents', value }));
+  // A refused end condition (periodic without p_n = p_0) says why beside the menu, which goes back to the state's.
+  const endsMessage = el('span', 'sl-field-message');
+  endsMessage.id = `${uid}-ends-message`;
+  endsMessage.dataset.problem = 'ends';
+  let endsShown = '';
+  const ends = choice<Ends | ''>(uid, 'ends', 'Ends', [], (value) => {
+    const problem = h.emit({ kind: 'ends', value: value === '' ? undefined : value });
+    endsMessage.textContent = problem ?? '';
+    ends.select.setAttribute('aria-invalid', String(problem !== null));
+    if (problem !== null) ends.select.value = endsShown;
+  });
+  ends.select.dataset.control = 'ends';
+  ends.select.setAttribute('aria-describedby', endsMessage.id);
+  let endsFor = '';
   const undo = button('↶ Undo', 'Undo (Ctrl+Z)', () => h.act('undo'));
   const redo = button('↷ Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', () => h.act('redo'));
   const help = button('?', 'Keyboard shortcuts (?)', () => h.act('help'));
@@ -52,7 +82,7 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   redo.dataset.control = 'redo';
   const history = el('div', 'sl-toolbar-buttons');
   history.append(undo, redo, help);
-  root.append(interp.wrap, extra.wrap, tang.wrap, history);
+  root.append(interp.wrap, extra.wrap, tang.wrap, ends.wrap, endsMessage, history);
 
   function render(state: AppState, canUndo: boolean, canRedo: boolean): void {
     // A select's value setter searches its options even when nothing changes.
@@ -60,6 +90,16 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
       if (c.select.value !== v) c.select.value = v;
     }
     tang.wrap.hidden = state.interpolation !== 'catmull-rom';
+    const menuOfEnds = endsMenu(state);
+    ends.wrap.hidden = menuOfEnds.length < 2;
+    if (ends.wrap.hidden) endsMessage.textContent = '';
+    if (endsFor !== state.interpolation) {
+      endsFor = state.interpolation;
+      ends.select.replaceChildren(...menuOfEnds.map(([value, shown]) => Object.assign(el('option', '', shown), { value })));
+    }
+    const endsValue = state.ends ?? endsOf(state.interpolation).default ?? '';
+    if (ends.select.value !== endsValue) ends.select.value = endsValue;
+    endsShown = endsValue;
     undo.setAttribute('aria-disabled', String(!canUndo));
     redo.setAttribute('aria-disabled', String(!canRedo));
   }

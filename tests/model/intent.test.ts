@@ -127,3 +127,31 @@ describe('applyIntent: steps, options, views, slope', () => {
     expect(JSON.stringify(WORKED)).toBe(before);
   });
 });
+
+describe('applyIntent: ends (issue 15)', () => {
+  const natural: AppState = { ...WORKED, keys: { kind: 'explicit', keys: [{ t: 0, p: 1 }, { t: 1, p: 3 }, { t: 2, p: 1 }] }, interpolation: 'natural' };
+
+  it('sets periodic ends where p_n = p_0, and refuses them otherwise with the math’s message', () => {
+    expect(apply({ kind: 'ends', value: 'periodic' }, natural)).toEqual({ state: { ...natural, ends: 'periodic' }, problem: null });
+    expect(apply({ kind: 'ends', value: 'periodic' }, { ...natural, keys: WORKED.keys })).toEqual({
+      state: { ...natural, keys: WORKED.keys },
+      problem: "ends: ends 'periodic' needs the last key's value to equal the first's (p_n = p_0): key 2 has p = -4, key 0 has p = 0",
+    });
+  });
+
+  it('moves the other end key’s value with a dragged end key, so the loop stays joined', () => {
+    const periodic: AppState = { ...natural, ends: 'periodic' };
+    const moved = apply({ kind: 'move-key', index: 2, t: 2, p: 1.5, place: 'grid' }, periodic).state;
+    expect(pairs(moved)).toEqual([[0, 1.5], [1, 3], [2, 1.5]]);
+    // An inner key moves alone; without joined ends an end key moves alone too.
+    expect(pairs(apply({ kind: 'move-key', index: 1, t: 1, p: 0, place: 'grid' }, periodic).state)).toEqual([[0, 1], [1, 0], [2, 1]]);
+    expect(pairs(apply({ kind: 'move-key', index: 0, t: 0, p: 2, place: 'grid' }, natural).state)).toEqual([[0, 2], [1, 3], [2, 1]]);
+  });
+
+  it('drops an end condition the new scheme does not take', () => {
+    const closed: AppState = { ...natural, interpolation: 'catmull-rom', ends: 'closed' };
+    expect(apply({ kind: 'interpolation', value: 'linear' }, closed).state.ends).toBeUndefined();
+    expect(apply({ kind: 'interpolation', value: 'natural' }, { ...natural, ends: 'periodic' }).state.ends).toBe('periodic');
+    expect(apply({ kind: 'interpolation', value: 'natural' }, closed).state.ends).toBeUndefined();
+  });
+});

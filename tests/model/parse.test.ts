@@ -13,6 +13,7 @@ import {
   parseTangents,
   parseValues,
   parseViews,
+  serializeState,
 } from '../../src/model/parse';
 import type { Parsed } from '../../src/model/number';
 import { WORKED_KEYS } from '../support/lecture';
@@ -143,8 +144,8 @@ describe('enumerated parameters', () => {
     expect(value(parseTangents('time-scaled'))).toBe('time-scaled');
   });
   it('list the allowed values when rejecting', () => {
-    expect(message(parseInterpolation('cubic'))).toBe('"cubic" is not one of linear, catmull-rom');
-    expect(message(parseExtrapolation('hold'))).toBe('"hold" is not one of clamp, extrapolate');
+    expect(message(parseInterpolation('cubic'))).toBe('"cubic" is not one of linear, catmull-rom, natural, b-spline');
+    expect(message(parseExtrapolation('hold'))).toBe('"hold" is not one of clamp, extrapolate, loop, ping-pong, cycle-offset');
     expect(message(parseTangents(''))).toBe('"" is not one of uniform, time-scaled');
   });
   it('step is a whole number 1..4', () => {
@@ -286,5 +287,55 @@ describe('parseState', () => {
     const { state, errors } = parseState((name) => attributes[name] ?? null);
     expect(errors).toEqual([]);
     expect(state.step).toBe(2);
+  });
+});
+
+describe('issue 15 in the URL: the schemes, the cycles and ends', () => {
+  const parse = (query: string) => {
+    const params = new URLSearchParams(query);
+    return parseState((name) => params.get(name));
+  };
+
+  it('reads natural, b-spline and the three cycles, and writes them back', () => {
+    for (const interpolation of ['natural', 'b-spline'] as const) {
+      for (const extrapolation of ['loop', 'ping-pong', 'cycle-offset'] as const) {
+        const { state, errors } = parse(`keys=0:0,1:2,3:1&interpolation=${interpolation}&extrapolation=${extrapolation}&t=7`);
+        expect(errors).toEqual([]);
+        expect([state.interpolation, state.extrapolation, state.t]).toEqual([interpolation, extrapolation, 7]);
+        expect(serializeState(state)).toBe(`keys=0:0,1:2,3:1&interpolation=${interpolation}&extrapolation=${extrapolation}&t=7&step=1`);
+      }
+    }
+  });
+
+  it('reads ends for natural and Catmull-Rom, and leaves natural’s default out of the link', () => {
+    const notAKnot = parse('keys=0:0,1:2,3:1,4:0&interpolation=natural&ends=not-a-knot');
+    expect(notAKnot.errors).toEqual([]);
+    expect(notAKnot.state.ends).toBe('not-a-knot');
+    expect(serializeState(notAKnot.state)).toContain('&ends=not-a-knot&');
+    const natural = parse('keys=0:0,1:2,3:1&interpolation=natural&ends=natural');
+    expect(natural.state.ends).toBeUndefined();
+    expect(serializeState(natural.state)).not.toContain('ends=');
+    const closed = parse('keys=0:0,1:2,2:-1,3:0&interpolation=catmull-rom&ends=closed');
+    expect(closed.errors).toEqual([]);
+    expect(serializeState(closed.state)).toContain('&ends=closed&');
+  });
+
+  it('refuses periodic ends without p_n = p_0 in the math’s words, and keeps the rest', () => {
+    const { state, errors } = parse('keys=0:0,1:2,3:1&interpolation=natural&ends=periodic&t=2');
+    expect(errors).toEqual([{
+      param: 'ends',
+      message: "ends: ends 'periodic' needs the last key's value to equal the first's (p_n = p_0): key 2 has p = 1, key 0 has p = 0",
+    }]);
+    expect([state.interpolation, state.ends, state.t]).toEqual(['natural', undefined, 2]);
+  });
+
+  it('refuses an end condition the scheme does not take, and an unknown one', () => {
+    expect(parse('interpolation=linear&ends=closed').errors.map((e) => e.message)).toEqual([
+      'ends: linear has no end condition to choose (ends applies to natural and catmull-rom), got "closed"',
+    ]);
+    expect(parse('interpolation=natural&ends=closed').errors.map((e) => e.message)).toEqual([
+      "ends: ends for natural must be 'natural' or 'not-a-knot' or 'periodic', got \"closed\"",
+    ]);
+    expect(parse('ends=open').errors.map((e) => e.message)).toEqual(['ends: "open" is not one of closed, natural, not-a-knot, periodic']);
   });
 });

@@ -19,6 +19,7 @@ describe('the public surface of src/spline', () => {
       'controlTime',
       'createSpline',
       'deCasteljau',
+      'endsOf',
       'exactBernsteinWeights',
       'floats',
       'holdContinuity',

@@ -4,11 +4,11 @@ import { errorOf } from '../support/error-of.ts';
 
 describe('the option table', () => {
   it('lists each option’s values in menu order, with the labels the toolbar shows', () => {
-    expect(optionValues('interpolation')).toEqual(['linear', 'catmull-rom']);
-    expect(optionValues('extrapolation')).toEqual(['clamp', 'extrapolate']);
+    expect(optionValues('interpolation')).toEqual(['linear', 'catmull-rom', 'natural', 'b-spline']);
+    expect(optionValues('extrapolation')).toEqual(['clamp', 'extrapolate', 'loop', 'ping-pong', 'cycle-offset']);
     expect(optionValues('tangents')).toEqual(['uniform', 'time-scaled']);
-    expect(OPTIONS.interpolation.labels).toEqual({ linear: 'Linear', 'catmull-rom': 'Catmull-Rom' });
-    expect(OPTIONS.extrapolation.labels).toEqual({ clamp: 'Clamp', extrapolate: 'Extrapolate' });
+    expect(OPTIONS.interpolation.labels).toEqual({ linear: 'Linear', 'catmull-rom': 'Catmull-Rom', natural: 'Natural (C2)', 'b-spline': 'B-spline' });
+    expect(OPTIONS.extrapolation.labels).toEqual({ clamp: 'Clamp', extrapolate: 'Extrapolate', loop: 'Loop', 'ping-pong': 'Ping-pong', 'cycle-offset': 'Cycle with offset' });
     expect(OPTIONS.tangents.labels).toEqual({ uniform: 'Lecture (uniform)', 'time-scaled': 'Time-scaled' });
   });
 

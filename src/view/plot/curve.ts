@@ -1,4 +1,4 @@
-import { controlTime, type Spline } from '../../spline';
+import { applyMatrix, controlTime, segmentMatrix, type Spline } from '../../spline';
 import type { Frame } from './frame';
 import { stepAnswered, type PlotModel } from '../model';
 import type { Group, Layer } from './layer';
@@ -26,20 +26,35 @@ export function linearMap(scale: Frame['x']): (v: number) => number {
   };
 }
 
-/** One segment's path command: `L` for linear, the exact cubic `C` for Catmull-Rom. */
+/**
+ * A B-spline segment's Bezier points in time: its segments are not the key intervals, and its time
+ * is the de Boor conversion of the keys' times (C·g on the time geometry, matrix.ts).
+ */
+function bSplineTimes(spline: Spline, i: number): number[] {
+  const m = segmentMatrix(spline, i);
+  return applyMatrix(m.conversion, m.timeGeometry!);
+}
+
+/** One segment's path command: `L` for linear, the exact cubic `C` for the cubic schemes. */
 function segmentCommand(spline: Spline, i: number, X: (v: number) => number, Y: (v: number) => number): string {
+  const c = spline.controls(i);
+  if (spline.options.interpolation === 'b-spline' && c.length === 4) {
+    const ts = bSplineTimes(spline, i);
+    return `C${r(X(ts[1]!))},${r(Y(c[1]!))} ${r(X(ts[2]!))},${r(Y(c[2]!))} ${r(X(ts[3]!))},${r(Y(c[3]!))}`;
+  }
   const keys = spline.keys;
   const t0 = keys[i]!.t;
   const t1 = keys[i + 1]!.t;
-  const c = spline.controls(i);
-  if (spline.options.interpolation !== 'catmull-rom') return `L${r(X(t1))},${r(Y(c[1]!))}`;
+  if (c.length < 4) return `L${r(X(t1))},${r(Y(c[1]!))}`;
   return `C${r(X(controlTime(t0, t1, 1, 3)))},${r(Y(c[1]!))} ${r(X(controlTime(t0, t1, 2, 3)))},${r(Y(c[2]!))} ${r(X(t1))},${r(Y(c[3]!))}`;
 }
 
-/** Path data of segments from … to − 1: the `M` to key `from`, then one command per segment. */
+/** Path data of segments from … to − 1: the `M` to segment `from`'s start, then one command per segment. */
 function segmentsPath(spline: Spline, from: number, to: number, X: (v: number) => number, Y: (v: number) => number): string {
   const keys = spline.keys;
-  const first = keys[from]!;
+  const first = spline.options.interpolation === 'b-spline' && keys.length > 1
+    ? { t: bSplineTimes(spline, from)[0]!, p: spline.controls(from)[0]! }
+    : keys[from]!;
   const start = `M${r(X(first.t))},${r(Y(first.p))}`;
   if (keys.length === 1) return `${start}H${r(X(first.t) + 0.01)}`;
   const parts = [start];
@@ -138,7 +153,7 @@ export const outside: Layer = (g, model) => {
     .attr('height', height - margin.top - margin.bottom);
   band
     .select('path')
-    .attr('d', (d) => `M${r(x(d.from))},${r(y(spline.evaluate(d.from)))}L${r(x(d.to))},${r(y(spline.evaluate(d.to)))}`);
+    .attr('d', (d) => (cycled(model) ? repeatedPath(model, d.from, d.to) : `M${r(x(d.from))},${r(y(spline.evaluate(d.from)))}L${r(x(d.to))},${r(y(spline.evaluate(d.to)))}`));
   band
     .select('text')
     .attr('x', (d) => (x(d.from) + x(d.to)) / 2)
@@ -146,3 +161,22 @@ export const outside: Layer = (g, model) => {
     .attr('text-anchor', 'middle')
     .text((d) => (named && x(d.to) - x(d.from) > 70 ? rule : ''));
 };
+
+/** True when the spline repeats outside its keys (loop, ping-pong, cycle-offset). */
+const cycled = ({ spline }: PlotModel): boolean => !['clamp', 'extrapolate'].includes(spline.options.extrapolation) && spline.keys.length > 1;
+
+/**
+ * A cycle's repetitions from `from` to `to`, sampled from the spline itself (the cycle wraps t, so
+ * the curve there is the keys' curve again): about one point per two pixels, at most 2,000.
+ */
+function repeatedPath({ spline, frame }: PlotModel, from: number, to: number): string {
+  const { x, y } = frame;
+  const count = Math.min(2000, Math.max(2, Math.ceil((x(to) - x(from)) / 2)));
+  const values = spline.sampleRange(from, to, count);
+  let d = '';
+  for (let k = 0; k < count; k++) {
+    const t = from + ((to - from) * k) / (count - 1);
+    d += `${k ? 'L' : 'M'}${r(x(t))},${r(y(values[k]!))}`;
+  }
+  return d;
+}

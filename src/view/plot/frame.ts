@@ -36,7 +36,7 @@ function yDomain(spline: Spline, [lo, hi]: [number, number]): [number, number] {
   take(spline.evaluate(hi));
   for (const k of spline.keys) take(k.p);
   // The Bezier curve stays inside its control points' hull, so they bound it exactly.
-  if (spline.options.interpolation === 'catmull-rom' && spline.segmentCount <= 5000) {
+  if (spline.options.interpolation !== 'linear' && spline.segmentCount <= 5000) {
     for (let i = 0; i < spline.segmentCount; i++) spline.controls(i).forEach(take);
   }
   if (!(max > min)) {

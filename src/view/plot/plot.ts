@@ -5,6 +5,7 @@ import { drawnStep, stepAnswered, type PlotModel } from '../model';
 import { axes } from './axes';
 import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
+import { B_SPLINE_NOTE, deBoorLayer } from './de-boor';
 import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
 import { SVG_NS, type Group } from './layer';
@@ -33,7 +34,10 @@ const STEP_LAYERS = [intervalLayer, rulerLayer, controlsLayer, resultLayer] as c
 function describe(model: PlotModel): string {
   const { spline, lookup, state } = model;
   if (model.answered !== undefined) return describeExercise(model);
-  return `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText(model)}, ${state.extrapolation} outside them. ` +
+  const scheme = state.interpolation === 'b-spline'
+    ? `${B_SPLINE_NOTE} Keys ${keysText(model)}, ${state.extrapolation} outside them. `
+    : `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText(model)}, ${state.extrapolation} outside them. `;
+  return scheme +
     `The current point is t = ${formatDecimal(lookup.t)}, p = ${formatDecimal(lookup.p)}, in segment ${lookup.segment}.` +
     (hasHandles(spline) ? ` Faint squares: ${HANDLE_LEGEND}.` : '');
 }
@@ -72,6 +76,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const gMistake = layer('sl-layer-mistake');
   const gAxes = layer('sl-layer-axes');
   const gTangents = layer('sl-layer-tangents');
+  const gDeBoor = layer('sl-layer-de-boor');
   const gCurve = layer('sl-layer-curve');
   const gLeaders = layer('sl-layer-leaders');
   const gCurrent = layer('sl-layer-current');
@@ -105,10 +110,11 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     const { width, height } = model.frame;
     sizeSvg(svg.node()!, model.frame);
     bg.attr('width', width).attr('height', height);
-    svg.classed('is-cubic', model.state.interpolation === 'catmull-rom');
+    svg.classed('is-cubic', model.state.interpolation !== 'linear');
     axes(gAxes, model);
     outside(gOutside, model);
     tangents(gTangents, model);
+    deBoorLayer(gDeBoor, model);
     curve(gCurve, model);
     keys(gKeys, model);
     renderLookup(model);
@@ -117,6 +123,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   function renderKeys(model: PlotModel, indices: readonly number[]): void {
     outside(gOutside, model);
     updateTangents(gTangents, model);
+    deBoorLayer(gDeBoor, model);
     updateCurve(gCurve, model, indices);
     updateKeys(gKeys, model, indices);
     renderLookup(model);

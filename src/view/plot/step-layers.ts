@@ -1,4 +1,4 @@
-import { controlTime } from '../../spline';
+import { bezier, controlTime } from '../../spline';
 import { isNarrow } from '../kit/narrow';
 import { formatDecimal, formatText } from '../format';
 import { lookupNumbers, otherRuleAt, stepAnswered, type PlotModel } from '../model';
@@ -23,8 +23,9 @@ export const intervalLayer: Layer = (g, model) => {
   let a = lookup.t0;
   let b = lookup.t1;
   let label = `segment ${lookup.segment}: [${subscript('t', lookup.segment)}, ${subscript('t', lookup.segment + 1)}]`;
-  if (lookup.region === 'before') [a, b, label] = [Math.max(lo, Math.min(lookup.t, spline.start)), spline.start, `before the keys: ${state.extrapolation}`];
-  if (lookup.region === 'after') [a, b, label] = [spline.end, Math.min(hi, Math.max(lookup.t, spline.end)), `after the keys: ${state.extrapolation}`];
+  if (lookup.cycle) label = `cycle k = ${lookup.cycle.k}: t wraps to ${formatDecimal(Number(lookup.cycle.wrapped.toPrecision(6)))}, segment ${lookup.segment}`;
+  else if (lookup.region === 'before') [a, b, label] = [Math.max(lo, Math.min(lookup.t, spline.start)), spline.start, `before the keys: ${state.extrapolation}`];
+  else if (lookup.region === 'after') [a, b, label] = [spline.end, Math.min(hi, Math.max(lookup.t, spline.end)), `after the keys: ${state.extrapolation}`];
   if (b - a <= 0) b = a + (hi - lo) * 0.002;
   one<SVGRectElement>(g, 'rect', 'sl-interval')
     .attr('x', x(a))
@@ -32,7 +33,7 @@ export const intervalLayer: Layer = (g, model) => {
     .attr('y', margin.top)
     .attr('height', height - margin.top - margin.bottom);
   // On a narrow plot the symbols go; the step card still has them.
-  if (isNarrow(frame.width) && lookup.region === 'inside') label = `segment ${lookup.segment}`;
+  if (isNarrow(frame.width) && (lookup.region === 'inside' || lookup.cycle)) label = `segment ${lookup.segment}`;
   const half = label.length * 4.8;
   const px = x(lookup.t);
   const w = frame.width;
@@ -71,6 +72,9 @@ function labelRow({ frame, spline, lookup }: Parameters<Layer>[1], left: number,
   return rows.find(clear) ?? (rows[0] as number);
 }
 
+/** "= 1/3", or "≈ 0.209622" for a number that is only approximate (a solved u): never "= ≈". */
+const approxOrEquals = (text: string): string => (text.startsWith('≈') ? text : `= ${text}`);
+
 /** Step 2: a 0..1 ruler inside the interval with u marked on it. */
 export const rulerLayer: Layer = (g, model) => {
   const { frame, lookup } = model;
@@ -78,15 +82,18 @@ export const rulerLayer: Layer = (g, model) => {
   const y0 = height - margin.bottom - 22;
   const a = x(lookup.t0);
   const b = x(lookup.t1);
-  const at = a + (b - a) * lookup.u;
+  // Where time is a cubic of u (a B-spline, a weighted handle), u = ½ is not halfway in time: the ruler follows t(u).
+  const tc = lookup.timeControls;
+  const along = (u: number) => (tc ? x(bezier(tc, u)) : a + (b - a) * u);
+  const at = along(lookup.u);
   const ticks = b - a > 8 ? [0, 0.25, 0.5, 0.75, 1] : [];
   one<SVGLineElement>(g, 'line', 'sl-ruler').attr('x1', a).attr('x2', b).attr('y1', y0).attr('y2', y0);
   g.selectAll<SVGLineElement, number>('line.sl-ruler-tick')
     .data(ticks)
     .join('line')
     .attr('class', 'sl-ruler-tick')
-    .attr('x1', (d) => a + (b - a) * d)
-    .attr('x2', (d) => a + (b - a) * d)
+    .attr('x1', (d) => along(d))
+    .attr('x2', (d) => along(d))
     .attr('y1', (d) => y0 - (d === 0 || d === 1 ? 10 : 5))
     .attr('y2', y0 + (0));
   const ends = b - a > 60 ? [{ u: 0, x: a, s: 'u = 0' }, { u: 1, x: b, s: '1' }] : [];
@@ -103,7 +110,7 @@ export const rulerLayer: Layer = (g, model) => {
     .attr('x', at)
     .attr('y', y0 - 20)
     .attr('text-anchor', 'middle')
-    .text(`u = ${formatText(lookupNumbers(model).u)}`);
+    .text(`u ${approxOrEquals(formatText(lookupNumbers(model).u))}`);
 };
 
 /** Step 3: the control points of the segment in use, named as in the lecture. */
@@ -116,7 +123,7 @@ export const controlsLayer: Layer = (g, { frame, lookup, spline }) => {
   // already there, and four names crowd a phone's segment (the step 3 card names all four).
   const narrow = isNarrow(frame.width);
   const pts = c.map((v, k) => ({
-    t: controlTime(lookup.t0, lookup.t1, k, c.length - 1),
+    t: lookup.timeControls?.[k] ?? controlTime(lookup.t0, lookup.t1, k, c.length - 1),
     v,
     name: linear ? subscript('p', i + k) : narrow && (k === 0 || k === 3) ? '' : subscript('b', k),
   }));

@@ -3,6 +3,7 @@ import { math, mfrac, mi, mrow, sub } from '../mathml';
 import { hookValues } from '../model';
 import type { VElement } from '../vnode';
 import { hook, type StepBuilder } from './content';
+import { solveRows } from './solve-rows';
 
 /** Step 2: the parameter u inside the segment. */
 export const parameterStep: StepBuilder = (model, n) => {
@@ -11,18 +12,29 @@ export const parameterStep: StepBuilder = (model, n) => {
   const i = l.segment;
   const shown = formatText(n.u);
   const approx = shown.includes('/') ? ` ≈ ${Number(l.u.toPrecision(6))}` : '';
-  const result = ['u = ', hook('u', v.u, shown), approx];
-  if (l.region === 'inside' && l.t1 > l.t0) {
+  const result = [shown.startsWith('≈') ? 'u ' : 'u = ', hook('u', v.u, shown), approx];
+  // Under a cycle, steps 2–4 run at the wrapped time t′ (step 1).
+  const wrapped = model.exact?.cycle?.wrapped ?? l.cycle?.wrapped;
+  const at = wrapped ?? n.t;
+  if (l.solve && l.solve.length > 1 && (l.region === 'inside' || wrapped !== undefined)) {
+    return {
+      rows: solveRows(l.solve, at, l.timeControls),
+      result,
+      spoken: `Step 2 of 4: time is a cubic of u here, so u solves t of u equals ${say(at)} in ${l.solve.length - 1} iterations from the linear guess: u equals ${say(n.u)}.`,
+    };
+  }
+  if ((l.region === 'inside' || wrapped !== undefined) && l.t1 > l.t0) {
+    const tName = wrapped !== undefined ? mi('t′') : mi('t');
     const minus = (a: VElement, b: VElement) => mrow(a, '−', b);
     return {
       rows: [
         [
-          math([mi('u'), '=', mfrac(minus(mi('t'), sub('t', i)), minus(sub('t', i + 1), sub('t', i)))]),
-          math(['=', mfrac(minus(N(n.t), N(n.t0, true)), minus(N(n.t1), N(n.t0, true))), '=', N(n.u)]),
+          math([mi('u'), '=', mfrac(minus(tName, sub('t', i)), minus(sub('t', i + 1), sub('t', i)))]),
+          math(['=', mfrac(minus(N(at), N(n.t0, true)), minus(N(n.t1), N(n.t0, true))), '=', N(n.u)]),
         ],
       ],
       result,
-      spoken: `Step 2 of 4: u equals ${say(n.t)} minus ${say(n.t0)} over ${say(n.t1)} minus ${say(n.t0)}, which is ${say(n.u)}.`,
+      spoken: `Step 2 of 4: u equals ${say(at)} minus ${say(n.t0)} over ${say(n.t1)} minus ${say(n.t0)}, which is ${say(n.u)}.`,
     };
   }
   const side = l.region === 'before' ? 'before the first key: u is held at the start, 0' : l.region === 'after' ? 'after the last key: u is held at the end, 1' : 'a single key: u is 0';

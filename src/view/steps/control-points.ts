@@ -4,6 +4,8 @@ import { subscript } from '../plot/step-layers';
 import { hookValues } from '../model';
 import type { VElement } from '../vnode';
 import { dot, hook, type Row, type StepBuilder } from './content';
+import { bSplineStep } from './b-spline-rows';
+import { naturalStep } from './natural-rows';
 
 /** "2, 4/3, −3, −4" */
 const listText = (xs: readonly Num[]): string => xs.map(formatText).join(', ');
@@ -41,6 +43,9 @@ export const controlsStep: StepBuilder = (model, n) => {
   const last = spline.keys.length - 1;
   const c = n.controls;
   const result = ['control points ', hook('controls', v.controls, listText(c))];
+  // Issue 15's schemes make their control points their own way: the system, the de Boor points.
+  if (state.interpolation === 'natural' && last > 0) return naturalStep(model, c, result);
+  if (state.interpolation === 'b-spline' && last > 0) return bSplineStep(model, c, result) ?? { rows: [], result, spoken: '' };
   if (state.interpolation === 'linear' || last === 0) {
     const single = last === 0;
     return {

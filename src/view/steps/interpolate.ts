@@ -1,4 +1,4 @@
-import { formatText, mathNumber as N, spokenNumber as say } from '../format';
+import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
 import { math, mfrac, mi, mn, mrow, msup, paren, sub } from '../mathml';
 import { hookValues, otherRuleAt } from '../model';
 import type { VElement } from '../vnode';
@@ -20,6 +20,20 @@ function bernsteinSymbols(): VElement[] {
 function otherRow(model: Parameters<StepBuilder>[0]): Row[] {
   const other = otherRuleAt(model);
   return other ? [[`${other.rule === 'clamp' ? 'Clamp would hold' : 'Extrapolate would give'} `, math([mi('p'), '=', N(other.p)]), ' here']] : [];
+}
+
+/** Cycle with offset outside the keys: the value at t′ and the k·(p_n − p_0) added to it; null when nothing is added. */
+function cycleOffset(model: Parameters<StepBuilder>[0]): { inner: Num; offset: Num; row: Row } | null {
+  const { exact, lookup, spline } = model;
+  const wrap = exact?.cycle ?? lookup.cycle;
+  if (!wrap || wrap.rule !== 'cycle-offset' || wrap.k === 0) return null;
+  const last = spline.keys.length - 1;
+  const inner: Num = exact?.cycle ? exact.p.sub(exact.cycle.offset) : lookup.p - lookup.cycle!.offset;
+  const p = exact ? exact.p : lookup.p;
+  const row: Row = [
+    math([mi('p'), '=', mrow(mi('p'), '(', mi('t′'), ')'), '+', mi('k'), dot, paren(sub('p', last), '−', sub('p', 0)), '=', N(inner), '+', N(wrap.offset, true), '=', N(p)]),
+  ];
+  return { inner, offset: wrap.offset, row };
 }
 
 /** Step 4: the interpolation with every number substituted, or the out-of-range rule. */
@@ -55,7 +69,7 @@ export const interpolateStep: StepBuilder = (model, n) => {
       spoken: `Step 4 of 4: extrapolate: p equals ${say(edgeP)} plus the slope ${say(n.slope)} times ${say(n.t)} minus ${say(edgeT)}, ${spokenEnd}`,
     };
   }
-  if (l.region !== 'inside') {
+  if (l.region !== 'inside' && !l.cycle) {
     const k = l.region === 'before' ? 0 : last;
     return {
       rows: [[math([mi('p'), '=', sub('p', k), '=', N(n.p)]), ' (clamp: hold the end value)'], ...otherRow(model)],
@@ -77,6 +91,14 @@ export const interpolateStep: StepBuilder = (model, n) => {
     };
   }
   const terms: Row = c.map((b, k) => math([k === 0 ? '=' : '+', N(w[k]!, true), dot, N(b, true)]));
+  const offset = cycleOffset(model);
+  if (offset) {
+    return {
+      rows: [bernsteinSymbols(), [...terms, math(['=', N(offset.inner)])], offset.row],
+      result,
+      spoken: `Step 4 of 4: at the wrapped time the Bernstein sum is ${say(offset.inner)}; the cycle adds ${say(offset.offset)}, ${spokenEnd}`,
+    };
+  }
   return {
     rows: [bernsteinSymbols(), [...terms, math(['=', N(n.p)])]],
     result,

@@ -1,0 +1,31 @@
+import { isNarrow } from '../kit/narrow';
+import type { Layer } from './layer';
+
+/** Past this many keys the polygon is one long path for little to see; the curve is drawn alone. */
+const POLYGON_LIMIT = 5000;
+
+/** What the plot says about a B-spline, on it and in its description. */
+export const B_SPLINE_NOTE = 'B-spline: the keys are its control polygon (dashed); the curve does not pass through the inner keys.';
+
+/**
+ * A B-spline's keys are de Boor points, not points on the curve: they are joined as its control
+ * polygon, and a line on the plot says so. Any other scheme passes through its keys: nothing drawn.
+ */
+export const deBoorLayer: Layer = (g, { spline, state, frame }) => {
+  const on = state.interpolation === 'b-spline' && spline.keys.length > 1;
+  const { x, y, margin } = frame;
+  const keys = on && spline.keys.length <= POLYGON_LIMIT ? spline.keys : [];
+  g.selectAll<SVGPathElement, number>('path.sl-de-boor')
+    .data(keys.length > 0 ? [0] : [])
+    .join('path')
+    .attr('class', 'sl-de-boor')
+    .attr('d', () => keys.map((k, i) => `${i ? 'L' : 'M'}${Math.round(x(k.t) * 100) / 100},${Math.round(y(k.p) * 100) / 100}`).join(''));
+  g.selectAll<SVGTextElement, string>('text.sl-de-boor-note')
+    .data(on ? [isNarrow(frame.width) ? 'dashed: control polygon; the curve misses the inner keys' : 'dashed: the keys’ control polygon; the curve does not pass through the inner keys'] : [])
+    .join('text')
+    .attr('class', 'sl-de-boor-note')
+    .attr('data-note', 'b-spline')
+    .attr('x', margin.left + 6)
+    .attr('y', frame.height - margin.bottom + 42)
+    .text((d) => d);
+};
