@@ -1,7 +1,8 @@
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
-import { hooks, ready } from '../support/engines/figure.ts';
+import { centre, currentUrl, drag, hooks, ready, tick } from '../support/engines/figure.ts';
+import { createSpline, type Key } from '../../src/spline/index.ts';
 import { AXE_SOURCE, axeSerious } from '../support/axe.ts';
 import { SCREENSHOTS } from '../support/page.ts';
 
@@ -49,6 +50,98 @@ for (const name of selectedEngines()) {
         await page.close();
       }
     }
+
+    it('natural, the lecture’s keys at step 3: the system A·m = r, its slopes and b0…b3 as worked by hand, p(3) = 1', () =>
+      withDemo('keys=0:0,2:2,5:-4&interpolation=natural&t=3&step=3', DESKTOP, async (page) => {
+        // h = 2, 3; δ = 1, −2. Natural end rows 2m₀ + m₁ = 3δ₀ and m₁ + 2m₂ = 3δ₁; the inner row
+        // h₁m₀ + 2(h₀ + h₁)m₁ + h₀m₂ = 3(h₁δ₀ + h₀δ₁) is 3m₀ + 10m₁ + 2m₂ = −3.
+        const system = await page.evaluate(() => {
+          const table = document.querySelector<HTMLElement>('[data-step="3"] [data-trace="system"]');
+          return table ? { matrix: JSON.parse(table.dataset.systemMatrix!) as number[][], rhs: JSON.parse(table.dataset.systemRhs!) as number[] } : null;
+        }, null);
+        expect(system).toEqual({ matrix: [[2, 1, 0], [3, 10, 2], [0, 1, 2]], rhs: [3, -3, -6] });
+        const h = await hooks(page);
+        // m₀ = 8/5 from 2m₀ + m₁ = 3 and the rest; m₁ = 3 − 16/5 = −1/5; m₂ = (−6 + 1/5)/2 = −29/10.
+        expect(h.slopes!.split(',').map(Number)).toEqual([8 / 5, -1 / 5, -29 / 10]);
+        // Segment 1 = [2, 5], h = 3: b1 = 2 + (3/3)(−1/5) = 9/5, b2 = −4 − (3/3)(−29/10) = −11/10.
+        expect(h.controls).toBe('2,1.8,-1.1,-4');
+        // u = 1/3: (8/27)·2 + (4/9)·(9/5) + (2/9)·(−11/10) + (1/27)·(−4) = 4/9 + 5/9 = 1.
+        expect(Number(h.p)).toBe(1);
+      }));
+
+    it('b-spline on uneven keys: step 2 solves t(u) = t, its table ends on the u an independent bisection finds', () =>
+      withDemo('keys=0:0,1:3,3:1,4:4&interpolation=b-spline&t=1.5&step=2', DESKTOP, async (page) => {
+        // Segment 2's de Boor times 0, 1, 3, 4 give time's Bezier points 7/6, 5/3, 7/3, 17/6 (the
+        // (1,4,1)/6, (2,1)/3, (1,2)/3, (1,4,1)/6 rule), not evenly spaced: t(u) is a cubic.
+        const a = [7 / 6, 5 / 3, 7 / 3, 17 / 6];
+        const tOf = (u: number) => (1 - u) ** 3 * a[0]! + 3 * u * (1 - u) ** 2 * a[1]! + 3 * u * u * (1 - u) * a[2]! + u ** 3 * a[3]!;
+        let lo = 0;
+        let hi = 1;
+        for (let k = 0; k < 60; k++) [lo, hi] = tOf((lo + hi) / 2) < 1.5 ? [(lo + hi) / 2, hi] : [lo, (lo + hi) / 2];
+        const rows = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('[data-step="2"] [data-solve-step]')].map((r) => ({ u: Number(r.dataset.u), residual: Number(r.dataset.residual) })), null);
+        // The linear guess first: (1.5 − 7/6)/(17/6 − 7/6) = 1/5.
+        expect(rows[0]!.u).toBeCloseTo(0.2, 15);
+        expect(rows.length).toBeGreaterThan(2);
+        expect(Math.abs(rows.at(-1)!.residual)).toBeLessThan(1e-9);
+        const h = await hooks(page);
+        expect(Number(h.u)).toBeCloseTo(lo, 10);
+        // The plot's u ruler mark sits under the t line (t(u) = 1.5), not at a + (b − a)·u.
+        const [mark, line] = await page.evaluate(() => [document.querySelector('.sl-ruler-mark')!.getBoundingClientRect(), document.querySelector('.sl-tline')!.getBoundingClientRect()].map((r) => r.x + r.width / 2), null);
+        expect(Math.abs(mark! - line!)).toBeLessThan(1.5);
+      }));
+
+    it('b-spline: the keys are drawn as a control polygon and the plot says the curve misses the inner keys', () =>
+      withDemo('keys=0:0,1:3,3:1,4:4&interpolation=b-spline&t=1.5&step=3', DESKTOP, async (page) => {
+        const seen = await page.evaluate(() => ({
+          polygon: document.querySelector('path.sl-de-boor')?.getAttribute('d')?.split(/[ML]/).filter(Boolean).length ?? 0,
+          note: document.querySelector('[data-note="b-spline"]')?.textContent ?? '',
+          card: document.querySelector('[data-step="3"]')?.textContent ?? '',
+        }), null);
+        expect(seen.polygon).toBe(4);
+        expect(seen.note).toContain('does not pass through the inner keys');
+        // b0 = (p₀ + 4p₁ + p₂)/6 = (0 + 12 + 1)/6 = 13/6, not key 1's 3.
+        expect(seen.card).toContain('b₀ = 13/6 is not p₁ = 3');
+      }));
+
+    it('loop: step 1 shows the wrap with its numbers and the other steps run at the wrapped time', () =>
+      withDemo('keys=0:0,2:2,5:-4&interpolation=catmull-rom&extrapolation=loop&t=8&step=1', DESKTOP, async (page) => {
+        // T = 5 − 0 = 5, k = ⌊(8 − 0)/5⌋ = 1, t′ = 0 + (8 − 0 − 1·5) = 3: segment 1 = [2, 5], u = 1/3.
+        const h = await hooks(page);
+        expect([h['cycle-k'], h.wrapped, h.segment, h.t0, h.t1]).toEqual(['1', '3', '1', '2', '5']);
+        expect(Number(h.u)).toBe(1 / 3);
+        // The lecture's Catmull-Rom on segment 1: b1 = 2 + (−4 − 0)/6 = 4/3, b2 = −4 − (−4 − 2)/6 = −3;
+        // p = (8/27)·2 + (4/9)·(4/3) + (2/9)·(−3) + (1/27)·(−4) = 10/27.
+        expect(Number(h.p)).toBeCloseTo(10 / 27, 15);
+        const card = await page.evaluate(() => document.querySelector('[data-step="1"]')!.textContent!, null);
+        expect(card).toContain('loop');
+      }));
+
+    it('natural: dragging key 2 shades every segment and says how far the farthest one moved', () =>
+      withDemo('keys=0:0,1:2,2:1,3:3,4:0,5:1&interpolation=natural&t=0.5', DESKTOP, async (page) => {
+        const key = centre(await page.rect('circle.sl-key-handle:nth-of-type(3)'));
+        await drag(page, key, { x: key.x, y: await tick(page, 'y', '2') });
+        const address = await currentUrl(page);
+        const keys: Key[] = address.searchParams.get('keys')!.split(',').map((pair) => {
+          const [t, p] = pair.split(':').map(Number);
+          return { t: t!, p: p! };
+        });
+        expect(keys.map((k) => k.t)).toEqual([0, 1, 2, 3, 4, 5]);
+        expect(keys[2]!.p).toBeGreaterThan(1.5);
+        const shown = await page.evaluate(() => {
+          const g = document.querySelector<SVGGElement>('.sl-layer-changed')!;
+          return { segments: g.dataset.changedSegments ?? g.getAttribute('data-changed-segments'), by: Number(g.getAttribute('data-farthest-move')), rects: g.querySelectorAll('rect.sl-changed').length, note: g.textContent };
+        }, null);
+        // A natural spline is global: all five segments move, even segment 4, two keys away.
+        expect(shown.segments).toBe('0,1,2,3,4');
+        expect(shown.rects).toBe(5);
+        // How far segment 4 moved, from the math module in Node: the old and new splines at 17 times.
+        const before = createSpline([0, 2, 1, 3, 0, 1].map((p, t) => ({ t, p })), { interpolation: 'natural' });
+        const after = createSpline(keys, { interpolation: 'natural' });
+        const by = Math.max(...Array.from({ length: 17 }, (_, s) => Math.abs(after.evaluate(4 + s / 16) - before.evaluate(4 + s / 16))));
+        expect(by).toBeGreaterThan(0.01);
+        expect(shown.by).toBeCloseTo(by, 12);
+        expect(shown.note).toContain('the farthest (segment 4)');
+      }));
 
     for (const walk of WALKS) {
       for (const [sizeName, size] of [['desktop', DESKTOP], ['phone', PHONE]] as const) {

@@ -21,7 +21,7 @@ export const deBoorLayer: Layer = (g, { spline, state, frame }) => {
     .attr('class', 'sl-de-boor')
     .attr('d', () => keys.map((k, i) => `${i ? 'L' : 'M'}${Math.round(x(k.t) * 100) / 100},${Math.round(y(k.p) * 100) / 100}`).join(''));
   g.selectAll<SVGTextElement, string>('text.sl-de-boor-note')
-    .data(on ? [isNarrow(frame.width) ? 'dashed: control polygon; the curve misses the inner keys' : 'dashed: the keys’ control polygon; the curve does not pass through the inner keys'] : [])
+    .data(on ? [isNarrow(frame.width) ? 'the curve misses the inner keys (dashed)' : 'dashed: the keys’ control polygon; the curve does not pass through the inner keys'] : [])
     .join('text')
     .attr('class', 'sl-de-boor-note')
     .attr('data-note', 'b-spline')

@@ -6,6 +6,8 @@ import { axes } from './axes';
 import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
 import { B_SPLINE_NOTE, deBoorLayer } from './de-boor';
+import { changedLayer, segmentChange } from './changed';
+import type { Spline } from '../../spline';
 import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
 import { SVG_NS, type Group } from './layer';
@@ -75,6 +77,7 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const gStep1 = layer('sl-layer sl-step-layer').attr('data-layer-step', '1');
   const gMistake = layer('sl-layer-mistake');
   const gAxes = layer('sl-layer-axes');
+  const gChanged = layer('sl-layer-changed');
   const gTangents = layer('sl-layer-tangents');
   const gDeBoor = layer('sl-layer-de-boor');
   const gCurve = layer('sl-layer-curve');
@@ -88,6 +91,16 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
   const stepGroups = [gStep1, gStep2, gStep3, gStep4];
 
   let shownStep = 0;
+  // Drag shading (natural splines): what the keys' moves since the last other change did to each segment.
+  let lastDrawn: Spline | null = null;
+  let dragBase: Spline | null = null;
+  let lastMoved: readonly number[] = [];
+  let settled = true;
+  const shades = (model: PlotModel) => model.state.interpolation === 'natural';
+  function shade(model: PlotModel): void {
+    const change = dragBase && shades(model) ? segmentChange(dragBase, model.spline, lastMoved) : null;
+    changedLayer(gChanged, model, change, lastMoved);
+  }
   function renderLookup(model: PlotModel): void {
     const step = drawnStep(model);
     stepGroups.forEach((g, k) => {
@@ -117,6 +130,11 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     deBoorLayer(gDeBoor, model);
     curve(gCurve, model);
     keys(gKeys, model);
+    // The full redraw after a drag (same spline) keeps its shading; anything else clears it.
+    if (model.spline !== lastDrawn) dragBase = null;
+    settled = true;
+    shade(model);
+    lastDrawn = model.spline;
     renderLookup(model);
   }
 
@@ -126,6 +144,14 @@ export function createPlot(container: HTMLElement, uid: string): Plot {
     deBoorLayer(gDeBoor, model);
     updateCurve(gCurve, model, indices);
     updateKeys(gKeys, model, indices);
+    if (settled || !dragBase) {
+      dragBase = lastDrawn;
+      lastMoved = [];
+      settled = false;
+    }
+    lastMoved = [...new Set([...lastMoved, ...indices])].sort((a, b) => a - b);
+    shade(model);
+    lastDrawn = model.spline;
     renderLookup(model);
   }
 
