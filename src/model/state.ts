@@ -7,7 +7,7 @@ import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 export type { Step } from '../spline';
 
 /** Optional extra panels, in the order they are shown (and serialised). */
-export const VIEWS = ['derivative', 'second-derivative', 'continuity', 'slope', 'casteljau', 'arm'] as const;
+export const VIEWS = ['derivative', 'second-derivative', 'continuity', 'slope', 'casteljau', 'arm', 'matrix'] as const;
 export type View = (typeof VIEWS)[number];
 
 /** Keys as the user gave them: explicit <t, p> pairs, or values at uniform times whose times are not stored. */

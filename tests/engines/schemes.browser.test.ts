@@ -143,6 +143,41 @@ for (const name of selectedEngines()) {
         expect(shown.note).toContain('the farthest (segment 4)');
       }));
 
+    it('views=matrix: the hooks hold M and g, M·g gives the segment’s power form, whose value at u is p', () =>
+      withDemo('keys=0:1,1:3,2:2,3:4,4:3&interpolation=catmull-rom&t=1.5&views=matrix', DESKTOP, async (page) => {
+        await page.waitFor('the matrix view', () => Boolean(document.querySelector('.sl-matrix-view[data-basis-matrix]')), null);
+        const read = () => {
+          const view = document.querySelector<HTMLElement>('.sl-matrix-view')!;
+          return { m: JSON.parse(view.dataset.basisMatrix!) as number[], g: JSON.parse(view.dataset.geometry!) as number[], basis: JSON.parse(view.dataset.basisValues!) as number[] };
+        };
+        const { m, g, basis } = await page.evaluate(read, null);
+        // The textbook Catmull-Rom matrix, typed in: ½·[[0,2,0,0],[−1,0,1,0],[2,−5,4,−1],[−1,3,−3,1]].
+        expect(m).toEqual([0, 1, 0, 0, -0.5, 0, 0.5, 0, 1, -2.5, 2, -0.5, -0.5, 1.5, -1.5, 0.5]);
+        // Segment 1 reads its neighbours p₀ … p₃.
+        expect(g).toEqual([1, 3, 2, 4]);
+        const c = [0, 1, 2, 3].map((r) => [0, 1, 2, 3].reduce((s, k) => s + m[4 * r + k]! * g[k]!, 0));
+        const h = await hooks(page);
+        const u = Number(h.u);
+        expect(u).toBe(0.5);
+        // c₀ + c₁u + c₂u² + c₃u³ at u = ½ is the Bezier of step 3's control points there, and p.
+        const b = h.controls!.split(',').map(Number);
+        const bezier = (1 - u) ** 3 * b[0]! + 3 * u * (1 - u) ** 2 * b[1]! + 3 * u * u * (1 - u) * b[2]! + u ** 3 * b[3]!;
+        expect(c[0]! + c[1]! * u + c[2]! * u * u + c[3]! * u ** 3).toBeCloseTo(bezier, 12);
+        expect(bezier).toBeCloseTo(Number(h.p), 12);
+        // b = C·g is step 3's control points: b1 = 3 + (2 − 1)/6 = 19/6, b2 = 2 − (4 − 3)/6 = 11/6.
+        expect(b).toEqual([3, 19 / 6, 11 / 6, 2]);
+        // The basis functions at u weigh g to p, and sum to 1.
+        expect(basis.reduce((s, w, k) => s + w * g[k]!, 0)).toBeCloseTo(Number(h.p), 12);
+        expect(basis.reduce((s, w) => s + w, 0)).toBeCloseTo(1, 12);
+        await page.addScript(AXE_SOURCE);
+        expect(await page.evaluate(axeSerious, null)).toEqual([]);
+        await page.evaluate(() => {
+          document.querySelector('.sl-matrix-view')!.scrollIntoView();
+          return null;
+        }, null);
+        await page.screenshot(join(SCREENSHOTS, 'schemes', `${name}-desktop-matrix-view.png`));
+      }));
+
     for (const walk of WALKS) {
       for (const [sizeName, size] of [['desktop', DESKTOP], ['phone', PHONE]] as const) {
         it(`${walk.name} (${sizeName}): all four steps draw, with no NaN on a card or the plot`, () =>

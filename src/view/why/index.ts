@@ -41,6 +41,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
     { v: 'slope', make: (m) => m.createSlopeView(uid, chooseSlope), parent: panel, view: null },
     { v: 'casteljau', make: (m) => m.createCasteljauView(mainPlot), parent: panel, view: null },
     { v: 'arm', make: (m) => m.createArmView(), parent: panel, view: null },
+    { v: 'matrix', make: (m) => m.createMatrixView(), parent: panel, view: null },
   ];
   under.hidden = true;
   panel.hidden = true;

@@ -9,6 +9,7 @@ export const VIEW_LABELS: Record<View, string> = {
   slope: 'Slope at a key',
   casteljau: 'de Casteljau',
   arm: 'Angle arm',
+  matrix: 'Matrix form',
 };
 
 /**
@@ -22,6 +23,7 @@ export const VIEW_NAMES: Record<View, string> = {
   slope: 'Slope at a key, derivation',
   casteljau: 'de Casteljau construction',
   arm: 'Angle arm',
+  matrix: 'Matrix form, p(u) = [1 u u² u³]·M·g',
 };
 
 export interface ViewsMenu {

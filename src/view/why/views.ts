@@ -7,3 +7,4 @@ export { createCasteljauView } from './casteljau';
 export { createContinuityGallery } from './continuity';
 export { createDerivativePlot } from './derivative';
 export { createSlopeView } from './slope';
+export { createMatrixView } from './matrix';
