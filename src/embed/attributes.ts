@@ -43,6 +43,10 @@ export function readState(get: Get, lastGood: AppState | null): { state: AppStat
   }
   if (bad.has('step')) state = { ...state, step: lastGood.step };
   if (bad.has('views')) state = { ...state, views: lastGood.views };
+  if (bad.has('compare')) {
+    const { compare: _drop, ...rest } = state;
+    state = lastGood.compare ? { ...rest, compare: lastGood.compare } : rest;
+  }
   if (bad.has('slope-key') || bad.has('slope-line')) {
     const good = slopeOf(lastGood);
     const now = slopeOf(state);

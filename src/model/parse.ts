@@ -2,6 +2,7 @@ import { endsOf, optionValues, type Ends, type Key } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import type { Problem } from './problem';
 import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/generate';
+import { COMPARE_ENTRIES, MAX_COMPARE, type CompareEntry } from './compare';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, endsProblem, keysOf, setEnds, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
 
@@ -9,7 +10,7 @@ export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
 export type { Parsed } from './number';
 
 /** Every parameter name, in the order serializeState writes them. */
-export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 'ends', 't', 'step', 'views', 'slope-key', 'slope-line'] as const;
+export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 'ends', 't', 'step', 'views', 'compare', 'slope-key', 'slope-line'] as const;
 export type Param = (typeof PARAMS)[number];
 
 const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
@@ -149,6 +150,20 @@ export function parseViews(text: string): Parsed<View[]> {
   return ok(VIEWS.filter((v) => names.includes(v)));
 }
 
+/** "linear,natural,monotone" → the schemes and rules to compare, in the order given, duplicates dropped. */
+export function parseCompare(text: string): Parsed<CompareEntry[]> {
+  const long = tooLong(text);
+  if (long) return fail(long);
+  const names = [...new Set(text.split(',').map((s) => s.trim().toLowerCase()).filter((s) => s !== ''))];
+  const unknown = names.filter((s) => !(COMPARE_ENTRIES as readonly string[]).includes(s));
+  if (unknown.length > 0) {
+    const list = unknown.slice(0, 5).map((s) => quote(s)).join(', ') + (unknown.length > 5 ? ', …' : '');
+    return fail(`unknown scheme or rule ${list} (known: ${COMPARE_ENTRIES.join(', ')})`);
+  }
+  if (names.length > MAX_COMPARE) return fail(`${names.length} entries; at most ${MAX_COMPARE} can be told apart in one plot`);
+  return ok(names as CompareEntry[]);
+}
+
 /** Why a state is not one parseState could return, or null. */
 export function stateProblems(state: AppState): string[] {
   const problems: string[] = [];
@@ -165,6 +180,10 @@ export function stateProblems(state: AppState): string[] {
   if (!parseTangents(state.tangents).ok) problems.push('tangents: unknown');
   if (state.ends !== undefined && !endsOf(state.interpolation).allowed.includes(state.ends)) problems.push(`ends: ${state.interpolation} does not take '${state.ends}'`);
   if (![1, 2, 3, 4].includes(state.step)) problems.push('step: not 1..4');
+  if (state.compare !== undefined) {
+    const compare = parseCompare(state.compare.join(','));
+    if (state.compare.length === 0 || !compare.ok || compare.value.join() !== state.compare.join()) problems.push('compare: unknown, repeated or empty');
+  }
   const views = parseViews(state.views.join(','));
   if (!views.ok || views.value.join() !== state.views.join()) problems.push('views: unknown or out of order');
   if (state.slope) {
@@ -238,7 +257,8 @@ export function parseState(get: (name: string) => string | null): { state: AppSt
     step: read('step', parseStep) ?? DEFAULT_STATE.step,
     views: read('views', parseViews) ?? DEFAULT_STATE.views,
   };
-  const state = withEnds(parsed, read('ends', parseEnds), errors);
+  const compare = read('compare', parseCompare);
+  const state = withEnds(compare && compare.length > 0 ? { ...parsed, compare } : parsed, read('ends', parseEnds), errors);
   const last = materialised.length - 1;
   const slopeKey = read('slope-key', wholeIn(0, last, `the keys are 0 to ${last}`));
   const slopeLine = read('slope-line', wholeIn(1, SLOPE_LINES, 'the lines of the derivation'));
@@ -288,6 +308,7 @@ export function serializeState(state: AppState): string {
   if (state.ends !== undefined) parts.push(['ends', state.ends]);
   parts.push(['t', f(state.t)], ['step', String(state.step)]);
   if (state.views.length > 0) parts.push(['views', state.views.join(',')]);
+  if (state.compare && state.compare.length > 0) parts.push(['compare', state.compare.join(',')]);
   if (state.slope) parts.push(['slope-key', String(state.slope.key)], ['slope-line', String(state.slope.line)]);
   return [keyParams(state.keys), ...parts.map(([name, value]) => param(name, value))].join('&');
 }

@@ -41,6 +41,30 @@ export const PRESETS: readonly Preset[] = [
     // Lecture tangents on purpose: the derivative view shows dp/dt jumping at keys 1 and 2.
     state: { ...DEFAULT_STATE, keys: keys([[0, 0], [1, 2], [4, 3], [5, 0]]), interpolation: 'catmull-rom', t: 2.5, views: ['derivative'] },
   },
+  {
+    id: 'summary-slide',
+    label: 'Summary: five schemes on the same keys',
+    // The splines unit's summary slide (issue 15): C0 to C2, through the keys or not, local or global.
+    state: {
+      ...DEFAULT_STATE,
+      keys: keys([[0, 0], [1, 2], [2, 1], [3, 3], [4, 0], [5, 1]]),
+      interpolation: 'catmull-rom',
+      t: 2.5,
+      compare: ['linear', 'catmull-rom', 'natural', 'b-spline', 'monotone'],
+    },
+  },
+  {
+    id: 'overshoot-lab',
+    label: 'Overshoot lab: Catmull-Rom, monotone, auto-clamped',
+    // Issue 14's lab: a flat run, a step, a flat run. The lecture's tangents swing below 0 and above 10.
+    state: {
+      ...DEFAULT_STATE,
+      keys: keys([[0, 0], [1, 0], [2, 10], [3, 10]]),
+      interpolation: 'catmull-rom',
+      t: 0.75,
+      compare: ['catmull-rom', 'monotone', 'auto-clamped'],
+    },
+  },
 ];
 
 export function presetById(id: string): Preset | undefined {

@@ -1,4 +1,5 @@
 import { createSpline, keySlope, optionValues, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline';
+import { compareSpline, type CompareEntry } from './compare';
 import { keyAt, keysMovedInPlace, sameSplineInput, slopeOf, splineOf, type AppState } from './state';
 
 /**
@@ -34,6 +35,8 @@ export interface Comparisons {
   readonly slope: KeySlope | null;
   /** The same spline under the other out-of-range rule: what clamp gives where the figure extrapolates, and back. */
   readonly otherRule: Spline;
+  /** compare=: each entry's spline on the same keys, the figure's rule outside them (entries the math refuses are left out). */
+  readonly schemes: readonly { readonly entry: CompareEntry; readonly spline: Spline }[];
 }
 
 /** A drag moves a key or two: past this many, recomputing every segment is as cheap. */
@@ -58,6 +61,21 @@ function variant(spline: Spline, options: Required<SplineOptions>): Spline {
   let made = cache.get(id);
   if (!made) cache.set(id, (made = createSpline(spline.keys, options)));
   return made;
+}
+
+/** An entry's spline, made once per figure spline; null when the math refuses it (a one-key periodic, say). */
+function compared(spline: Spline, entry: CompareEntry): Spline | null {
+  let cache = comparisons.get(spline);
+  if (!cache) comparisons.set(spline, (cache = new Map()));
+  const id = `compare ${entry}`;
+  if (!cache.has(id)) {
+    try {
+      cache.set(id, compareSpline(entry, spline.keys, spline.options.extrapolation));
+    } catch {
+      return null;
+    }
+  }
+  return cache.get(id) ?? null;
 }
 
 function lookupAt(spline: Spline, t: number): { lookup: Lookup; exact: ExactLookup | null } {
@@ -118,6 +136,12 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
       get otherRule() {
         const other = optionValues('extrapolation').find((v) => v !== extrapolation)!;
         return variant(spline, { interpolation: spline.options.interpolation, extrapolation: other, tangents });
+      },
+      get schemes() {
+        return (state.compare ?? []).flatMap((entry) => {
+          const made = compared(spline, entry);
+          return made ? [{ entry, spline: made }] : [];
+        });
       },
       get slope() {
         if (slope === undefined) {

@@ -1,5 +1,6 @@
 import { createSpline, endsOf } from '../spline';
 import type { CreateSplineOptions, Ends, Extrapolation, Interpolation, Key, Spline, Step, Tangents, UniformKeys } from '../spline';
+import type { CompareEntry } from './compare';
 import { parseNumber } from './number';
 import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 
@@ -26,6 +27,8 @@ export interface AppState {
   /** Which of the four lookup steps is shown. */
   readonly step: Step;
   readonly views: readonly View[];
+  /** compare=: other schemes or tangent rules drawn on the same keys, with a table at t; absent: none. */
+  readonly compare?: readonly CompareEntry[];
   /**
    * The slope view's key i and how many of its 7 derivation lines are shown (notes §6). Absent:
    * key 1 (or 0 for one key) and all 7 lines. Kept within the keys when keys come and go.
@@ -173,6 +176,7 @@ export function statesEqual(a: AppState, b: AppState): boolean {
     a.step === b.step &&
     a.views.length === b.views.length &&
     a.views.every((v, i) => v === b.views[i]) &&
+    (a.compare ?? []).join() === (b.compare ?? []).join() &&
     slopeOf(a).key === slopeOf(b).key &&
     slopeOf(a).line === slopeOf(b).line
   );

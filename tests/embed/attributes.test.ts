@@ -53,7 +53,7 @@ describe('attributesFor: a user change written back', () => {
     const state: AppState = { ...DEFAULT_STATE, t: 4 };
     const out = attributesFor(state, (n) => n === 'values' || n === 'step');
     expect(Object.fromEntries(out)).toEqual({
-      keys: '0:0,2:2,5:-4', values: null, t0: null, dt: null, tangents: null, ends: null, t: '4', step: '1', views: null, 'slope-key': null, 'slope-line': null,
+      keys: '0:0,2:2,5:-4', values: null, t0: null, dt: null, tangents: null, ends: null, t: '4', step: '1', views: null, compare: null, 'slope-key': null, 'slope-line': null,
     });
   });
 

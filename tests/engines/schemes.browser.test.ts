@@ -178,6 +178,44 @@ for (const name of selectedEngines()) {
         await page.screenshot(join(SCREENSHOTS, 'schemes', `${name}-desktop-matrix-view.png`));
       }));
 
+    it('compare (the summary slide): a curve and a legend entry per scheme, and the table at t worked by hand', () =>
+      withDemo('keys=0:0,1:2,2:1,3:3,4:0,5:1&interpolation=catmull-rom&t=1.5&compare=linear,catmull-rom,natural,b-spline,monotone', DESKTOP, async (page) => {
+        await page.waitFor('the compare table', () => document.querySelectorAll('[data-trace="compare"] tbody tr').length === 5, null);
+        const seen = await page.evaluate(() => ({
+          curves: [...document.querySelectorAll<SVGPathElement>('.sl-compare-curve')].map((p) => ({ entry: p.dataset.entry, dash: p.getAttribute('stroke-dasharray') })),
+          legend: [...document.querySelectorAll<HTMLElement>('.sl-compare-item')].map((li) => li.textContent!.trim()),
+          rows: Object.fromEntries([...document.querySelectorAll<HTMLElement>('[data-trace="compare"] tbody tr')].map((tr) => [tr.dataset.entry!, Object.fromEntries([...tr.querySelectorAll<HTMLElement>('td')].map((td) => [td.dataset.field!, td.dataset.value!]))])),
+        }), null);
+        expect(seen.curves.map((c) => c.entry)).toEqual(['linear', 'catmull-rom', 'natural', 'b-spline', 'monotone']);
+        // Five different dash patterns (the first solid), so the curves differ without colour.
+        expect(new Set(seen.curves.map((c) => c.dash)).size).toBe(5);
+        expect(seen.legend).toEqual(['Linear', 'Catmull-Rom (lecture)', 'Natural (C2)', 'B-spline', 'Monotone']);
+        // Linear on [1, 2] from 2 to 1: p(1.5) = 1.5, dp/dt = −1, d²p/dt² = 0; C0; through the keys; key 3 moves 2 of 5.
+        expect(seen.rows.linear).toEqual({ p: '1.5', dp: '-1', d2p: '0', order: 'C0', interpolates: 'true', local: '2', overshoot: '0' });
+        // The lecture's Catmull-Rom on segment 1 (keys 0, 2, 1, 3): b1 = 2 + (1 − 0)/6 = 13/6,
+        // b2 = 1 − (3 − 2)/6 = 5/6; at u = ½, p = (2 + 3·13/6 + 3·5/6 + 1)/8 = 12/8 = 1.5.
+        expect(Number(seen.rows['catmull-rom']!.p)).toBeCloseTo(1.5, 12);
+        expect([seen.rows['catmull-rom']!.order, seen.rows.natural!.order, seen.rows['b-spline']!.order]).toEqual(['C1', 'C2', 'C2']);
+        expect([seen.rows.natural!.local, seen.rows['catmull-rom']!.local]).toEqual(['5', '4']);
+        expect(seen.rows['b-spline']!.interpolates).toBe('false');
+        await page.addScript(AXE_SOURCE);
+        expect(await page.evaluate(axeSerious, null)).toEqual([]);
+        await page.screenshot(join(SCREENSHOTS, 'schemes', `${name}-desktop-summary-slide.png`));
+      }));
+
+    it('the overshoot lab: Catmull-Rom’s overshoot of about 20/27 is marked on the plot, monotone and auto-clamped have none', () =>
+      withDemo('keys=0:0,1:0,2:10,3:10&interpolation=catmull-rom&t=0.75&compare=catmull-rom,monotone,auto-clamped', DESKTOP, async (page) => {
+        await page.waitFor('the compare table', () => document.querySelectorAll('[data-trace="compare"] tbody tr').length === 3, null);
+        const marks = await page.evaluate(() => [...document.querySelectorAll<SVGGElement>('.sl-overshoot')].map((g) => ({ entry: g.dataset.entry, amount: Number(g.dataset.overshoot), text: g.textContent })), null);
+        // Segment 0: b = 0, 0, −10/6, 0, so p(u) = −5u²(1 − u), least −20/27 at u = 2/3 (sampled: within 1e-3).
+        expect(marks.map((m) => m.entry)).toEqual(['catmull-rom']);
+        expect(marks[0]!.amount).toBeCloseTo(20 / 27, 3);
+        expect(marks[0]!.text).toContain('overshoot 0.74');
+        const overshoots = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('[data-trace="compare"] td[data-field="overshoot"]')].map((td) => Number(td.dataset.value)), null);
+        expect(overshoots.slice(1)).toEqual([0, 0]);
+        await page.screenshot(join(SCREENSHOTS, 'schemes', `${name}-desktop-overshoot-lab.png`));
+      }));
+
     for (const walk of WALKS) {
       for (const [sizeName, size] of [['desktop', DESKTOP], ['phone', PHONE]] as const) {
         it(`${walk.name} (${sizeName}): all four steps draw, with no NaN on a card or the plot`, () =>

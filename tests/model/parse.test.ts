@@ -160,7 +160,7 @@ describe('enumerated parameters', () => {
     expect(value(parseViews('arm, arm ,'))).toEqual(['arm']);
     expect(value(parseViews(''))).toEqual([]);
     expect(message(parseViews('arm,wobble,zoom'))).toBe(
-      'unknown views "wobble", "zoom" (known: derivative, second-derivative, continuity, slope, casteljau, arm)',
+      'unknown views "wobble", "zoom" (known: derivative, second-derivative, continuity, slope, casteljau, arm, matrix)',
     );
   });
 });

@@ -5,7 +5,7 @@ import { DEFAULT_STATE, keysOf, splineOf } from '../../src/model/state';
 
 describe('PRESETS', () => {
   it('lists the presets in order with unique ids', () => {
-    expect(PRESETS.map((p) => p.id)).toEqual(['worked-example', 'catmull-rom-uniform', 'angle', 'clamp-vs-extrapolate', 'uneven-times']);
+    expect(PRESETS.map((p) => p.id)).toEqual(['worked-example', 'catmull-rom-uniform', 'angle', 'clamp-vs-extrapolate', 'uneven-times', 'summary-slide', 'overshoot-lab']);
   });
 
   it.each(PRESETS.map((p) => [p.id, p] as const))('%s is valid and survives serialize → parse', (_id, preset) => {

@@ -29,7 +29,8 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
   // should not pay for six hidden figures. Their code is asked for the first time one is on; until
   // it is there (the demo loads it as a chunk), their place is busy (aria-busy), then drawn from the latest model.
   interface Slot {
-    v: View;
+    /** A view of state.views, or 'compare', shown while compare= names schemes. */
+    v: View | 'compare';
     make: (m: WhyMakers) => WhyView<PlotModel>;
     parent: HTMLElement;
     view: WhyView<PlotModel> | null;
@@ -42,6 +43,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
     { v: 'casteljau', make: (m) => m.createCasteljauView(mainPlot), parent: panel, view: null },
     { v: 'arm', make: (m) => m.createArmView(), parent: panel, view: null },
     { v: 'matrix', make: (m) => m.createMatrixView(), parent: panel, view: null },
+    { v: 'compare', make: (m) => m.createCompareView(mainPlot), parent: panel, view: null },
   ];
   under.hidden = true;
   panel.hidden = true;
@@ -86,7 +88,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
   let overlayDrawn = false;
   function each(model: PlotModel, full: boolean): void {
     latest = model;
-    const on = (v: View) => model.state.views.includes(v);
+    const on = (v: View | 'compare') => (v === 'compare' ? (model.state.compare ?? []).length > 0 : model.state.views.includes(v));
     // Containers first, so a view shown now measures its real width.
     under.hidden = !slots.some((s) => s.parent === under && on(s.v));
     panel.hidden = !slots.some((s) => s.parent === panel && on(s.v)) && !failed.isConnected;

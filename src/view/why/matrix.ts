@@ -151,7 +151,8 @@ export function createMatrixView(): WhyView<PlotModel> {
     const hi = Math.max(1, ...all);
     yOf = linearScale([lo, hi], [H - m.bottom, m.top]);
     frame.attr('d', `M${x(0)},${yOf(hi)}V${yOf(lo)}H${x(1)}`);
-    const tickValues = [...new Set([lo, 0, hi].map((v) => Number(v.toPrecision(2))))];
+    // 0 and the ends, unless two would print on top of each other (a basis that dips just below 0).
+    const tickValues = [...new Set([lo, 0, hi].map((v) => Number(v.toPrecision(2))))].filter((v, k, all) => k === 0 || Math.abs(yOf(v) - yOf(all[k - 1]!)) > 18);
     ticks.selectAll('text').data(tickValues).join('text').attr('class', 'sl-basis-tick').attr('x', x(0) - 10).attr('y', (v) => yOf(v) + 6).attr('text-anchor', 'end').text((v) => formatText(v));
     const count = sm.geometry.length;
     const paths = Array.from({ length: count }, (_, k) => 'M' + samples.map((u, s) => `${r2(x(u))},${r2(yOf(columns[s]![k]!))}`).join('L'));

@@ -8,3 +8,4 @@ export { createContinuityGallery } from './continuity';
 export { createDerivativePlot } from './derivative';
 export { createSlopeView } from './slope';
 export { createMatrixView } from './matrix';
+export { createCompareView } from './compare';
