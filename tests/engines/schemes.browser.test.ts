@@ -16,14 +16,14 @@ const PHONE = { width: 390, height: 844 };
 
 /** Every scheme and cycle on the same keys, t inside and outside them. */
 const WALKS = [
-  { name: 'natural', query: 'keys=0:0,2:2,5:-4&interpolation=natural&t=3' },
+  { name: 'natural', query: 'keys=0:0,2:2,5:-4&interpolation=natural&t=3&views=derivative,second-derivative,continuity,casteljau,matrix' },
   { name: 'natural-not-a-knot', query: 'keys=0:0,1:2,3:1,4:3,6:0&interpolation=natural&ends=not-a-knot&t=3.5' },
   { name: 'natural-periodic', query: 'keys=0:0,1:2,3:1,4:0&interpolation=natural&ends=periodic&extrapolation=loop&t=5.5' },
-  { name: 'b-spline', query: 'keys=0:0,1:3,3:1,4:4&interpolation=b-spline&t=1.5' },
+  { name: 'b-spline', query: 'keys=0:0,1:3,3:1,4:4&interpolation=b-spline&t=1.5&views=derivative,second-derivative,continuity,casteljau,matrix' },
   { name: 'catmull-rom-closed', query: 'keys=0:0,1:2,2:-1,3:0&interpolation=catmull-rom&ends=closed&extrapolation=loop&t=4.5' },
   { name: 'loop', query: 'keys=0:0,2:2,5:-4&interpolation=catmull-rom&extrapolation=loop&t=8' },
   { name: 'ping-pong', query: 'keys=0:0,2:2,5:-4&interpolation=linear&extrapolation=ping-pong&t=8' },
-  { name: 'cycle-offset', query: 'keys=0:0,2:2,5:-4&interpolation=natural&extrapolation=cycle-offset&t=-2' },
+  { name: 'cycle-offset', query: 'keys=0:0,2:2,5:-4&interpolation=natural&extrapolation=cycle-offset&t=-2&views=derivative,continuity,matrix' },
 ] as const;
 
 /** Text a card or a label must never show. */

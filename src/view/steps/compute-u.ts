@@ -26,10 +26,13 @@ export const parameterStep: StepBuilder = (model, n) => {
   if ((l.region === 'inside' || wrapped !== undefined) && l.t1 > l.t0) {
     const tName = wrapped !== undefined ? mi('t′') : mi('t');
     const minus = (a: VElement, b: VElement) => mrow(a, '−', b);
+    // A B-spline segment runs between its first and last Bezier times a₀, a₃, which are not keys.
+    const start = l.deBoor ? sub('a', 0) : sub('t', i);
+    const end = l.deBoor ? sub('a', 3) : sub('t', i + 1);
     return {
       rows: [
         [
-          math([mi('u'), '=', mfrac(minus(tName, sub('t', i)), minus(sub('t', i + 1), sub('t', i)))]),
+          math([mi('u'), '=', mfrac(minus(tName, start), minus(end, start))]),
           math(['=', mfrac(minus(N(at), N(n.t0, true)), minus(N(n.t1), N(n.t0, true))), '=', N(n.u)]),
         ],
       ],

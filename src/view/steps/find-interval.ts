@@ -13,6 +13,17 @@ export const findStep: StepBuilder = (model, n) => {
     'segment ', hook('segment', v.segment, String(i)),
     ' on [', hook('t0', v.t0, formatText(n.t0)), ', ', hook('t1', v.t1, formatText(n.t1)), ']',
   ];
+  if (l.region === 'inside' && l.deBoor) {
+    // A B-spline's pieces run between their first and last Bezier times, not between keys.
+    return {
+      rows: [
+        [math([mi('t'), '=', N(n.t)]), ` lies in piece ${i} of the B-spline, from `, math([sub('a', 0), '=', N(n.t0)]), ' to ', math([sub('a', 3), '=', N(n.t1)])],
+        ['(its pieces are not the key intervals: each blends four neighbouring keys)'],
+      ],
+      result,
+      spoken: `Step 1 of 4: t equals ${say(n.t)} lies in piece ${i} of the B-spline, from ${say(n.t0)} to ${say(n.t1)}.`,
+    };
+  }
   if (l.region === 'inside') {
     return {
       rows: [

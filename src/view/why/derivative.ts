@@ -35,14 +35,21 @@ const at = (spline: Spline, order: Order, t: number, side?: 'left' | 'right') =>
 export function piecesOf(spline: Spline, order: Order): Piece[] {
   const keys = spline.keys;
   const pieces: Piece[] = [];
-  const quadratic = order === 1 && spline.options.interpolation === 'catmull-rom';
+  const { interpolation } = spline.options;
+  // A B-spline's pieces are not the key intervals and its time is a cubic of u: its derivatives are
+  // drawn as quadratics through three of the math's values on eighths of each interval.
+  const bSpline = interpolation === 'b-spline';
+  const quadratic = bSpline || (order === 1 && (interpolation === 'catmull-rom' || interpolation === 'natural'));
+  const parts = bSpline ? 8 : 1;
   for (let i = 0; i + 1 < keys.length; i++) {
-    const t0 = keys[i]!.t;
-    const t1 = keys[i + 1]!.t;
-    const v0 = at(spline, order, t0, 'right');
-    const v1 = at(spline, order, t1, 'left');
-    const vc = quadratic ? 2 * at(spline, order, t0 + (t1 - t0) / 2) - (v0 + v1) / 2 : null;
-    pieces.push({ t0, t1, v0, vc, v1 });
+    for (let k = 0; k < parts; k++) {
+      const t0 = keys[i]!.t + ((keys[i + 1]!.t - keys[i]!.t) * k) / parts;
+      const t1 = k + 1 === parts ? keys[i + 1]!.t : keys[i]!.t + ((keys[i + 1]!.t - keys[i]!.t) * (k + 1)) / parts;
+      const v0 = at(spline, order, t0, 'right');
+      const v1 = at(spline, order, t1, 'left');
+      const vc = quadratic ? 2 * at(spline, order, t0 + (t1 - t0) / 2) - (v0 + v1) / 2 : null;
+      pieces.push({ t0, t1, v0, vc, v1 });
+    }
   }
   return pieces;
 }
@@ -99,7 +106,9 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
           : '.'
       : spline.options.interpolation === 'linear'
         ? '.'
-        : joins.every((j) => j.order === 'C1' || j.order === 'C2')
+        : joins.every((j) => j.order === 'C2')
+          ? ' — C2: the curvature does not jump.'
+          : joins.every((j) => j.order === 'C1' || j.order === 'C2')
           ? ' — Catmull-Rom is C1, not C2.'
           : ' — and here even dp/dt jumps: on these key times the curve is not C1 in t.';
   out.push(`${why}`);
