@@ -28,10 +28,11 @@ export function bSplineStep(model: PlotModel, c: readonly Num[], result: VChild[
   const two = mn('2');
   const rows: Row[] = [
     [`de Boor points: keys ${a}, ${b}, ${d0}, ${d}${a === b || d0 === d ? ' (an end key repeated, so the curve starts or ends on it)' : ''}`],
-    [math([sub('b', 0), '=', mfrac(mrow(P(a), '+', four, P(b), '+', P(d0)), six), '=', mfrac(mrow(N(p(a), true), '+', four, dot, N(p(b), true), '+', N(p(d0), true)), six), '=', N(c[0]!)])],
-    [math([sub('b', 1), '=', mfrac(mrow(two, P(b), '+', P(d0)), three), '=', mfrac(mrow(two, dot, N(p(b), true), '+', N(p(d0), true)), three), '=', N(c[1]!)])],
-    [math([sub('b', 2), '=', mfrac(mrow(P(b), '+', two, P(d0)), three), '=', mfrac(mrow(N(p(b), true), '+', two, dot, N(p(d0), true)), three), '=', N(c[2]!)])],
-    [math([sub('b', 3), '=', mfrac(mrow(P(b), '+', four, P(d0), '+', P(d)), six), '=', mfrac(mrow(N(p(b), true), '+', four, dot, N(p(d0), true), '+', N(p(d), true)), six), '=', N(c[3]!)])],
+    // Each in pieces that wrap on a narrow card: the rule, the numbers, the value.
+    [math([sub('b', 0), '=', mfrac(mrow(P(a), '+', four, P(b), '+', P(d0)), six)]), math(['=', mfrac(mrow(N(p(a), true), '+', four, dot, N(p(b), true), '+', N(p(d0), true)), six)]), math(['=', N(c[0]!)])],
+    [math([sub('b', 1), '=', mfrac(mrow(two, P(b), '+', P(d0)), three)]), math(['=', mfrac(mrow(two, dot, N(p(b), true), '+', N(p(d0), true)), three)]), math(['=', N(c[1]!)])],
+    [math([sub('b', 2), '=', mfrac(mrow(P(b), '+', two, P(d0)), three)]), math(['=', mfrac(mrow(N(p(b), true), '+', two, dot, N(p(d0), true)), three)]), math(['=', N(c[2]!)])],
+    [math([sub('b', 3), '=', mfrac(mrow(P(b), '+', four, P(d0), '+', P(d)), six)]), math(['=', mfrac(mrow(N(p(b), true), '+', four, dot, N(p(d0), true), '+', N(p(d), true)), six)]), math(['=', N(c[3]!)])],
   ];
   const times = exact?.timeControls ?? lookup.timeControls;
   if (times) {

@@ -42,18 +42,19 @@ export function cycleStep(model: PlotModel, n: { t: Num; t0: Num; t1: Num }): St
   const remainderNumbers = paren(N(n.t), '−', N(t0, true), '−', kT, mo('·'), N(period, true));
   const rows: Row[] = [
     [RULE_WORDS[wrap.rule]],
-    [math([mi('T'), '=', minus(sub('t', last), '−', sub('t', 0)), '=', minus(N(tn), '−', N(t0, true)), '=', N(period)])],
+    // Each formula in pieces that wrap on a narrow card: symbols, then numbers.
+    [math([mi('T'), '=', minus(sub('t', last), '−', sub('t', 0))]), math(['=', minus(N(tn), '−', N(t0, true)), '=', N(period)])],
     [
-      math([mi('k'), '=', mrow('⌊', mfrac(minus(mi('t'), '−', sub('t', 0)), mi('T')), '⌋'), '=', mrow('⌊', mfrac(N(since), N(period)), '⌋'), '=', mn(String(wrap.k))]),
+      math([mi('k'), '=', mrow('⌊', mfrac(minus(mi('t'), '−', sub('t', 0)), mi('T')), '⌋')]),
+      math(['=', mrow('⌊', mfrac(N(since), N(period)), '⌋'), '=', mn(String(wrap.k))]),
     ],
     [
-      math([
-        mi('t′'), '=', wrap.backward ? sub('t', last) : sub('t', 0), wrap.backward ? '−' : '+', remainder,
-        '=', wrap.backward ? N(tn) : N(t0), wrap.backward ? '−' : '+', remainderNumbers, '=', N(wrap.wrapped),
-      ]),
+      math([mi('t′'), '=', wrap.backward ? sub('t', last) : sub('t', 0), wrap.backward ? '−' : '+', remainder]),
+      math(['=', wrap.backward ? N(tn) : N(t0), wrap.backward ? '−' : '+', remainderNumbers]),
+      math(['=', N(wrap.wrapped)]),
       wrap.backward ? ' (k is odd: this cycle plays backwards)' : '',
     ],
-    [math([mi('t′'), '=', N(wrap.wrapped), ' lies in ', mrow('[', sub('t', i), ',', sub('t', i + 1), ']'), '=', mrow('[', N(n.t0), ',', N(n.t1), ']')]), '; steps 2–4 run at t′'],
+    [math([mi('t′'), '=', N(wrap.wrapped)]), ' lies in ', math([mrow('[', sub('t', i), ',', sub('t', i + 1), ']'), '=', mrow('[', N(n.t0), ',', N(n.t1), ']')]), '; steps 2–4 run at t′'],
   ];
   if (wrap.rule === 'cycle-offset') {
     rows.push([math([mi('k'), mo('·'), paren(sub('p', last), '−', sub('p', 0)), '=', N(wrap.offset)]), ' is added in step 4']);

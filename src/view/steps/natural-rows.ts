@@ -61,8 +61,8 @@ function bezierRows(model: PlotModel, i: number, c: readonly Num[], mi0: Num, mi
   const hName = mrow(sub('t', i + 1), '−', sub('t', i));
   return [
     [math([sub('b', 0), '=', sub('p', i), '=', N(c[0]!)])],
-    [math([sub('b', 1), '=', sub('p', i), '+', mfrac(hName, mn('3')), dot, sub('m', i), '=', N(c[0]!), '+', mfrac(N(hi), mn('3')), dot, N(mi0, true), '=', N(c[1]!)])],
-    [math([sub('b', 2), '=', sub('p', i + 1), '−', mfrac(hName, mn('3')), dot, sub('m', i + 1), '=', N(c[3]!), '−', mfrac(N(hi), mn('3')), dot, N(mi1, true), '=', N(c[2]!)])],
+    [math([sub('b', 1), '=', sub('p', i), '+', mfrac(hName, mn('3')), dot, sub('m', i)]), math(['=', N(c[0]!), '+', mfrac(N(hi), mn('3')), dot, N(mi0, true)]), math(['=', N(c[1]!)])],
+    [math([sub('b', 2), '=', sub('p', i + 1), '−', mfrac(hName, mn('3')), dot, sub('m', i + 1)]), math(['=', N(c[3]!), '−', mfrac(N(hi), mn('3')), dot, N(mi1, true)]), math(['=', N(c[2]!)])],
     [math([sub('b', 3), '=', sub('p', i + 1), '=', N(c[3]!)])],
   ];
 }
