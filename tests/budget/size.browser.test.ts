@@ -15,9 +15,14 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // which the figure's menus do not offer yet) and the exercise page's figure side (+4.6 KB) came
 // in: 56.2 KB first, 78.2 KB with every chunk, 72.3 KB for the one-file embed. The way back: the
 // figure loading a scheme's or rule's code when it is chosen, and the exercise cards with their page.
-const DEMO_FIRST_BUDGET = 57 * 1024;
-const DEMO_ALL_BUDGET = 79 * 1024;
-const EMBED_BUDGET = 73 * 1024;
+// Issue 15's figure side (fig15) then measured 63.2 KB first (+7.0: the step rows of natural's
+// system, the de Boor conversion, the cycle wrap and the solve table, the drag shading, the control
+// polygon, the ends menu, compare= in the parser and scene), 88.3 KB with every chunk (+10.1: the
+// matrix and compare views in the lazy chunk) and 82.1 KB embed: the budgets are those sizes. The
+// way back is the same: the step rows of natural, B-spline and cycles loaded with their scheme.
+const DEMO_FIRST_BUDGET = 63.3 * 1024;
+const DEMO_ALL_BUDGET = 88.4 * 1024;
+const EMBED_BUDGET = 82.2 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
