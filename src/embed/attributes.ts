@@ -1,5 +1,5 @@
 import { parseState, PARAMS, serializeState, stateProblems, type Param } from '../model/parse';
-import { DEFAULT_STATE, setSlope, setT, slopeOf, withKeys, type AppState } from '../model/state';
+import { DEFAULT_STATE, endsProblem, setEnds, setSlope, setT, slopeOf, withKeys, type AppState } from '../model/state';
 import { formatNumber, parseNumber } from '../model/number';
 import type { Problem } from '../model/problem';
 
@@ -41,8 +41,17 @@ export function readState(get: Get, lastGood: AppState | null): { state: AppStat
   if (bad.has('tangents') || (bad.has('tension') && rule === 'cardinal') || (bad.has('tcb') && rule === 'kochanek-bartels')) {
     state = { ...state, tangents: lastGood.tangents };
   }
+  if (bad.has('ends')) {
+    // The last good end condition where it still fits the scheme and the keys, else the scheme's default.
+    const kept = setEnds(state, lastGood.ends);
+    state = endsProblem(kept) === null ? kept : setEnds(state, undefined);
+  }
   if (bad.has('step')) state = { ...state, step: lastGood.step };
   if (bad.has('views')) state = { ...state, views: lastGood.views };
+  if (bad.has('compare')) {
+    const { compare: _drop, ...rest } = state;
+    state = lastGood.compare ? { ...rest, compare: lastGood.compare } : rest;
+  }
   if (bad.has('slope-key') || bad.has('slope-line')) {
     const good = slopeOf(lastGood);
     const now = slopeOf(state);

@@ -1,5 +1,6 @@
-import { createSpline } from '../spline';
-import type { Extrapolation, Interpolation, Key, ResolvedTangentRule, Spline, SplineOptions, Step, UniformKeys } from '../spline';
+import { createSpline, endsOf } from '../spline';
+import type { CreateSplineOptions, Ends, Extrapolation, Interpolation, Key, ResolvedTangentRule, Spline, Step, UniformKeys } from '../spline';
+import type { CompareEntry } from './compare';
 import { sameKeyFields } from './key-fields';
 import { parseNumber } from './number';
 import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
@@ -8,7 +9,7 @@ import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 export type { Step } from '../spline';
 
 /** Optional extra panels, in the order they are shown (and serialised). */
-export const VIEWS = ['derivative', 'second-derivative', 'continuity', 'slope', 'casteljau', 'arm'] as const;
+export const VIEWS = ['derivative', 'second-derivative', 'continuity', 'slope', 'casteljau', 'arm', 'matrix'] as const;
 export type View = (typeof VIEWS)[number];
 
 /** Keys as the user gave them: explicit <t, p> pairs, or values at uniform times whose times are not stored. */
@@ -22,10 +23,14 @@ export interface AppState {
   readonly extrapolation: Extrapolation;
   /** Every rule the math has: a name, or a frozen { rule, … } with the cardinal or Kochanek-Bartels parameters. */
   readonly tangents: ResolvedTangentRule;
+  /** The end condition, where the scheme has one to choose (natural, Catmull-Rom); absent: the scheme's default. */
+  readonly ends?: Ends;
   readonly t: number;
   /** Which of the four lookup steps is shown. */
   readonly step: Step;
   readonly views: readonly View[];
+  /** compare=: other schemes or tangent rules drawn on the same keys, with a table at t; absent: none. */
+  readonly compare?: readonly CompareEntry[];
   /**
    * The slope view's key i and how many of its 7 derivation lines are shown (notes §6). Absent:
    * key 1 (or 0 for one key) and all 7 lines. Kept within the keys when keys come and go.
@@ -90,13 +95,40 @@ export function keysOf(state: AppState): Key[] {
 }
 
 /** The arguments for createSpline(keys, options). */
-export function splineInput(state: AppState): { keys: Key[] | UniformKeys; options: Required<SplineOptions> } {
+export function splineInput(state: AppState): { keys: Key[] | UniformKeys; options: CreateSplineOptions & Required<Omit<CreateSplineOptions, 'ends'>> } {
   const k = state.keys;
+  // Natural and B-spline make their own slopes (the solve, the de Boor points). The state keeps a
+  // tangent rule and the keys' own modes for when Catmull-Rom comes back (the menu is hidden
+  // meanwhile); the spline is built without them.
+  const shaped = state.interpolation === 'linear' || state.interpolation === 'catmull-rom';
+  const tangents = shaped || state.tangents === 'time-scaled' ? state.tangents : 'uniform';
+  const keys = k.kind === 'uniform' ? { values: k.values.slice(), start: k.start, dt: k.dt } : shaped ? k.keys.slice() : k.keys.map(({ t, p }) => ({ t, p }));
   return {
-    keys: k.kind === 'explicit' ? k.keys.slice() : { values: k.values.slice(), start: k.start, dt: k.dt },
-    options: { interpolation: state.interpolation, extrapolation: state.extrapolation, tangents: state.tangents },
+    keys,
+    options: { interpolation: state.interpolation, extrapolation: state.extrapolation, tangents, ...(state.ends ? { ends: state.ends } : {}) },
   };
 }
+
+/** What the math says is wrong with the state's options and key modes together, in its words; null when it builds. */
+export function buildProblem(state: AppState): string | null {
+  try {
+    splineOf(state);
+    return null;
+  } catch (e) {
+    return e instanceof Error ? e.message : String(e);
+  }
+}
+
+/**
+ * What the math says is wrong with the state's end condition (periodic or closed ends without
+ * p_n = p_0, an end condition the scheme does not take), in its own words; null when it builds.
+ */
+export function endsProblem(state: AppState): string | null {
+  return state.ends === undefined ? null : buildProblem(state);
+}
+
+/** True when the state's ends join the last key to the first (periodic, closed): p_n = p_0 must hold. */
+export const joinsEnds = (state: AppState): boolean => state.ends === 'periodic' || state.ends === 'closed';
 
 export function splineOf(state: AppState): Spline {
   const { keys, options } = splineInput(state);
@@ -136,7 +168,7 @@ export function sameTangents(a: ResolvedTangentRule, b: ResolvedTangentRule): bo
 }
 
 const sameOptions = (a: AppState, b: AppState) =>
-  a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && sameTangents(a.tangents, b.tangents);
+  a.interpolation === b.interpolation && a.extrapolation === b.extrapolation && sameTangents(a.tangents, b.tangents) && a.ends === b.ends;
 
 /** The same key source object and options: the same spline, without comparing n keys (a t or step change). */
 export const sameSplineInput = (a: AppState, b: AppState): boolean => a.keys === b.keys && sameOptions(a, b);
@@ -161,10 +193,12 @@ export function statesEqual(a: AppState, b: AppState): boolean {
     a.interpolation === b.interpolation &&
     a.extrapolation === b.extrapolation &&
     sameTangents(a.tangents, b.tangents) &&
+    a.ends === b.ends &&
     a.t === b.t &&
     a.step === b.step &&
     a.views.length === b.views.length &&
     a.views.every((v, i) => v === b.views[i]) &&
+    (a.compare ?? []).join() === (b.compare ?? []).join() &&
     slopeOf(a).key === slopeOf(b).key &&
     slopeOf(a).line === slopeOf(b).line
   );
@@ -199,7 +233,16 @@ export function setStep(state: AppState, step: number): AppState {
 export const nextStep = (state: AppState): AppState => setStep(state, state.step + 1);
 export const prevStep = (state: AppState): AppState => setStep(state, state.step - 1);
 
-export const setInterpolation = (state: AppState, interpolation: Interpolation): AppState => ({ ...state, interpolation });
+/** A new scheme; an end condition the new scheme does not take is dropped (natural's 'periodic' means nothing to linear). */
+export function setInterpolation(state: AppState, interpolation: Interpolation): AppState {
+  const { ends, ...rest } = state;
+  return ends !== undefined && endsOf(interpolation).allowed.includes(ends) ? { ...rest, ends, interpolation } : { ...rest, interpolation };
+}
+/** The end condition; undefined (or the scheme's default) is stored as absent. */
+export function setEnds(state: AppState, ends: Ends | undefined): AppState {
+  const { ends: _drop, ...rest } = state;
+  return ends === undefined || ends === endsOf(state.interpolation).default ? rest : { ...rest, ends };
+}
 export const setExtrapolation = (state: AppState, extrapolation: Extrapolation): AppState => ({ ...state, extrapolation });
 export const setTangents = (state: AppState, tangents: ResolvedTangentRule): AppState => ({ ...state, tangents });
 

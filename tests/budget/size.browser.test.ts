@@ -25,9 +25,17 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // the keys syntax and their edits. Budgets at those sizes rounded up to 0.1 KB. The way back: step
 // 3's rule rows and the key-mode edits as a chunk loaded when a rule other than the lecture's two
 // (or a key's own mode) is first shown.
-const DEMO_FIRST_BUDGET = 61.4 * 1024;
-const DEMO_ALL_BUDGET = 83.3 * 1024;
-const EMBED_BUDGET = 77.4 * 1024;
+// Issue 15's figure side (fig15) then measured 63.2 KB first (+7.0: the step rows of natural's
+// system, the de Boor conversion, the cycle wrap and the solve table, the drag shading, the control
+// polygon, the ends menu, compare= in the parser and scene), 88.3 KB with every chunk (+10.1: the
+// matrix and compare views in the lazy chunk) and 82.1 KB embed: the budgets are those sizes. The
+// way back is the same: the step rows of natural, B-spline and cycles loaded with their scheme.
+// Each branch measured its own growth against the same base; merged, the three measured 69.5 KB
+// first load, 95.5 KB with every chunk and 89.2 KB embed (the tangent rules' and the schemes' step
+// rows, the sliders, the ends menu and compare= all load first): the budgets are those sizes.
+const DEMO_FIRST_BUDGET = 69.6 * 1024;
+const DEMO_ALL_BUDGET = 95.6 * 1024;
+const EMBED_BUDGET = 89.2 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;

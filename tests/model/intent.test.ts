@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { applyIntent, place, type Intent } from '../../src/model/intent';
-import { addKey, DEFAULT_STATE, editKey, keysOf, removeKey, type AppState } from '../../src/model/state';
+import { addKey, DEFAULT_STATE, editKey, keysOf, removeKey, splineOf, type AppState } from '../../src/model/state';
 
 /** The lecture's worked example: linear through <0,0>, <2,2>, <5,−4>, t = 3. */
 const WORKED = DEFAULT_STATE;
@@ -125,5 +125,68 @@ describe('applyIntent: steps, options, views, slope', () => {
     apply({ kind: 'nudge-key', index: 1, dt: 0.1, dp: 0.1 });
     apply({ kind: 'edit-key', index: 0, field: 'p', text: '7' });
     expect(JSON.stringify(WORKED)).toBe(before);
+  });
+});
+
+describe('applyIntent: ends (issue 15)', () => {
+  const natural: AppState = { ...WORKED, keys: { kind: 'explicit', keys: [{ t: 0, p: 1 }, { t: 1, p: 3 }, { t: 2, p: 1 }] }, interpolation: 'natural' };
+
+  it('sets periodic ends where p_n = p_0, and refuses them otherwise with the math’s message', () => {
+    expect(apply({ kind: 'ends', value: 'periodic' }, natural)).toEqual({ state: { ...natural, ends: 'periodic' }, problem: null });
+    expect(apply({ kind: 'ends', value: 'periodic' }, { ...natural, keys: WORKED.keys })).toEqual({
+      state: { ...natural, keys: WORKED.keys },
+      problem: "ends: ends 'periodic' needs the last key's value to equal the first's (p_n = p_0): key 2 has p = -4, key 0 has p = 0",
+    });
+  });
+
+  it('moves the other end key’s value with a dragged end key, so the loop stays joined', () => {
+    const periodic: AppState = { ...natural, ends: 'periodic' };
+    const moved = apply({ kind: 'move-key', index: 2, t: 2, p: 1.5, place: 'grid' }, periodic).state;
+    expect(pairs(moved)).toEqual([[0, 1.5], [1, 3], [2, 1.5]]);
+    // An inner key moves alone; without joined ends an end key moves alone too.
+    expect(pairs(apply({ kind: 'move-key', index: 1, t: 1, p: 0, place: 'grid' }, periodic).state)).toEqual([[0, 1], [1, 0], [2, 1]]);
+    expect(pairs(apply({ kind: 'move-key', index: 0, t: 0, p: 2, place: 'grid' }, natural).state)).toEqual([[0, 2], [1, 3], [2, 1]]);
+  });
+
+  it('drops an end condition the new scheme does not take', () => {
+    const closed: AppState = { ...natural, interpolation: 'catmull-rom', ends: 'closed' };
+    expect(apply({ kind: 'interpolation', value: 'linear' }, closed).state.ends).toBeUndefined();
+    expect(apply({ kind: 'interpolation', value: 'natural' }, { ...natural, ends: 'periodic' }).state.ends).toBe('periodic');
+    expect(apply({ kind: 'interpolation', value: 'natural' }, closed).state.ends).toBeUndefined();
+  });
+});
+
+describe('applyIntent: options that must go together (issues 14 and 15 side by side)', () => {
+  const monotone: AppState = { ...WORKED, interpolation: 'catmull-rom', tangents: 'monotone' };
+
+  it('natural keeps the tangent rule for Catmull-Rom, and is built without it', () => {
+    const natural = apply({ kind: 'interpolation', value: 'natural' }, monotone);
+    expect(natural.problem).toBeNull();
+    expect(natural.state.tangents).toBe('monotone');
+    // The natural spline through ⟨0,0⟩ ⟨2,2⟩ ⟨5,−4⟩: slopes 8/5, −1/5, −29/10 from the system
+    // [[2,1,0],[3,10,2],[0,1,2]]·m = [3,−3,−6]; on [2, 5] at u = 1/3 the Bezier of
+    // 2, 2 − 1/5, −4 + 29/10, −4 is (8·2 + 12·9/5 + 6·(−11/10) − 4)/27 = 1.
+    expect(splineOf(natural.state).evaluate(3)).toBeCloseTo(1, 12);
+    // Back to Catmull-Rom: monotone again. Secants 1 and −2, so key 1 (an extremum) is flat and the
+    // end slopes are (3·1 − 0)/2 and (3·(−2) − 0)/2: b = 2, 2, −4 + 3, −4 → p(3) = (16 + 24 − 6 − 4)/27 = 10/9.
+    const back = apply({ kind: 'interpolation', value: 'catmull-rom' }, natural.state);
+    expect(splineOf(back.state).evaluate(3)).toBeCloseTo(10 / 9, 12);
+  });
+
+  it('a key’s own mode stays on the key under natural, which is built from t and p alone', () => {
+    const held: AppState = { ...WORKED, keys: { kind: 'explicit', keys: [{ t: 0, p: 0 }, { t: 2, p: 2, interpolation: 'constant' }, { t: 5, p: -4 }] } };
+    expect(splineOf(held).evaluate(3)).toBe(2);
+    const natural = apply({ kind: 'interpolation', value: 'natural' }, held);
+    expect(natural.problem).toBeNull();
+    expect(keysOf(natural.state)[1]!.interpolation).toBe('constant');
+    expect(splineOf(natural.state).evaluate(3)).toBeCloseTo(1, 12);
+  });
+
+  it('refuses a rule that closed ends cannot wrap, in the math’s words, and keeps the state', () => {
+    const closed: AppState = { ...WORKED, keys: { kind: 'explicit', keys: [{ t: 0, p: 1 }, { t: 1, p: 3 }, { t: 2, p: 1 }] }, interpolation: 'catmull-rom', ends: 'closed' };
+    const refused = apply({ kind: 'tangents', value: 'flat' }, closed);
+    expect(refused.state).toBe(closed);
+    expect(refused.problem).toMatch(/tangents 'flat' with ends 'closed'/);
+    expect(apply({ kind: 'tangents', value: 'time-scaled' }, closed)).toEqual({ state: { ...closed, tangents: 'time-scaled' }, problem: null });
   });
 });

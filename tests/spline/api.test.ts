@@ -20,6 +20,7 @@ describe('the public surface of src/spline', () => {
       'controlTime',
       'createSpline',
       'deCasteljau',
+      'endsOf',
       'exactBernsteinWeights',
       'floats',
       'holdContinuity',

@@ -4,12 +4,12 @@ import { errorOf } from '../support/error-of.ts';
 
 describe('the option table', () => {
   it('lists each option’s values in menu order, with the labels the toolbar shows', () => {
-    expect(optionValues('interpolation')).toEqual(['linear', 'catmull-rom']);
-    expect(optionValues('extrapolation')).toEqual(['clamp', 'extrapolate']);
+    expect(optionValues('interpolation')).toEqual(['linear', 'catmull-rom', 'natural', 'b-spline']);
+    expect(optionValues('extrapolation')).toEqual(['clamp', 'extrapolate', 'loop', 'ping-pong', 'cycle-offset']);
     // Issue 14: the figure's menu lists every rule the math has.
     expect(optionValues('tangents')).toEqual(['uniform', 'time-scaled', 'cardinal', 'kochanek-bartels', 'monotone', 'auto-clamped', 'flat']);
-    expect(OPTIONS.interpolation.labels).toEqual({ linear: 'Linear', 'catmull-rom': 'Catmull-Rom' });
-    expect(OPTIONS.extrapolation.labels).toEqual({ clamp: 'Clamp', extrapolate: 'Extrapolate' });
+    expect(OPTIONS.interpolation.labels).toEqual({ linear: 'Linear', 'catmull-rom': 'Catmull-Rom', natural: 'Natural (C2)', 'b-spline': 'B-spline' });
+    expect(OPTIONS.extrapolation.labels).toEqual({ clamp: 'Clamp', extrapolate: 'Extrapolate', loop: 'Loop', 'ping-pong': 'Ping-pong', 'cycle-offset': 'Cycle with offset' });
     expect(OPTIONS.tangents.labels).toEqual({
       uniform: 'Lecture (uniform)',
       'time-scaled': 'Time-scaled',

@@ -5,6 +5,9 @@ import { drawnStep, stepAnswered, type PlotModel } from '../model';
 import { axes } from './axes';
 import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
+import { B_SPLINE_NOTE, deBoorLayer } from './de-boor';
+import { changedLayer, segmentChange } from './changed';
+import type { Spline } from '../../spline';
 import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
 import { SVG_NS, type Group, type Layer } from './layer';
@@ -42,7 +45,10 @@ const STEP_LAYERS = [intervalLayer, rulerLayer, controlsLayer, resultLayer] as c
 function describe(model: PlotModel): string {
   const { spline, lookup, state } = model;
   if (model.answered !== undefined) return describeExercise(model);
-  return `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText(model)}, ${state.extrapolation} outside them. ` +
+  const scheme = state.interpolation === 'b-spline'
+    ? `${B_SPLINE_NOTE} Keys ${keysText(model)}, ${state.extrapolation} outside them. `
+    : `${OPTIONS.interpolation.labels[state.interpolation]} spline through the keys ${keysText(model)}, ${state.extrapolation} outside them. `;
+  return scheme +
     `The current point is t = ${formatDecimal(lookup.t)}, p = ${formatDecimal(lookup.p)}, in segment ${lookup.segment}.` +
     (hasHandles(spline) ? ` Faint squares: ${HANDLE_LEGEND}.` : '');
 }
@@ -80,7 +86,9 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
   const gStep1 = layer('sl-layer sl-step-layer').attr('data-layer-step', '1');
   const gMistake = layer('sl-layer-mistake');
   const gAxes = layer('sl-layer-axes');
+  const gChanged = layer('sl-layer-changed');
   const gTangents = layer('sl-layer-tangents');
+  const gDeBoor = layer('sl-layer-de-boor');
   const gCurve = layer('sl-layer-curve');
   const gLeaders = layer('sl-layer-leaders');
   const gCurrent = layer('sl-layer-current');
@@ -93,6 +101,16 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
   const stepGroups = [gStep1, gStep2, gStep3, gStep4];
 
   let shownStep = 0;
+  // Drag shading (natural splines): what the keys' moves since the last other change did to each segment.
+  let lastDrawn: Spline | null = null;
+  let dragBase: Spline | null = null;
+  let lastMoved: readonly number[] = [];
+  let settled = true;
+  const shades = (model: PlotModel) => model.state.interpolation === 'natural';
+  function shade(model: PlotModel): void {
+    const change = dragBase && shades(model) ? segmentChange(dragBase, model.spline, lastMoved) : null;
+    changedLayer(gChanged, model, change, lastMoved);
+  }
   function renderLookup(model: PlotModel): void {
     const step = drawnStep(model);
     stepGroups.forEach((g, k) => {
@@ -116,20 +134,35 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
     const { width, height } = model.frame;
     sizeSvg(svg.node()!, model.frame);
     bg.attr('width', width).attr('height', height);
-    svg.classed('is-cubic', model.state.interpolation === 'catmull-rom');
+    svg.classed('is-cubic', model.state.interpolation !== 'linear');
     axes(gAxes, model);
     outside(gOutside, model);
     tangents(gTangents, model);
+    deBoorLayer(gDeBoor, model);
     curve(gCurve, model);
     keys(gKeys, model);
+    // The full redraw after a drag (same spline) keeps its shading; anything else clears it.
+    if (model.spline !== lastDrawn) dragBase = null;
+    settled = true;
+    shade(model);
+    lastDrawn = model.spline;
     renderLookup(model);
   }
 
   function renderKeys(model: PlotModel, indices: readonly number[]): void {
     outside(gOutside, model);
     updateTangents(gTangents, model);
+    deBoorLayer(gDeBoor, model);
     updateCurve(gCurve, model, indices);
     updateKeys(gKeys, model, indices);
+    if (settled || !dragBase) {
+      dragBase = lastDrawn;
+      lastMoved = [];
+      settled = false;
+    }
+    lastMoved = [...new Set([...lastMoved, ...indices])].sort((a, b) => a - b);
+    shade(model);
+    lastDrawn = model.spline;
     renderLookup(model);
   }
 

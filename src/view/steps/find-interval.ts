@@ -2,6 +2,7 @@ import { formatText, mathNumber as N, spokenNumber as say } from '../format';
 import { math, mi, mrow, sub } from '../mathml';
 import { hookValues } from '../model';
 import { hook, type StepBuilder } from './content';
+import { cycleStep } from './cycle-wrap';
 
 /** Step 1: which interval contains t, or which side of the keys and the rule that applies. */
 export const findStep: StepBuilder = (model, n) => {
@@ -12,6 +13,17 @@ export const findStep: StepBuilder = (model, n) => {
     'segment ', hook('segment', v.segment, String(i)),
     ' on [', hook('t0', v.t0, formatText(n.t0)), ', ', hook('t1', v.t1, formatText(n.t1)), ']',
   ];
+  if (l.region === 'inside' && l.deBoor) {
+    // A B-spline's pieces run between their first and last Bezier times, not between keys.
+    return {
+      rows: [
+        [math([mi('t'), '=', N(n.t)]), ` lies in piece ${i} of the B-spline, from `, math([sub('a', 0), '=', N(n.t0)]), ' to ', math([sub('a', 3), '=', N(n.t1)])],
+        ['(its pieces are not the key intervals: each blends four neighbouring keys)'],
+      ],
+      result,
+      spoken: `Step 1 of 4: t equals ${say(n.t)} lies in piece ${i} of the B-spline, from ${say(n.t0)} to ${say(n.t1)}.`,
+    };
+  }
   if (l.region === 'inside') {
     return {
       rows: [
@@ -21,6 +33,8 @@ export const findStep: StepBuilder = (model, n) => {
       spoken: `Step 1 of 4: t equals ${say(n.t)} lies in the interval from ${say(n.t0)} to ${say(n.t1)}, which is segment ${i}.`,
     };
   }
+  const cycled = l.cycle ? cycleStep(model, n) : null;
+  if (cycled) return cycled;
   const before = l.region === 'before';
   const k = before ? 0 : model.spline.keys.length - 1;
   const rule = state.extrapolation;
