@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
-import { focusIs, ready, tabTo } from '../support/engines/figure.ts';
+import { focusIs, ready, tabTo, withFigurePage } from '../support/engines/figure.ts';
 import { mistakeMarksInPage } from '../support/exercise.ts';
 
 /*
@@ -108,16 +108,7 @@ for (const name of selectedEngines()) {
     }
 
     /** `body` on the exercise at `path` (no seed: nothing stored), drawn; it must report no problem. */
-    async function withExercise(path: string, body: (page: EnginePage) => Promise<void>): Promise<void> {
-      const page = await engine.open(path, DESKTOP);
-      try {
-        await ready(page);
-        await body(page);
-        expect(await page.problems()).toEqual([]);
-      } finally {
-        await page.close();
-      }
-    }
+    const withExercise = (path: string, body: (page: EnginePage) => Promise<void>) => withFigurePage(engine, path, DESKTOP, body);
 
     const marks = async (page: EnginePage) => (await page.evaluate(mistakeMarksInPage, null)).map((m) => `${m.kind}: ${m.label}`);
 

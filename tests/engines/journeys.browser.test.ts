@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../src/model/presets.ts';
 import { createSpline, type Key } from '../../src/spline/index.ts';
 import { type Engine, type EnginePage, launchEngine, poll, selectedEngines } from '../support/engines/index.ts';
-import { centre, click, currentStep, currentUrl, drag, hooks, ready, tabTo, tick } from '../support/engines/figure.ts';
+import { centre, click, currentStep, currentUrl, drag, hooks, ready, tabTo, tick, withFigurePage } from '../support/engines/figure.ts';
 import { AXE_SOURCE, axeSerious } from '../support/axe.ts';
 import { WORKED_QUERY } from '../support/lecture.ts';
 
@@ -75,16 +75,7 @@ for (const name of selectedEngines()) {
     afterAll(() => engine?.quit());
 
     /** `body` on the demo at `path`; the page must report no problem. */
-    async function withDemo(path: string, body: (page: EnginePage) => Promise<void>): Promise<void> {
-      const page = await engine.open(path, DESKTOP);
-      try {
-        await ready(page);
-        await body(page);
-        expect(await page.problems()).toEqual([]);
-      } finally {
-        await page.close();
-      }
-    }
+    const withDemo = (path: string, body: (page: EnginePage) => Promise<void>) => withFigurePage(engine, path, DESKTOP, body);
 
     it('reports what goes wrong in the page: a console error, a CSP violation, an error event (so the checks below can fail)', async () => {
       const page = await engine.open('index.html', DESKTOP);

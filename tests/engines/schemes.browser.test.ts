@@ -1,7 +1,7 @@
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
-import { centre, currentUrl, drag, hooks, ready, tick } from '../support/engines/figure.ts';
+import { centre, currentUrl, drag, hooks, ready, tick, withFigurePage } from '../support/engines/figure.ts';
 import { createSpline, type Key } from '../../src/spline/index.ts';
 import { AXE_SOURCE, axeSerious } from '../support/axe.ts';
 import { SCREENSHOTS } from '../support/page.ts';
@@ -40,16 +40,8 @@ for (const name of selectedEngines()) {
     });
     afterAll(() => engine?.quit());
 
-    async function withDemo(query: string, size: { width: number; height: number }, body: (page: EnginePage) => Promise<void>): Promise<void> {
-      const page = await engine.open(`index.html?${query}`, size);
-      try {
-        await ready(page);
-        await body(page);
-        expect(await page.problems()).toEqual([]);
-      } finally {
-        await page.close();
-      }
-    }
+    const withDemo = (query: string, size: { width: number; height: number }, body: (page: EnginePage) => Promise<void>) =>
+      withFigurePage(engine, `index.html?${query}`, size, body);
 
     it('natural, the lecture’s keys at step 3: the system A·m = r, its slopes and b0…b3 as worked by hand, p(3) = 1', () =>
       withDemo('keys=0:0,2:2,5:-4&interpolation=natural&t=3&step=3', DESKTOP, async (page) => {

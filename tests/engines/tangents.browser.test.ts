@@ -1,7 +1,7 @@
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
-import { click, currentUrl, hooks, ready, tabTo } from '../support/engines/figure.ts';
+import { click, currentUrl, hooks, tabTo, withFigurePage } from '../support/engines/figure.ts';
 import { AXE_SOURCE, axeSerious } from '../support/axe.ts';
 
 /*
@@ -30,16 +30,7 @@ for (const name of selectedEngines()) {
     });
     afterAll(() => engine?.quit());
 
-    async function withDemo(path: string, body: (page: EnginePage) => Promise<void>, viewport = DESKTOP): Promise<void> {
-      const page = await engine.open(path, viewport);
-      try {
-        await ready(page);
-        await body(page);
-        expect(await page.problems()).toEqual([]);
-      } finally {
-        await page.close();
-      }
-    }
+    const withDemo = (path: string, body: (page: EnginePage) => Promise<void>, viewport = DESKTOP) => withFigurePage(engine, path, viewport, body);
 
     const shownTension = (page: EnginePage) => page.evaluate((sel) => document.querySelector<HTMLInputElement>(sel)?.value ?? null, tension);
     const waitForP = (page: EnginePage, p: number, what: string) =>

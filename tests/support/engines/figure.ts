@@ -1,5 +1,6 @@
 import { figureDrawn, figureHooks, tickPosition } from '../in-page.ts';
-import type { EnginePage, Rect } from './index.ts';
+import { expect } from 'vitest';
+import type { Engine, EnginePage, Rect, Viewport } from './index.ts';
 
 /*
  * The figure as the cross-engine tests read and drive it: by its hooks (data-trace/data-value),
@@ -16,6 +17,18 @@ export async function ready(page: EnginePage, host?: string): Promise<void> {
   await page.waitFor('the page to load', () => document.readyState === 'complete', null, 20_000);
   await page.evaluate(() => new Promise<null>((done) => requestAnimationFrame(() => requestAnimationFrame(() => done(null)))), null);
   await page.waitFor(`the figure${host ? ` in ${host}` : ''} to be drawn`, figureDrawn, host ?? null, 20_000);
+}
+
+/** `body` on the page at `path`, once its figure is drawn; the page must report no problem (a console error, a CSP violation). */
+export async function withFigurePage(engine: Engine, path: string, viewport: Viewport, body: (page: EnginePage) => Promise<void>): Promise<void> {
+  const page = await engine.open(path, viewport);
+  try {
+    await ready(page);
+    await body(page);
+    expect(await page.problems()).toEqual([]);
+  } finally {
+    await page.close();
+  }
 }
 
 /** Every hook of the figure by name, as data-value strings. */
