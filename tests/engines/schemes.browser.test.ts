@@ -203,6 +203,17 @@ for (const name of selectedEngines()) {
         expect(marks.map((m) => m.entry)).toEqual(['catmull-rom']);
         expect(marks[0]!.amount).toBeCloseTo(20 / 27, 3);
         expect(marks[0]!.text).toContain('overshoot 0.74');
+        // Its label was placed after the plot's own: it covers none of them.
+        const covered = await page.evaluate(() => {
+          const svg = document.querySelector('svg[data-plot="main"]')!;
+          const label = svg.querySelector('.sl-overshoot text')!.getBoundingClientRect();
+          return [...svg.querySelectorAll('text')].filter((t) => !t.closest('.sl-overshoot') && t.textContent && t.getClientRects().length > 0)
+            .filter((t) => {
+              const r = t.getBoundingClientRect();
+              return Math.min(r.right, label.right) - Math.max(r.left, label.left) > 1 && Math.min(r.bottom, label.bottom) - Math.max(r.top, label.top) > 1;
+            }).map((t) => t.textContent);
+        }, null);
+        expect(covered).toEqual([]);
         const overshoots = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('[data-trace="compare"] td[data-field="overshoot"]')].map((td) => Number(td.dataset.value)), null);
         expect(overshoots.slice(1)).toEqual([0, 0]);
         await page.screenshot(join(SCREENSHOTS, 'schemes', `${name}-desktop-overshoot-lab.png`));
