@@ -38,8 +38,8 @@ export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>
     labels: {
       uniform: 'Lecture (uniform)',
       'time-scaled': 'Time-scaled',
-      cardinal: 'Cardinal (tension)',
-      'kochanek-bartels': 'Kochanek-Bartels (TCB)',
+      cardinal: 'Cardinal',
+      'kochanek-bartels': 'Kochanek-Bartels',
       monotone: 'Monotone',
       'auto-clamped': 'Auto clamped',
       flat: 'Flat',

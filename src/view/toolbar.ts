@@ -39,8 +39,8 @@ const menu = <K extends OptionName>(name: K): [OptionValue<K>, string][] =>
 
 /** The end conditions' menu labels; Catmull-Rom's default (no `ends`) is the lecture's open curve, value ''. */
 const ENDS_LABELS: Readonly<Record<Ends | '', string>> = {
-  '': 'Open (end key repeated)',
-  closed: 'Closed loop (p₋₁ = pₙ₋₁)',
+  '': 'Open',
+  closed: 'Closed loop',
   natural: 'Natural (p″ = 0)',
   'not-a-knot': 'Not-a-knot',
   periodic: 'Periodic (pₙ = p₀)',
@@ -93,7 +93,7 @@ export function createToolbar(uid: string, h: ToolbarHandlers): Toolbar {
   redo.dataset.control = 'redo';
   const history = el('div', 'sl-toolbar-buttons');
   history.append(undo, redo, help);
-  root.append(interp.wrap, extra.wrap, tang.wrap, sliders.root, ends.wrap, message, history);
+  root.append(interp.wrap, extra.wrap, tang.wrap, ends.wrap, message, sliders.root, history);
 
   function showValues(state: AppState): void {
     // A select's value setter searches its options even when nothing changes.

@@ -13,8 +13,8 @@ describe('the option table', () => {
     expect(OPTIONS.tangents.labels).toEqual({
       uniform: 'Lecture (uniform)',
       'time-scaled': 'Time-scaled',
-      cardinal: 'Cardinal (tension)',
-      'kochanek-bartels': 'Kochanek-Bartels (TCB)',
+      cardinal: 'Cardinal',
+      'kochanek-bartels': 'Kochanek-Bartels',
       monotone: 'Monotone',
       'auto-clamped': 'Auto clamped',
       flat: 'Flat',
