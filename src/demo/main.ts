@@ -14,7 +14,7 @@ const host = document.querySelector<HTMLElement>('#demo')!;
 const actions = document.querySelector<HTMLElement>('.demo-actions')!;
 const params = new URLSearchParams(location.search);
 const { state, errors } = parseState((name) => params.get(name));
-const page = parseExerciseParams((name) => params.get(name));
+const page = parseExerciseParams((name) => params.get(name), state);
 /** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
 const exercising = page.mode === 'exercise';
 /** Worksheet mode: the exercises as a print layout, the answer key on a page of its own. */

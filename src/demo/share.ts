@@ -1,4 +1,4 @@
-import { exerciseOf, formatTestCase } from '../model/exercise';
+import { exerciseOf, exerciseScopeProblem, formatTestCase } from '../model/exercise';
 import { serializeState } from '../model/parse';
 import { keyCount, type AppState } from '../model/state';
 import { el } from '../view/kit/dom';
@@ -51,6 +51,8 @@ export const TEST_CASE_KEYS = 50;
  */
 export function testCaseText(state: AppState): string {
   if (keyCount(state) > TEST_CASE_KEYS) return `// A test case is offered for up to ${TEST_CASE_KEYS} keys; this state has ${keyCount(state)}.`;
+  const scope = exerciseScopeProblem(state);
+  if (scope) return `// No test case for this state: test cases, like the exercises, cover linear and Catmull-Rom with the lecture's or time-scaled tangents, clamped or extrapolated (${scope.split('; ')[1]}).`;
   return formatTestCase(exerciseOf(state), { lookup: true });
 }
 

@@ -258,8 +258,8 @@ export class SplineLookupElement extends HTMLElement {
 
   // ---- internals ----
 
-  #readExercise() {
-    return parseExerciseParams((n) => this.getAttribute(n));
+  #readExercise(state: AppState | null = this.#state) {
+    return parseExerciseParams((n) => this.getAttribute(n), state ?? undefined);
   }
 
   #set(name: string, value: string | null): void {
@@ -289,7 +289,7 @@ export class SplineLookupElement extends HTMLElement {
     const previous = this.#state;
     const parsed = readState(get, previous);
     const { layout, errors: layoutErrors } = this.#readLayout();
-    const page = this.#readExercise();
+    const page = this.#readExercise(parsed.state);
     const errors: Problem<Param | LayoutAttribute | ExerciseParam>[] = [...parsed.errors, ...layoutErrors, ...page.errors];
     const state = parsed.state;
     if (page.mode === 'worksheet') errors.push({ param: 'mode', message: 'mode: worksheet is a page of its own (index.html?mode=worksheet&exercise=…), not a mode of the element; showing the figure' });

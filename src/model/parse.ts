@@ -2,6 +2,7 @@ import { endsOf, optionValues, type Ends, type Key } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import type { Problem } from './problem';
 import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/generate';
+import { exerciseScopeProblem } from './exercise/from-state';
 import { COMPARE_ENTRIES, MAX_COMPARE, type CompareEntry } from './compare';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, endsProblem, keysOf, setEnds, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
@@ -380,10 +381,16 @@ export const parseCount = wholeIn(1, MAX_COUNT, 'how many exercises');
  * default (explore; level 1; count 5), a malformed one its default and an error. Without `exercise`
  * there is no set (the exercise is the state's own), and level and count are reported as ignored.
  */
-export function parseExerciseParams(get: (name: string) => string | null): { mode: Mode; set: ExerciseSet | null; errors: Problem<ExerciseParam>[] } {
+export function parseExerciseParams(get: (name: string) => string | null, state?: AppState): { mode: Mode; set: ExerciseSet | null; errors: Problem<ExerciseParam>[] } {
   const errors: Problem<ExerciseParam>[] = [];
   const read = reader(get, errors);
-  const mode = read('mode', parseMode) ?? 'explore';
+  let mode = read('mode', parseMode) ?? 'explore';
+  // Without a seed the exercise is the figure's own state: one the exercises teach.
+  const scope = mode !== 'explore' && get('exercise') == null && state ? exerciseScopeProblem(state) : null;
+  if (scope) {
+    errors.push({ param: 'mode', message: `mode: ${scope}: showing the figure` });
+    mode = 'explore';
+  }
   const seed = read('exercise', parseSeed);
   const level = read('level', parseLevel) ?? 1;
   const count = read('count', parseCount) ?? DEFAULT_COUNT;

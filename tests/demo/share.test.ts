@@ -49,4 +49,11 @@ describe('testCaseText ("Test case" in the Share dialog)', () => {
     const text = testCaseText({ ...DEFAULT_STATE, keys: { kind: 'uniform', values, start: 0, dt: 1 }, t: 2 });
     expect(text).toBe(`// A test case is offered for up to ${TEST_CASE_KEYS} keys; this state has ${TEST_CASE_KEYS + 1}.`);
   });
+
+  it('beyond the lecture’s lookup (natural, a tangent rule), a note saying what test cases cover instead of a case the math would refuse', () => {
+    expect(testCaseText({ ...DEFAULT_STATE, interpolation: 'natural', tangents: 'monotone' })).toBe(
+      "// No test case for this state: test cases, like the exercises, cover linear and Catmull-Rom with the lecture's or time-scaled tangents, clamped or extrapolated (interpolation natural is for exploring).",
+    );
+    expect(testCaseText({ ...DEFAULT_STATE, interpolation: 'catmull-rom', tangents: 'flat' })).toContain('(tangents flat is for exploring)');
+  });
 });

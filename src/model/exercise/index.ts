@@ -4,7 +4,7 @@
  */
 export type { Exercise, ExactKey } from './exercise.ts';
 export { exactKeys } from './exercise.ts';
-export { exerciseOf, stateOfExercise } from './from-state.ts';
+export { exerciseOf, exerciseScopeProblem, stateOfExercise } from './from-state.ts';
 export { answeredSteps, isDone } from './answered.ts';
 export type { Answer, Grade, ParsedAnswer, Verdict } from './answer.ts';
 export { gradeAnswer, MAX_ANSWER_LENGTH, parseAnswer, SIGNIFICANT_DIGITS } from './answer.ts';

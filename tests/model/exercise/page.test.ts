@@ -25,6 +25,24 @@ describe('mode and exercise set in the URL (the one parser)', () => {
     expect(params('level=2').errors).toEqual([{ param: 'level', message: 'level: ignored, because there is no exercise=<seed> to generate a set from' }]);
   });
 
+  it('an exercise of the figure’s own state is one the exercises teach; the other schemes, rules and cycles stay explore, with why', () => {
+    const withState = (query: string) => {
+      const p = new URLSearchParams(query);
+      return parseExerciseParams((name) => p.get(name), parseState((name) => p.get(name)).state);
+    };
+    expect(withState('mode=exercise&interpolation=catmull-rom&tangents=time-scaled&extrapolation=extrapolate')).toEqual({ mode: 'exercise', set: null, errors: [] });
+    const natural = withState('mode=exercise&interpolation=natural');
+    expect(natural.mode).toBe('explore');
+    expect(natural.errors).toEqual([{
+      param: 'mode',
+      message: "mode: exercises cover linear and Catmull-Rom with the lecture's or time-scaled tangents, clamped or extrapolated; interpolation natural is for exploring: showing the figure",
+    }]);
+    expect(withState('mode=worksheet&interpolation=catmull-rom&tangents=monotone&extrapolation=loop').errors[0]!.message).toContain('extrapolation loop, tangents monotone is for exploring');
+    expect(withState('mode=exercise&keys=0:0,2:2~constant,5:-4').errors[0]!.message).toContain('a key’s own mode is for exploring');
+    // A generated set does not use the figure's state.
+    expect(withState('mode=exercise&exercise=7&interpolation=natural')).toMatchObject({ mode: 'exercise', errors: [] });
+  });
+
   it('writes back what it reads', () => {
     const query = serializeExerciseParams('exercise', { seed: 7, level: 3, count: 4 });
     expect(query).toBe('mode=exercise&exercise=7&level=3&count=4');
