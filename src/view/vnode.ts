@@ -26,11 +26,29 @@ export type VChild = VElement | string;
 
 const vtext = (c: VNode | string): VNode => (typeof c === 'string' ? { text: c } : c);
 
-export function h(ns: string | null, tag: string, attrs: Record<string, string> | null, children: readonly (VNode | string)[] = []): VElement {
-  return { ns, tag, attrs, children: children.map(vtext) };
+const isText = (v: VNode): v is VText => 'text' in v;
+
+/*
+ * A description remembers its DOM node, so it can stand in one place only. A builder that writes
+ * the same one twice (a t₁ in both halves of a fraction) gets a copy in the second place; else
+ * the patcher would update only one of the two.
+ */
+const placed = new WeakSet<VNode>();
+function copyOf(v: VNode): VNode {
+  const c: VNode = isText(v) ? { text: v.text } : { ns: v.ns, tag: v.tag, attrs: v.attrs, children: v.children.map(copyOf) };
+  placed.add(c);
+  return c;
+}
+function own(child: VNode | string): VNode {
+  const v = vtext(child);
+  if (placed.has(v)) return copyOf(v);
+  placed.add(v);
+  return v;
 }
 
-const isText = (v: VNode): v is VText => 'text' in v;
+export function h(ns: string | null, tag: string, attrs: Record<string, string> | null, children: readonly (VNode | string)[] = []): VElement {
+  return { ns, tag, attrs, children: children.map(own) };
+}
 
 /** A new DOM node for v (and its children), remembered in v.node. */
 export function toNode(v: VNode | string, doc: Document = document): Node {

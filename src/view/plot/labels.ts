@@ -96,7 +96,8 @@ function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
   const tline = svg.querySelector<SVGTextElement>('text.sl-tline-label');
   if (text(tline)) items.push(fixed(tline, SIZE.tline, true));
   const layer = (n: number) => svg.querySelector(`g[data-layer-step="${n}"]`);
-  if (step >= 2) for (const t of layer(2)!.querySelectorAll<SVGTextElement>('text.sl-ruler-end')) items.push(fixed(t, SIZE.rulerEnd, false));
+  // The ruler's end labels (u = 0, 1) repeat its ends: on a crowded plot they give way to a marker.
+  if (step >= 2) for (const t of layer(2)!.querySelectorAll<SVGTextElement>('text.sl-ruler-end')) items.push({ ...fixed(t, SIZE.rulerEnd, false), optional: true });
   // A diagnosed mistake is what the student looks at now: its labels come before the steps'.
   for (const t of svg.querySelectorAll<SVGTextElement>('text.sl-mistake-label')) items.push(mistakeItem(t, model));
   const byStep: Record<number, () => void> = {

@@ -27,12 +27,14 @@ export const parameterStep: StepBuilder = (model, n) => {
     const tName = wrapped !== undefined ? mi('t′') : mi('t');
     const minus = (a: VElement, b: VElement) => mrow(a, '−', b);
     // A B-spline segment runs between its first and last Bezier times a₀, a₃, which are not keys.
-    const start = l.deBoor ? sub('a', 0) : sub('t', i);
-    const end = l.deBoor ? sub('a', 3) : sub('t', i + 1);
+    // A fresh element at each place: the patcher keeps each element's DOM node, so one element
+    // written twice into the tree is patched in one place only.
+    const start = () => (l.deBoor ? sub('a', 0) : sub('t', i));
+    const end = () => (l.deBoor ? sub('a', 3) : sub('t', i + 1));
     return {
       rows: [
         [
-          math([mi('u'), '=', mfrac(minus(tName, start), minus(end, start))]),
+          math([mi('u'), '=', mfrac(minus(tName, start()), minus(end(), start()))]),
           math(['=', mfrac(minus(N(at), N(n.t0, true)), minus(N(n.t1), N(n.t0, true))), '=', N(n.u)]),
         ],
       ],

@@ -108,7 +108,7 @@ export function createCompareView(mainPlot: SVGSVGElement): WhyView<PlotModel> {
       return { x0: a.x, y0: a.y, x1: b.x, y1: b.y };
     };
     const obstacles: Box[] = [];
-    for (const n of mainPlot.querySelectorAll('text, g.sl-key circle, g.sl-control circle')) {
+    for (const n of mainPlot.querySelectorAll('text, .sl-key circle, .sl-control circle, circle.sl-point, circle.sl-dc-point, circle.sl-mistake-point, .sl-tangent path.sl-ctrl')) {
       if (!overlay.node()!.contains(n) && (n.tagName !== 'text' || n.textContent) && n.getClientRects().length > 0) obstacles.push(boxOf(n));
     }
     const at = nodes.map((g) => {
@@ -117,12 +117,18 @@ export function createCompareView(mainPlot: SVGSVGElement): WhyView<PlotModel> {
     });
     for (const [x, y] of at) obstacles.push(around(x, y, 9));
     const size = 15;
-    const labels = nodes.map((g, k) => ({ width: textWidth(g.querySelector('text')!.textContent ?? '', size, false), size, spots: spotsAround(at[k]![0], at[k]![1], 7, size), near: at[k]! }));
+    const labels = nodes.map((g, k) => ({ width: textWidth(g.querySelector('text')!.textContent ?? '', size, false), size, spots: spotsAround(at[k]![0], at[k]![1], 7, size), near: at[k]!, optional: true }));
     const bounds = { x0: frame.margin.left, y0: frame.margin.top, x1: frame.width - frame.margin.right, y1: frame.height - frame.margin.bottom };
     placeLabels(labels, obstacles, bounds).forEach((spot, k) => {
       const t = nodes[k]!.querySelector('text')!;
       const leader = nodes[k]!.querySelector('line')!;
-      if (!spot) return;
+      // No clear spot on a crowded plot: the mark stays, its amount is in the table.
+      if (!spot) {
+        t.setAttribute('display', 'none');
+        leader.setAttribute('display', 'none');
+        return;
+      }
+      t.removeAttribute('display');
       const x = r2(spot.x - at[k]![0]);
       const y = r2(spot.y - at[k]![1]);
       t.setAttribute('x', String(x));
@@ -189,6 +195,8 @@ export function createCompareView(mainPlot: SVGSVGElement): WhyView<PlotModel> {
     }
     if (drawnFor !== (model.state.compare ?? []).join()) return render(model);
     drawTable(model, rowsOf(model));
+    // The plot's own labels moved with t (the point, the ruler): the marks' labels give way again.
+    placeMarkLabels(model, overlay.selectAll<SVGGElement, unknown>('g.sl-overshoot').nodes());
   }
 
   return { root, render, renderLookup };
