@@ -6,9 +6,9 @@ import type { CreateSplineOptions, Extrapolation, Interpolation, ResolvedOptions
 
 /**
  * The options as the figure offers them (its menus, the URL parser, the element's attributes).
- * createSpline accepts more: BEYOND_FIGURE and `ends`; they join the menus when the figure can
- * show them. The figure's tangents are every rule, in normal form (a cardinal or
- * Kochanek-Bartels rule carries its parameters).
+ * createSpline accepts the same, and `ends` (a menu of its own); BEYOND_FIGURE is where a value
+ * waits while the figure cannot show it (none today). The figure's tangents are every rule, in
+ * normal form (a cardinal or Kochanek-Bartels rule carries its parameters).
  */
 export interface FigureOptions {
   interpolation: Interpolation;
@@ -49,8 +49,8 @@ export const OPTIONS: { readonly [K in OptionName]: OptionChoices<OptionValue<K>
 };
 
 /**
- * Values createSpline also accepts, which the figure does not draw yet (issue 15's schemes and
- * cycles): kept out of OPTIONS so that its menus, parser and attributes stay as they are.
+ * Values createSpline also accepts, which the figure does not draw yet: kept out of OPTIONS so that
+ * its menus, parser and attributes stay as they are. Empty since issue 15's figure side.
  */
 export const BEYOND_FIGURE: { readonly [K in OptionName]: readonly Exclude<Required<CreateSplineOptions>[K] & string, OptionValue<K>>[] } = {
   interpolation: [],
