@@ -33,9 +33,12 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Each branch measured its own growth against the same base; merged, the three measured 69.5 KB
 // first load, 95.5 KB with every chunk and 89.2 KB embed (the tangent rules' and the schemes' step
 // rows, the sliders, the ends menu and compare= all load first): the budgets are those sizes.
-const DEMO_FIRST_BUDGET = 69.6 * 1024;
-const DEMO_ALL_BUDGET = 95.6 * 1024;
-const EMBED_BUDGET = 89.2 * 1024;
+// Then the merge's own fixes (the options checked together, the exercises' scope check in the
+// parser, the overshoot labels' placement, the card patcher's copies) measured 70.1 KB first load
+// and 90.0 KB embed, 96.7 KB with every chunk.
+const DEMO_FIRST_BUDGET = 70.1 * 1024;
+const DEMO_ALL_BUDGET = 96.8 * 1024;
+const EMBED_BUDGET = 90.1 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
