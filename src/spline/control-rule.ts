@@ -1,12 +1,13 @@
-import type { Arithmetic } from './arithmetic.ts';
+import { type Arithmetic, floats } from './arithmetic.ts';
 import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
 import type { KeyModes } from './key-modes.ts';
 import { linearControls } from './linear.ts';
 import type { PlainRule } from './plain-fill.ts';
 import { naturalControls, naturalSlopes, naturalSystem } from './natural.ts';
+import { naturalFloatSlopes } from './natural-fill.ts';
 import { type SegmentBezier, segmentBezier } from './segment-bezier.ts';
 import type { Tridiagonal } from './tridiagonal.ts';
-import type { ResolvedOptions } from './types.ts';
+import type { Ends, ResolvedOptions } from './types.ts';
 
 /**
  * Step 3 for the schemes whose segments are the key intervals (linear, Catmull-Rom, natural), in
@@ -23,6 +24,8 @@ export interface ControlRule<T> {
   readonly slopes: readonly T[] | null;
   /** Set for the lecture's rules: fillSegments writes their coefficient table without control-point arrays (plain-fill.ts). */
   readonly plain: PlainRule | null;
+  /** A natural spline in floats: its slopes m_0 … m_n, from which fillSegments writes the table directly (natural-fill.ts). */
+  readonly floatSlopes?: Float64Array | null;
 }
 
 export function controlRule<T>(A: Arithmetic<T>, keys: KeyAccess<T>, options: ResolvedOptions, modes: KeyModes = null): ControlRule<T> {
@@ -30,6 +33,7 @@ export function controlRule<T>(A: Arithmetic<T>, keys: KeyAccess<T>, options: Re
   if (interpolation === 'natural') {
     const p = keys.p(0);
     if (keys.count === 1) return cubicRule(() => [p, p, p, p], null, null);
+    if (A === (floats as Arithmetic<unknown>)) return naturalFloatRule(keys as KeyAccess<unknown> as KeyAccess<number>, ends ?? 'natural') as ControlRule<unknown> as ControlRule<T>;
     const system = naturalSystem(A, keys, ends ?? 'natural');
     const slopes = naturalSlopes(A, system, keys.count);
     return cubicRule((i) => naturalControls(A, keys, slopes, i), system, slopes);
@@ -48,4 +52,14 @@ export function controlRule<T>(A: Arithmetic<T>, keys: KeyAccess<T>, options: Re
 /** A rule whose every segment is a cubic from its own solve (natural): no tangent rule or key modes to report. */
 function cubicRule<T>(controls: (i: number) => T[], system: Tridiagonal<T> | null, slopes: readonly T[] | null): ControlRule<T> {
   return { controls, step3: (i) => ({ mode: 'cubic', controls: controls(i), timeControls: null, tangents: null }), system, slopes, plain: null };
+}
+
+/**
+ * The natural rule in floats: the slopes from natural-fill.ts (the same numbers as the generic
+ * solve, without a call and a boxed number per operation); the system and its solution are
+ * shown from the exact lookup's rule only, so none here.
+ */
+function naturalFloatRule(keys: KeyAccess<number>, ends: Ends): ControlRule<number> {
+  const slopes = naturalFloatSlopes(keys, ends);
+  return { ...cubicRule((i) => naturalControls(floats, keys, slopes, i), null, null), floatSlopes: slopes };
 }

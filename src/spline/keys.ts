@@ -42,16 +42,29 @@ function explicitTable(keys: readonly Key[]): KeyTable {
   const count = keys.length;
   const values = new Float64Array(count);
   const times = new Float64Array(count);
+  let previous = -Infinity;
+  // The checks inline, the messages in badKey: a call per key that returns a double boxes it
+  // (two heap numbers per key, 2.3 MB of garbage for 10⁵ keys, and the scavenges it costs).
   for (let i = 0; i < count; i++) {
     const key = keys[i] as Key;
-    const t = checkTime(i, key);
-    values[i] = checkValue(i, key.p);
+    if (key === null || typeof key !== 'object') badKey(keys, i, times);
+    const t = key.t;
+    const p = key.p;
+    // x − x is 0 for a finite number, NaN for ±Infinity and NaN.
+    if (typeof t !== 'number' || typeof p !== 'number' || t - t !== 0 || p - p !== 0 || !(t > previous)) badKey(keys, i, times);
+    values[i] = p;
     times[i] = t;
-    if (i > 0 && !(t > (times[i - 1] as number))) {
-      throw new SplineError(`key ${i}: time ${t} is not after key ${i - 1} (time ${times[i - 1]})`, i);
-    }
+    previous = t;
   }
   return { count, values, times, start: times[0] as number, dt: 0 };
+}
+
+/** Throws the SplineError for key i, the first key explicitTable's checks refused (keys before it are in times). */
+function badKey(keys: readonly Key[], i: number, times: Float64Array): never {
+  const key = keys[i] as Key;
+  const t = checkTime(i, key);
+  checkValue(i, key.p);
+  throw new SplineError(`key ${i}: time ${t} is not after key ${i - 1} (time ${times[i - 1]})`, i);
 }
 
 function uniformTable(input: UniformKeys): KeyTable {

@@ -98,7 +98,7 @@ export function naturalSlopes<T>(A: Arithmetic<T>, system: Tridiagonal<T>, keyCo
 }
 
 /** Step 3 of segment i from the key slopes: Hermite to Bezier, a third of the segment along each slope. */
-export function naturalControls<T>(A: Arithmetic<T>, keys: KeyAccess<T>, slopes: readonly T[], i: number): [T, T, T, T] {
+export function naturalControls<T>(A: Arithmetic<T>, keys: KeyAccess<T>, slopes: ArrayLike<T>, i: number): [T, T, T, T] {
   const third = A.div(A.sub(keys.t(i + 1), keys.t(i)), A.int(3));
   const b0 = keys.p(i);
   const b3 = keys.p(i + 1);
