@@ -29,25 +29,40 @@ import type { Cycle, Key, Lookup, Region, ResolvedOptions, Side } from './types.
  */
 const STRIDE = 13;
 
+/** Segment j's record, in place: no array or closure per piece (a build of 10⁵ keys spent half its time collecting them). */
 function fillPiece(data: Float64Array, linear: Uint8Array, table: KeyTable, j: number): void {
-  const keys = floatKeys(table);
-  const { times } = bSplineSegment(floats, keys, j);
-  const [a, b, c, d] = deBoorIndices(j, table.count);
+  const last = table.count - 1;
+  // deBoorIndices: keys j − 2 … j + 1, held at the end keys.
+  const a = Math.min(Math.max(j - 2, 0), last);
+  const b = Math.min(Math.max(j - 1, 0), last);
+  const c = Math.min(Math.max(j, 0), last);
+  const d = Math.min(Math.max(j + 1, 0), last);
+  const ta = timeOf(table, a);
+  const tb = timeOf(table, b);
+  const tc = timeOf(table, c);
+  const td = timeOf(table, d);
   const r = STRIDE * j;
-  data[r] = times[0];
-  data[r + 1] = times[3];
-  data.set(times, r + 2);
+  // deBoorToBezier in time, its float operations in its order.
+  const a0 = (ta + 4 * tb + tc) / 6;
+  const a3 = (tb + 4 * tc + td) / 6;
+  data[r] = a0;
+  data[r + 1] = a3;
+  data[r + 2] = a0;
+  data[r + 3] = (2 * tb + tc) / 3;
+  data[r + 4] = (tb + 2 * tc) / 3;
+  data[r + 5] = a3;
   const v = table.values;
-  const p = (x: number): number => v[x] as number;
-  const gap = (x: number, y: number): number =>
-    x === y ? 0 : table.times ? (table.times[y] as number) - (table.times[x] as number) : (y - x) * table.dt;
-  const g01 = gap(a, b);
-  const g12 = gap(b, c);
-  const g23 = gap(c, d);
-  const d01 = p(b) - p(a);
-  const d12 = p(c) - p(b);
-  const d23 = p(d) - p(c);
-  data[r + 6] = (p(a) + 4 * p(b) + p(c)) / 6;
+  const pa = v[a] as number;
+  const pb = v[b] as number;
+  const pc = v[c] as number;
+  const pd = v[d] as number;
+  const g01 = gapOf(table, a, b);
+  const g12 = gapOf(table, b, c);
+  const g23 = gapOf(table, c, d);
+  const d01 = pb - pa;
+  const d12 = pc - pb;
+  const d23 = pd - pc;
+  data[r + 6] = (pa + 4 * pb + pc) / 6;
   data[r + 7] = (d01 + d12) / 2;
   data[r + 8] = (d12 - d01) / 2;
   data[r + 9] = (d23 - 2 * d12 + d01) / 6;
@@ -56,6 +71,11 @@ function fillPiece(data: Float64Array, linear: Uint8Array, table: KeyTable, j: n
   data[r + 12] = (g23 - 2 * g12 + g01) / 6;
   const distinct = a < b && b < c && c < d;
   linear[j] = distinct && (table.times === null || (g01 === g12 && g12 === g23)) ? 1 : 0;
+}
+
+/** t_y − t_x, exactly 0 for the same key (an end key's repeats). */
+function gapOf(table: KeyTable, x: number, y: number): number {
+  return x === y ? 0 : table.times ? (table.times[y] as number) - (table.times[x] as number) : (y - x) * table.dt;
 }
 
 class BSpline implements Spline {
