@@ -62,6 +62,13 @@ describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => 
     expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 6 + 34 + 4 * (n - 1)) + (n - 1));
   });
 
+  it('a natural spline keeps its key slopes beside the lookup’s tables: one Float64 per key more, 10n + 28', () => {
+    // The lookup's 9n − 6 + 34 (as above) + a slope per key (natural-fill.ts), which spline.controls(i) reads.
+    const spline = createSpline(explicitKeys, { interpolation: 'natural' });
+    expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 6 + 34 + n));
+    expect(typedArrayBytes(spline.withKey(500, { t: 500.02, p: 3 }))).toBe(8 * (10 * n + 28));
+  });
+
   it('a B-spline keeps its own records (n + 1 segments of 13) and segment starts: 17n + 17 Float64, above the lookup’s 10', () => {
     // n values + n times + 13(n + 1) records + (n + 2) starts + n + 1 bytes (linear flags) + the grid
     // over n + 1 segments: 2(n + 1) + 2 Int32 = n + 2 Float64.
