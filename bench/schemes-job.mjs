@@ -72,28 +72,37 @@ function referenceBuild() {
 let sink = 0;
 const result = { n, times: timing, spacing };
 // Construction is timed warm: WARM_BUILDS untimed first (the JIT, and the allocator's reuse of
-// freed tables: a fresh 5 MB table on this VM costs ~10 ms of page faults the first times).
+// freed tables: a fresh 5 MB table on this VM costs ~10 ms of page faults the first times). The
+// schemes take turns, build by build and then round by round of evaluation: run one after the
+// other, whichever came second measured up to 1.6× slower at the same code (the same table and
+// hot path for Catmull-Rom and natural), an artefact of the order, not of the scheme.
 const WARM_BUILDS = 15;
-for (const [name, options] of Object.entries(SCHEMES)) {
-  const builds = [];
-  let spline;
-  for (let round = 0; round < WARM_BUILDS; round++) sink += createSpline(keys, options).evaluate(start);
-  for (let round = 0; round < rounds; round++) {
+const names = Object.keys(SCHEMES);
+const builds = Object.fromEntries(names.map((name) => [name, []]));
+const splines = {};
+for (let round = 0; round < WARM_BUILDS + rounds; round++) {
+  for (const name of names) {
     const t0 = cpuNs();
-    spline = createSpline(keys, options);
-    builds.push((cpuNs() - t0) / 1e6);
+    const spline = createSpline(keys, SCHEMES[name]);
+    const ms = (cpuNs() - t0) / 1e6;
+    sink += spline.evaluate(start);
+    splines[name] = spline;
+    if (round >= WARM_BUILDS) builds[name].push(ms);
   }
-  const loop = LOOPS[name];
-  sink += loop(spline);
-  const repeat = Math.max(1, Math.ceil(1_000_000 / queryCount));
-  const evals = [];
-  for (let round = 0; round < rounds; round++) {
+}
+const repeat = Math.max(1, Math.ceil(1_000_000 / queryCount));
+const evals = Object.fromEntries(names.map((name) => [name, []]));
+for (const name of names) sink += LOOPS[name](splines[name]);
+for (let round = 0; round < rounds; round++) {
+  for (const name of names) {
+    const loop = LOOPS[name];
+    const spline = splines[name];
     const t0 = cpuNs();
     for (let k = 0; k < repeat; k++) sink += loop(spline);
-    evals.push((cpuNs() - t0) / (repeat * queryCount));
+    evals[name].push((cpuNs() - t0) / (repeat * queryCount));
   }
-  result[name] = { evaluate: median(evals), build: median(builds) };
 }
+for (const name of names) result[name] = { evaluate: median(evals[name]), build: median(builds[name]) };
 {
   // The reference build beside Catmull-Rom's, interleaved, in the same process.
   const reference = [];

@@ -33,8 +33,75 @@ function thomas(sub: Float64Array, diag: Float64Array, sup: Float64Array, rhs: F
   for (let i = n - 2; i >= 0; i--) x[i] = (d[i] as number) - (c[i] as number) * (x[i + 1] as number);
 }
 
-/** The slopes m_0 … m_n of a natural spline over at least two keys (naturalSystem, then naturalSlopes). */
+/**
+ * The slopes m_0 … m_n of a natural spline over at least two keys (naturalSystem, then
+ * naturalSlopes). Open ends: each row is eliminated as it is made (solveTridiagonal's forward
+ * sweep, row by row), so the system is never stored: the sweep's two arrays and the slopes, where
+ * storing it took ten arrays of n (8 MB of fresh memory at 10⁵ keys, most of the build's time).
+ */
 export function naturalFloatSlopes(keys: KeyAccess<number>, ends: Ends): Float64Array {
+  const n = keys.count - 1;
+  if (ends === 'periodic' && n >= 2) return periodicSlopes(keys);
+  const gap = (i: number): number => keys.t(i + 1) - keys.t(i);
+  const rise = (i: number, h: number): number => (keys.p(i + 1) - keys.p(i)) / h;
+  const c = new Float64Array(n + 1);
+  const d = new Float64Array(n + 1);
+  // Row k of the system, sub·m_{k−1} + diag·m_k + sup·m_{k+1} = rhs, into the sweep.
+  const row = (k: number, sub: number, diag: number, sup: number, rhs: number): void => {
+    if (k === 0) {
+      c[0] = sup / diag;
+      d[0] = rhs / diag;
+      return;
+    }
+    const pivot = diag - sub * (c[k - 1] as number);
+    c[k] = k < n ? sup / pivot : 0;
+    d[k] = (rhs - sub * (d[k - 1] as number)) / pivot;
+  };
+  const h0 = gap(0);
+  const d0 = rise(0, h0);
+  if (n === 1) {
+    // Two keys: the line, m_0 = m_1 = δ_0, as rows [1 | δ_0] twice.
+    row(0, 0, 1, 0, d0);
+    row(1, 0, 1, 0, d0);
+  } else {
+    const parabola = ends === 'not-a-knot' && n === 2;
+    if (ends === 'natural') row(0, 0, 2, 1, 3 * d0);
+    else if (parabola) row(0, 0, 1, 1, 2 * d0);
+    else {
+      const h1 = gap(1);
+      const s = h0 + h1;
+      row(0, 0, h1, s, ((h0 + 2 * s) * h1 * d0 + h0 * h0 * rise(1, h1)) / s);
+    }
+    // Inner rows, the gaps and slopes of the two segments either side of key i carried along.
+    let hl = h0;
+    let dl = d0;
+    let hr = h0;
+    let dr = d0;
+    for (let i = 1; i < n; i++) {
+      hr = gap(i);
+      dr = rise(i, hr);
+      row(i, hr, 2 * (hl + hr), hl, 3 * (hr * dl + hl * dr));
+      if (i < n - 1) {
+        hl = hr;
+        dl = dr;
+      }
+    }
+    // hl, dl are now segment n − 2's and hr, dr segment n − 1's.
+    if (ends === 'natural') row(n, 1, 2, 0, 3 * dr);
+    else if (parabola) row(n, 1, 1, 0, 2 * dr);
+    else {
+      const s = hl + hr;
+      row(n, s, hl, 0, (hr * hr * dl + (2 * s + hr) * hl * dr) / s);
+    }
+  }
+  const slopes = new Float64Array(n + 1);
+  slopes[n] = d[n] as number;
+  for (let i = n - 1; i >= 0; i--) slopes[i] = (d[i] as number) - (c[i] as number) * (slopes[i + 1] as number);
+  return slopes;
+}
+
+/** Periodic ends, three keys or more: the cyclic system in m_0 … m_{n−1} stored and solved twice (solveBanded), m_n = m_0. */
+function periodicSlopes(keys: KeyAccess<number>): Float64Array {
   const n = keys.count - 1;
   const h = new Float64Array(n);
   const delta = new Float64Array(n);
@@ -43,88 +110,41 @@ export function naturalFloatSlopes(keys: KeyAccess<number>, ends: Ends): Float64
     h[i] = hi;
     delta[i] = (keys.p(i + 1) - keys.p(i)) / hi;
   }
-  const slopes = new Float64Array(n + 1);
   const h0 = h[0] as number;
   const d0 = delta[0] as number;
-  const scratch = (): [Float64Array, Float64Array] => [new Float64Array(n + 1), new Float64Array(n + 1)];
-  if (n === 1) {
-    // Two keys: the line, rows [1 | δ_0] twice, solved as the generic path solves them.
-    const [c, d] = scratch();
-    thomas(new Float64Array(2), Float64Array.of(1, 1), new Float64Array(2), Float64Array.of(d0, d0), slopes, c, d);
-    return slopes;
-  }
-  const periodic = ends === 'periodic';
-  const rows = periodic ? n : n + 1;
-  const sub = new Float64Array(rows);
-  const diag = new Float64Array(rows);
-  const sup = new Float64Array(rows);
-  const rhs = new Float64Array(rows);
-  const inner = (k: number, hl: number, hr: number, dl: number, dr: number): void => {
-    sub[k] = hr;
-    diag[k] = 2 * (hl + hr);
-    sup[k] = hl;
-    rhs[k] = 3 * (hr * dl + hl * dr);
-  };
-  const x = new Float64Array(rows);
-  const [c, d] = scratch();
-  if (periodic) {
-    if (n === 2) {
-      // Two unknowns: the wrapped neighbours of each are the other one, so the corners fold in.
-      const h1 = h[1] as number;
-      const s = h0 + h1;
-      const r = 3 * (h0 * (delta[1] as number) + h1 * d0);
-      diag[0] = 2 * s;
-      sup[0] = s;
-      rhs[0] = r;
-      sub[1] = s;
-      diag[1] = 2 * s;
-      rhs[1] = r;
-      thomas(sub, diag, sup, rhs, x, c, d);
-    } else {
-      inner(0, h[n - 1] as number, h0, delta[n - 1] as number, d0);
-      for (let i = 1; i < n; i++) inner(i, h[i - 1] as number, h[i] as number, delta[i - 1] as number, delta[i] as number);
-      cyclicSolve(sub, diag, sup, rhs, h0, h[n - 2] as number, x, c, d);
-    }
-    slopes.set(x);
-    slopes[n] = x[0] as number;
-    return slopes;
-  }
-  const parabola = ends === 'not-a-knot' && n === 2;
-  if (ends === 'natural') {
-    diag[0] = 2;
-    sup[0] = 1;
-    rhs[0] = 3 * d0;
-  } else if (parabola) {
-    diag[0] = 1;
-    sup[0] = 1;
-    rhs[0] = 2 * d0;
-  } else {
+  const sub = new Float64Array(n);
+  const diag = new Float64Array(n);
+  const sup = new Float64Array(n);
+  const rhs = new Float64Array(n);
+  const c = new Float64Array(n);
+  const d = new Float64Array(n);
+  const x = new Float64Array(n);
+  if (n === 2) {
+    // Two unknowns: the wrapped neighbours of each are the other one, so the corners fold in.
     const h1 = h[1] as number;
     const s = h0 + h1;
-    diag[0] = h1;
+    const r = 3 * (h0 * (delta[1] as number) + h1 * d0);
+    diag[0] = 2 * s;
     sup[0] = s;
-    rhs[0] = ((h0 + 2 * s) * h1 * d0 + h0 * h0 * (delta[1] as number)) / s;
-  }
-  for (let i = 1; i < n; i++) inner(i, h[i - 1] as number, h[i] as number, delta[i - 1] as number, delta[i] as number);
-  const hl = h[n - 2] as number;
-  const hr = h[n - 1] as number;
-  const dl = delta[n - 2] as number;
-  const dr = delta[n - 1] as number;
-  if (ends === 'natural') {
-    sub[n] = 1;
-    diag[n] = 2;
-    rhs[n] = 3 * dr;
-  } else if (parabola) {
-    sub[n] = 1;
-    diag[n] = 1;
-    rhs[n] = 2 * dr;
+    rhs[0] = r;
+    sub[1] = s;
+    diag[1] = 2 * s;
+    rhs[1] = r;
+    thomas(sub, diag, sup, rhs, x, c, d);
   } else {
-    const s = hl + hr;
-    sub[n] = s;
-    diag[n] = hl;
-    rhs[n] = (hr * hr * dl + (2 * s + hr) * hl * dr) / s;
+    const inner = (k: number, hl: number, hr: number, dl: number, dr: number): void => {
+      sub[k] = hr;
+      diag[k] = 2 * (hl + hr);
+      sup[k] = hl;
+      rhs[k] = 3 * (hr * dl + hl * dr);
+    };
+    inner(0, h[n - 1] as number, h0, delta[n - 1] as number, d0);
+    for (let i = 1; i < n; i++) inner(i, h[i - 1] as number, h[i] as number, delta[i - 1] as number, delta[i] as number);
+    cyclicSolve(sub, diag, sup, rhs, h0, h[n - 2] as number, x, c, d);
   }
-  thomas(sub, diag, sup, rhs, slopes, c, d);
+  const slopes = new Float64Array(n + 1);
+  slopes.set(x);
+  slopes[n] = x[0] as number;
   return slopes;
 }
 
