@@ -120,8 +120,13 @@ if (parts.includes('schemes')) {
   console.log('');
   console.log('Schemes (issue 15), random times: ns per evaluate, and ms per createSpline (CPU time); best of the processes:');
   console.log('');
-  console.log('| times | n | Catmull-Rom | natural | B-spline | natural ÷ CR | B-spline ÷ CR | build CR (ms) | build natural (ms) | build B-spline (ms) | build CR beside the reference (ms) | reference build (ms) | CR ÷ reference build |');
-  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+  // Targets (issue 15's rows): a natural spline evaluates within 1.1× Catmull-Rom (the same table and
+  // hot path); at 10⁵ keys natural and B-spline construction within 2× Catmull-Rom's, and Catmull-Rom's
+  // within 2 ms (issue 16). The B-spline's evaluation is reported: where time is not linear in u, step 2 is a solve.
+  console.log('Targets: natural ÷ CR ≤ 1.1 (evaluate); build natural ÷ CR and build B-spline ÷ CR ≤ 2 at 10⁵ keys; build CR ≤ 2 ms at 10⁵ keys.');
+  console.log('');
+  console.log('| times | n | Catmull-Rom | natural | B-spline | natural ÷ CR | B-spline ÷ CR | build CR (ms) | build natural (ms) | build B-spline (ms) | build natural ÷ CR | build B-spline ÷ CR | build CR beside the reference (ms) | reference build (ms) | CR ÷ reference build |');
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
   const schemeSizes = process.env.BENCH_SIZES ? sizes.filter((n) => n <= 100000) : [1000, 100000];
   for (const [times, spacing] of [['uniform', 'even'], ['explicit', 'near-even'], ['explicit', 'jitter']]) {
     for (const n of schemeSizes) {
@@ -137,7 +142,7 @@ if (parts.includes('schemes')) {
       const pair = runs.reduce((a, b) => (b.buildBeside < a.buildBeside ? b : a));
       schemeRuns.push(n);
       console.log(
-        `| ${times} (${spacing}) | ${n.toLocaleString('en')} | ${f(cr)} | ${f(nat)} | ${f(bs)} | ${ratio(nat, cr)} | ${ratio(bs, cr)} | ${f(bcr, 2)} | ${f(bnat, 2)} | ${f(bbs, 2)} | ${f(pair.buildBeside, 2)} | ${f(pair.buildReference, 2)} | ${ratio(pair.buildBeside, pair.buildReference)} |`,
+        `| ${times} (${spacing}) | ${n.toLocaleString('en')} | ${f(cr)} | ${f(nat)} | ${f(bs)} | ${ratio(nat, cr)} | ${ratio(bs, cr)} | ${f(bcr, 2)} | ${f(bnat, 2)} | ${f(bbs, 2)} | ${ratio(bnat, bcr)} | ${ratio(bbs, bcr)} | ${f(pair.buildBeside, 2)} | ${f(pair.buildReference, 2)} | ${ratio(pair.buildBeside, pair.buildReference)} |`,
       );
     }
   }
