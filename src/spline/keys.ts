@@ -78,7 +78,12 @@ function uniformTable(input: UniformKeys): KeyTable {
   }
   const count = given.length;
   const values = new Float64Array(count);
-  for (let i = 0; i < count; i++) values[i] = checkValue(i, given[i]);
+  for (let i = 0; i < count; i++) {
+    const p = given[i];
+    // Inline, as in explicitTable; checkValue only to throw.
+    if (typeof p !== 'number' || p - p !== 0) checkValue(i, p);
+    values[i] = p as number;
+  }
   if (count > 1 && !Number.isFinite(start + (count - 1) * dt)) {
     throw new SplineError(`key ${count - 1}: time start + ${count - 1}·dt is not a finite number`, count - 1);
   }
