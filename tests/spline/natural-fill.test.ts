@@ -8,6 +8,7 @@ import { naturalFloatSlopes } from '../../src/spline/natural-fill.ts';
 import { naturalControls, naturalSlopes, naturalSystem } from '../../src/spline/natural.ts';
 import { resolveOptions } from '../../src/spline/options.ts';
 import { floatKeys, powerCoefficients } from '../../src/spline/segments.ts';
+import { explicitKeys, keyValue as value, uniformKeys } from '../support/key-arbitraries.ts';
 
 type NaturalEnds = 'natural' | 'not-a-knot' | 'periodic';
 
@@ -29,19 +30,6 @@ function generic(keys: readonly Key[] | { values: number[]; start: number; dt: n
   return { slopes, records };
 }
 
-const value = fc.double({ min: -1e6, max: 1e6, noNaN: true });
-const explicitKeys = fc
-  .array(fc.tuple(fc.double({ min: 1e-3, max: 100, noNaN: true }), value), { minLength: 2, maxLength: 30 })
-  .map((steps) => {
-    let t = -7;
-    return steps.map(([gap, p]) => ({ t: (t += gap), p }));
-  })
-  .filter((keys) => keys.every((k, i) => i === 0 || k.t > keys[i - 1]!.t));
-const uniformKeys = fc.record({
-  values: fc.array(value, { minLength: 2, maxLength: 30 }),
-  start: fc.double({ min: -100, max: 100, noNaN: true }),
-  dt: fc.double({ min: 1e-3, max: 10, noNaN: true }),
-});
 const ends = fc.constantFrom<NaturalEnds>('natural', 'not-a-knot', 'periodic');
 
 /** Periodic ends need p_n = p_0. */

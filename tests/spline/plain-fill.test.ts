@@ -9,6 +9,7 @@ import { linearControls } from '../../src/spline/linear.ts';
 import { resolveOptions } from '../../src/spline/options.ts';
 import { type PlainRule, fillPlainSegments } from '../../src/spline/plain-fill.ts';
 import { floatKeys, powerCoefficients } from '../../src/spline/segments.ts';
+import { explicitKeys, uniformKeys } from '../support/key-arbitraries.ts';
 
 /** The power form of Bezier control points, worked out here: c0 = b0, c1 = 3(b1 − b0), c2 = 3(b0 − 2b1 + b2), c3 = b3 − b0 + 3(b1 − b2). */
 function powerForm(b: readonly number[]): number[] {
@@ -33,19 +34,6 @@ function recordsByKernel(keys: readonly Key[] | { values: number[]; start: numbe
 const optionsOf = (rule: PlainRule) =>
   resolveOptions(rule === 'linear' ? { interpolation: 'linear' } : { interpolation: 'catmull-rom', tangents: rule });
 
-const value = fc.double({ min: -1e6, max: 1e6, noNaN: true });
-const explicitKeys = fc
-  .array(fc.tuple(fc.double({ min: 1e-3, max: 100, noNaN: true }), value), { minLength: 2, maxLength: 30 })
-  .map((steps) => {
-    let t = -7;
-    return steps.map(([gap, p]) => ({ t: (t += gap), p }));
-  })
-  .filter((keys) => keys.every((k, i) => i === 0 || k.t > (keys[i - 1] as Key).t));
-const uniformKeys = fc.record({
-  values: fc.array(value, { minLength: 2, maxLength: 30 }),
-  start: fc.double({ min: -100, max: 100, noNaN: true }),
-  dt: fc.double({ min: 1e-3, max: 10, noNaN: true }),
-});
 const plainRule = fc.constantFrom<PlainRule>('linear', 'uniform', 'time-scaled');
 
 describe('plain-fill: the lecture rules’ coefficient table without control-point arrays', () => {
