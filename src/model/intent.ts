@@ -1,5 +1,6 @@
 import type { Ends, Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline';
-import { setKeyHandles, setKeyInterpolation, setKeyTcb } from './key-edits';
+import { setKeyHandles, setKeyInterpolation, setKeyTcb, type HandleSide } from './key-edits';
+import { dragHandle, nudgeHandle, typeHandles, toggleHandles } from './handle-intents';
 import type { Tcb } from './tangents';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
@@ -40,6 +41,17 @@ export type Intent =
   | { readonly kind: 'key-interpolation'; readonly index: number; readonly mode: KeyInterpolation | null }
   /** The key table's handles column. */
   | { readonly kind: 'key-handles'; readonly index: number; readonly mode: HandleMode }
+  /**
+   * Key i's handle (b2 of the segment before it: 'in'; b1 of the one after: 'out') dragged to
+   * <t, p>: Alt (weighted) moves its time too; mode is the key's for this drag (Shift toggles it), null its own.
+   */
+  | { readonly kind: 'drag-handle'; readonly index: number; readonly side: HandleSide; readonly t: number; readonly p: number; readonly weighted: boolean; readonly mode: 'aligned' | 'broken' | null }
+  /** Arrow keys on a focused handle: its slope by dSlope (dp/dt), its weight by dWeight. */
+  | { readonly kind: 'nudge-handle'; readonly index: number; readonly side: HandleSide; readonly dSlope: number; readonly dWeight: number }
+  /** B on a focused handle: break an aligned key's handles, align a broken key's. */
+  | { readonly kind: 'toggle-handles'; readonly index: number }
+  /** The key table's slopes cell: "in; out" slopes, each with an optional @weight. */
+  | { readonly kind: 'type-handles'; readonly index: number; readonly text: string }
   /** Key i's own T, C, B (null: the spline's rule). */
   | { readonly kind: 'key-tcb'; readonly index: number; readonly tcb: Tcb | null }
   /** The end condition menu: undefined is the scheme's default (natural ends; Catmull-Rom open). */
@@ -138,6 +150,14 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
       return builds(state, setKeyInterpolation(state, intent.index, intent.mode));
     case 'key-handles':
       return builds(state, setKeyHandles(state, intent.index, intent.mode));
+    case 'drag-handle':
+      return builds(state, dragHandle(state, intent));
+    case 'nudge-handle':
+      return builds(state, nudgeHandle(state, intent));
+    case 'toggle-handles':
+      return builds(state, toggleHandles(state, intent.index));
+    case 'type-handles':
+      return builds(state, typeHandles(state, intent.index, intent.text));
     case 'key-tcb':
       return builds(state, setKeyTcb(state, intent.index, intent.tcb));
     case 'ends':

@@ -1,6 +1,6 @@
-import type { HandleMode, Key, KeyInterpolation } from '../spline';
+import type { Handle, HandleMode, Key, KeyInterpolation } from '../spline';
 import { keyFieldsProblem, withField } from './key-fields';
-import { keyCount, keysOf, splineOf, toExplicit, withKeys, type AppState } from './state';
+import { keyAt, keyCount, keysOf, splineOf, toExplicit, withKeys, type AppState } from './state';
 import type { Tcb } from './tangents';
 
 /*
@@ -67,4 +67,116 @@ export function setKeyHandles(state: AppState, index: number, mode: HandleMode):
 /** Key i's own Kochanek-Bartels T, C, B, or (null) the spline's rule again. */
 export function setKeyTcb(state: AppState, index: number, tcb: Tcb | null): Edited {
   return replaceKey(state, index, (key) => withField(key, 'tcb', tcb ?? undefined));
+}
+
+/** A key's two handles: b2 of the segment before it ('in') and b1 of the segment after it ('out'). */
+export type HandleSide = 'in' | 'out';
+
+/** The weights a drag or a key press can give a handle: inside (0, 1), so time never runs backwards. */
+export const WEIGHT_RANGE: readonly [number, number] = [0.05, 0.95];
+const DEFAULT_WEIGHT = 1 / 3;
+
+/** One side as the spline reads it now: slope dp/dt and weight (1/3 unless the key says). */
+export interface SideHandle {
+  readonly slope: number;
+  readonly weight: number;
+}
+
+/** Key i's handles now: its mode, and each side's slope (from the rule for an auto key) and weight. */
+export interface KeyHandleState {
+  readonly mode: HandleMode;
+  readonly in: SideHandle;
+  readonly out: SideHandle;
+}
+
+/** A key's handles as the math reads them: slopes without a mode are aligned. */
+export const handleModeOf = (key: Key): HandleMode => key.handles ?? (key.in || key.out ? 'aligned' : 'auto');
+
+export function keyHandleState(state: AppState, index: number): KeyHandleState {
+  const key = keyAt(state, index);
+  const [slopeIn, slopeOut] = currentSlopes(state, index);
+  return {
+    mode: handleModeOf(key),
+    in: { slope: slopeIn, weight: key.in?.weight ?? DEFAULT_WEIGHT },
+    out: { slope: slopeOut, weight: key.out?.weight ?? DEFAULT_WEIGHT },
+  };
+}
+
+const handle = (slope: number, weight: number): { slope: number; weight?: number } =>
+  weight === DEFAULT_WEIGHT ? { slope } : { slope, weight };
+
+/**
+ * Key i's `side` handle gets `slope` (dp/dt) and, if given, `weight`. The key's mode is
+ * `change.mode`, else its own, with an auto key becoming aligned (a dragged handle is a choice).
+ * Aligned: the other side takes the same slope (its weight stays); broken: the other side keeps
+ * the slope it has now. A weight outside (0, 1) is refused in the math's words.
+ */
+export function setHandleSlope(
+  state: AppState,
+  index: number,
+  side: HandleSide,
+  slope: number,
+  change: { readonly weight?: number; readonly mode?: 'aligned' | 'broken' } = {},
+): Edited {
+  if (!(Number.isInteger(index) && index >= 0 && index < keyCount(state))) return { state, problem: `there is no key ${index}` };
+  if (!Number.isFinite(slope)) return { state, problem: `key ${index}: ${side} slope must be a finite number (dp/dt), got ${slope}` };
+  const now = keyHandleState(state, index);
+  const mode = change.mode ?? (now.mode === 'auto' ? 'aligned' : now.mode);
+  const other: HandleSide = side === 'in' ? 'out' : 'in';
+  const mine = handle(slope, change.weight ?? now[side].weight);
+  const theirs = handle(mode === 'aligned' ? slope : now[other].slope, now[other].weight);
+  return replaceKey(state, index, (key) =>
+    withField(withField(withField(withField(key, 'tcb', undefined), 'handles', mode), side, mine), other, theirs),
+  );
+}
+
+/** The segment a key's handle lies in: [t_a, t_b], and the key's own time and value. */
+function handleSegment(state: AppState, index: number, side: HandleSide): { h: number; key: Key } | null {
+  const n = keyCount(state);
+  const neighbour = side === 'out' ? index + 1 : index - 1;
+  if (!(Number.isInteger(index) && index >= 0 && index < n) || neighbour < 0 || neighbour >= n) return null;
+  const key = keyAt(state, index);
+  return { h: Math.abs(keyAt(state, neighbour).t - key.t), key };
+}
+
+const clampWeight = (w: number) => Math.min(WEIGHT_RANGE[1], Math.max(WEIGHT_RANGE[0], w));
+
+/**
+ * A handle dragged to the point (t, p): its square goes under the pointer. Without `weighted` the
+ * handle keeps its time (its weight) and the pointer's value sets the slope, slope = (p − p_i)/(w·h)
+ * for key i's out handle, (p_i − p)/(w·h) for its in handle; with `weighted` (Alt) the pointer's
+ * time sets the weight too, w = (t − t_i)/h (out) or (t_i − t)/h (in), kept inside WEIGHT_RANGE,
+ * and then slope = (p − p_i)/(t − t_i) exactly where the weight was not clamped.
+ */
+export function handleAtPoint(
+  state: AppState,
+  index: number,
+  side: HandleSide,
+  t: number,
+  p: number,
+  weighted: boolean,
+): { slope: number; weight: number } | null {
+  const at = handleSegment(state, index, side);
+  if (!at || !(at.h > 0)) return null;
+  const { h, key } = at;
+  const sign = side === 'out' ? 1 : -1;
+  const weight = weighted ? clampWeight((sign * (t - key.t)) / h) : keyHandleState(state, index)[side].weight;
+  return { slope: (sign * (p - key.p)) / (weight * h), weight };
+}
+
+/** Break an aligned (or auto) key's handles, or align a broken key's to the slope it leaves with (the last key: arrives with). */
+export function toggleBroken(state: AppState, index: number): Edited {
+  if (!(Number.isInteger(index) && index >= 0 && index < keyCount(state))) return { state, problem: `there is no key ${index}` };
+  const now = keyHandleState(state, index);
+  const side: HandleSide = index === keyCount(state) - 1 ? 'in' : 'out';
+  return setHandleSlope(state, index, side, now[side].slope, { mode: now.mode === 'broken' ? 'aligned' : 'broken' });
+}
+
+/** Key i's two handles as typed (a missing weight is the default third); an auto key becomes aligned. */
+export function setHandles(state: AppState, index: number, sides: { readonly in: Handle; readonly out: Handle }): Edited {
+  if (!(Number.isInteger(index) && index >= 0 && index < keyCount(state))) return { state, problem: `there is no key ${index}` };
+  const mode = handleModeOf(keyAt(state, index));
+  return replaceKey(state, index, (key) =>
+    withField(withField(withField(withField(key, 'tcb', undefined), 'handles', mode === 'auto' ? 'aligned' : mode), 'in', sides.in), 'out', sides.out),
+  );
 }

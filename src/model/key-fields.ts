@@ -17,7 +17,7 @@ const EXPECTED = 'constant, linear, cubic, auto, aligned, broken, tcb(T;C;B), in
 type Mutable = { -readonly [K in keyof KeyFields]: KeyFields[K] };
 const fail = <T>(message: string): Parsed<T> => ({ ok: false, message });
 
-function parseHandle(text: string): Parsed<Handle> {
+export function parseHandle(text: string): Parsed<Handle> {
   const [slopeText, weightText, extra] = text.split('@');
   if (extra !== undefined) return fail(`${quote(text)} has more than one "@" (slope@weight)`);
   const slope = parseNumber(slopeText ?? '');
