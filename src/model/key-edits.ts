@@ -1,4 +1,4 @@
-import type { Handle, HandleMode, Key, KeyInterpolation } from '../spline';
+import type { Handle, HandleMode, Key, KeyInterpolation, Spline } from '../spline';
 import { keyFieldsProblem, withField } from './key-fields';
 import { keyAt, keyCount, keysOf, splineOf, toExplicit, withKeys, type AppState } from './state';
 import type { Tcb } from './tangents';
@@ -29,8 +29,7 @@ export function setKeyInterpolation(state: AppState, index: number, mode: KeyInt
 }
 
 /** Key i's slopes dp/dt as the spline has them now: [in, out] (an end key's missing side is its other one). */
-function currentSlopes(state: AppState, index: number): [number, number] {
-  const spline = splineOf(state);
+function currentSlopes(state: AppState, index: number, spline: Spline = splineOf(state)): [number, number] {
   const n = spline.keys.length;
   if (n < 2) return [0, 0];
   const segment = Math.min(index, n - 2);
@@ -92,9 +91,10 @@ export interface KeyHandleState {
 /** A key's handles as the math reads them: slopes without a mode are aligned. */
 export const handleModeOf = (key: Key): HandleMode => key.handles ?? (key.in || key.out ? 'aligned' : 'auto');
 
-export function keyHandleState(state: AppState, index: number): KeyHandleState {
+/** `spline` is the state's, when the caller has it built (the view's scene). */
+export function keyHandleState(state: AppState, index: number, spline?: Spline): KeyHandleState {
   const key = keyAt(state, index);
-  const [slopeIn, slopeOut] = currentSlopes(state, index);
+  const [slopeIn, slopeOut] = currentSlopes(state, index, spline);
   return {
     mode: handleModeOf(key),
     in: { slope: slopeIn, weight: key.in?.weight ?? DEFAULT_WEIGHT },

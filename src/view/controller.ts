@@ -150,7 +150,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     emit(intent) {
       const { state: next, problem } = applyIntent(state, intent);
       // Only a pointer drags a key; while it does, the scales stay put.
-      if (intent.kind === 'move-key') keyDrag = true;
+      if (intent.kind === 'move-key' || intent.kind === 'drag-handle') keyDrag = true;
       change(next);
       return problem;
     },

@@ -106,7 +106,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,
-    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown },
+    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (text) => narration.say(text) },
     editable,
     !exercise,
   );

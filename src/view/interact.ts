@@ -7,6 +7,7 @@ import type { PlotModel } from './model';
 import { KEY_NODE_LIMIT } from './plot/keys';
 import { SVG_NS } from './plot/layer';
 import { sizeSvg } from './plot/frame';
+import { createHandleControls } from './plot/handle-drag';
 
 /** What the interaction layer tells the figure; the controller owns state, history and the selection. */
 export interface InteractHandlers {
@@ -17,6 +18,8 @@ export interface InteractHandlers {
   select(index: number | null): void;
   /** A key press on key i's handle, for the keyboard's reading. */
   keydown(index: number, event: KeyboardEvent): void;
+  /** A sentence for the aria-live line (what a handle drag or key press did). */
+  say(text: string): void;
 }
 
 export interface Interaction {
@@ -51,7 +54,10 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
   const svg = select(el);
   const background = svg.append('rect').attr('class', 'sl-interact-bg');
   const tHandle = svg.append('rect').attr('class', 'sl-t-handle').attr('width', 36);
+  // b1 and b2 under the keys: where a short handle overlaps its key, the key is grabbed.
+  const handleLayer = svg.append('g').attr('class', 'sl-b-handles');
   const keyLayer = svg.append('g').attr('class', 'sl-key-handles');
+  const bHandles = editable ? createHandleControls(handleLayer, () => el, handlers) : null;
   let model: PlotModel | null = null;
 
   const setT = (e: PointerDrag) => {
@@ -142,7 +148,9 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
   });
   // Selection follows focus: a key tabbed past is let go, so no second ring stays beside the focus ring.
   container.addEventListener('focusout', (e) => {
-    if (itemOf(e.target) && !itemOf(e.relatedTarget)) handlers.select(null);
+    // Tabbing on to the selected key's b1 or b2 keeps it: they are its handles.
+    const toHandle = (e.relatedTarget as Element | null)?.closest?.('rect.sl-b-handle');
+    if (itemOf(e.target) && !itemOf(e.relatedTarget) && !toHandle) handlers.select(null);
   });
 
   function makeHandle(): SVGCircleElement {
@@ -203,6 +211,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
     model = next;
     const { x, margin, height } = next.frame;
     tHandle.attr('x', x(next.lookup.t) - 18).attr('y', margin.top).attr('height', Math.max(0, height - margin.top - margin.bottom));
+    bHandles?.render(next);
     // Past the limit the handles follow t: at most three, so O(1).
     if (next.spline.keys.length > KEY_NODE_LIMIT && !sameAsDrawn(shownKeys(next), next)) joinKeys(next);
   }

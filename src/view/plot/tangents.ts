@@ -13,13 +13,18 @@ interface Handle {
   pts: [number, number][];
 }
 
-export function handlesOf(spline: Spline, segment: number): Handle {
+export function handlesOf(spline: Spline, segment: number, weighted = hasWeightedHandles(spline)): Handle {
   const keys = spline.keys;
   const t0 = keys[segment]!.t;
   const t1 = keys[Math.min(segment + 1, keys.length - 1)]!.t;
   const c = spline.controls(segment);
-  return { segment, pts: c.map((v, k) => [controlTime(t0, t1, k, 3), v] as [number, number]) };
+  // A weighted handle sits at its own time, t_i + w·h, not at a third (the lookup has time's control points).
+  const times = weighted && c.length === 4 && t1 > t0 ? spline.lookup((t0 + t1) / 2).timeControls : undefined;
+  return { segment, pts: c.map((v, k) => [times?.[k] ?? controlTime(t0, t1, k, 3), v] as [number, number]) };
 }
+
+/** Some key has a handle weight other than a third. */
+const hasWeightedHandles = (spline: Spline): boolean => spline.keys.some((k) => k.in?.weight !== undefined || k.out?.weight !== undefined);
 
 const cubic = (h: Handle): boolean => h.pts.length === 4;
 
@@ -64,7 +69,8 @@ export const tangents: Layer = (g, model) => {
   // In exercise mode the handles are step 3's answer (and their neighbours' keys): drawn once it is answered.
   const on = hasHandles(spline) && stepAnswered(model, 3);
   // A key's own constant or linear segment has no handles (issue 14's per-key modes).
-  const all = on ? Array.from({ length: spline.segmentCount }, (_, i) => handlesOf(spline, i)).filter(cubic).map((h) => handlePaths(h, frame)) : [];
+  const weighted = on && hasWeightedHandles(spline);
+  const all = on ? Array.from({ length: spline.segmentCount }, (_, i) => handlesOf(spline, i, weighted)).filter(cubic).map((h) => handlePaths(h, frame)) : [];
   const group = g.selectAll<SVGGElement, null>('g.sl-tangent')
     .data(on ? [null] : [])
     .join((enter) => {
@@ -107,5 +113,6 @@ export const updateTangents = (g: Group, model: PlotModel): void => tangents(g, 
 export const currentTangent: Layer = (g, model) => {
   const { spline, frame, lookup } = model;
   const on = spline.options.interpolation === 'catmull-rom' && spline.keys.length > 1 && stepAnswered(model, 3);
-  draw(g, on ? [handlesOf(spline, lookup.segment)].filter(cubic) : [], frame, 'sl-tangent-current');
+  // O(1) per t move: the lookup says whether its segment's time is weighted.
+  draw(g, on ? [handlesOf(spline, lookup.segment, lookup.timeControls !== undefined)].filter(cubic) : [], frame, 'sl-tangent-current');
 };

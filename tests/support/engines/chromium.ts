@@ -33,6 +33,8 @@ export async function launchChromium(): Promise<Engine> {
         move: (x, y, steps = 1) => page.mouse.move(x, y, { steps }),
         down: () => page.mouse.down(),
         up: () => page.mouse.up(),
+        keyDown: (key) => page.keyboard.down(key),
+        keyUp: (key) => page.keyboard.up(key),
         press: (key) => page.keyboard.press(key),
         type: (text) => page.keyboard.type(text),
         rect: async (selector, host) => found(await page.evaluate(rectOf, { selector, host: host ?? null }), selector, host),

@@ -59,6 +59,8 @@ export async function launchFirefox(): Promise<Engine> {
         move: (x, y, steps = 1) => page.mouse.move(x, y, { steps }),
         down: () => page.mouse.down(),
         up: () => page.mouse.up(),
+        keyDown: (key) => page.keyboard.down(key as KeyInput),
+        keyUp: (key) => page.keyboard.up(key as KeyInput),
         press: async (key) => {
           const { modifiers, key: main } = chord(key);
           for (const m of modifiers) await page.keyboard.down(m as KeyInput);

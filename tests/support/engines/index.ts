@@ -39,6 +39,9 @@ export interface EnginePage {
   move(x: number, y: number, steps?: number): Promise<void>;
   down(): Promise<void>;
   up(): Promise<void>;
+  /** Hold a modifier ('Shift', 'Alt') down across the moves that follow, until keyUp: a Shift-drag. */
+  keyDown(key: string): Promise<void>;
+  keyUp(key: string): Promise<void>;
   /** A key or a chord as Playwright writes them: 'ArrowRight', 'Tab', 'Shift+ArrowDown', 'Control+Shift+z'. */
   press(key: string): Promise<void>;
   /** Type text, a key press per character, into whatever has focus. */

@@ -174,6 +174,8 @@ export async function launchWebKit(): Promise<Engine> {
         },
         down: () => actions().press().perform(),
         up: () => actions().release().perform(),
+        keyDown: (key) => actions().keyDown(keyCode(key)).perform(),
+        keyUp: (key) => actions().keyUp(keyCode(key)).perform(),
         press: async (key) => {
           const { modifiers, key: main } = chord(key);
           let a = actions();
