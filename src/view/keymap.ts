@@ -15,6 +15,13 @@ export const KEYMAP: readonly [string, string][] = [
   ['Ctrl+Z', 'undo'],
   ['Ctrl+Shift+Z, Ctrl+Y', 'redo'],
   ['Alt or Shift while dragging', 'move off the 0.1 grid'],
+  ['Drag b₁ or b₂', 'set the key’s handle slope (an auto key becomes aligned: the other side follows)'],
+  ['Shift while dragging b₁ or b₂', 'break an aligned key’s handles (or align a broken key’s) for this drag'],
+  ['Alt while dragging b₁ or b₂', 'move the handle in time too: its weight, 0.05 to 0.95 of the segment'],
+  ['↑ / ↓ on b₁ or b₂', 'move the handle up / down: its slope by 0.1 (Shift: by 1)'],
+  ['Alt+← / Alt+→ on b₁ or b₂', 'move the handle earlier / later: its weight by 0.05'],
+  ['B on b₁ or b₂', 'break or align the key’s handles'],
+  ['A or Delete on b₁ or b₂', 'give the key’s handles back to the rule (auto)'],
   ['?', 'show / hide this list'],
 ];
 

@@ -1,3 +1,4 @@
+import { handleModeOf } from '../model/key-edits';
 import { formatNumber, parseNumber } from '../model/number';
 import { keyAt, keyCount, type AppState } from '../model/state';
 import type { Intent } from '../model/intent';
@@ -20,7 +21,8 @@ export interface KeyTable {
   renderRows(state: AppState, indices: readonly number[]): void;
 }
 
-type Field = 't' | 'p';
+/** A key's time, value, or its handles' slopes ("in; out", see slopesText). */
+type Field = 't' | 'p' | 'slopes';
 
 /**
  * Past this many keys the table shows the first ROW_LIMIT rows and a "Show all" button: 10,000
@@ -46,13 +48,19 @@ function modeIntent(index: number, field: ModeField, value: string): Intent {
     : { kind: 'key-handles', index, mode: value as HandleMode };
 }
 
-/** A key's handles as the math reads them: slopes without a mode are aligned. */
-const handlesOf = (key: Key): HandleMode => key.handles ?? (key.in || key.out ? 'aligned' : 'auto');
+/** An aligned or broken key's slopes as "in; out", a weight after @ where it is not a third; '' for an auto key (the rule's). */
+function slopesText(key: Key): string {
+  if (handleModeOf(key) === 'auto') return '';
+  const side = (h: { slope: number; weight?: number } | undefined) => (h ? formatNumber(h.slope) + (h.weight === undefined ? '' : `@${formatNumber(h.weight)}`) : '?');
+  // A broken key may leave a side to the rule; an aligned key's one slope is both sides'.
+  const [a, b] = [key.in ?? (key.handles === 'broken' ? undefined : key.out), key.out ?? (key.handles === 'broken' ? undefined : key.in)];
+  return `${side(a)}; ${side(b)}`.replace(/-/g, MINUS);
+}
 
 /** The row's two selects show the key's mode and handles. */
 function fillModes(row: HTMLTableRowElement, key: Key): void {
   const [mode, handles] = row.querySelectorAll<HTMLSelectElement>('select');
-  const values = [key.interpolation ?? '', handlesOf(key)];
+  const values = [key.interpolation ?? '', handleModeOf(key)];
   [mode, handles].forEach((select, k) => {
     if (select && select.value !== values[k]) select.value = values[k]!;
   });
@@ -71,7 +79,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   const note = el('p', 'sl-table-note');
   const table = el('table');
   const head = table.createTHead().insertRow();
-  for (const h of ['key i', 'time tᵢ', 'value pᵢ', 'segment from i', 'handles', '']) {
+  for (const h of ['key i', 'time tᵢ', 'value pᵢ', 'segment from i', 'handles', 'slopes in; out', '']) {
     const th = el('th', '', h);
     th.scope = 'col';
     head.append(th);
@@ -104,7 +112,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   let showAll = false;
   let firstDraw = true;
   /** The text fields of the rows shown, by row. */
-  let cells: { t: HTMLInputElement; p: HTMLInputElement }[] = [];
+  let cells: { t: HTMLInputElement; p: HTMLInputElement; slopes: HTMLInputElement }[] = [];
   let removes: HTMLButtonElement[] = [];
 
   function report(): void {
@@ -116,7 +124,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
     const id = `${i}:${field}`;
     // The cell's old draft goes first: the redraw a good edit makes must not put the old text back.
     drafts.delete(id);
-    const error = handlers.emit({ kind: 'edit-key', index: i, field, text: input.value });
+    const error = handlers.emit(field === 'slopes' ? { kind: 'type-handles', index: i, text: input.value } : { kind: 'edit-key', index: i, field, text: input.value });
     if (error) drafts.set(id, { text: input.value, message: error });
     mark(input, error);
     report();
@@ -161,6 +169,18 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       td.append(select, el('span', 'sl-cell-error'));
       template.append(td);
     }
+    {
+      // The handles' slopes dp/dt (in; out), each with an optional @weight: typed on an auto key, it becomes aligned.
+      const input = el('input', 'sl-cell sl-slopes');
+      input.type = 'text';
+      input.autocomplete = 'off';
+      input.spellcheck = false;
+      input.placeholder = 'rule’s';
+      input.dataset.field = 'slopes';
+      const td = el('td');
+      td.append(input, el('span', 'sl-cell-error'));
+      template.append(td);
+    }
     const td = el('td');
     if (editable) {
       // No listener of its own: the body's click listener serves every row's button.
@@ -188,6 +208,11 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       handlers.problems([...[...drafts.values()].map((d) => d.message), error]);
     } else report();
   });
+  body.addEventListener('focusout', (e) => {
+    const input = e.target as HTMLInputElement;
+    const i = Number(input.dataset?.key);
+    if (input.classList?.contains('sl-slopes') && current && i < keyCount(current) && !drafts.has(`${i}:slopes`)) input.value = slopesText(keyAt(current, i));
+  });
   body.addEventListener('click', (e) => {
     const rm = (e.target as Element).closest?.<HTMLButtonElement>('button.sl-remove');
     if (rm && !rm.disabled) handlers.emit({ kind: 'remove-key', index: Number(rm.dataset.key) });
@@ -209,13 +234,14 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
         const field = input.dataset.field as Field;
         const msgId = `${uid}-k${i}${field}-err`;
         input.dataset.key = String(i);
-        input.readOnly = (field === 't' && uniform) || !editable;
+        input.readOnly = (field === 't' && uniform) || !editable || (field === 'slopes' && uniform);
+        if (field === 'slopes' && uniform) input.title = 'Keys at uniform times carry no handles: give explicit t:p keys';
         if (field === 't' && uniform) input.title = 'Set by the uniform times t₀ + i·Δt: not typed, not stored';
         input.setAttribute('aria-describedby', msgId);
-        input.setAttribute('aria-label', `key ${i} ${field === 't' ? 'time' : 'value'}`);
+        input.setAttribute('aria-label', field === 'slopes' ? `key ${i} handle slopes, in; out (dp/dt, @weight)` : `key ${i} ${field === 't' ? 'time' : 'value'}`);
         (input.nextSibling as HTMLElement).id = msgId;
       }
-      cells.push({ t: fields[0]!, p: fields[1]! });
+      cells.push({ t: fields[0]!, p: fields[1]!, slopes: fields[2]! });
       for (const select of row.querySelectorAll<HTMLSelectElement>('select')) {
         const msgId = `${uid}-k${i}${select.dataset.field}-err`;
         select.dataset.key = String(i);
@@ -236,7 +262,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   }
 
   /** Show the state's value in one field, unless the user's text there is a draft or means the same number. */
-  function fill(input: HTMLInputElement, i: number, field: Field, value: number): void {
+  function fill(input: HTMLInputElement, i: number, field: Field, value: number | string): void {
     const draft = drafts.get(`${i}:${field}`);
     if (draft) {
       // Never overwrite what the user typed (rows rebuilt by "Show all" get it back).
@@ -246,9 +272,14 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       }
       return;
     }
-    const typed = parseNumber(input.value);
-    // Leave "2." or "2.50" alone while it still means the state's number.
-    if (!(typed.ok && typed.value === value)) input.value = formatNumber(value).replace('-', MINUS);
+    if (typeof value === 'string') {
+      // Slopes being typed stay as typed ("1.5" on an auto key means "1.5; 1.5"): the field is filled when left.
+      if (input.value !== value && input.ownerDocument.activeElement !== input) input.value = value;
+    } else {
+      const typed = parseNumber(input.value);
+      // Leave "2." or "2.50" alone while it still means the state's number.
+      if (!(typed.ok && typed.value === value)) input.value = formatNumber(value).replace('-', MINUS);
+    }
     if (input.getAttribute('aria-invalid') !== 'false') mark(input, null);
   }
 
@@ -311,6 +342,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       const key = keyAt(state, i);
       fill(cells[i]!.t, i, 't', key.t);
       fill(cells[i]!.p, i, 'p', key.p);
+      fill(cells[i]!.slopes, i, 'slopes', slopesText(key));
       fillModes(cells[i]!.t.closest('tr')!, key);
     }
     for (const b of removes) b.disabled = count <= 1;
@@ -325,6 +357,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       const key = keyAt(state, i);
       fill(row.t, i, 't', key.t);
       fill(row.p, i, 'p', key.p);
+      fill(row.slopes, i, 'slopes', slopesText(key));
       fillModes(row.t.closest('tr')!, key);
     }
   }

@@ -130,6 +130,27 @@ for (const name of selectedEngines()) {
         await b1Is(page, 4 / 3, 'both key presses undone');
       }));
 
+    it('the key table’s slopes cell: a broken key shows “−1; 0.5”; typed “1; -2@0.25” gives b1 = 2 − 2·0.25·3 = 1/2; “1; x” is marked, named, and changes nothing', () =>
+      withDemo(WORKED.replace('2:2', '2:2~broken~in(-1)~out(0.5)'), async (page) => {
+        const slopes = 'input[data-key="1"][data-field="slopes"]';
+        const value = () => page.evaluate((sel) => document.querySelector<HTMLInputElement>(sel)!.value, slopes);
+        expect(await value()).toBe('−1; 0.5');
+        await page.evaluate((sel) => document.querySelector(sel)!.scrollIntoView({ block: 'center' }), slopes);
+        await click(page, slopes);
+        await page.press('Control+a');
+        await page.type('1; -2@0.25');
+        await b1Is(page, 0.5, 'b1 = 1/2 from the typed out handle');
+        expect(await key1(page)).toBe('~broken~in(1)~out(-2@0.25)');
+        await page.press('Control+a');
+        await page.type('1; x');
+        await page.waitFor('the bad slopes to be marked', (sel) => document.querySelector(sel)?.getAttribute('aria-invalid') === 'true', slopes);
+        const under = await page.evaluate((sel) => document.querySelector(sel)!.closest('td')!.querySelector('.sl-cell-error')!.textContent, slopes);
+        expect(under).toMatch(/^key 1 handles: out slope/);
+        expect(await value()).toBe('1; x');
+        expect(controls(await hooks(page))[1]).toBe(0.5);
+        await page.screenshot(join(SCREENSHOTS, `${name}-table-desktop.png`));
+      }));
+
     it('axe-core finds no serious or critical violation on a dragged, weighted key, at 1280×720 and 390×844', async () => {
       for (const viewport of [DESKTOP, PHONE]) {
         await withDemo(WORKED.replace('2:2', '2:2~broken~in(-1)~out(0.5@0.6)'), async (page) => {
