@@ -130,7 +130,7 @@ for (const name of selectedEngines()) {
         await b1Is(page, 4 / 3, 'both key presses undone');
       }));
 
-    it('the key table’s slopes cell: a broken key shows “−1; 0.5”; typed “1; -2@0.25” gives b1 = 2 − 2·0.25·3 = 1/2; “1; x” is marked, named, and changes nothing', () =>
+    it('the key table’s slopes cell: a broken key shows “−1; 0.5”; typed “1; -2@0.25” gives b1 = 2 − 2·0.25·3 = 1/2; “1; x” is marked and named, and the last good text (“1”) stays applied', () =>
       withDemo(WORKED.replace('2:2', '2:2~broken~in(-1)~out(0.5)'), async (page) => {
         const slopes = 'input[data-key="1"][data-field="slopes"]';
         const value = () => page.evaluate((sel) => document.querySelector<HTMLInputElement>(sel)!.value, slopes);
@@ -147,7 +147,9 @@ for (const name of selectedEngines()) {
         const under = await page.evaluate((sel) => document.querySelector(sel)!.closest('td')!.querySelector('.sl-cell-error')!.textContent, slopes);
         expect(under).toMatch(/^key 1 handles: out slope/);
         expect(await value()).toBe('1; x');
-        expect(controls(await hooks(page))[1]).toBe(0.5);
+        // The last good text typed on the way was “1”: one slope for both sides, b1 = 2 + 1·3/3 = 3.
+        expect(controls(await hooks(page))[1]).toBe(3);
+        expect(await key1(page)).toBe('~broken~in(1)~out(1)');
         await page.screenshot(join(SCREENSHOTS, `${name}-table-desktop.png`));
       }));
 

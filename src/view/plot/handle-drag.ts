@@ -81,10 +81,9 @@ export function handleTargets(model: PlotModel): Target[] {
   return out;
 }
 
-const sideName = (side: HandleSide) => (side === 'out' ? 'out handle, b₁' : 'in handle, b₂');
-
 export function handleLabel(t: Target): string {
-  return `Key ${t.index} ${sideName(t.side)} of segment ${t.segment}. Up and down move it (Shift: more), Alt with left and right its weight, B breaks or aligns, A resets to auto.`;
+  const what = t.side === 'out' ? `b₁ of segment ${t.segment}, key ${t.index}’s out handle` : `b₂ of segment ${t.segment}, key ${t.index}’s in handle`;
+  return `${what}. Up and down move it (Shift: more), Alt with left and right its weight, B breaks or aligns, A resets to auto.`;
 }
 
 const WEIGHT_TEXT = (w: number) => (w === 1 / 3 ? 'a third' : formatDecimal(w));
