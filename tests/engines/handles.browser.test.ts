@@ -153,14 +153,17 @@ for (const name of selectedEngines()) {
         await page.screenshot(join(SCREENSHOTS, `${name}-table-desktop.png`));
       }));
 
-    it('axe-core finds no serious or critical violation on a dragged, weighted key, at 1280×720 and 390×844', async () => {
+    it('axe-core finds no serious or critical violation on a dragged (aligned), a broken and a weighted key, at 1280×720 and 390×844', async () => {
+      const states = { aligned: '2:2~aligned~in(0.83)~out(0.83)', broken: '2:2~broken~in(-1)~out(0.5)', weighted: '2:2~broken~in(-1)~out(0.5@0.6)' };
       for (const viewport of [DESKTOP, PHONE]) {
-        await withDemo(WORKED.replace('2:2', '2:2~broken~in(-1)~out(0.5@0.6)'), async (page) => {
-          await page.screenshot(join(SCREENSHOTS, `${name}-weighted-${viewport.width}.png`));
-          await page.addScript(AXE_SOURCE);
-          const bad = await page.evaluate(axeSerious, null);
-          expect(bad, `${viewport.width}: ${JSON.stringify(bad, null, 1)}`).toEqual([]);
-        }, viewport);
+        for (const [what, fields] of Object.entries(states)) {
+          await withDemo(WORKED.replace('2:2', fields), async (page) => {
+            await page.screenshot(join(SCREENSHOTS, `${name}-${what}-${viewport.width}.png`));
+            await page.addScript(AXE_SOURCE);
+            const bad = await page.evaluate(axeSerious, null);
+            expect(bad, `${what} at ${viewport.width}: ${JSON.stringify(bad, null, 1)}`).toEqual([]);
+          }, viewport);
+        }
       }
     });
   });
