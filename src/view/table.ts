@@ -66,6 +66,22 @@ function fillModes(row: HTMLTableRowElement, key: Key): void {
   });
 }
 
+/**
+ * The handles' slopes dp/dt ("in; out", each with an optional @weight), under the handles menu
+ * (a column of its own would not fit a phone): typed on an auto key, the key becomes aligned.
+ */
+function slopesField(): DocumentFragment {
+  const input = el('input', 'sl-cell sl-slopes');
+  input.type = 'text';
+  input.autocomplete = 'off';
+  input.spellcheck = false;
+  input.placeholder = 'rule’s slopes';
+  input.dataset.field = 'slopes';
+  const part = document.createDocumentFragment();
+  part.append(input, el('span', 'sl-cell-error'));
+  return part;
+}
+
 /** A draft's message names its key: "key 3: …" becomes "key 4: …" when the row moves. */
 const renumber = (message: string, from: number, to: number) => message.replace(`key ${from}`, `key ${to}`);
 
@@ -79,7 +95,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   const note = el('p', 'sl-table-note');
   const table = el('table');
   const head = table.createTHead().insertRow();
-  for (const h of ['key i', 'time tᵢ', 'value pᵢ', 'segment from i', 'handles', 'slopes in; out', '']) {
+  for (const h of ['key i', 'time tᵢ', 'value pᵢ', 'segment from i', 'handles, slopes in; out', '']) {
     const th = el('th', '', h);
     th.scope = 'col';
     head.append(th);
@@ -131,7 +147,8 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
   }
 
   function mark(input: HTMLInputElement, error: string | null): void {
-    const msg = input.parentElement?.querySelector<HTMLElement>('.sl-cell-error');
+    // The message right after the field (the handles cell holds the select's, then the slopes').
+    const msg = input.nextElementSibling as HTMLElement | null;
     input.setAttribute('aria-invalid', error ? 'true' : 'false');
     if (msg) msg.textContent = error ?? '';
   }
@@ -167,18 +184,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
       }
       const td = el('td');
       td.append(select, el('span', 'sl-cell-error'));
-      template.append(td);
-    }
-    {
-      // The handles' slopes dp/dt (in; out), each with an optional @weight: typed on an auto key, it becomes aligned.
-      const input = el('input', 'sl-cell sl-slopes');
-      input.type = 'text';
-      input.autocomplete = 'off';
-      input.spellcheck = false;
-      input.placeholder = 'rule’s';
-      input.dataset.field = 'slopes';
-      const td = el('td');
-      td.append(input, el('span', 'sl-cell-error'));
+      if (field === 'handles') td.append(slopesField());
       template.append(td);
     }
     const td = el('td');

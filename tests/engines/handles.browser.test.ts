@@ -144,7 +144,7 @@ for (const name of selectedEngines()) {
         await page.press('Control+a');
         await page.type('1; x');
         await page.waitFor('the bad slopes to be marked', (sel) => document.querySelector(sel)?.getAttribute('aria-invalid') === 'true', slopes);
-        const under = await page.evaluate((sel) => document.querySelector(sel)!.closest('td')!.querySelector('.sl-cell-error')!.textContent, slopes);
+        const under = await page.evaluate((sel) => document.querySelector(sel)!.nextElementSibling!.textContent, slopes);
         expect(under).toMatch(/^key 1 handles: out slope/);
         expect(await value()).toBe('1; x');
         // The last good text typed on the way was “1”: one slope for both sides, b1 = 2 + 1·3/3 = 3.
