@@ -32,6 +32,13 @@ export const sub = (name: string, index: number): VElement => msub(mi(name), mn(
 export const paren = (...children: MathChild[]): VElement => mrow('(', ...children, ')');
 export const space = (): VElement => el('mspace', [], { width: '0.5em' });
 
-/** A complete <math> element; `label` becomes its aria-label when a plainer reading helps. */
-export const math = (children: readonly MathChild[], label?: string): VElement =>
-  el('math', children, label ? { 'aria-label': label } : null);
+/**
+ * A complete <math> element; `label` becomes its aria-label when a plainer reading helps. A row
+ * that starts with + or − continues a sum from the row above: the operator is infix there (a
+ * leading one would be read as a sign, with no space after it: "+0.0625").
+ */
+export const math = (children: readonly MathChild[], label?: string): VElement => {
+  const [first, ...rest] = children;
+  const continued = first === '+' || first === '−' ? [h(MATHML_NS, 'mo', { form: 'infix' }, [first]), ...rest] : children;
+  return el('math', continued, label ? { 'aria-label': label } : null);
+};
