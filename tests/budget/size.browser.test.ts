@@ -37,13 +37,14 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // parser, the overshoot labels' placement, the card patcher's copies) measured 70.1 KB first load
 // and 90.0 KB embed, 96.7 KB with every chunk.
 // Issue 14's handle drags (s4-handles) measured +2.7 KB first load (72.71), +2.6 with every chunk
-// (99.32) and +2.7 embed (92.8): the b1/b2 controls (plot/handle-drag.ts, handle-keys.ts), the
-// handle edits and intents in the model, the table's slopes column, seven keymap lines. A dynamic
+// (99.32) and +2.8 embed (92.85, with the cards' infix + and −): the b1/b2 controls
+// (plot/handle-drag.ts, handle-keys.ts), the handle edits and intents in the model, the table's
+// slopes field, seven keymap lines. A dynamic
 // import of the controls cut the first load but split the one-file embed (interact.ts is shared),
 // so they load first; the way back is a loader passed in as the why-views' is.
 const DEMO_FIRST_BUDGET = 72.8 * 1024;
 const DEMO_ALL_BUDGET = 99.4 * 1024;
-const EMBED_BUDGET = 92.8 * 1024;
+const EMBED_BUDGET = 92.9 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
