@@ -1,3 +1,4 @@
+import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 
@@ -80,6 +81,31 @@ const offline = VitePWA({
   },
 });
 
+/**
+ * The demo's first load as one chunk (issue 12): every module main.ts imports statically, but the
+ * demo's own (they stay in its entry, which embed.html does not load). Left to itself the bundler
+ * cuts that set wherever a lazily loaded chunk (the why views, the step rows, the exercise) shares
+ * a module with it, into ten chunks that each compress on their own: 2 KB more gzip than one.
+ * The lazy chunks keep only what they alone import.
+ */
+const DEMO_ENTRY = resolve(import.meta.dirname, 'src/demo/main.ts');
+const DEMO_OWN = resolve(import.meta.dirname, 'src/demo') + '/';
+function firstLoadChunk(): (id: string, ctx: { getModuleInfo(id: string): { importedIds: readonly string[] } | null }) => string | null {
+  let first: Set<string> | null = null;
+  return (id, ctx) => {
+    if (!first) {
+      first = new Set();
+      const todo = [DEMO_ENTRY];
+      for (let next = todo.pop(); next !== undefined; next = todo.pop()) {
+        if (first.has(next)) continue;
+        first.add(next);
+        todo.push(...(ctx.getModuleInfo(next)?.importedIds ?? []));
+      }
+    }
+    return first.has(id) && !id.startsWith(DEMO_OWN) && !/\.css(\?|$)/.test(id) ? 'app' : null;
+  };
+}
+
 /** The demo and the iframe page. public/ (the example course page, the icons) is copied as it is. */
 export default defineConfig({
   base: './',
@@ -94,6 +120,7 @@ export default defineConfig({
         index: 'index.html',
         embed: 'embed.html',
       },
+      output: { codeSplitting: { groups: [{ name: firstLoadChunk() }] } },
     },
   },
   server: { port: 5173 },

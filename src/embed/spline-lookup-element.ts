@@ -8,6 +8,8 @@ import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import * as whyViews from '../view/why/views.ts';
+import * as lateSteps from '../view/steps/late-rows.ts';
+import { provideLateRows } from '../view/steps/late.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
@@ -37,6 +39,9 @@ export type SplineExerciseCompleteDetail = CompleteDetail;
 export interface SplineErrorDetail {
   readonly errors: readonly Problem[];
 }
+
+// The one file carries every step card's rows: no card waits for a chunk.
+provideLateRows(lateSteps);
 
 let sheets: CSSStyleSheet[] | null = null;
 

@@ -3,7 +3,7 @@ import { math, mfrac, mi, mrow, sub } from '../mathml';
 import { hookValues } from '../model';
 import type { VElement } from '../vnode';
 import { hook, type StepBuilder } from './content';
-import { solveRows } from './solve-rows';
+import { lateRows, waitingStep } from './late';
 
 /** Step 2: the parameter u inside the segment. */
 export const parameterStep: StepBuilder = (model, n) => {
@@ -17,8 +17,11 @@ export const parameterStep: StepBuilder = (model, n) => {
   const wrapped = model.exact?.cycle?.wrapped ?? l.cycle?.wrapped;
   const at = wrapped ?? n.t;
   if (l.solve && l.solve.length > 1 && (l.region === 'inside' || wrapped !== undefined)) {
+    // The solve's table is loaded when first needed (late.ts).
+    const late = lateRows();
+    if (!late) return waitingStep(2, result);
     return {
-      rows: solveRows(l.solve, at, l.timeControls),
+      rows: late.solveRows(l.solve, at, l.timeControls),
       result,
       spoken: `Step 2 of 4: time is a cubic of u here, so u solves t of u equals ${say(at)} in ${l.solve.length - 1} iterations from the linear guess: u equals ${say(n.u)}.`,
     };

@@ -4,9 +4,7 @@ import { subscript } from '../plot/step-layers';
 import { hookValues } from '../model';
 import type { VElement } from '../vnode';
 import { dot, hook, type Row, type StepBuilder } from './content';
-import { bSplineStep } from './b-spline-rows';
-import { naturalStep } from './natural-rows';
-import { tangentRuleStep } from './tangent-rows';
+import { lateRows, ownRule, waitingStep } from './late';
 
 /** "2, 4/3, −3, −4" */
 const listText = (xs: readonly Num[]): string => xs.map(formatText).join(', ');
@@ -38,18 +36,22 @@ function catmullRomRows(i: number, last: number, timeScaled: boolean, c: readonl
 
 /** Step 3: the control points of segment i, each with the formula that made it. */
 export const controlsStep: StepBuilder = (model, n) => {
-  // Issue 14's rules, a key's own tangents or mode: their own rows (tangent-rows.ts).
-  const ruled = tangentRuleStep(model, n);
-  if (ruled) return ruled;
   const { lookup: l, spline, state } = model;
   const v = hookValues(model);
   const i = l.segment;
   const last = spline.keys.length - 1;
   const c = n.controls;
   const result = ['control points ', hook('controls', v.controls, listText(c))];
-  // Issue 15's schemes make their control points their own way: the system, the de Boor points.
-  if (state.interpolation === 'natural' && last > 0) return naturalStep(model, c, result);
-  if (state.interpolation === 'b-spline' && last > 0) return bSplineStep(model, c, result) ?? { rows: [], result, spoken: '' };
+  // Issue 14's rules, a key's own tangents or mode, and issue 15's schemes (the system, the de Boor
+  // points) have rows of their own, loaded when first needed (late.ts).
+  const late = lateRows();
+  const ruled = last > 0 && ownRule(model, model.exact?.tangents ?? l.tangents);
+  const scheme = last > 0 && (state.interpolation === 'natural' || state.interpolation === 'b-spline');
+  if ((ruled || scheme) && !late) return waitingStep(3, result);
+  const own = ruled ? late!.tangentRuleStep(model, n) : null;
+  if (own) return own;
+  if (state.interpolation === 'natural' && last > 0) return late!.naturalStep(model, c, result);
+  if (state.interpolation === 'b-spline' && last > 0) return late!.bSplineStep(model, c, result) ?? { rows: [], result, spoken: '' };
   if (state.interpolation === 'linear' || last === 0) {
     const single = last === 0;
     return {

@@ -2,7 +2,7 @@ import { formatText, mathNumber as N, spokenNumber as say } from '../format';
 import { math, mi, mrow, sub } from '../mathml';
 import { hookValues } from '../model';
 import { hook, type StepBuilder } from './content';
-import { cycleStep } from './cycle-wrap';
+import { lateRows, waitingStep } from './late';
 
 /** Step 1: which interval contains t, or which side of the keys and the rule that applies. */
 export const findStep: StepBuilder = (model, n) => {
@@ -33,7 +33,9 @@ export const findStep: StepBuilder = (model, n) => {
       spoken: `Step 1 of 4: t equals ${say(n.t)} lies in the interval from ${say(n.t0)} to ${say(n.t1)}, which is segment ${i}.`,
     };
   }
-  const cycled = l.cycle ? cycleStep(model, n) : null;
+  // A cycle's wrap has rows of its own, loaded when first needed (late.ts).
+  if (l.cycle && !lateRows()) return waitingStep(1, result);
+  const cycled = l.cycle ? lateRows()!.cycleStep(model, n) : null;
   if (cycled) return cycled;
   const before = l.region === 'before';
   const k = before ? 0 : model.spline.keys.length - 1;

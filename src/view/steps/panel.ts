@@ -5,6 +5,7 @@ import { findStep } from './find-interval';
 import { parameterStep } from './compute-u';
 import { controlsStep } from './control-points';
 import { interpolateStep } from './interpolate';
+import { loadLateRows } from './late';
 import { h, patch, type VNode } from '../vnode';
 import type { Emit } from '../action';
 
@@ -104,7 +105,30 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
    */
   let kept: { spline: PlotModel['spline']; segment: number; region: string; content: StepContent } | null = null;
 
+  /**
+   * A card whose rows are not loaded yet (late.ts) shows its result line; the list is aria-busy
+   * (tests and screen readers wait) until the rows are here and the cards drawn again from the latest model.
+   */
+  let latest: PlotModel | null = null;
+  let waiting = false;
+  function awaitRows(): void {
+    if (waiting) return;
+    waiting = true;
+    list.setAttribute('aria-busy', 'true');
+    loadLateRows()
+      .then(() => {
+        waiting = false;
+        list.removeAttribute('aria-busy');
+        if (latest) update(latest);
+      })
+      .catch(() => {
+        waiting = false;
+        list.removeAttribute('aria-busy');
+      });
+  }
+
   function update(model: PlotModel): string {
+    latest = model;
     const numbers = lookupNumbers(model);
     const step = model.state.step;
     const { spline, lookup } = model;
@@ -116,7 +140,8 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
       else {
         content = s.build(model, numbers);
         fill(k, content);
-        if (k === 2) kept = { spline, segment: lookup.segment, region: lookup.region, content };
+        if (content.waiting) awaitRows();
+        if (k === 2) kept = content.waiting ? null : { spline, segment: lookup.segment, region: lookup.region, content };
       }
       if (k + 1 === step) {
         card.li.setAttribute('aria-current', 'step');

@@ -6,6 +6,7 @@ import type { PlotModel, LookupNumbers } from '../model';
 import { hookValues } from '../model';
 import { subscript } from '../plot/step-layers';
 import { dot, hook, type Row, type StepContent } from './content';
+import { ownRule } from './late';
 
 /*
  * Step 3 under issue 14's rules: where b1 and b2 come from when the tangent at a key is the
@@ -160,14 +161,6 @@ function constantStep(model: PlotModel, n: LookupNumbers): StepContent {
     result: ['control points ', hook('controls', hookValues(model).controls, formatText(c))],
     spoken: `Step 3 of 4: segment ${i} is constant: its one control point is p ${i}, equal to ${say(c)}.`,
   };
-}
-
-/** Does segment i need these rows: a rule or a key's own tangents beyond the lecture's two rules, or a constant segment? */
-function ownRule(model: PlotModel, tangents: Tangents | undefined): boolean {
-  const rule = model.spline.options.tangents;
-  if (model.lookup.mode === 'constant') return true;
-  if (!tangents || model.lookup.mode !== 'cubic') return false;
-  return !(rule === 'uniform' || rule === 'time-scaled') || tangents.some((k) => k.source !== 'rule');
 }
 
 /**
