@@ -1,7 +1,7 @@
 import { endsOf, optionValues, type Ends, type Key } from '../spline';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import type { Problem } from './problem';
-import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/generate';
+import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/limits';
 import { exerciseScopeProblem } from './exercise/from-state';
 import { COMPARE_ENTRIES, MAX_COMPARE, type CompareEntry } from './compare';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';

@@ -2,11 +2,9 @@ import type { FigureOptions, Key } from '../../spline/index.ts';
 import type { Exercise } from './exercise.ts';
 import { pick, prng, randomInt } from './prng.ts';
 
-export type Level = 1 | 2 | 3;
-export const LEVELS: readonly Level[] = [1, 2, 3];
-export const DEFAULT_COUNT = 5;
-/** At most this many exercises in one set (the CLI's fixtures and a worksheet alike). */
-export const MAX_COUNT = 1000;
+import { DEFAULT_COUNT, LEVELS, MAX_COUNT, type Level } from './limits.ts';
+
+export { DEFAULT_COUNT, LEVELS, MAX_COUNT, type Level } from './limits.ts';
 
 /**
  * What an exercise practises, by level:
