@@ -10,6 +10,8 @@ import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import * as whyViews from '../view/why/views.ts';
 import * as lateSteps from '../view/steps/late-rows.ts';
 import { provideLateRows } from '../view/steps/late.ts';
+import * as tangentControl from '../view/tangent-control.ts';
+import { provideTangentSliders } from '../view/tangent-sliders.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
@@ -40,8 +42,9 @@ export interface SplineErrorDetail {
   readonly errors: readonly Problem[];
 }
 
-// The one file carries every step card's rows: no card waits for a chunk.
+// The one file carries every step card's rows and the tangent sliders: nothing waits for a chunk.
 provideLateRows(lateSteps);
+provideTangentSliders(tangentControl);
 
 let sheets: CSSStyleSheet[] | null = null;
 

@@ -2,7 +2,7 @@ import { button, el } from './kit/dom';
 import type { AppState } from '../model/state';
 import { tangentRule } from '../model/tangents';
 import { endsOf, OPTIONS, optionValues, type Ends, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type TangentRuleName } from '../spline';
-import { createTangentSliders } from './tangent-control';
+import { createTangentSliders } from './tangent-sliders';
 import type { Action, Emit } from './action';
 
 export interface ToolbarHandlers {

@@ -1,0 +1,53 @@
+import type { AppState } from '../model/state';
+import { ruleShape } from '../model/tangents';
+import type { Emit } from './action';
+import { el } from './kit/dom';
+import type { TangentSliders } from './tangent-control';
+
+type Sliders = typeof import('./tangent-control');
+
+let bundled: Sliders | null = null;
+
+/** A page that bundles the sliders (the one-file embed) gives them here: they are made at once. */
+export function provideTangentSliders(m: Sliders): void {
+  bundled = m;
+}
+
+/**
+ * The toolbar's tangent sliders (tangent-control.ts), loaded the first time a rule with parameters
+ * (cardinal, Kochanek-Bartels) is chosen: most pages never show them. Until then an empty,
+ * hidden stand-in holds their place in the toolbar; while they load it is shown, aria-busy.
+ */
+export function createTangentSliders(uid: string, emit: Emit, gesture: (active: boolean) => void): TangentSliders {
+  if (bundled) return bundled.createTangentSliders(uid, emit, gesture);
+  const stand = el('div', 'sl-tangent-sliders');
+  stand.hidden = true;
+  let real: TangentSliders | null = null;
+  let latest: AppState | null = null;
+  let loading = false;
+  function render(state: AppState): void {
+    latest = state;
+    if (real) return real.render(state);
+    stand.hidden = state.interpolation !== 'catmull-rom' || ruleShape(state.tangents) === null;
+    if (stand.hidden || loading) return;
+    loading = true;
+    stand.setAttribute('aria-busy', 'true');
+    import('./tangent-control').then(
+      (m) => {
+        real = m.createTangentSliders(uid, emit, gesture);
+        stand.replaceWith(real.root);
+        if (latest) real.render(latest);
+      },
+      () => {
+        loading = false;
+        stand.removeAttribute('aria-busy');
+      },
+    );
+  }
+  return {
+    get root() {
+      return real?.root ?? stand;
+    },
+    render,
+  };
+}
