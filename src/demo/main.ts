@@ -2,6 +2,8 @@ import '../view/figure.css';
 import './demo.css';
 import { download, plotToPng, serializePlot } from '../view/export';
 import { mountFigure } from '../view/figure';
+import { provideLateRows } from '../view/steps/late';
+import { provideTangentSliders } from '../view/tangent-sliders';
 import { button as kitButton } from '../view/kit/dom';
 import { parseExerciseParams, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
@@ -79,6 +81,10 @@ document.addEventListener('visibilitychange', () => {
 // Exercise and worksheet pages load their code when asked for (a chunk each): exploring, the first
 // view, never waits for it.
 const loadViews = () => import('../view/why/views');
+// Likewise the step rows of the rules and schemes beyond the lecture's two, and the tangent sliders:
+// loaded the first time a state needs them (their place aria-busy until then).
+provideLateRows(() => import('../view/steps/late-rows'));
+provideTangentSliders(() => import('../view/tangent-control'));
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
   : exercising

@@ -7,10 +7,15 @@ import type { TangentSliders } from './tangent-control';
 type Sliders = typeof import('./tangent-control');
 
 let bundled: Sliders | null = null;
+let source: (() => Promise<Sliders>) | null = null;
 
-/** A page that bundles the sliders (the one-file embed) gives them here: they are made at once. */
-export function provideTangentSliders(m: Sliders): void {
-  bundled = m;
+/**
+ * Where the sliders come from, as the page says (see provideLateRows): a chunk (the demo), or the
+ * module itself, bundled (the one-file embed), then they are made at once.
+ */
+export function provideTangentSliders(from: Sliders | (() => Promise<Sliders>)): void {
+  if (typeof from === 'function') source = from;
+  else bundled = from;
 }
 
 /**
@@ -29,10 +34,10 @@ export function createTangentSliders(uid: string, emit: Emit, gesture: (active: 
     latest = state;
     if (real) return real.render(state);
     stand.hidden = state.interpolation !== 'catmull-rom' || ruleShape(state.tangents) === null;
-    if (stand.hidden || loading) return;
+    if (stand.hidden || loading || !source) return;
     loading = true;
     stand.setAttribute('aria-busy', 'true');
-    import('./tangent-control').then(
+    source().then(
       (m) => {
         real = m.createTangentSliders(uid, emit, gesture);
         stand.replaceWith(real.root);

@@ -3,18 +3,31 @@ import type { KeyTangents } from '../../spline';
 import type { Num } from '../format';
 import type { StepContent } from './content';
 
-/** late-rows.ts's builders, once loaded. */
+/** late-rows.ts's builders. */
 export type LateRows = typeof import('./late-rows');
 
 let rows: LateRows | null = null;
+let source: (() => Promise<LateRows>) | null = null;
 let loading: Promise<LateRows> | null = null;
 
-/** The builders if they are here; null until the first loadLateRows() has finished (or provideLateRows). */
+/** The builders if they are here; null until the first loadLateRows() has finished. */
 export const lateRows = (): LateRows | null => rows;
 
-/** Load the builders (once): the demo's chunk. The one-file embed hands them in with provideLateRows. */
+/**
+ * Where the builders come from, as the page says, like FigureOptions.loadViews: a chunk loaded when
+ * first needed (the demo: `() => import(…late-rows)`), or the module itself, bundled (the one-file
+ * embed, where a dynamic import would cost the whole file lazy-initialising wrappers).
+ */
+export function provideLateRows(from: LateRows | (() => Promise<LateRows>)): void {
+  if (typeof from === 'function') source = from;
+  else rows = from;
+}
+
+/** Load the builders (once). */
 export function loadLateRows(): Promise<LateRows> {
-  loading ??= import('./late-rows').then(
+  if (rows) return Promise.resolve(rows);
+  if (!source) return Promise.reject(new Error('the page gave no step rows (provideLateRows)'));
+  loading ??= source().then(
     (m) => (rows = m),
     (e: unknown) => {
       loading = null;
@@ -22,11 +35,6 @@ export function loadLateRows(): Promise<LateRows> {
     },
   );
   return loading;
-}
-
-/** A page that bundles the builders gives them here, so no card ever waits for them. */
-export function provideLateRows(m: LateRows): void {
-  rows = m;
 }
 
 /** Does segment i need tangent-rows.ts: a rule or a key's own tangents beyond the lecture's two rules, or a constant segment? */
