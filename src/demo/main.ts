@@ -1,13 +1,11 @@
 import '../view/figure.css';
 import './demo.css';
-import { download, plotToPng, serializePlot } from '../view/export';
 import { mountFigure } from '../view/figure';
 import { provideLateRows } from '../view/steps/late';
 import { provideTangentSliders } from '../view/tangent-sliders';
 import { button as kitButton } from '../view/kit/dom';
 import { parseExerciseParams, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
-import { registerOffline } from './offline';
 import { shareButton } from './share-button';
 import type { AppState } from '../model/state';
 
@@ -174,14 +172,17 @@ document.addEventListener('keydown', (e) => {
   if (e.key === 'Escape' && !e.defaultPrevented && presenting()) present(false);
 });
 
-// Export
+// Export: its code comes with the first click (a chunk), as Share's does.
+const exportFailed = (e: unknown) => figure.showErrors([{ param: 'export', message: `export: ${String(e)}` }]);
 const exportSvg = button('⤓ SVG', 'Download the plot as SVG', () => {
-  download(document, 'spline-lookup.svg', new Blob([serializePlot(figure.plot)], { type: 'image/svg+xml' }));
+  import('../view/export')
+    .then(({ download, serializePlot }) => download(document, 'spline-lookup.svg', new Blob([serializePlot(figure.plot)], { type: 'image/svg+xml' })))
+    .catch(exportFailed);
 });
 const exportPng = button('⤓ PNG', 'Download the plot as PNG', () => {
-  plotToPng(figure.plot)
-    .then((blob) => download(document, 'spline-lookup.png', blob))
-    .catch((e: unknown) => figure.showErrors([{ param: 'export', message: `export: ${String(e)}` }]));
+  import('../view/export')
+    .then(({ download, plotToPng }) => plotToPng(figure.plot).then((blob) => download(document, 'spline-lookup.png', blob)))
+    .catch(exportFailed);
 });
 exportSvg.dataset.control = 'export-svg';
 exportPng.dataset.control = 'export-png';
@@ -220,5 +221,6 @@ document.addEventListener('keydown', (e) => {
   if (e.target === document.body || e.target === document.documentElement) figure.handleKey(e);
 });
 
-// Offline in the lecture hall: the demo, and only the demo, registers the service worker.
-registerOffline();
+// Offline in the lecture hall: the demo, and only the demo, registers the service worker, after
+// the first render and from a chunk of its own.
+void import('./offline').then((m) => m.registerOffline());
