@@ -120,7 +120,7 @@ export default defineConfig({
         index: 'index.html',
         embed: 'embed.html',
       },
-      output: { codeSplitting: { groups: [{ name: firstLoadChunk() }] } },
+      output: { codeSplitting: { groups: [{ name: firstLoadChunk(), debugName: 'first load' }] } },
     },
   },
   server: { port: 5173 },

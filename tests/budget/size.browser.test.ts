@@ -36,9 +36,17 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Then the merge's own fixes (the options checked together, the exercises' scope check in the
 // parser, the overshoot labels' placement, the card patcher's copies) measured 70.1 KB first load
 // and 90.0 KB embed, 96.7 KB with every chunk.
-const DEMO_FIRST_BUDGET = 70.1 * 1024;
-const DEMO_ALL_BUDGET = 96.8 * 1024;
-const EMBED_BUDGET = 90.1 * 1024;
+// Issue 12 (s4-size): the step rows of the rules and schemes beyond the lecture's two (tangent,
+// natural, B-spline, cycle, solve: steps/late.ts), the tangent sliders, the export and the service
+// worker's registration load when first needed, the exercise set limits left the generator, and
+// the first load is one chunk rather than ten (vite.config.ts): measured 61.14 KB first load,
+// 96.14 KB with every chunk (-0.6 KB: one chunk compresses better than ten, less the small lazy
+// chunks' own headers and the code that loads and waits for them); the one-file embed, which
+// bundles all of it, 90.86 KB (+0.9: that same loading code). Budgets: those, rounded up to 0.1 KB.
+// The 45 KB targets are still open: the math's rules and schemes loaded with their state is next.
+const DEMO_FIRST_BUDGET = 61.2 * 1024;
+const DEMO_ALL_BUDGET = 96.2 * 1024;
+const EMBED_BUDGET = 90.9 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -85,6 +93,14 @@ describe('size budgets (gzip -9)', () => {
     const [a, b] = [sized(first), sized(later)];
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
+    // What loads later is not in the first load: the why views, the late step rows, the tangent
+    // sliders, Share, the export and the service worker's registration each have a chunk of their own.
+    const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
+    const firstNames = a.map((f) => name(join(DIST, f.file)));
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'share', 'export', 'offline']) {
+      expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
+      expect(firstNames, lazy).not.toContain(lazy);
+    }
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
     expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
   });
@@ -93,6 +109,12 @@ describe('size budgets (gzip -9)', () => {
     const size = gzip(join(DIST, 'spline-lookup.js'));
     console.log(`dist/spline-lookup.js: ${kb(size)} gzip (budget ${kb(EMBED_BUDGET)})`);
     expect(size).toBeLessThanOrEqual(EMBED_BUDGET);
+  });
+
+  it('dist/spline-lookup.js is one file: it imports nothing beside it', () => {
+    const code = readFileSync(join(DIST, 'spline-lookup.js'), 'utf8');
+    // A static or dynamic import of a path (its messages say "from `…`" in words, never a path).
+    expect(code.match(/(?:\bfrom|\bimport)\s*\(?\s*["'`](?:\.{0,2}\/|[a-z]+:)[^"'`]*["'`]/g) ?? []).toEqual([]);
   });
 
   it('dist/spline-lookup.js is fully minified: no source comments, no indented lines, a handful of lines', () => {
