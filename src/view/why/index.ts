@@ -2,7 +2,7 @@ import { el } from '../kit/dom';
 import type { View } from '../../model/state';
 import type { Emit } from '../action';
 import type { PlotModel } from '../model';
-import { type WhyView } from './common';
+import type { WhyView } from './common';
 
 /** The views' makers (views.ts), as the page supplies them: loaded on first use, or bundled. */
 export type WhyMakers = typeof import('./views');
