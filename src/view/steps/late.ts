@@ -9,6 +9,8 @@ export type LateRows = typeof import('./late-rows');
 let rows: LateRows | null = null;
 let source: (() => Promise<LateRows>) | null = null;
 let loading: Promise<LateRows> | null = null;
+/** Why the last load failed (a lost network without the offline cache), until one succeeds. */
+let failure: string | null = null;
 
 /** The builders if they are here; null until the first loadLateRows() has finished. */
 export const lateRows = (): LateRows | null => rows;
@@ -28,9 +30,13 @@ export function loadLateRows(): Promise<LateRows> {
   if (rows) return Promise.resolve(rows);
   if (!source) return Promise.reject(new Error('the page gave no step rows (provideLateRows)'));
   loading ??= source().then(
-    (m) => (rows = m),
+    (m) => {
+      failure = null;
+      return (rows = m);
+    },
     (e: unknown) => {
       loading = null;
+      failure = e instanceof Error ? e.message : String(e);
       throw e;
     },
   );
@@ -47,8 +53,10 @@ export function ownRule(model: PlotModel, tangents: readonly KeyTangents<Num>[] 
 
 /**
  * What a card shows while its rows load (a few milliseconds; the step list is aria-busy meanwhile):
- * its result line, whose numbers the lookup already has, under a line saying the rows are coming.
+ * its result line, whose numbers the lookup already has, under a line saying the rows are coming,
+ * or why they did not come.
  */
 export function waitingStep(step: number, result: StepContent['result']): StepContent {
-  return { rows: [['…']], result, spoken: `Step ${step} of 4.`, waiting: true };
+  const rows = failure === null ? '…' : `This step's rows could not be loaded (${failure}); the next change tries again.`;
+  return { rows: [[rows]], result, spoken: `Step ${step} of 4.`, waiting: true };
 }

@@ -111,6 +111,7 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
    */
   let latest: PlotModel | null = null;
   let waiting = false;
+  let retry = true;
   function awaitRows(): void {
     if (waiting) return;
     waiting = true;
@@ -124,6 +125,10 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
       .catch(() => {
         waiting = false;
         list.removeAttribute('aria-busy');
+        // The cards say why (waitingStep); the next change, not this redraw, tries again.
+        retry = false;
+        if (latest) update(latest);
+        retry = true;
       });
   }
 
@@ -140,7 +145,7 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
       else {
         content = s.build(model, numbers);
         fill(k, content);
-        if (content.waiting) awaitRows();
+        if (content.waiting && retry) awaitRows();
         if (k === 2) kept = content.waiting ? null : { spline, segment: lookup.segment, region: lookup.region, content };
       }
       if (k + 1 === step) {
