@@ -43,9 +43,11 @@ export function createTangentSliders(uid: string, emit: Emit, gesture: (active: 
         stand.replaceWith(real.root);
         if (latest) real.render(latest);
       },
-      () => {
+      (e: unknown) => {
+        // Said where the sliders would be; the next change tries again.
         loading = false;
         stand.removeAttribute('aria-busy');
+        stand.textContent = `The tangent sliders could not be loaded (${e instanceof Error ? e.message : String(e)}).`;
       },
     );
   }

@@ -40,12 +40,12 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // natural, B-spline, cycle, solve: steps/late.ts), the tangent sliders, the export and the service
 // worker's registration load when first needed, the exercise set limits left the generator, and
 // the first load is one chunk rather than ten (vite.config.ts), and why/index.ts no longer keeps
-// why/common.ts in it by a type import: measured 60.70 KB first load, 96.14 KB with every chunk
+// why/common.ts in it by a type import: measured 60.71 KB first load, 96.16 KB with every chunk
 // (-0.6 KB: one chunk compresses better than ten, less the small lazy chunks' own headers and the
 // code that loads and waits for them, and says so when a load fails); the one-file embed, which
-// bundles all of it, 90.92 KB (+0.9: that same loading code). Budgets: those, rounded up to 0.1 KB.
+// bundles all of it, 90.94 KB (+0.9: that same loading code). Budgets: those, rounded up to 0.1 KB.
 // The 45 KB targets are still open: the math's rules and schemes loaded with their state is next.
-const DEMO_FIRST_BUDGET = 60.7 * 1024;
+const DEMO_FIRST_BUDGET = 60.8 * 1024;
 const DEMO_ALL_BUDGET = 96.2 * 1024;
 const EMBED_BUDGET = 91.0 * 1024;
 
