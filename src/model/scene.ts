@@ -1,5 +1,6 @@
 import { createSpline, keySlope, optionValues, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline';
 import { compareSpline, type CompareEntry } from './compare';
+import { keyDerivation, type KeyDerivation } from './key-derivation';
 import { keyAt, keysMovedInPlace, sameSplineInput, slopeOf, splineOf, type AppState } from './state';
 
 /**
@@ -33,6 +34,13 @@ export interface Comparisons {
   readonly lecture: Spline;
   /** The slope view's derivation at its key (notes §6); null with fewer than two keys or no exact form. */
   readonly slope: KeySlope | null;
+  /**
+   * The figure's cubic, for the slope view and the continuity gallery: the figure's spline, or
+   * where its segments are linear, catmullRom (the lecture's own by default: the cubic the notes derive).
+   */
+  readonly cubic: Spline;
+  /** The slope view's derivation at its key under cubic's rule or scheme; null with fewer than two keys or no exact form. */
+  readonly derivation: KeyDerivation | null;
   /** The same spline under the other out-of-range rule: what clamp gives where the figure extrapolates, and back. */
   readonly otherRule: Spline;
   /** compare=: each entry's spline on the same keys, the figure's rule outside them (entries the math refuses are left out). */
@@ -117,6 +125,7 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
   const { lookup, exact } = lookupAt(spline, state.t);
   const { extrapolation, tangents } = spline.options;
   let slope: KeySlope | null | undefined;
+  let derivation: KeyDerivation | null | undefined;
   return {
     state,
     spline,
@@ -152,6 +161,13 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
           }
         }
         return slope;
+      },
+      get cubic() {
+        return spline.options.interpolation === 'linear' ? this.catmullRom : spline;
+      },
+      get derivation() {
+        if (derivation === undefined) derivation = keyDerivation(this.cubic, slopeOf(state).key);
+        return derivation;
       },
     },
   };

@@ -6,8 +6,9 @@ import { curvePath } from '../plot/curve';
 import { hookElement } from '../steps/content';
 import { exactJumps, jumpText, jumpValue, makeSvg, negligible, r2, type Svg, type WhyView } from './common';
 import { linearScale, padDomain, valueExtent } from '../plot/scale';
+import { cubicPanel, g1Keys } from './continuity-words';
 
-type Kind = 'hold' | 'linear' | 'catmull-rom';
+type Kind = 'hold' | 'linear' | 'catmull-rom' | 'natural' | 'b-spline';
 
 const PANELS: { kind: Kind; title: string; words: string }[] = [
   {
@@ -26,20 +27,25 @@ interface Drawn {
 }
 
 /** One join in words, with the hooks: "key 1, t = 2: Δp = 0, Δp′ = −3". */
-function joinItem(kind: Kind, j: ContinuityJoin, spline: Spline | null, scales: { p: number; d: number; dd: number }): HTMLLIElement {
+function joinItem(kind: Kind, j: ContinuityJoin, spline: Spline | null, scales: { p: number; d: number; dd: number }, g1: readonly number[] = []): HTMLLIElement {
   const li = el('li', 'sl-join');
   li.dataset.key = String(j.key);
+  if (j.seam) li.dataset.seam = j.seam;
+  if (j.geometric) li.dataset.geometric = j.geometric;
   const exact = spline ? exactJumps(spline, j) : null;
   const hook = (name: string, v: number, s: number, x: Rational | null) => {
     const el = hookElement(name, jumpValue(v, s), jumpText(v, s, x));
     el.dataset.key = String(j.key);
     return el;
   };
-  li.append(`key ${j.key} (t = ${formatText(j.t)}): Δp = `, hook('value-jump', j.valueJump, scales.p, exact?.value ?? null));
+  // A B-spline's joins lie between the keys: `key` numbers the join (segment key − 1 meets segment key).
+  const where = j.seam ? `seam (t = ${formatText(j.t)})` : kind === 'b-spline' ? `join ${j.key} (t = ${formatText(Number(j.t.toPrecision(6)))})` : `key ${j.key} (t = ${formatText(j.t)})`;
+  li.append(`${where}: Δp = `, hook('value-jump', j.valueJump, scales.p, exact?.value ?? null));
   if (kind !== 'hold') li.append(', Δp′ = ', hook('slope-jump', j.slopeJump, scales.d, exact?.slope ?? null));
-  if (kind === 'catmull-rom') li.append(', Δp″ = ', hook('curvature-jump', j.curvatureJump, scales.dd, exact?.curvature ?? null));
+  if (kind !== 'hold' && kind !== 'linear') li.append(', Δp″ = ', hook('curvature-jump', j.curvatureJump, scales.dd, exact?.curvature ?? null));
   const rung = kind === 'hold' ? (j.order === 'none' ? 'jump' : 'meets') : j.order === 'none' ? 'jump' : j.order;
   li.append(el('span', `sl-join-order is-${rung.toLowerCase()}`, rung === 'jump' ? ' ✗ no continuity' : ` ✓ ${rung}`));
+  if (g1.includes(j.key)) li.append(el('span', 'sl-join-order is-g1', ' (G1: the handles differ in length)'));
   return li;
 }
 
@@ -68,12 +74,15 @@ export function createContinuityGallery(): WhyView<PlotModel> {
 
   function render(model: PlotModel): void {
     const keys: readonly Key[] = model.spline.keys;
-    const tangents = model.state.tangents;
-    const { linear, catmullRom: cubic } = model.compare;
+    const { linear, cubic } = model.compare;
+    const cubicJoins = cubic.continuity();
+    const handles = cubic.keys.flatMap((k, i) => (k.handles && k.handles !== 'auto' ? [i] : []));
+    const third = cubicPanel(cubic.options, cubicJoins, handles);
+    const g1 = g1Keys(cubicJoins, handles);
     const drawn: Drawn[] = [];
     drawn.push({ kind: 'hold', joins: holdContinuity(keys), spline: null });
     drawn.push({ kind: 'linear', joins: linear.continuity(), spline: linear });
-    drawn.push({ kind: 'catmull-rom', joins: cubic.continuity(), spline: cubic });
+    drawn.push({ kind: third.kind, joins: cubicJoins, spline: cubic });
 
     // Shared scales: the Bezier stays inside its control points, so they bound all three.
     const ps = keys.map((k) => k.p);
@@ -132,29 +141,35 @@ export function createContinuityGallery(): WhyView<PlotModel> {
       // Each interior join marked by its number, so the list below can be matched to it.
       svg
         .selectAll('text.sl-gallery-join')
-        .data(few && keys.length <= 12 ? d.joins : [])
+        .data(few && keys.length <= 12 ? d.joins.filter((j) => !j.seam) : [])
         .join('text')
         .attr('class', 'sl-gallery-join')
         .attr('x', (j) => x(j.t))
-        .attr('y', (j) => (y(keys[j.key]!.p) > height / 2 ? y(keys[j.key]!.p) - 12 : y(keys[j.key]!.p) + 24))
+        .attr('y', (j) => {
+          const at = y(joinValue(d, j, keys));
+          return at > height / 2 ? at - 12 : at + 24;
+        })
         .attr('text-anchor', 'middle')
         .text((j) => String(j.key));
-      const items = d.joins.slice(0, 12).map((j) => joinItem(d.kind, j, d.spline, scales));
+      const items = d.joins.slice(0, 12).map((j) => joinItem(d.kind, j, d.spline, scales, k === 2 ? g1 : []));
       if (d.joins.length === 0) items.push(el('li', 'sl-join', 'no interior key: nothing to join'));
       if (d.joins.length > 12) items.push(el('li', 'sl-join', `… and ${d.joins.length - 12} more joins`));
       panel.list.replaceChildren(...items);
-      if (d.kind === 'catmull-rom') {
-        const c1 = d.joins.every((j) => j.order === 'C1' || j.order === 'C2');
-        const title = c1 ? 'C1: Catmull-Rom' : 'Catmull-Rom: C1 in u, not in t';
+      if (k === 2) {
+        panel.fig.dataset.kind = third.kind;
+        panel.fig.dataset.order = third.order ?? '';
         // The image's name says what its heading says.
-        panel.fig.querySelector('h4')!.textContent = title;
-        panel.fig.querySelector('svg > title')!.textContent = title;
-        panel.words.textContent = c1
-          ? `Positions and slopes meet${tangents === 'time-scaled' ? ' (time-scaled tangents)' : ''}; the second derivative still jumps.`
-          : 'The lecture’s tangents are slopes per segment; with uneven key times the slopes in t differ at the keys. Time-scaled tangents make it C1 in t.';
+        panel.fig.querySelector('h4')!.textContent = third.title;
+        panel.fig.querySelector('svg > title')!.textContent = third.title;
+        panel.words.textContent = third.words;
       }
     });
   }
 
   return { root, render, renderLookup: () => undefined };
+}
+
+/** Where a join's number goes: at its key, or for a B-spline (joins between the keys) on the curve. */
+function joinValue(d: Drawn, j: ContinuityJoin, keys: readonly Key[]): number {
+  return d.kind === 'b-spline' && d.spline ? d.spline.evaluate(j.t) : keys[j.key]?.p ?? 0;
 }
