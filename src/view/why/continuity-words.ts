@@ -108,3 +108,27 @@ export function cubicPanel(options: ResolvedOptions, joins: readonly ContinuityJ
     words: `Positions meet; at ${list(corners)} ${why}.` + seams,
   };
 }
+
+const capital = (s: string) => s.charAt(0).toUpperCase() + s.slice(1);
+
+/**
+ * Why the derivative plot's dp/dt (order 1) or d²p/dt² (order 2) jumps, after "… jumps by x at t":
+ * true for the figure's scheme, rule and keys. `jumping` are the joins where it jumps.
+ */
+export function jumpReason(options: ResolvedOptions, order: 1 | 2, joins: readonly ContinuityJoin[], jumping: readonly ContinuityJoin[], handles: readonly number[] = []): string {
+  if (options.interpolation === 'linear') return order === 1 ? ' — linear is C0, not C1: a corner at each key.' : '.';
+  if (jumping.length > 0 && jumping.every((j) => j.seam)) return ' — at the seam, where one cycle meets the next.';
+  const rule = typeof options.tangents === 'string' ? options.tangents : options.tangents.rule;
+  const cubic = options.interpolation === 'catmull-rom';
+  if (order === 1) {
+    const broken = jumping.filter((j) => handles.includes(j.key)).map((j) => j.key);
+    if (cubic && broken.length > 0) return ` — ${list(broken)}: own handles with two slopes, a corner.`;
+    if (cubic && rule === 'uniform') return ' — the lecture’s tangents are slopes per segment; on uneven key times they differ in t. Time-scaled tangents remove the jumps.';
+    if (cubic && rule === 'kochanek-bartels') return ' — Kochanek-Bartels with continuity C ≠ 0, or on uneven key times, gives a key two slopes: a corner.';
+    return '.';
+  }
+  const inner = joins.filter((j) => !j.seam);
+  if (inner.every((j) => j.order === 'C2')) return ' — C2: the curvature does not jump.';
+  if (inner.every((j) => j.order === 'C1' || j.order === 'C2')) return ` — ${capital(cubic ? (RULE_NAMES[rule] ?? rule) : options.interpolation)} is C1, not C2.`;
+  return ' — and here even dp/dt jumps: on these key times the curve is not C1 in t.';
+}

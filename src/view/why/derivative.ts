@@ -2,6 +2,7 @@ import { el } from '../kit/dom';
 import { isNarrow } from '../kit/narrow';
 import { axisBottom, axisLeft } from 'd3-axis';
 import type { ContinuityJoin, Spline } from '../../spline';
+import { jumpReason } from './continuity-words';
 import { hookElement } from '../steps/content';
 import { formatDecimal, formatText } from '../format';
 import type { PlotModel } from '../model';
@@ -97,20 +98,8 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
   const rest = el('span', 'sl-visually-hidden');
   rest.append(...hooks.filter((_, k) => !shown.has(joins[k]!.key)));
   out.push(rest);
-  const why =
-    order === 1
-      ? spline.options.interpolation === 'linear'
-        ? ' — linear is C0, not C1: a corner at each key.'
-        : spline.options.tangents === 'uniform'
-          ? ' — the lecture’s tangents are slopes per segment; on uneven key times they differ in t. Time-scaled tangents remove the jumps.'
-          : '.'
-      : spline.options.interpolation === 'linear'
-        ? '.'
-        : joins.every((j) => j.order === 'C2')
-          ? ' — C2: the curvature does not jump.'
-          : joins.every((j) => j.order === 'C1' || j.order === 'C2')
-          ? ' — Catmull-Rom is C1, not C2.'
-          : ' — and here even dp/dt jumps: on these key times the curve is not C1 in t.';
+  const handles = spline.keys.flatMap((k, i) => (k.handles && k.handles !== 'auto' ? [i] : []));
+  const why = jumpReason(spline.options, order, joins, jumps, handles);
   out.push(`${why}`);
   return out;
 }

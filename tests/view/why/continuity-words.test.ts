@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { cubicPanel } from '../../../src/view/why/continuity-words';
+import { cubicPanel, jumpReason } from '../../../src/view/why/continuity-words';
 import { createSpline, type CreateSplineOptions, type Key } from '../../../src/spline';
 
 /* The gallery's third panel, named and worded from the joins of the figure's cubic. */
@@ -58,5 +58,27 @@ describe('the continuity gallery’s cubic panel', () => {
   it('cycles: a closed loop’s seam is C1; a plain loop of 0:0, 2:2, 5:−4 jumps from −4 back to 0', () => {
     expect(panelOf(EVEN, { ends: 'closed', extrapolation: 'loop' }).panel.words).toContain('the seam at t = 3, one cycle into the next, is C1');
     expect(panelOf(LECTURE, { extrapolation: 'loop' }).panel.words).toContain('the seam at t = 5, one cycle into the next, is jumps in value');
+  });
+});
+
+describe('the derivative plot’s reason for a jump', () => {
+  const reason = (keys: readonly Key[], options: CreateSplineOptions, order: 1 | 2) => {
+    const spline = createSpline(keys, { interpolation: 'catmull-rom', ...options });
+    const joins = spline.continuity();
+    const jumping = joins.filter((j) => Math.abs(order === 1 ? j.slopeJump : j.curvatureJump) > 1e-9);
+    const handles = keys.flatMap((k, i) => (k.handles && k.handles !== 'auto' ? [i] : []));
+    return jumpReason(spline.options, order, joins, jumping, handles);
+  };
+  it('natural: C2; monotone: C1 not C2; broken handles: the key’s own two slopes', () => {
+    expect(reason(LECTURE, { interpolation: 'natural' }, 2)).toBe(' — C2: the curvature does not jump.');
+    // Monotone on 0:0, 1:1, 2:3, 3:4: slopes 3/4, 3/2, 3/2, 3/4; at key 1 p″ is 2(3/4 + 3 − 3) = 3/2
+    // from the left and 2(6 − 3 − 3/2) = 3 from the right: C1, not C2.
+    expect(reason([{ t: 0, p: 0 }, { t: 1, p: 1 }, { t: 2, p: 3 }, { t: 3, p: 4 }], { tangents: 'monotone' }, 2)).toBe(' — Monotone is C1, not C2.');
+    const keys: Key[] = [LECTURE[0]!, { t: 2, p: 2, handles: 'broken', in: { slope: 1 }, out: { slope: -1 } }, LECTURE[2]!];
+    expect(reason(keys, { tangents: 'time-scaled' }, 1)).toBe(' — key 1: own handles with two slopes, a corner.');
+    expect(reason(LECTURE, {}, 1)).toContain('Time-scaled tangents remove the jumps');
+  });
+  it('a loop that only jumps at its seam says so', () => {
+    expect(reason(EVEN, { interpolation: 'natural', ends: 'not-a-knot', extrapolation: 'loop' }, 1)).toBe(' — at the seam, where one cycle meets the next.');
   });
 });
