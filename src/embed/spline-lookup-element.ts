@@ -6,6 +6,7 @@ import { browserStorage, mountExercise } from '../view/exercise/session.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
+import type { CompareEntry } from '../model/compare.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import * as whyViews from '../view/why/views.ts';
 import figureCss from '../view/figure.css?inline';
@@ -191,6 +192,14 @@ export class SplineLookupElement extends HTMLElement {
   }
   set ends(value: Ends | null) {
     this.#set('ends', value);
+  }
+  /** compare=: the schemes and rules drawn together, in order; [] when off. Set a list, or a comma string, or null to turn it off. */
+  get compare(): readonly CompareEntry[] {
+    return this.#current().compare ?? [];
+  }
+  set compare(value: readonly string[] | string | null) {
+    const list = value === null ? '' : typeof value === 'string' ? value : value.join(',');
+    this.#set('compare', list === '' ? null : list);
   }
   get t(): number {
     return this.#current().t;

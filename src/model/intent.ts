@@ -1,11 +1,12 @@
 import type { Ends, Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline';
+import type { CompareEntry } from './compare';
 import { setKeyHandles, setKeyInterpolation, setKeyTcb } from './key-edits';
 import type { Tcb } from './tangents';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
 import {
   addKey, buildProblem, editKey, endKeys, endsProblem, joinsEnds, keyAt, keyCount, moveKey, setEnds, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation,
-  setSlope, setStep, setT, setTangents, snap, toggleView, type AppState, type View,
+  setCompare, setSlope, setStep, setT, setTangents, snap, toggleView, type AppState, type View,
 } from './state';
 
 /**
@@ -45,6 +46,8 @@ export type Intent =
   /** The end condition menu: undefined is the scheme's default (natural ends; Catmull-Rom open). */
   | { readonly kind: 'ends'; readonly value: Ends | undefined }
   | { readonly kind: 'toggle-view'; readonly view: View }
+  /** compare=: the schemes drawn together (none: comparing off). */
+  | { readonly kind: 'compare'; readonly entries: readonly CompareEntry[] }
   /** The slope view's key i and how many of its derivation lines show. */
   | { readonly kind: 'slope'; readonly key: number; readonly line: number };
 
@@ -144,6 +147,8 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
       return setEndsChecked(state, intent.value);
     case 'toggle-view':
       return ok(toggleView(state, intent.view));
+    case 'compare':
+      return ok(setCompare(state, intent.entries));
     case 'slope':
       return ok(setSlope(state, intent.key, intent.line));
   }

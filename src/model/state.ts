@@ -250,6 +250,12 @@ export function setViews(state: AppState, views: readonly string[]): AppState {
   return { ...state, views: VIEWS.filter((v) => views.includes(v)) };
 }
 
+/** compare= set to these entries (an empty list turns comparing off). */
+export function setCompare(state: AppState, entries: readonly CompareEntry[]): AppState {
+  const { compare: _drop, ...rest } = state;
+  return entries.length > 0 ? { ...rest, compare: [...entries] } : rest;
+}
+
 export function toggleView(state: AppState, view: View): AppState {
   const on = state.views.includes(view);
   return setViews(state, on ? state.views.filter((v) => v !== view) : [...state.views, view]);

@@ -119,7 +119,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const table = has('table')
     ? createKeyTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;
-  const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view })) : null;
+  const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view }), (entries) => emit({ kind: 'compare', entries })) : null;
   const keymap = createKeymapView(uid);
   if (skip) root.append(skip);
   root.append(alert.root);

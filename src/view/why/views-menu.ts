@@ -1,5 +1,7 @@
 import { el } from '../kit/dom';
 import { VIEWS, type AppState, type View } from '../../model/state';
+import type { CompareEntry } from '../../model/compare';
+import { createCompareMenu } from './compare-menu';
 
 /** What each view's toggle says. */
 export const VIEW_LABELS: Record<View, string> = {
@@ -31,8 +33,8 @@ export interface ViewsMenu {
   render(state: AppState): void;
 }
 
-/** The "Views" group: one toggle button (aria-pressed) per optional view. */
-export function createViewsMenu(toggle: (view: View) => void): ViewsMenu {
+/** The "Views" group: one toggle button (aria-pressed) per optional view, then compare= (compare-menu.ts). */
+export function createViewsMenu(toggle: (view: View) => void, compare?: (entries: readonly CompareEntry[]) => void): ViewsMenu {
   const root = el('div', 'sl-views');
   root.setAttribute('role', 'group');
   const label = el('span', 'sl-views-label', 'Views');
@@ -48,10 +50,13 @@ export function createViewsMenu(toggle: (view: View) => void): ViewsMenu {
     root.append(b);
     return { v, b };
   });
+  const comparing = compare ? createCompareMenu(compare) : null;
+  if (comparing) root.append(comparing.root);
   return {
     root,
     render(state) {
       for (const { v, b } of buttons) b.setAttribute('aria-pressed', String(state.views.includes(v)));
+      comparing?.render(state);
     },
   };
 }
