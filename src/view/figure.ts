@@ -102,7 +102,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   main.append(plotCol);
   const plot = createPlot(plotWrap, uid, exercise?.marks);
   // The why views (issue 5): derivatives right under the plot, the rest below the steps.
-  const why = createWhyViews(uid, plot.svg, emit, options.loadViews);
+  const why = createWhyViews(uid, plot.svg, emit, options.loadViews, (m) => plot.arrange(m));
   plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,

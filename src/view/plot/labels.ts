@@ -15,7 +15,7 @@ import type { MistakeLabelAt } from './mistake-layer';
  */
 
 /** Font sizes (px) of the plot's labels: figure.css fixes them; the estimate must know them. */
-const SIZE = { key: 17, control: 19, result: 21, ruler: 18, interval: 17, tline: 18, outside: 16, rulerEnd: 15, legend: 15, other: 17, mistake: 17 };
+const SIZE = { key: 17, control: 19, result: 21, ruler: 18, interval: 17, tline: 18, outside: 16, rulerEnd: 15, legend: 15, other: 17, mistake: 17, overshoot: 15 };
 
 interface Item extends LabelSpec {
   node: SVGElement;
@@ -39,6 +39,11 @@ const text = (t: Element | null | undefined): t is SVGTextElement => !!t && (t.t
 function otherPoint(svg: SVGSVGElement): [number, number] | null {
   const c = svg.querySelector<SVGCircleElement>('g.sl-other-rule:not([display="none"]) circle.sl-other-point');
   return c ? [Number(c.getAttribute('cx')), Number(c.getAttribute('cy'))] : null;
+}
+
+/** The compare overlay's overshoot marks: where each is (its data-x, data-y), and its group. */
+function overshootMarks(svg: SVGSVGElement): [number, number, SVGGElement][] {
+  return [...svg.querySelectorAll<SVGGElement>('g.sl-compare-overlay g.sl-overshoot')].map((g) => [Number(g.dataset.x), Number(g.dataset.y), g]);
 }
 
 function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
@@ -80,6 +85,7 @@ function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
     const levels = casteljauPoints(model);
     levels.slice(1).forEach((lv, j) => lv.forEach(([t, p]) => out.push(around(x(t), y(p), j + 2 === levels.length ? 10 : 7))));
   }
+  for (const [mx, my] of overshootMarks(svg)) out.push(around(mx, my, 9));
   return out;
 }
 
@@ -169,6 +175,13 @@ function itemsOf(svg: SVGSVGElement, model: PlotModel): Item[] {
       spots.push({ x: right, y: row, anchor: 'start' }, { x: left, y: row, anchor: 'start' });
     }
     items.push({ node: legend, width: w, size: SIZE.legend, spots, point: null, origin: [0, 0], optional: true, group: true });
+  }
+  // compare='s overshoot marks (why/compare.ts), last and optional: the compare table has the amounts.
+  for (const [mx, my, g] of overshootMarks(svg)) {
+    const t = g.querySelector<SVGTextElement>('text');
+    if (!text(t)) continue;
+    const size = SIZE.overshoot;
+    items.push({ node: t, width: textWidth(t.textContent!, size, false), size, spots: spotsAround(mx, my, 7, size), point: [mx, my], near: [mx, my], origin: [mx, my], optional: true });
   }
   return items;
 }

@@ -28,6 +28,8 @@ export interface Plot {
   renderKeys(model: PlotModel, indices: readonly number[]): void;
   /** The selected key changed from or to one of `indices`: only those keys are redrawn. */
   renderSelection(model: PlotModel, indices: readonly number[]): void;
+  /** Place every label again (labels.ts): after an overlay drawn over the plot added labels of its own. */
+  arrange(model: PlotModel): void;
 }
 
 /**
@@ -169,7 +171,7 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
   return { svg: svgEl, render, renderLookup, renderKeys, renderSelection: (model, indices) => {
     updateKeys(gKeys, model, indices);
     arrangeLabels(svgEl, model, gLeaders);
-  } };
+  }, arrange: (model) => arrangeLabels(svgEl, model, gLeaders) };
 }
 
 export type SvgSelection = Selection<SVGSVGElement, unknown, null, undefined>;

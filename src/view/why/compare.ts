@@ -4,7 +4,6 @@ import { el } from '../kit/dom';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
 import { SVG_NS } from '../plot/layer';
-import { around, placeLabels, spotsAround, textWidth, type Box } from '../plot/place-labels';
 import { r2, type WhyView } from './common';
 
 /*
@@ -33,7 +32,12 @@ function swatch(k: number): SVGSVGElement {
   return svg;
 }
 
-export function createCompareView(mainPlot: SVGSVGElement): WhyView<PlotModel> {
+/**
+ * `arrange` places the main plot's labels again (plot.arrange): the overshoot marks' labels are
+ * low-priority optional items of that arrangement (plot/labels.ts), so a t move, which arranges
+ * the plot's labels anyway, places them without a layout read of its own.
+ */
+export function createCompareView(mainPlot: SVGSVGElement, arrange?: (model: PlotModel) => void): WhyView<PlotModel> {
   const overlay = select(mainPlot).append('g').attr('class', 'sl-compare-overlay').attr('data-layer', 'compare');
   const root = el('section', 'sl-why sl-compare-view');
   root.append(el('h3', 'sl-why-title', 'Compare: the same keys, several schemes'));
@@ -81,65 +85,17 @@ export function createCompareView(mainPlot: SVGSVGElement): WhyView<PlotModel> {
     const marks = overlay.selectAll<SVGGElement, (typeof marked)[number]>('g.sl-overshoot').data(marked).join((e) => {
       const g = e.append('g').attr('class', 'sl-overshoot');
       g.append('circle').attr('r', 7);
-      g.append('line').attr('class', 'sl-overshoot-leader');
       // Below the mark: a key's ⟨t, p⟩ label sits above its point, and overshoot is near keys.
       g.append('text').attr('x', 10).attr('y', 26);
       return g;
     });
+    const at = (d: (typeof marked)[number]) => [r2(frame.x(d.row.measures!.overshoot.t)), r2(frame.y(d.row.measures!.overshoot.p))] as const;
     marks.attr('data-entry', (d) => d.row.entry).attr('data-overshoot', (d) => String(d.row.measures!.overshoot.amount))
-      .attr('transform', (d) => `translate(${r2(frame.x(d.row.measures!.overshoot.t))},${r2(frame.y(d.row.measures!.overshoot.p))})`);
+      .attr('data-x', (d) => at(d)[0]).attr('data-y', (d) => at(d)[1])
+      .attr('transform', (d) => `translate(${at(d)[0]},${at(d)[1]})`);
     marks.select('circle').style('stroke', (d) => COLOURS[d.k]!);
     marks.select('text').text((d) => `${COMPARE_LABELS[d.row.entry]}: overshoot ${cellNumber(d.row.measures!.overshoot.amount)}`);
-    placeMarkLabels(model, marks.nodes());
-  }
-
-  /*
-   * The main plot placed its labels before this overlay was drawn: each mark's text takes the
-   * first spot around its mark that covers none of them, no key and no other mark's text.
-   */
-  function placeMarkLabels({ frame }: PlotModel, nodes: readonly SVGGElement[]): void {
-    if (nodes.length === 0) return;
-    const toUser = mainPlot.getScreenCTM()?.inverse();
-    if (!toUser) return;
-    const boxOf = (n: Element): Box => {
-      const r = n.getBoundingClientRect();
-      const a = new DOMPoint(r.left, r.top).matrixTransform(toUser);
-      const b = new DOMPoint(r.right, r.bottom).matrixTransform(toUser);
-      return { x0: a.x, y0: a.y, x1: b.x, y1: b.y };
-    };
-    const obstacles: Box[] = [];
-    for (const n of mainPlot.querySelectorAll('text, .sl-key circle, .sl-control circle, circle.sl-point, circle.sl-dc-point, circle.sl-mistake-point, .sl-tangent path.sl-ctrl')) {
-      if (!overlay.node()!.contains(n) && (n.tagName !== 'text' || n.textContent) && n.getClientRects().length > 0) obstacles.push(boxOf(n));
-    }
-    const at = nodes.map((g) => {
-      const m = /translate\(([-\d.e]+),([-\d.e]+)\)/.exec(g.getAttribute('transform') ?? '');
-      return m ? [Number(m[1]), Number(m[2])] as const : ([0, 0] as const);
-    });
-    for (const [x, y] of at) obstacles.push(around(x, y, 9));
-    const size = 15;
-    const labels = nodes.map((g, k) => ({ width: textWidth(g.querySelector('text')!.textContent ?? '', size, false), size, spots: spotsAround(at[k]![0], at[k]![1], 7, size), near: at[k]!, optional: true }));
-    const bounds = { x0: frame.margin.left, y0: frame.margin.top, x1: frame.width - frame.margin.right, y1: frame.height - frame.margin.bottom };
-    placeLabels(labels, obstacles, bounds).forEach((spot, k) => {
-      const t = nodes[k]!.querySelector('text')!;
-      const leader = nodes[k]!.querySelector('line')!;
-      // No clear spot on a crowded plot: the mark stays, its amount is in the table.
-      if (!spot) {
-        t.setAttribute('display', 'none');
-        leader.setAttribute('display', 'none');
-        return;
-      }
-      t.removeAttribute('display');
-      const x = r2(spot.x - at[k]![0]);
-      const y = r2(spot.y - at[k]![1]);
-      t.setAttribute('x', String(x));
-      t.setAttribute('y', String(y));
-      t.setAttribute('text-anchor', spot.anchor);
-      // Far from its mark, a label is tied to it by a line to the nearer end of its text.
-      if (spot.leader) {
-        for (const [name, v] of [['x1', 0], ['y1', 0], ['x2', x], ['y2', r2(y - 0.35 * size)]] as const) leader.setAttribute(name, String(v));
-        leader.removeAttribute('display');
-      } else leader.setAttribute('display', 'none');
-    });
+    arrange?.(model);
   }
 
   function drawLegend(rows: readonly CompareRow[]): void {
@@ -194,9 +150,8 @@ export function createCompareView(mainPlot: SVGSVGElement): WhyView<PlotModel> {
       return;
     }
     if (drawnFor !== (model.state.compare ?? []).join()) return render(model);
+    // The plot arranged its labels, the marks' among them, before this (plot/labels.ts).
     drawTable(model, rowsOf(model));
-    // The plot's own labels moved with t (the point, the ruler): the marks' labels give way again.
-    placeMarkLabels(model, overlay.selectAll<SVGGElement, unknown>('g.sl-overshoot').nodes());
   }
 
   return { root, render, renderLookup };

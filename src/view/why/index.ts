@@ -21,7 +21,7 @@ export interface WhyViews {
  * The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in
  * state.views. The slope view emits the key or derivation line it is asked for.
  */
-export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit, loadViews?: () => Promise<WhyMakers>): WhyViews {
+export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit, loadViews?: () => Promise<WhyMakers>, arrange?: (model: PlotModel) => void): WhyViews {
   const chooseSlope = (key: number, line: number) => emit({ kind: 'slope', key, line });
   const under = el('div', 'sl-why-under');
   const panel = el('div', 'sl-why-panel');
@@ -43,7 +43,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
     { v: 'casteljau', make: (m) => m.createCasteljauView(mainPlot), parent: panel, view: null },
     { v: 'arm', make: (m) => m.createArmView(), parent: panel, view: null },
     { v: 'matrix', make: (m) => m.createMatrixView(), parent: panel, view: null },
-    { v: 'compare', make: (m) => m.createCompareView(mainPlot), parent: panel, view: null },
+    { v: 'compare', make: (m) => m.createCompareView(mainPlot, arrange), parent: panel, view: null },
   ];
   under.hidden = true;
   panel.hidden = true;
