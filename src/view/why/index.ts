@@ -85,7 +85,8 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
     return (slot.view = view);
   }
 
-  let overlayDrawn = false;
+  // The views that draw over the main plot: each clears its overlay when turned off, once, not on every t change.
+  const overlays = new Map<View | 'compare', boolean>([['casteljau', false], ['compare', false]]);
   function each(model: PlotModel, full: boolean): void {
     latest = model;
     const on = (v: View | 'compare') => (v === 'compare' ? (model.state.compare ?? []).length > 0 : model.state.views.includes(v));
@@ -104,10 +105,10 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
       if (on(slot.v) && (full || !shown)) view.render(model);
       else if (on(slot.v)) view.renderLookup(model);
     }
-    // The overlay on the main plot clears itself when its view is turned off: once, not on every t change.
-    const overlay = on('casteljau');
-    if (!overlay && overlayDrawn) slots.find((s) => s.v === 'casteljau')?.view?.renderLookup(model);
-    overlayDrawn = overlay;
+    for (const [v, drawn] of overlays) {
+      if (!on(v) && drawn) slots.find((s) => s.v === v)?.view?.renderLookup(model);
+      overlays.set(v, on(v));
+    }
   }
 
   return { under, panel, render: (m) => each(m, true), renderLookup: (m) => each(m, false) };
