@@ -1,7 +1,7 @@
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Engine, type EnginePage, launchEngine, selectedEngines } from '../support/engines/index.ts';
-import { click, currentUrl, hooks, ready, withFigurePage } from '../support/engines/figure.ts';
+import { click, currentUrl, ready, withFigurePage } from '../support/engines/figure.ts';
 import { AXE_SOURCE, axeSerious } from '../support/axe.ts';
 import { SCREENSHOTS } from '../support/page.ts';
 
@@ -140,7 +140,7 @@ for (const name of selectedEngines()) {
         await click(page, 'button[data-control="compare"]');
         await page.waitFor('compare off', () => !new URL(location.href).searchParams.has('compare'), null);
         expect(await page.evaluate(() => document.querySelectorAll('.sl-compare-curve').length, null)).toBe(0);
-        expect(Number((await hooks(page)).t)).toBe(1.5);
+        expect((await currentUrl(page)).searchParams.get('t')).toBe('1.5');
       }));
 
     it('<spline-lookup>.compare: the property sets the attribute and reads the list back; the figure draws it', async () => {

@@ -3,6 +3,7 @@ import type { KeyDerivation } from '../../model/key-derivation';
 import { formatText, mathNumber as N } from '../format';
 import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub, MATHML_NS, type MathChild } from '../mathml';
 import { h, type VChild } from '../vnode';
+import { subscript } from '../plot/step-layers';
 
 /*
  * The slope view's seven lines (notes §6) at key i, for the figure's own rule: lines 1–3 are the
@@ -240,9 +241,9 @@ function kochanekBartelsLines(a: At, tcb: readonly [Rational, Rational, Rational
   const dIn = d.in?.d;
   const dOut = d.out?.d;
   return [
-    { ...secantsLine(a, endNoteOf(a)), rows: [...secantsLine(a, endNoteOf(a)).rows, `; T = ${formatText(T)}, C = ${formatText(C)}, B = ${formatText(B)}${own ? ` (key ${i}’s own)` : ''}`] },
+    { ...secantsLine(a, endNoteOf(a)), rows: [...secantsLine(a, endNoteOf(a)).rows, `, with T = ${formatText(T)}, C = ${formatText(C)}, B = ${formatText(B)}${own ? ` (key ${i}’s own)` : ''}`] },
     {
-      rows: [...tangent(false), ',', ...tangent(true), 'Kochanek-Bartels: the tangent arriving (d⁻) and leaving (d⁺) key i, each a weighted sum of the two secants'],
+      rows: [...tangent(false), ',', ...tangent(true), `Kochanek-Bartels: the tangent arriving at key ${i} (d⁻) and leaving it (d⁺), each a weighted sum of the two secants`],
       spoken: `Kochanek-Bartels with tension ${formatText(T)}, continuity ${formatText(C)}, bias ${formatText(B)}: arriving ${dIn ? formatText(dIn) : 'none'}, leaving ${dOut ? formatText(dOut) : 'none'}.`,
     },
     ...perSegmentControls(a, (s) => dSide(i, s), (leaving) => (leaving ? '⁺' : '⁻')),
@@ -342,7 +343,7 @@ function naturalLines(a: At, ends: string, traced: boolean): SlopeLine[] {
   const m = a.d.out?.slope ?? a.d.in?.slope ?? Rational.of(0n);
   return [
     {
-      rows: [`The slope is global: no formula at key ${i} alone gives it. Step 3's system A·m = r solves every key's slope m₀ … m${a.d.last} at once (${ENDS[ends] ?? ends}), so that p″ agrees at every inner key${traced ? '; step 3’s card shows the system with its numbers' : ''}.`],
+      rows: [`The slope is global: no formula at key ${i} alone gives it. Step 3's system A·m = r solves every key's slope ${subscript('m', 0)} … ${subscript('m', a.d.last)} at once (${ENDS[ends] ?? ends}), so that p″ agrees at every inner key${traced ? '; step 3’s card shows the system with its numbers' : ''}.`],
       spoken: `The natural spline's slope is global: step 3 solves one system for every key's slope.`,
     },
     { rows: [...broken([sub('m', i), '=', N(m)]), `the solved slope at key ${i}: moving any key changes it`], spoken: `The solved slope at key ${i} is ${formatText(m)}.` },
