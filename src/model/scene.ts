@@ -1,6 +1,5 @@
 import { createSpline, keySlope, optionValues, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline';
 import { compareSpline, type CompareEntry } from './compare';
-import { keyDerivation, type KeyDerivation } from './key-derivation';
 import { keyAt, keysMovedInPlace, sameSplineInput, slopeOf, splineOf, type AppState } from './state';
 
 /**
@@ -39,8 +38,6 @@ export interface Comparisons {
    * where its segments are linear, catmullRom (the lecture's own by default: the cubic the notes derive).
    */
   readonly cubic: Spline;
-  /** The slope view's derivation at its key under cubic's rule or scheme; null with fewer than two keys or no exact form. */
-  readonly derivation: KeyDerivation | null;
   /** The same spline under the other out-of-range rule: what clamp gives where the figure extrapolates, and back. */
   readonly otherRule: Spline;
   /** compare=: each entry's spline on the same keys, the figure's rule outside them (entries the math refuses are left out). */
@@ -125,7 +122,6 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
   const { lookup, exact } = lookupAt(spline, state.t);
   const { extrapolation, tangents } = spline.options;
   let slope: KeySlope | null | undefined;
-  let derivation: KeyDerivation | null | undefined;
   return {
     state,
     spline,
@@ -164,10 +160,6 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
       },
       get cubic() {
         return spline.options.interpolation === 'linear' ? this.catmullRom : spline;
-      },
-      get derivation() {
-        if (derivation === undefined) derivation = keyDerivation(this.cubic, slopeOf(state).key);
-        return derivation;
       },
     },
   };

@@ -36,9 +36,14 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Then the merge's own fixes (the options checked together, the exercises' scope check in the
 // parser, the overshoot labels' placement, the card patcher's copies) measured 70.1 KB first load
 // and 90.0 KB embed, 96.7 KB with every chunk.
-const DEMO_FIRST_BUDGET = 70.1 * 1024;
-const DEMO_ALL_BUDGET = 96.8 * 1024;
-const EMBED_BUDGET = 90.1 * 1024;
+// s4-why (the why-views follow every rule and scheme; compare in the Views group) measured 70.6 KB
+// first load (+0.5: the compare toggle and its picker, which a first visit shows, and the scene's
+// `cubic`), 97.2 KB embed (+7.1: the slope derivation for eleven rules and schemes, the gallery's
+// and the derivative plot's words, all bundled in the element) and 103.4 KB with every chunk (+6.7:
+// the same code in the lazy why-views chunk).
+const DEMO_FIRST_BUDGET = 70.6 * 1024;
+const DEMO_ALL_BUDGET = 103.4 * 1024;
+const EMBED_BUDGET = 97.2 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;

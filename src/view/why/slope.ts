@@ -1,6 +1,6 @@
 import { el } from '../kit/dom';
 import type { Key, Spline } from '../../spline';
-import type { KeyDerivation } from '../../model/key-derivation';
+import { keyDerivation, type KeyDerivation } from '../../model/key-derivation';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';
@@ -89,7 +89,8 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
       );
     }
     select.value = String(key);
-    const d = model.compare.derivation;
+    // The model's builder, run here so its code loads with the why views, not on a first visit.
+    const d = keyDerivation(model.compare.cubic, key);
     if (!d) {
       numbers.replaceChildren('These keys have no exact form for the derivation.');
       list.replaceChildren();
