@@ -6,7 +6,6 @@ import { browserStorage, mountExercise } from '../view/exercise/session.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
-import type { CompareEntry } from '../model/compare.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import * as whyViews from '../view/why/views.ts';
 import figureCss from '../view/figure.css?inline';
@@ -194,7 +193,7 @@ export class SplineLookupElement extends HTMLElement {
     this.#set('ends', value);
   }
   /** compare=: the schemes and rules drawn together, in order; [] when off. Set a list, or a comma string, or null to turn it off. */
-  get compare(): readonly CompareEntry[] {
+  get compare(): readonly string[] {
     return this.#current().compare ?? [];
   }
   set compare(value: readonly string[] | string | null) {
