@@ -200,6 +200,14 @@ export class SplineLookupElement extends HTMLElement {
   set ends(value: Ends | null) {
     this.#set('ends', value);
   }
+  /** compare=: the schemes and rules drawn together, in order; [] when off. Set a list, or a comma string, or null to turn it off. */
+  get compare(): readonly string[] {
+    return this.#current().compare ?? [];
+  }
+  set compare(value: readonly string[] | string | null) {
+    const list = value === null ? '' : typeof value === 'string' ? value : value.join(',');
+    this.#set('compare', list === '' ? null : list);
+  }
   get t(): number {
     return this.#current().t;
   }

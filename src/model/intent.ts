@@ -1,4 +1,5 @@
 import type { Ends, Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline';
+import type { CompareEntry } from './compare';
 import { setKeyHandles, setKeyInterpolation, setKeyTcb, type HandleSide } from './key-edits';
 import { dragHandle, nudgeHandle, typeHandles, toggleHandles } from './handle-intents';
 import type { Tcb } from './tangents';
@@ -6,7 +7,7 @@ import { parseNumber } from './number';
 import { tProblem } from './rules';
 import {
   addKey, buildProblem, editKey, endKeys, endsProblem, joinsEnds, keyAt, keyCount, moveKey, setEnds, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation,
-  setSlope, setStep, setT, setTangents, snap, toggleView, type AppState, type View,
+  setCompare, setSlope, setStep, setT, setTangents, snap, toggleView, type AppState, type View,
 } from './state';
 
 /**
@@ -57,6 +58,8 @@ export type Intent =
   /** The end condition menu: undefined is the scheme's default (natural ends; Catmull-Rom open). */
   | { readonly kind: 'ends'; readonly value: Ends | undefined }
   | { readonly kind: 'toggle-view'; readonly view: View }
+  /** compare=: the schemes drawn together (none: comparing off). */
+  | { readonly kind: 'compare'; readonly entries: readonly CompareEntry[] }
   /** The slope view's key i and how many of its derivation lines show. */
   | { readonly kind: 'slope'; readonly key: number; readonly line: number };
 
@@ -164,6 +167,8 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
       return setEndsChecked(state, intent.value);
     case 'toggle-view':
       return ok(toggleView(state, intent.view));
+    case 'compare':
+      return ok(setCompare(state, intent.entries));
     case 'slope':
       return ok(setSlope(state, intent.key, intent.line));
   }

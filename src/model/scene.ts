@@ -33,6 +33,11 @@ export interface Comparisons {
   readonly lecture: Spline;
   /** The slope view's derivation at its key (notes §6); null with fewer than two keys or no exact form. */
   readonly slope: KeySlope | null;
+  /**
+   * The figure's cubic, for the slope view and the continuity gallery: the figure's spline, or
+   * where its segments are linear, catmullRom (the lecture's own by default: the cubic the notes derive).
+   */
+  readonly cubic: Spline;
   /** The same spline under the other out-of-range rule: what clamp gives where the figure extrapolates, and back. */
   readonly otherRule: Spline;
   /** compare=: each entry's spline on the same keys, the figure's rule outside them (entries the math refuses are left out). */
@@ -152,6 +157,9 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
           }
         }
         return slope;
+      },
+      get cubic() {
+        return spline.options.interpolation === 'linear' ? this.catmullRom : spline;
       },
     },
   };

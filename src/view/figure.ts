@@ -102,7 +102,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   main.append(plotCol);
   const plot = createPlot(plotWrap, uid, exercise?.marks);
   // The why views (issue 5): derivatives right under the plot, the rest below the steps.
-  const why = createWhyViews(uid, plot.svg, emit, options.loadViews);
+  const why = createWhyViews(uid, plot.svg, emit, options.loadViews, (m) => plot.arrange(m));
   plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,
@@ -119,7 +119,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const table = has('table')
     ? createKeyTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;
-  const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view })) : null;
+  const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view }), (entries) => emit({ kind: 'compare', entries })) : null;
   const keymap = createKeymapView(uid);
   if (skip) root.append(skip);
   root.append(alert.root);

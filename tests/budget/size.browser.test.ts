@@ -51,10 +51,18 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // code that loads and waits for them, and says so when a load fails); the one-file embed, which
 // bundles all of it, 90.94 KB (+0.9: that same loading code). Budgets: those, rounded up to 0.1 KB.
 // The 45 KB targets are still open: the math's rules and schemes loaded with their state is next.
-// Merged (issue 12 and 14 together): MEASURED.
-const DEMO_FIRST_BUDGET = 0 * 1024;
-const DEMO_ALL_BUDGET = 0 * 1024;
-const EMBED_BUDGET = 0 * 1024;
+// s4-why (the why-views follow every rule and scheme; compare in the Views group) measured 70.6 KB
+// first load (+0.5: the compare toggle and its picker, which a first visit shows, and the scene's
+// `cubic`), 97.2 KB embed (+7.1: the slope derivation for eleven rules and schemes, the gallery's
+// and the derivative plot's words, all bundled in the element) and 103.4 KB with every chunk (+6.7:
+// the same code in the lazy why-views chunk).
+// All three merged (this stop's measure, `npx vitest run tests/budget` after `npm run build`): 65.1 KB
+// first load, 106.9 KB with every chunk, 101.7 KB embed. Budgets: those, rounded up by 0.1 KB.
+// Issue 12's 45 KB targets are open: the math's rules and schemes by a registry, and the embed's
+// lazy parts as files beside it, are the way there.
+const DEMO_FIRST_BUDGET = 65.2 * 1024;
+const DEMO_ALL_BUDGET = 107.0 * 1024;
+const EMBED_BUDGET = 101.8 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;

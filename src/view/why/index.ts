@@ -21,7 +21,7 @@ export interface WhyViews {
  * The "why" views of the lecture's second half (notes §1, §5–7); each shown when its name is in
  * state.views. The slope view emits the key or derivation line it is asked for.
  */
-export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit, loadViews?: () => Promise<WhyMakers>): WhyViews {
+export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit, loadViews?: () => Promise<WhyMakers>, arrange?: (model: PlotModel) => void): WhyViews {
   const chooseSlope = (key: number, line: number) => emit({ kind: 'slope', key, line });
   const under = el('div', 'sl-why-under');
   const panel = el('div', 'sl-why-panel');
@@ -43,7 +43,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
     { v: 'casteljau', make: (m) => m.createCasteljauView(mainPlot), parent: panel, view: null },
     { v: 'arm', make: (m) => m.createArmView(), parent: panel, view: null },
     { v: 'matrix', make: (m) => m.createMatrixView(), parent: panel, view: null },
-    { v: 'compare', make: (m) => m.createCompareView(mainPlot), parent: panel, view: null },
+    { v: 'compare', make: (m) => m.createCompareView(mainPlot, arrange), parent: panel, view: null },
   ];
   under.hidden = true;
   panel.hidden = true;
@@ -85,7 +85,8 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
     return (slot.view = view);
   }
 
-  let overlayDrawn = false;
+  // The views that draw over the main plot: each clears its overlay when turned off, once, not on every t change.
+  const overlays = new Map<View | 'compare', boolean>([['casteljau', false], ['compare', false]]);
   function each(model: PlotModel, full: boolean): void {
     latest = model;
     const on = (v: View | 'compare') => (v === 'compare' ? (model.state.compare ?? []).length > 0 : model.state.views.includes(v));
@@ -104,10 +105,10 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
       if (on(slot.v) && (full || !shown)) view.render(model);
       else if (on(slot.v)) view.renderLookup(model);
     }
-    // The overlay on the main plot clears itself when its view is turned off: once, not on every t change.
-    const overlay = on('casteljau');
-    if (!overlay && overlayDrawn) slots.find((s) => s.v === 'casteljau')?.view?.renderLookup(model);
-    overlayDrawn = overlay;
+    for (const [v, drawn] of overlays) {
+      if (!on(v) && drawn) slots.find((s) => s.v === v)?.view?.renderLookup(model);
+      overlays.set(v, on(v));
+    }
   }
 
   return { under, panel, render: (m) => each(m, true), renderLookup: (m) => each(m, false) };
