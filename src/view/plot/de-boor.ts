@@ -20,12 +20,14 @@ export const deBoorLayer: Layer = (g, { spline, state, frame }) => {
     .join('path')
     .attr('class', 'sl-de-boor')
     .attr('d', () => keys.map((k, i) => `${i ? 'L' : 'M'}${Math.round(x(k.t) * 100) / 100},${Math.round(y(k.p) * 100) / 100}`).join(''));
+  const narrow = isNarrow(frame.width);
   g.selectAll<SVGTextElement, string>('text.sl-de-boor-note')
-    .data(on ? [isNarrow(frame.width) ? 'the curve misses the inner keys (dashed)' : 'dashed: the keys’ control polygon; the curve does not pass through the inner keys'] : [])
+    .data(on ? [narrow ? 'the curve misses the inner keys (dashed)' : 'dashed: the keys’ control polygon; the curve does not pass through the inner keys'] : [])
     .join('text')
     .attr('class', 'sl-de-boor-note')
     .attr('data-note', 'b-spline')
-    .attr('x', margin.left + 6)
+    // From the plot's left edge, so the line ends before the t axis's name.
+    .attr('x', 4)
     .attr('y', frame.height - margin.bottom + 42)
     .text((d) => d);
 };

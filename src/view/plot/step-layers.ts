@@ -23,6 +23,8 @@ export const intervalLayer: Layer = (g, model) => {
   let a = lookup.t0;
   let b = lookup.t1;
   let label = `segment ${lookup.segment}: [${subscript('t', lookup.segment)}, ${subscript('t', lookup.segment + 1)}]`;
+  // A B-spline's piece runs between its Bezier times, not between two keys (step 1's card says so).
+  if (state.interpolation === 'b-spline') label = `piece ${lookup.segment}: [${formatDecimal(Number(lookup.t0.toPrecision(4)))}, ${formatDecimal(Number(lookup.t1.toPrecision(4)))}]`;
   if (lookup.cycle) label = `cycle k = ${lookup.cycle.k}: t wraps to ${formatDecimal(Number(lookup.cycle.wrapped.toPrecision(6)))}, segment ${lookup.segment}`;
   else if (lookup.region === 'before') [a, b, label] = [Math.max(lo, Math.min(lookup.t, spline.start)), spline.start, `before the keys: ${state.extrapolation}`];
   else if (lookup.region === 'after') [a, b, label] = [spline.end, Math.min(hi, Math.max(lookup.t, spline.end)), `after the keys: ${state.extrapolation}`];
@@ -33,7 +35,7 @@ export const intervalLayer: Layer = (g, model) => {
     .attr('y', margin.top)
     .attr('height', height - margin.top - margin.bottom);
   // On a narrow plot the symbols go; the step card still has them.
-  if (isNarrow(frame.width) && (lookup.region === 'inside' || lookup.cycle)) label = `segment ${lookup.segment}`;
+  if (isNarrow(frame.width) && (lookup.region === 'inside' || lookup.cycle)) label = `${state.interpolation === 'b-spline' ? 'piece' : 'segment'} ${lookup.segment}`;
   const half = label.length * 4.8;
   const px = x(lookup.t);
   const w = frame.width;

@@ -40,8 +40,9 @@ export function solveRows(steps: readonly SolveStep[], t: Num, timeControls: rea
     [
       `time is a cubic of u here: t(u) is the Bezier of time’s control points${controls}, so u solves `,
       math([mrow(mi('t'), mo('('), mi('u'), mo(')')), '=', mi('t'), '=', mn(formatText(t))]),
-      ', from the linear guess, by Newton’s method (bisection where Newton would leave the bracket):',
     ],
+    // Its own row: after the formula, a line that began with ", from …" read as a stray comma.
+    ['From the linear guess, by Newton’s method (bisection where Newton would leave the bracket):'],
     [solveTable(steps)],
   ];
 }
