@@ -135,6 +135,11 @@ for (const name of selectedEngines()) {
         await page.press('Control+z');
         await page.waitFor('b-spline back', () => new URL(location.href).searchParams.get('compare') === 'linear,catmull-rom,natural,b-spline,monotone', null);
         expect(await page.evaluate(() => (document.querySelector<HTMLInputElement>('input[data-control="compare-b-spline"]')!).checked, null)).toBe(true);
+        // A press outside the menu closes the picker too.
+        await click(page, 'button[data-control="compare-pick"]');
+        expect(await page.evaluate(() => document.querySelector('button[data-control="compare-pick"]')!.getAttribute('aria-expanded'), null)).toBe('true');
+        await click(page, 'h1');
+        expect(await page.evaluate(() => document.querySelector('button[data-control="compare-pick"]')!.getAttribute('aria-expanded'), null)).toBe('false');
         // Rows at t = 1.5: one per scheme in the table.
         expect(await page.evaluate(() => document.querySelectorAll('[data-trace="compare"] tbody tr').length, null)).toBe(5);
         await click(page, 'button[data-control="compare"]');

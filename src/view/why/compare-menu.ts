@@ -54,9 +54,15 @@ export function createCompareMenu(choose: (entries: readonly CompareEntry[]) => 
     return { entry, box };
   });
   toggle.addEventListener('click', () => choose(current.length > 0 ? [] : last));
+  // A press outside the menu closes the picker, as a menu's would (composedPath: inside <spline-lookup>'s shadow root too).
+  const outside = (e: Event) => {
+    if (!e.composedPath().includes(root)) show(false);
+  };
   const show = (on: boolean) => {
     pick.hidden = !on;
     open.setAttribute('aria-expanded', String(on));
+    if (on) root.ownerDocument.addEventListener('pointerdown', outside, true);
+    else root.ownerDocument.removeEventListener('pointerdown', outside, true);
   };
   open.addEventListener('click', () => show(open.getAttribute('aria-expanded') !== 'true'));
   pick.addEventListener('keydown', (e) => {

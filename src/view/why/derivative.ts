@@ -81,12 +81,14 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
     el.dataset.key = String(j.key);
     return el;
   });
-  if (joins.length === 0) return [`${name}: there is no interior key, so nothing can jump.`];
+  // A B-spline's pieces join between keys (at its knots), every other scheme's at the keys.
+  const at = spline.options.interpolation === 'b-spline' ? 'join' : 'key';
+  if (joins.length === 0) return [`${name}: there is no interior ${at}, so nothing can jump.`];
   if (jumps.length === 0) {
     const rung = order === 1 ? 'C1: the slopes meet' : 'C2: the second derivatives meet too';
     const hidden = el('span', 'sl-visually-hidden');
     hidden.append(...hooks);
-    return [`${name} is continuous at every key (${rung}).`, hidden];
+    return [`${name} is continuous at every ${at} (${rung}).`, hidden];
   }
   const out: (Node | string)[] = [];
   const shown = new Set(jumps.slice(0, 6).map((j) => j.key));
@@ -94,7 +96,7 @@ function sentence(spline: Spline, order: Order, joins: readonly ContinuityJoin[]
     if (!shown.has(j.key)) return;
     out.push(out.length === 0 ? `${name} jumps by ` : ', by ', hooks[k]!, ` at t = ${formatText(j.t)}`);
   });
-  if (jumps.length > 6) out.push(`, and at ${jumps.length - 6} more keys`);
+  if (jumps.length > 6) out.push(`, and at ${jumps.length - 6} more ${at}s`);
   const rest = el('span', 'sl-visually-hidden');
   rest.append(...hooks.filter((_, k) => !shown.has(joins[k]!.key)));
   out.push(rest);
