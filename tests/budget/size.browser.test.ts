@@ -56,13 +56,14 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // `cubic`), 97.2 KB embed (+7.1: the slope derivation for eleven rules and schemes, the gallery's
 // and the derivative plot's words, all bundled in the element) and 103.4 KB with every chunk (+6.7:
 // the same code in the lazy why-views chunk).
-// All three merged (this stop's measure, `npx vitest run tests/budget` after `npm run build`): 65.1 KB
-// first load, 106.9 KB with every chunk, 101.7 KB embed. Budgets: those, rounded up by 0.1 KB.
+// All three merged, and the merge's fixes (the B-spline's piece label, Compare's picker closing on a
+// press outside; `npx vitest run tests/budget` after `npm run build`): 65.2 KB first load, 107.0 KB
+// with every chunk, 101.8 KB embed (each just above the printed tenth). Budgets: 0.2 KB above.
 // Issue 12's 45 KB targets are open: the math's rules and schemes by a registry, and the embed's
 // lazy parts as files beside it, are the way there.
-const DEMO_FIRST_BUDGET = 65.2 * 1024;
-const DEMO_ALL_BUDGET = 107.0 * 1024;
-const EMBED_BUDGET = 101.8 * 1024;
+const DEMO_FIRST_BUDGET = 65.4 * 1024;
+const DEMO_ALL_BUDGET = 107.2 * 1024;
+const EMBED_BUDGET = 102.0 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
