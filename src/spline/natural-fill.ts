@@ -1,5 +1,5 @@
 import type { KeyAccess } from './catmull-rom.ts';
-import type { KeyTable } from './keys.ts';
+import { type KeyTable, timeOf } from './keys.ts';
 import type { SegmentTable } from './segments.ts';
 import type { Ends } from './types.ts';
 
@@ -11,11 +11,6 @@ import type { Ends } from './types.ts';
  * boxed number per operation and an array per row: 60–80 ms for 10⁵ keys against about 3 here.
  * The exact lookup keeps the generic path (rationals), and with it the system it shows.
  */
-
-/** Key j's time (timeOf, on the table's own fields). */
-function timeAt(table: KeyTable, j: number): number {
-  return table.times ? (table.times[j] as number) : table.start + j * table.dt;
-}
 
 /** solveTridiagonal in floats, in place of its arrays: x into `x`; c and d are scratch of the same length. */
 function thomas(sub: Float64Array, diag: Float64Array, sup: Float64Array, rhs: Float64Array, x: Float64Array, c: Float64Array, d: Float64Array): void {
@@ -188,7 +183,7 @@ export function fillNaturalSegments(into: SegmentTable, table: KeyTable, slopes:
       c[r + 1] = times[i + 1] as number;
     }
     const j = r + offset;
-    const third = (timeAt(table, i + 1) - timeAt(table, i)) / 3;
+    const third = (timeOf(table, i + 1) - timeOf(table, i)) / 3;
     const b0 = p[i] as number;
     const b3 = p[i + 1] as number;
     const b1 = b0 + third * (slopes[i] as number);
