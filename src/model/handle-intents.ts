@@ -1,5 +1,5 @@
 import type { Handle } from '../spline';
-import { handleAtPoint, keyHandleState, setHandles, setHandleSlope, toggleBroken, WEIGHT_RANGE, type Edited, type HandleSide } from './key-edits';
+import { clampWeight, handleAtPoint, keyHandleState, setHandles, setHandleSlope, type Edited, type HandleSide } from './key-edits';
 import { formatNumber } from './number';
 import { parseHandle } from './key-fields';
 import { snap, type AppState } from './state';
@@ -10,7 +10,7 @@ import { snap, type AppState } from './state';
  */
 
 const GRID = 0.01;
-const clampWeight = (w: number) => Math.min(WEIGHT_RANGE[1], Math.max(WEIGHT_RANGE[0], snap(w, GRID)));
+const gridWeight = (w: number) => clampWeight(snap(w, GRID));
 
 export function dragHandle(
   state: AppState,
@@ -18,7 +18,7 @@ export function dragHandle(
 ): Edited {
   const at = handleAtPoint(state, index, side, t, p, weighted);
   if (!at) return { state, problem: `key ${index} has no ${side} handle` };
-  const weight = clampWeight(at.weight);
+  const weight = gridWeight(at.weight);
   // On the grid the weight may move a little: the slope is the pointer's through the handle's own time.
   const slope = weighted ? (at.slope * at.weight) / weight : at.slope;
   return setHandleSlope(state, index, side, snap(slope, GRID), { ...(weighted ? { weight } : {}), ...(mode ? { mode } : {}) });
@@ -26,10 +26,8 @@ export function dragHandle(
 
 export function nudgeHandle(state: AppState, { index, side, dSlope, dWeight }: { index: number; side: HandleSide; dSlope: number; dWeight: number }): Edited {
   const now = keyHandleState(state, index)[side];
-  return setHandleSlope(state, index, side, snap(now.slope + dSlope, GRID), dWeight ? { weight: clampWeight(now.weight + dWeight) } : {});
+  return setHandleSlope(state, index, side, snap(now.slope + dSlope, GRID), dWeight ? { weight: gridWeight(now.weight + dWeight) } : {});
 }
-
-export const toggleHandles = (state: AppState, index: number): Edited => toggleBroken(state, index);
 
 /** "in; out", each a slope with an optional @weight; one part sets both sides. */
 export function typeHandles(state: AppState, index: number, text: string): Edited {

@@ -1,7 +1,7 @@
 import type { Ends, Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline';
 import type { CompareEntry } from './compare';
-import { setKeyHandles, setKeyInterpolation, setKeyTcb, type HandleSide } from './key-edits';
-import { dragHandle, nudgeHandle, typeHandles, toggleHandles } from './handle-intents';
+import { setKeyHandles, setKeyInterpolation, setKeyTcb, toggleBroken, type HandleSide } from './key-edits';
+import { dragHandle, nudgeHandle, typeHandles } from './handle-intents';
 import type { Tcb } from './tangents';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
@@ -158,7 +158,7 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
     case 'nudge-handle':
       return builds(state, nudgeHandle(state, intent));
     case 'toggle-handles':
-      return builds(state, toggleHandles(state, intent.index));
+      return builds(state, toggleBroken(state, intent.index));
     case 'type-handles':
       return builds(state, typeHandles(state, intent.index, intent.text));
     case 'key-tcb':

@@ -14,8 +14,13 @@ export interface Edited {
   readonly problem: string | null;
 }
 
+/** Why `index` names no key of the state, or null. */
+const noKey = (state: AppState, index: number): string | null =>
+  Number.isInteger(index) && index >= 0 && index < keyCount(state) ? null : `there is no key ${index}`;
+
 function replaceKey(state: AppState, index: number, change: (key: Key) => Key): Edited {
-  if (!(Number.isInteger(index) && index >= 0 && index < keyCount(state))) return { state, problem: `there is no key ${index}` };
+  const missing = noKey(state, index);
+  if (missing) return { state, problem: missing };
   const explicit = toExplicit(state);
   const keys = keysOf(explicit);
   keys[index] = change(keys[index]!);
@@ -97,10 +102,13 @@ export function keyHandleState(state: AppState, index: number, spline?: Spline):
   const [slopeIn, slopeOut] = currentSlopes(state, index, spline);
   return {
     mode: handleModeOf(key),
-    in: { slope: slopeIn, weight: key.in?.weight ?? DEFAULT_WEIGHT },
-    out: { slope: slopeOut, weight: key.out?.weight ?? DEFAULT_WEIGHT },
+    in: { slope: slopeIn, weight: weightOf(key, 'in') },
+    out: { slope: slopeOut, weight: weightOf(key, 'out') },
   };
 }
+
+/** A side's weight, from the key alone (no spline needed): 1/3 unless the key says. */
+const weightOf = (key: Key, side: HandleSide): number => key[side]?.weight ?? DEFAULT_WEIGHT;
 
 const handle = (slope: number, weight: number): { slope: number; weight?: number } =>
   weight === DEFAULT_WEIGHT ? { slope } : { slope, weight };
@@ -118,7 +126,8 @@ export function setHandleSlope(
   slope: number,
   change: { readonly weight?: number; readonly mode?: 'aligned' | 'broken' } = {},
 ): Edited {
-  if (!(Number.isInteger(index) && index >= 0 && index < keyCount(state))) return { state, problem: `there is no key ${index}` };
+  const missing = noKey(state, index);
+  if (missing) return { state, problem: missing };
   if (!Number.isFinite(slope)) return { state, problem: `key ${index}: ${side} slope must be a finite number (dp/dt), got ${slope}` };
   const now = keyHandleState(state, index);
   const mode = change.mode ?? (now.mode === 'auto' ? 'aligned' : now.mode);
@@ -139,7 +148,8 @@ function handleSegment(state: AppState, index: number, side: HandleSide): { h: n
   return { h: Math.abs(keyAt(state, neighbour).t - key.t), key };
 }
 
-const clampWeight = (w: number) => Math.min(WEIGHT_RANGE[1], Math.max(WEIGHT_RANGE[0], w));
+/** A weight kept inside WEIGHT_RANGE. */
+export const clampWeight = (w: number): number => Math.min(WEIGHT_RANGE[1], Math.max(WEIGHT_RANGE[0], w));
 
 /**
  * A handle dragged to the point (t, p): its square goes under the pointer. Without `weighted` the
@@ -160,13 +170,15 @@ export function handleAtPoint(
   if (!at || !(at.h > 0)) return null;
   const { h, key } = at;
   const sign = side === 'out' ? 1 : -1;
-  const weight = weighted ? clampWeight((sign * (t - key.t)) / h) : keyHandleState(state, index)[side].weight;
+  // Only the weight is read here: a drag move need not build the spline for the slopes.
+  const weight = weighted ? clampWeight((sign * (t - key.t)) / h) : weightOf(key, side);
   return { slope: (sign * (p - key.p)) / (weight * h), weight };
 }
 
 /** Break an aligned (or auto) key's handles, or align a broken key's to the slope it leaves with (the last key: arrives with). */
 export function toggleBroken(state: AppState, index: number): Edited {
-  if (!(Number.isInteger(index) && index >= 0 && index < keyCount(state))) return { state, problem: `there is no key ${index}` };
+  const missing = noKey(state, index);
+  if (missing) return { state, problem: missing };
   const now = keyHandleState(state, index);
   const side: HandleSide = index === keyCount(state) - 1 ? 'in' : 'out';
   return setHandleSlope(state, index, side, now[side].slope, { mode: now.mode === 'broken' ? 'aligned' : 'broken' });
@@ -174,7 +186,8 @@ export function toggleBroken(state: AppState, index: number): Edited {
 
 /** Key i's two handles as typed (a missing weight is the default third); an auto key becomes aligned. */
 export function setHandles(state: AppState, index: number, sides: { readonly in: Handle; readonly out: Handle }): Edited {
-  if (!(Number.isInteger(index) && index >= 0 && index < keyCount(state))) return { state, problem: `there is no key ${index}` };
+  const missing = noKey(state, index);
+  if (missing) return { state, problem: missing };
   const mode = handleModeOf(keyAt(state, index));
   return replaceKey(state, index, (key) =>
     withField(withField(withField(withField(key, 'tcb', undefined), 'handles', mode === 'auto' ? 'aligned' : mode), 'in', sides.in), 'out', sides.out),
