@@ -21,16 +21,24 @@ export type NumberShape =
   | { kind: 'decimal'; negative: boolean; text: string; approx: boolean }
   | { kind: 'fraction'; negative: boolean; num: string; den: string };
 
-/** ~6 significant digits, no exponent noise for ordinary sizes. */
+const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
+const FROM_SUPERSCRIPT = Object.fromEntries(Object.entries(SUPERSCRIPT).map(([plain, sup]) => [sup, plain === '-' ? 'minus ' : plain]));
+
+/** ~6 significant digits, no exponent noise for ordinary sizes; a power of ten as printed: 1×10⁻⁸, not 1×10^-8. */
 function shortDecimal(x: number): string {
   const a = Math.abs(x);
   if (a === 0) return '0';
   if (a >= 1e6 || a < 1e-4) {
     const [m, e] = a.toExponential(5).split('e') as [string, string];
-    return `${m.replace(/\.?0+$/, '')}×10^${e.replace('+', '')}`;
+    const exponent = [...e.replace('+', '')].map((c) => SUPERSCRIPT[c]).join('');
+    return `${m.replace(/\.?0+$/, '')}×10${exponent}`;
   }
   return String(Number(a.toPrecision(6)));
 }
+
+/** "9.99998×10⁻⁸" read out: "9.99998 times 10 to the power minus 8". */
+const spokenDecimal = (text: string): string =>
+  text.replace(/×10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)/, (_, e: string) => ` times 10 to the power ${[...e].map((c) => FROM_SUPERSCRIPT[c]).join('')}`);
 
 /**
  * How a number is shown: integers as they are, short decimals as decimals (what was typed),
@@ -109,6 +117,6 @@ export function spokenNumber(x: Num): string {
     if (ord && n <= 10) return `${sign}${SMALL[n]} ${n === 1 ? ord[0] : ord[1]}`;
     return `${sign}${s.num} over ${s.den}`;
   }
-  if (s.kind === 'decimal' && s.approx) return `about ${sign}${s.text}`;
-  return sign + s.text;
+  if (s.kind === 'decimal' && s.approx) return `about ${sign}${spokenDecimal(s.text)}`;
+  return sign + spokenDecimal(s.text);
 }

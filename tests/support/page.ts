@@ -210,7 +210,7 @@ export async function look(page: Page | Frame, host?: Where): Promise<FigureLook
 
 /** Tick labels a person can read: at least two, all different, each a plain number. */
 export function readableTicks(ticks: string[]): boolean {
-  const number = /^\u2212?\d+(\.\d+)?(×10\^\u2212?-?\d+)?$/;
+  const number = /^\u2212?\d+(\.\d+)?(×10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)?$/;
   return ticks.length >= 2 && new Set(ticks).size === ticks.length && ticks.every((t) => number.test(t));
 }
 

@@ -16,7 +16,9 @@ describe('numbers as the step panel shows them', () => {
   it('falls back to ~6 significant digits when the denominator is huge', () => {
     const r = q(1, 10_000_019);
     expect(shapeOf(r).kind).toBe('decimal');
-    expect(formatText(r)).toBe('≈ 9.99998×10^-8');
+    expect(formatText(r)).toBe('≈ 9.99998×10⁻⁸');
+    // 1/10,000,019 = 10⁻⁷/(1 + 1.9·10⁻⁶) ≈ 9.99998·10⁻⁸; spoken with its power in words.
+    expect(spokenNumber(r)).toBe('about 9.99998 times 10 to the power minus 8');
     expect(formatText(q(22, 7_000_001))).toMatch(/^≈ /);
   });
 
@@ -37,8 +39,10 @@ describe('numbers as the step panel shows them', () => {
   });
 
   it('keeps huge and tiny floats readable, never NaN', () => {
-    expect(formatDecimal(1e300)).toBe('1×10^300');
-    expect(formatDecimal(-1e-300)).toBe('−1×10^-300');
+    // A power of ten as printed, in superscripts (the solve table's residuals read '×10^-8' before).
+    expect(formatDecimal(1e300)).toBe('1×10³⁰⁰');
+    expect(formatDecimal(-1e-300)).toBe('−1×10⁻³⁰⁰');
+    expect(formatDecimal(1.5e6)).toBe('1.5×10⁶');
     expect(formatDecimal(2 / 3)).toBe('0.666667');
   });
 
