@@ -157,6 +157,26 @@ describe('the slope derivation', () => {
       expect(await page.locator('.sl-derivation-line:not([hidden])').count()).toBe(7);
     }));
 
+  it('a closed loop has no end key: at key 0 the figure draws the neighbour across the seam, key 3, a period earlier', () =>
+    withDemo('?keys=0:0,2:2,5:-4,7:1,9:0&interpolation=catmull-rom&ends=closed&views=slope&slope-key=0', async ({ page }) => {
+      // Secants p0 − p3 = 0 − 1 = −1 and p1 − p0 = 2; tangent (2 − 1)/2 = 1/2; b1 = 0 + 1/6.
+      expect(await hookNumber(page, hookSelector('secant-left'))).toBe(-1);
+      expect(await hookNumber(page, hookSelector('tangent'))).toBe(0.5);
+      expect(await page.locator(hookSelector('b1')).innerText()).toBe('1/6');
+      const slope = page.locator('svg[data-plot="slope"]');
+      // Three keys, named p3, p0, p1 left to right: key 3 (t = 7) stands at 7 − 9 = −2, left of key 0.
+      const keys = await slope.locator('circle.sl-slope-key').evaluateAll((cs) => cs.map((c) => Number(c.getAttribute('cx'))));
+      expect(keys).toHaveLength(3);
+      expect([...keys].sort((a, b) => a - b)).toEqual(keys);
+      const names = await slope.locator('text.sl-slope-label.is-key').allTextContents();
+      expect(names).toEqual(['p3', 'p0', 'p1']);
+      // Both secants and the chord p3 → p1; the curve goes on across the seam (drawn a period earlier and later).
+      expect(await slope.locator('path.sl-secant').count()).toBe(2);
+      expect(await slope.locator('path.sl-chord').count()).toBe(1);
+      expect(await slope.locator('path.sl-slope-curve').count()).toBe(3);
+      expect(await page.locator('.sl-derivation-line[data-line="7"]').textContent()).toContain('key 0 opens the loop');
+    }));
+
   it('follows the keys: p2 = −10 gives tangent (−10 − 0)/2 = −5 and b1 = 2 − 10/6 = 1/3', () =>
     withDemo('?views=slope', async ({ page }) => {
       await page.fill('input[data-key="2"][data-field="p"]', '-10');

@@ -165,6 +165,11 @@ const controlWords = (i: number, leaving: boolean) =>
 
 function missingControl(a: At, leaving: boolean): SlopeLine {
   const { i, d } = a;
+  // A closed loop's seam: key 0 and key n are one point, and each holds one side of the handle pair.
+  if (d.before !== i && d.after !== i) {
+    if (leaving && i === d.last) return { rows: [`key ${i} closes the loop: segment 0 leaves the same point from key 0, so its b1 is found at key 0`], spoken: `Key ${i} closes the loop; segment 0's b1 is found at key 0.` };
+    if (!leaving && i === 0) return { rows: [`key 0 opens the loop: segment ${d.last - 1} arrives at the same point as key ${d.last}, so its b2 is found at key ${d.last}`], spoken: `Key 0 opens the loop; segment ${d.last - 1}'s b2 is found at key ${d.last}.` };
+  }
   if (leaving && i === d.last) return { rows: [`key ${i} is the last: no segment starts here, so there is no b1`], spoken: 'There is no b1 at the last key.' };
   if (!leaving && i === 0) return { rows: ['key 0 is the first: no segment ends here, so there is no b2'], spoken: 'There is no b2 at the first key.' };
   const s = leaving ? i : i - 1;

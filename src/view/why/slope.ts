@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import type { Key, Spline } from '../../spline';
+import { Rational, type Key, type Spline } from '../../spline';
 import { keyDerivation, type KeyDerivation } from '../../model/key-derivation';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
@@ -129,7 +129,17 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
     const keys = spline.keys;
     const i = d.key;
     const last = keys.length - 1;
-    const k = (j: number): Key => keys[Math.min(Math.max(j, 0), last)]!;
+    // A closed loop has no first or last key: across the seam the neighbour is key `before` (`after`),
+    // one period earlier (later), as the derivation says. An open end stands in for itself.
+    const period = keys[last]!.t - keys[0]!.t;
+    const across = d.before !== i && d.after !== i && (i === 0 || i === last);
+    const k = (j: number): Key & { index: number } => {
+      if (j < 0) return across ? { t: keys[d.before]!.t - period, p: keys[d.before]!.p, index: d.before } : { ...keys[0]!, index: 0 };
+      if (j > last) return across ? { t: keys[d.after]!.t + period, p: keys[d.after]!.p, index: d.after } : { ...keys[last]!, index: last };
+      return { ...keys[j]!, index: j };
+    };
+    const hasLeft = i > 0 || across;
+    const hasRight = i < last || across;
     const width = Math.max(280, Math.min(560, (body.clientWidth || 600) - (body.clientWidth > 900 ? body.clientWidth / 2 : 0) - 8));
     const height = Math.round(Math.min(340, width * 0.66));
     const m = { top: 24, right: 24, bottom: 24, left: 24 };
@@ -146,38 +156,46 @@ export function createSlopeView(uid: string, choose: (key: number, line: number)
     const y = linearScale(padDomain(valueExtent(pts.map((p) => p[1])), 0.15), [height - m.bottom, m.top]);
     svg.attr('width', width).attr('height', height).attr('viewBox', `0 0 ${width} ${height}`);
     svg.selectAll('clipPath').remove();
-    svg.selectAll('path.sl-slope-curve').data([null]).join('path').attr('class', 'sl-slope-curve').attr('d', curvePath(spline, { x, y }));
+    // Across the seam the curve goes on: the loop drawn again a period earlier and later.
+    const shifts = across ? [-period, 0, period] : [0];
+    svg.selectAll('path.sl-slope-curve').data(shifts).join('path').attr('class', 'sl-slope-curve')
+      .attr('d', (shift) => curvePath(spline, { x: shift === 0 ? x : linearScale(padDomain([lo - shift, hi - shift], 0.08), [m.left, width - m.right]), y }));
     const P = (t: number, p: number) => `${r2(x(t))},${r2(y(p))}`;
     const chordRules = ['uniform', 'cardinal', 'time-scaled', 'auto-clamped', 'b-spline'];
     const b2 = ctrls.find((c) => c.name === 'b2');
     const b1 = ctrls.find((c) => c.name === 'b1');
     const segs = [
-      { cls: 'sl-secant is-left', on: i > 0, d: `M${P(k(i - 1).t, k(i - 1).p)}L${P(keys[i]!.t, keys[i]!.p)}` },
-      { cls: 'sl-secant is-right', on: i < last, d: `M${P(keys[i]!.t, keys[i]!.p)}L${P(k(i + 1).t, k(i + 1).p)}` },
-      { cls: 'sl-chord', on: i > 0 && i < last && chordRules.includes(rule), d: `M${P(k(i - 1).t, k(i - 1).p)}L${P(k(i + 1).t, k(i + 1).p)}` },
+      { cls: 'sl-secant is-left', on: hasLeft, d: `M${P(k(i - 1).t, k(i - 1).p)}L${P(keys[i]!.t, keys[i]!.p)}` },
+      { cls: 'sl-secant is-right', on: hasRight, d: `M${P(keys[i]!.t, keys[i]!.p)}L${P(k(i + 1).t, k(i + 1).p)}` },
+      { cls: 'sl-chord', on: hasLeft && hasRight && chordRules.includes(rule), d: `M${P(k(i - 1).t, k(i - 1).p)}L${P(k(i + 1).t, k(i + 1).p)}` },
       { cls: 'sl-slope-tangent', on: ctrls.length > 0, d: `M${b2 ? P(b2.t, b2.p) : P(at.t, at.p)}L${P(at.t, at.p)}L${b1 ? P(b1.t, b1.p) : P(at.t, at.p)}` },
     ].filter((s) => s.on);
     svg.selectAll('path.sl-slope-line').data(segs).join('path').attr('class', (s) => `sl-slope-line ${s.cls}`).attr('d', (s) => s.d);
     svg.selectAll('rect.sl-slope-ctrl').data(ctrls).join('rect').attr('class', 'sl-slope-ctrl')
       .attr('x', (c) => x(c.t) - 7).attr('y', (c) => y(c.p) - 7).attr('width', 14).attr('height', 14);
-    const near = [i - 1, i, i + 1].filter((j) => j >= 0 && j <= last);
+    const near = [...(hasLeft ? [k(i - 1)] : []), k(i), ...(hasRight ? [k(i + 1)] : [])];
     const labels = [
       ...ctrls.map((c) => ({ text: c.name, t: c.t, p: c.p, dy: -14, cls: 'is-ctrl' })),
-      ...near.map((j) => ({ text: `p${j}`, t: keys[j]!.t, p: keys[j]!.p, dy: 26, cls: 'is-key' })),
+      ...near.map((n) => ({ text: `p${n.index}`, t: n.t, p: n.p, dy: 26, cls: 'is-key' })),
     ];
     svg.selectAll('circle.sl-slope-key').data(near).join('circle').attr('class', 'sl-slope-key')
-      .attr('cx', (j) => x(keys[j]!.t)).attr('cy', (j) => y(keys[j]!.p)).attr('r', 7);
+      .attr('cx', (n) => x(n.t)).attr('cy', (n) => y(n.p)).attr('r', 7);
     // The B-spline's point beside the key: where the curve really is.
     svg.selectAll('circle.sl-slope-point').data(rule === 'b-spline' && (at.t !== keys[i]!.t || at.p !== keys[i]!.p) ? [at] : []).join('circle')
       .attr('class', 'sl-slope-point').attr('cx', (a) => x(a.t)).attr('cy', (a) => y(a.p)).attr('r', 5);
     const perSegment = rule === 'uniform' || rule === 'cardinal' || rule === 'kochanek-bartels';
     const mid = (a: Key, b: Key) => [(a.t + b.t) / 2, (a.p + b.p) / 2] as const;
+    // Across the seam the time slope is the secant over the wrapped segment's duration (the derivation has none).
+    const seamSlope = (left: boolean) => {
+      const segment = left ? Rational.from(keys[last]!.t).sub(Rational.from(keys[d.before]!.t)) : Rational.from(keys[d.after]!.t).sub(Rational.from(keys[0]!.t));
+      return (left ? d.secantLeft : d.secantRight).div(segment);
+    };
     const secantText = (left: boolean) => {
-      const v = perSegment ? (left ? d.secantLeft : d.secantRight) : left ? d.slopeLeft : d.slopeRight;
+      const v = perSegment ? (left ? d.secantLeft : d.secantRight) : (left ? d.slopeLeft : d.slopeRight) ?? (across ? seamSlope(left) : null);
       return v ? formatText(v) : '';
     };
-    if (i > 0) labels.push({ text: secantText(true), t: mid(keys[i - 1]!, keys[i]!)[0], p: mid(keys[i - 1]!, keys[i]!)[1], dy: -12, cls: 'is-left' });
-    if (i < last) labels.push({ text: secantText(false), t: mid(keys[i]!, keys[i + 1]!)[0], p: mid(keys[i]!, keys[i + 1]!)[1], dy: -12, cls: 'is-right' });
+    if (hasLeft) labels.push({ text: secantText(true), t: mid(k(i - 1), k(i))[0], p: mid(k(i - 1), k(i))[1], dy: -12, cls: 'is-left' });
+    if (hasRight) labels.push({ text: secantText(false), t: mid(k(i), k(i + 1))[0], p: mid(k(i), k(i + 1))[1], dy: -12, cls: 'is-right' });
     svg.selectAll('text.sl-slope-label').data(labels).join('text').attr('class', (l) => `sl-slope-label ${l.cls}`)
       .attr('x', (l) => x(l.t)).attr('y', (l) => Math.min(height - 4, Math.max(16, y(l.p) + l.dy))).attr('text-anchor', 'middle').text((l) => l.text);
   }

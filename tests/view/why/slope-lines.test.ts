@@ -28,6 +28,20 @@ function lines(keys: readonly Key[], i: number, options: CreateSplineOptions = {
 }
 
 describe('slopeLines', () => {
+  it('a closed loop’s seam: key 0 and key 4 are one point, each holding one side of the handle pair', () => {
+    const loop: Key[] = [{ t: 0, p: 0 }, { t: 2, p: 2 }, { t: 5, p: -4 }, { t: 7, p: 1 }, { t: 9, p: 0 }];
+    // Key 0: the neighbour across the seam is key 3 (p = 1); tangent (p1 − p3)/2 = 1/2; b1 = 0 + 1/6.
+    const first = lines(loop, 0, { ends: 'closed' });
+    expect(first.numbers).toEqual(['secant-left=-1', 'secant-right=2', 'tangent=1/2', 'b1=1/6']);
+    expect(first.text[6]).toBe('key 0 opens the loop: segment 3 arrives at the same point as key 4, so its b2 is found at key 4');
+    // Key 4: the neighbour after is key 1; b2 of segment 3 = 0 − 1/6.
+    const last = lines(loop, 4, { ends: 'closed' });
+    expect(last.numbers).toEqual(['secant-left=-1', 'secant-right=2', 'tangent=1/2', 'b2=-1/6']);
+    expect(last.text[5]).toBe('key 4 closes the loop: segment 0 leaves the same point from key 0, so its b1 is found at key 0');
+    // An open end keeps its own words.
+    expect(lines(LECTURE, 0).text[6]).toBe('key 0 is the first: no segment ends here, so there is no b2');
+  });
+
   it('seven lines for every rule; the lecture’s lines 4–7 at key 1 as the notes write them', () => {
     const { text: t, flat: f, numbers } = lines(LECTURE, 1);
     expect(t).toHaveLength(7);
