@@ -2,18 +2,15 @@
 import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
 import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
-import { browserStorage, mountExercise } from '../view/exercise/session.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
-import * as whyViews from '../view/why/views.ts';
-import * as lateSteps from '../view/steps/late-rows.ts';
 import { provideLateRows } from '../view/steps/late.ts';
-import * as tangentControl from '../view/tangent-control.ts';
 import { provideTangentSliders } from '../view/tangent-sliders.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
+import { parts, type Part } from './parts.ts';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
 /** The panels `controls` may name, in the order the figure shows them. */
@@ -42,9 +39,19 @@ export interface SplineErrorDetail {
   readonly errors: readonly Problem[];
 }
 
-// The one file carries every step card's rows and the tangent sliders: nothing waits for a chunk.
-provideLateRows(lateSteps);
-provideTangentSliders(tangentControl);
+// What the figure shows beyond its first render: chunks beside this file, or bundled in the one-file
+// build (parts.ts). Each is loaded the first time a state needs it; a failed load says so where the
+// part would be, and the next change tries again.
+provideLateRows(parts.lateRows);
+provideTangentSliders(parts.tangentSliders);
+const loadViews = loaderOf(parts.views);
+type ExerciseModule = typeof import('../view/exercise/session.ts');
+let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;
+const loadExercise = loaderOf(parts.exercise);
+
+function loaderOf<M>(part: Part<M>): () => Promise<M> {
+  return typeof part === 'function' ? (part as () => Promise<M>) : () => Promise.resolve(part);
+}
 
 let sheets: CSSStyleSheet[] | null = null;
 
@@ -103,6 +110,10 @@ export class SplineLookupElement extends HTMLElement {
   #writing = false;
   /** In exercise mode, what the exercise was mounted from (its set, state and height); null in explore mode. */
   #exercise: string | null = null;
+  /** The exercise's chunk is loading for this element. */
+  #exerciseLoading = false;
+  /** Why the exercise's chunk did not load, for the one sync that shows it (the next change tries again). */
+  #exerciseFailure: string | null = null;
 
   constructor() {
     super();
@@ -310,9 +321,19 @@ export class SplineLookupElement extends HTMLElement {
     const state = parsed.state;
     if (page.mode === 'worksheet') errors.push({ param: 'mode', message: 'mode: worksheet is a page of its own (index.html?mode=worksheet&exercise=…), not a mode of the element; showing the figure' });
     if (page.mode === 'exercise') {
-      this.#syncExercise(state, page.set, layout);
-      this.#showErrors(errors);
-      return;
+      if (exerciseModule) {
+        this.#syncExercise(exerciseModule, state, page.set, layout);
+        this.#showErrors(errors);
+        return;
+      }
+      const failure = this.#exerciseFailure;
+      this.#exerciseFailure = null;
+      if (failure === null) {
+        this.#waitForExercise(state, errors);
+        return;
+      }
+      // The figure explores the same state meanwhile, and says why it is not the exercise.
+      errors.push({ param: 'mode', message: `mode: the exercise could not be loaded (${failure}); showing the figure, the next change tries again` });
     }
     try {
       if (!this.#figure || !this.#layout || this.#exercise !== null || !layoutsEqual(layout, this.#layout)) {
@@ -330,8 +351,31 @@ export class SplineLookupElement extends HTMLElement {
     if (previous && this.#state && !statesEqual(this.#state, previous)) this.#emit(this.#state, source);
   }
 
+  /** Exercise mode before its chunk is here: the figure shown so far stays, busy, until the chunk has loaded or failed. */
+  #waitForExercise(state: AppState, errors: readonly Problem[]): void {
+    this.#state = state;
+    this.#showErrors(errors);
+    if (this.#exerciseLoading) return;
+    this.#exerciseLoading = true;
+    this.#container.setAttribute('aria-busy', 'true');
+    const settled = (failure: string | null) => {
+      this.#exerciseLoading = false;
+      this.#container.removeAttribute('aria-busy');
+      this.#exerciseFailure = failure;
+      if (this.isConnected) this.#sync('attribute');
+      this.#exerciseFailure = null;
+    };
+    loadExercise().then(
+      (m) => {
+        exerciseModule = m;
+        settled(null);
+      },
+      (e: unknown) => settled(e instanceof Error ? e.message : String(e)),
+    );
+  }
+
   /** Exercise mode: the exercise is mounted again when its set, its state or the height changes (answers are kept per set). */
-  #syncExercise(state: AppState, set: ExerciseSet | null, layout: Layout<PanelName>): void {
+  #syncExercise({ mountExercise, browserStorage }: ExerciseModule, state: AppState, set: ExerciseSet | null, layout: Layout<PanelName>): void {
     const signature = JSON.stringify([set, set ? null : serializeState(state), layout.height ?? null]);
     this.#state = state;
     if (this.#figure && this.#exercise === signature) return;
@@ -360,8 +404,7 @@ export class SplineLookupElement extends HTMLElement {
       height: layout.height,
       onChange: (next) => this.#userChange(next),
       deferDraw: true,
-      // Bundled: a course page copies spline-lookup.js alone.
-      loadViews: () => Promise.resolve(whyViews),
+      loadViews,
     });
     old?.destroy();
     drawSoon(figure);

@@ -15,8 +15,10 @@ export default async function setup(project: TestProject): Promise<() => Promise
   const onlyNode = process.env.SKIP_BROWSER === '1';
   if (!onlyNode) {
     await build({ root, logLevel: 'warn' });
-    // dist/spline-lookup.js, the one-file embed (npm run build does the same second step).
+    // dist/spline-lookup.js with its chunks in dist/spline-lookup/, then the one-file
+    // dist/spline-lookup.single.js (npm run build does the same steps).
     await build({ root, configFile: resolve(root, 'vite.embed.config.ts'), logLevel: 'warn' });
+    await build({ root, configFile: resolve(root, 'vite.embed.config.ts'), mode: 'single', logLevel: 'warn' });
   }
   const { server, url } = await startStaticServer([resolve(root, 'dist'), resolve(root, 'tests')]);
   project.provide('baseURL', url);

@@ -1,0 +1,12 @@
+import * as views from '../view/why/views.ts';
+import * as lateRows from '../view/steps/late-rows.ts';
+import * as tangentSliders from '../view/tangent-control.ts';
+import * as exercise from '../view/exercise/session.ts';
+import type { EmbedParts } from './parts.ts';
+
+/**
+ * parts.ts for the one-file build (dist/spline-lookup.single.js): every part bundled, for a course
+ * page that can hold only one file. A dynamic import here would not split that file but wrap each
+ * part in a lazy initialiser.
+ */
+export const parts: EmbedParts = { views, lateRows, tangentSliders, exercise };

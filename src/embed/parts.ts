@@ -1,0 +1,28 @@
+import type { WhyMakers } from '../view/why/index.ts';
+import type { LateRows } from '../view/steps/late.ts';
+
+type Sliders = typeof import('../view/tangent-control.ts');
+type Exercise = typeof import('../view/exercise/session.ts');
+
+/** A part of the figure most pages never show: the module itself, bundled, or a loader of its chunk. */
+export type Part<M> = M | (() => Promise<M>);
+
+/**
+ * What the element provides beyond the first render, each loaded the first time a state needs it.
+ * One list per build, so a new part is one line in each: this file (dist/spline-lookup.js and the
+ * package: a chunk each, in dist/spline-lookup/ beside the entry) and parts.single.ts
+ * (dist/spline-lookup.single.js: bundled, one file), which vite.embed.config.ts puts in its place.
+ */
+export interface EmbedParts {
+  readonly views: Part<WhyMakers>;
+  readonly lateRows: Part<LateRows>;
+  readonly tangentSliders: Part<Sliders>;
+  readonly exercise: Part<Exercise>;
+}
+
+export const parts: EmbedParts = {
+  views: () => import('../view/why/views.ts'),
+  lateRows: () => import('../view/steps/late-rows.ts'),
+  tangentSliders: () => import('../view/tangent-control.ts'),
+  exercise: () => import('../view/exercise/session.ts'),
+};
