@@ -1,12 +1,12 @@
-import { readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 
 /**
- * Page weight (issues 6 and 12): the demo's JavaScript and the one-file embed in gzip (level 9),
- * math typesetting included, and the embed shipped fully minified. Runs in the browser project,
- * whose global setup has just built dist/ (the site, then dist/spline-lookup.js).
+ * Page weight (issues 6 and 12): the demo's JavaScript and the embed (its entry and chunks, and the
+ * one-file build) in gzip (level 9), math typesetting included, and the embed shipped fully minified.
+ * Runs in the browser project, whose global setup has just built dist/ (the site, then the embed).
  */
 const DIST = resolve(import.meta.dirname, '../../dist');
 // Held against growth at today's sizes; issue 12's 45 KB (first load and embed) is open. Lazy why
@@ -61,12 +61,30 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // with every chunk, 101.8 KB embed (each just above the printed tenth). Budgets: 0.2 KB above.
 // Issue 12's 45 KB targets are open: the math's rules and schemes by a registry, and the embed's
 // lazy parts as files beside it, are the way there.
+// Issue 12 (s5-embed): dist/spline-lookup.js loads the parts most figures never show (the why views,
+// the late step rows, the tangent sliders, the exercise: src/embed/parts.ts) as chunks from
+// dist/spline-lookup/ beside it, and dist/spline-lookup.single.js bundles them, for a page that can
+// hold one file only. Measured: 69.30 KB entry (what the first render loads: no chunk), 105.33 KB with
+// every chunk (the chunks 36.03 KB), 102.67 KB the one file (+0.8 KB over the one file before it:
+// the element's wait for the exercise's chunk, and the parts' module objects). Budgets: those,
+// rounded up to 0.1 KB. The 45 KB target for the entry is open: it is the core the demo loads first
+// (65 KB), with the element and the figure's CSS.
 const DEMO_FIRST_BUDGET = 65.4 * 1024;
 const DEMO_ALL_BUDGET = 107.2 * 1024;
-const EMBED_BUDGET = 102.0 * 1024;
+const EMBED_BUDGET = 69.4 * 1024;
+const EMBED_ALL_BUDGET = 105.4 * 1024;
+const EMBED_SINGLE_BUDGET = 102.7 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
+
+/** The relative .js paths a built module imports, statically or dynamically. */
+function importsOf(file: string, dynamic: boolean): string[] {
+  const code = readFileSync(file, 'utf8');
+  // A minifier may write a dynamic import's path as a template literal.
+  const pattern = dynamic ? /\bimport\s*\(\s*["'`](\.{1,2}\/[^"'`]+\.js)["'`]/g : /(?:\bfrom\s*|\bimport\s*)["'](\.{1,2}\/[^"']+\.js)["']/g;
+  return [...code.matchAll(pattern)].map((m) => m[1]!);
+}
 
 /**
  * The .js files a page loads: its module scripts and modulepreloads and their static imports
@@ -74,28 +92,26 @@ const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
  */
 function scriptsOf(html: string): { first: string[]; later: string[] } {
   const page = readFileSync(html, 'utf8');
+  const scripts = [...page.matchAll(/<script\b[^>]*\bsrc="([^"]+)"/g), ...page.matchAll(/<link\b[^>]*\brel="modulepreload"[^>]*\bhref="([^"]+)"/g)];
+  return loadsOf(scripts.map((m) => resolve(dirname(html), m[1]!)).filter((f) => f.endsWith('.js')));
+}
+
+/** What `entries` load first (they and their static imports) and later (dynamic imports, and what those import). */
+function loadsOf(entries: string[]): { first: string[]; later: string[] } {
   const found = new Set<string>();
   const first: string[] = [];
   const later: string[] = [];
-  const add = (from: string, ref: string, into: string[]) => {
-    if (!ref.endsWith('.js') || /^[a-z]+:/i.test(ref)) return;
-    const file = resolve(dirname(from), ref);
+  const add = (file: string, into: string[]) => {
     if (!found.has(file)) {
       found.add(file);
       into.push(file);
     }
   };
-  const imports = (file: string, dynamic: boolean) => {
-    const code = readFileSync(file, 'utf8');
-    // A minifier may write a dynamic import's path as a template literal.
-    const pattern = dynamic ? /\bimport\s*\(\s*["'`](\.{1,2}\/[^"'`]+\.js)["'`]/g : /(?:\bfrom\s*|\bimport\s*)["'](\.{1,2}\/[^"']+\.js)["']/g;
-    return [...code.matchAll(pattern)].map((m) => m[1]!);
-  };
-  for (const m of page.matchAll(/<script\b[^>]*\bsrc="([^"]+)"/g)) add(html, m[1]!, first);
-  for (const m of page.matchAll(/<link\b[^>]*\brel="modulepreload"[^>]*\bhref="([^"]+)"/g)) add(html, m[1]!, first);
-  for (let k = 0; k < first.length; k++) for (const ref of imports(first[k]!, false)) add(first[k]!, ref, first);
-  for (const file of first) for (const ref of imports(file, true)) add(file, ref, later);
-  for (let k = 0; k < later.length; k++) for (const ref of [...imports(later[k]!, false), ...imports(later[k]!, true)]) add(later[k]!, ref, later);
+  const from = (file: string, dynamic: boolean) => importsOf(file, dynamic).map((ref) => resolve(dirname(file), ref));
+  for (const file of entries) add(file, first);
+  for (let k = 0; k < first.length; k++) for (const ref of from(first[k]!, false)) add(ref, first);
+  for (const file of first) for (const ref of from(file, true)) add(ref, later);
+  for (let k = 0; k < later.length; k++) for (const ref of [...from(later[k]!, false), ...from(later[k]!, true)]) add(ref, later);
   return { first, later };
 }
 
@@ -122,25 +138,59 @@ describe('size budgets (gzip -9)', () => {
     expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
   });
 
-  it(`dist/spline-lookup.js is at most ${kb(EMBED_BUDGET)}`, () => {
-    const size = gzip(join(DIST, 'spline-lookup.js'));
-    console.log(`dist/spline-lookup.js: ${kb(size)} gzip (budget ${kb(EMBED_BUDGET)})`);
-    expect(size).toBeLessThanOrEqual(EMBED_BUDGET);
+  const EMBED = join(DIST, 'spline-lookup.js');
+  const CHUNKS = join(DIST, 'spline-lookup');
+  const SINGLE = join(DIST, 'spline-lookup.single.js');
+
+  it(`dist/spline-lookup.js is at most ${kb(EMBED_BUDGET)}, and with every chunk it may load from dist/spline-lookup/ at most ${kb(EMBED_ALL_BUDGET)}`, () => {
+    const { first, later } = loadsOf([EMBED]);
+    const sizes = later.map((f) => `${f.slice(CHUNKS.length + 1)} ${kb(gzip(f))}`).join(', ');
+    const all = [...first, ...later].reduce((sum, f) => sum + gzip(f), 0);
+    console.log(`dist/spline-lookup.js: ${kb(gzip(EMBED))} gzip (budget ${kb(EMBED_BUDGET)}); later: ${sizes}; all ${kb(all)} (budget ${kb(EMBED_ALL_BUDGET)})`);
+    expect(first).toEqual([EMBED]);
+    expect(gzip(EMBED)).toBeLessThanOrEqual(EMBED_BUDGET);
+    expect(all).toBeLessThanOrEqual(EMBED_ALL_BUDGET);
   });
 
-  it('dist/spline-lookup.js is one file: it imports nothing beside it', () => {
-    const code = readFileSync(join(DIST, 'spline-lookup.js'), 'utf8');
+  it('dist/spline-lookup.js statically imports nothing (its first render needs no chunk); it and its chunks import only files in dist/spline-lookup/, and the entry, that exist', () => {
+    expect(importsOf(EMBED, false)).toEqual([]);
+    const chunks = readdirSync(CHUNKS).map((f) => join(CHUNKS, f));
+    const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
+    // Each part of parts.ts is a chunk of its own, loaded when first needed.
+    const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
+    expect(dynamic.map(name).sort()).toEqual(['late-rows', 'session', 'tangent-control', 'views']);
+    for (const file of [EMBED, ...chunks]) {
+      for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
+        const target = resolve(dirname(file), ref);
+        expect(target === EMBED || dirname(target) === CHUNKS, `${file}: ${ref}`).toBe(true);
+        expect(existsSync(target), `${file}: ${ref}`).toBe(true);
+      }
+    }
+    // Every chunk in the folder is one the entry can reach: none is left over from another build.
+    expect(loadsOf([EMBED]).later.sort()).toEqual(chunks.sort());
+  });
+
+  it(`dist/spline-lookup.single.js is at most ${kb(EMBED_SINGLE_BUDGET)}`, () => {
+    const size = gzip(SINGLE);
+    console.log(`dist/spline-lookup.single.js: ${kb(size)} gzip (budget ${kb(EMBED_SINGLE_BUDGET)})`);
+    expect(size).toBeLessThanOrEqual(EMBED_SINGLE_BUDGET);
+  });
+
+  it('dist/spline-lookup.single.js is one file: it imports nothing beside it', () => {
+    const code = readFileSync(SINGLE, 'utf8');
     // A static or dynamic import of a path (its messages say "from `…`" in words, never a path).
     expect(code.match(/(?:\bfrom|\bimport)\s*\(?\s*["'`](?:\.{0,2}\/|[a-z]+:)[^"'`]*["'`]/g) ?? []).toEqual([]);
   });
 
-  it('dist/spline-lookup.js is fully minified: no source comments, no indented lines, a handful of lines', () => {
-    const code = readFileSync(join(DIST, 'spline-lookup.js'), 'utf8');
-    // Vite's library mode keeps whitespace and `// src/...` region comments in ES output unless told otherwise.
-    expect(code).not.toMatch(/^\s*\/\/\s*(src|node_modules)\//m);
-    expect(code).not.toMatch(/\/\*\*/);
-    expect(code.match(/^[ \t]+\S/gm) ?? []).toEqual([]);
-    // What newlines remain are inside template literals (joined messages): a few, not one per statement.
-    expect(code.split('\n').length).toBeLessThan(20);
+  it('the embed files are fully minified: no source comments, no indented lines, a handful of lines', () => {
+    for (const file of [EMBED, SINGLE, ...readdirSync(CHUNKS).map((f) => join(CHUNKS, f))]) {
+      const code = readFileSync(file, 'utf8');
+      // Vite's library mode keeps whitespace and `// src/...` region comments in ES output unless told otherwise.
+      expect(code, file).not.toMatch(/^\s*\/\/\s*(src|node_modules)\//m);
+      expect(code, file).not.toMatch(/\/\*\*/);
+      expect(code.match(/^[ \t]+\S/gm) ?? [], file).toEqual([]);
+      // What newlines remain are inside template literals (joined messages): a few, not one per statement.
+      expect(code.split('\n').length, file).toBeLessThan(20);
+    }
   });
 });
