@@ -351,8 +351,9 @@ export class SplineLookupElement extends HTMLElement {
     if (previous && this.#state && !statesEqual(this.#state, previous)) this.#emit(this.#state, source);
   }
 
-  /** Exercise mode before its chunk is here: the figure shown so far stays, busy, until the chunk has loaded or failed. */
+  /** Exercise mode before its chunk is here: the figure shown so far follows the state, busy, until the chunk has loaded or failed. */
   #waitForExercise(state: AppState, errors: readonly Problem[]): void {
+    if (this.#figure && this.#state && !statesEqual(state, this.#state)) this.#figure.setState(state);
     this.#state = state;
     this.#showErrors(errors);
     if (this.#exerciseLoading) return;

@@ -1,0 +1,181 @@
+import { cpSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import type { Server } from 'node:http';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { alertsOf, closeBrowser, hooksOf, num, openPage, ready, type Session } from '../support/page';
+import { startStaticServer } from '../support/server';
+import type { SplineLookupElement } from '../../src/embed/define';
+
+/**
+ * The two embeds as a course author copies them (issue 12): dist/spline-lookup.js with its folder
+ * of chunks, in a folder of a course site; the same without the folder (a copy that forgot it, or
+ * a lost network); dist/spline-lookup.single.js alone. Each is served by a server of its own over
+ * just those files, under the strict CSP.
+ */
+const DIST = resolve(import.meta.dirname, '../../dist');
+let site: string;
+let server: Server;
+let base: string;
+
+const page = (script: string) => `<!doctype html>
+<html lang="en">
+  <head>
+    <meta charset="utf-8" />
+    <link rel="icon" href="data:," />
+    <title>Week 3: keyframes</title>
+    <script type="module" src="./${script}"></script>
+  </head>
+  <body>
+    <p>The lecture's worked example:</p>
+    <spline-lookup id="a" keys="0:0,2:2,5:-4" interpolation="linear" t="3" controls="steps,toolbar,views"></spline-lookup>
+  </body>
+</html>
+`;
+
+beforeAll(async () => {
+  site = mkdtempSync(join(tmpdir(), 'spline-course-'));
+  const week = join(site, 'course/week-3');
+  mkdirSync(join(week, 'spline-lookup'), { recursive: true });
+  cpSync(join(DIST, 'spline-lookup.js'), join(week, 'spline-lookup.js'));
+  cpSync(join(DIST, 'spline-lookup'), join(week, 'spline-lookup'), { recursive: true });
+  writeFileSync(join(week, 'figures.html'), page('spline-lookup.js'));
+  mkdirSync(join(site, 'no-folder'));
+  cpSync(join(DIST, 'spline-lookup.js'), join(site, 'no-folder/spline-lookup.js'));
+  writeFileSync(join(site, 'no-folder/figures.html'), page('spline-lookup.js'));
+  mkdirSync(join(site, 'one-file'));
+  cpSync(join(DIST, 'spline-lookup.single.js'), join(site, 'one-file/spline-lookup.single.js'));
+  writeFileSync(join(site, 'one-file/figures.html'), page('spline-lookup.single.js'));
+  ({ server, url: base } = await startStaticServer([site]));
+});
+
+afterAll(async () => {
+  await closeBrowser();
+  await new Promise((ok) => server.close(ok));
+  rmSync(site, { recursive: true, force: true });
+});
+
+/** The page at `path`, with the path of every script it has requested so far. */
+async function course(path: string): Promise<Session & { scripts: string[] }> {
+  const s = await openPage('');
+  const scripts: string[] = [];
+  s.page.on('request', (r) => {
+    if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
+  });
+  await s.page.goto(`${base}/${path}`);
+  await ready(s.page, '#a');
+  return { ...s, scripts };
+}
+
+const set = (p: Page, attributes: Record<string, string | null>) =>
+  p.evaluate((attrs) => {
+    const el = document.querySelector<SplineLookupElement>('#a')!;
+    for (const [name, value] of Object.entries(attrs)) {
+      if (value === null) el.removeAttribute(name);
+      else el.setAttribute(name, value);
+    }
+  }, attributes);
+const shadowText = (p: Page) => p.evaluate(() => document.querySelector('#a')!.shadowRoot!.textContent ?? '');
+const statement = '[data-exercise-statement]';
+
+/**
+ * Each part the first render leaves out, asked for by an attribute, with the lecture's numbers:
+ * cardinal tension 0.5 on the worked example (step 3's rule rows, the tension slider):
+ * b1 = 2 + (1 − 0.5)(−4 − 0)/6 = 5/3, b2 = −4 − (1 − 0.5)(−4 − 2)/6 = −7/2, p(3) = 11/27; the
+ * derivative view on segment 1 of the linear spline: (−4 − 2)/(5 − 2) = −2; the exercise.
+ */
+async function everyPart(p: Page): Promise<void> {
+  await set(p, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
+  await p.waitForFunction(() => document.querySelector('#a')!.shadowRoot!.querySelector('input[data-control="tension"]'));
+  await ready(p, '#a');
+  expect(num((await hooksOf(p, '#a')).p)).toBeCloseTo(11 / 27, 12);
+  expect(await p.evaluate(() => document.querySelector('#a')!.shadowRoot!.querySelector<HTMLInputElement>('input[data-control="tension"]')!.value)).toBe('0.5');
+
+  await set(p, { interpolation: 'linear', tangents: null, tension: null, views: 'derivative' });
+  await p.waitForFunction(() => document.querySelector('#a')!.shadowRoot!.querySelector('[data-trace="dpdt"]'));
+  await ready(p, '#a');
+  expect(num((await hooksOf(p, '#a')).dpdt)).toBeCloseTo(-2, 12);
+
+  await set(p, { views: null, mode: 'exercise' });
+  await p.locator(`#a ${statement}`).waitFor();
+  expect(await p.locator(`#a ${statement}`).textContent()).toBe('A linear spline through the keys ⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩. Look up p at t = 3, step by step.');
+}
+
+describe('dist/spline-lookup.js with its folder, copied into a folder of a course site', () => {
+  it('loads no chunk for the first render, then each part from the folder beside it when a state first needs it', async () => {
+    const s = await course('course/week-3/figures.html');
+    try {
+      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js']);
+      await everyPart(s.page);
+      const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
+      expect(s.scripts.slice(1).sort()).toEqual([
+        expect.stringMatching(chunk('late-rows')),
+        expect.stringMatching(chunk('session')),
+        expect.stringMatching(chunk('tangent-control')),
+        expect.stringMatching(chunk('views')),
+      ]);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
+describe('dist/spline-lookup.js without its folder (not copied, or the network lost)', () => {
+  it('draws the first render; a part that does not load says so in the figure, which keeps its state and numbers', async () => {
+    const s = await course('no-folder/figures.html');
+    try {
+      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      await set(s.page, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
+      await s.page.waitForFunction(() => /rows could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
+      await s.page.waitForFunction(() => /tangent sliders could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
+      // Step 3's result line has its numbers from the lookup, which is in the entry.
+      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(11 / 27, 12);
+
+      const error = s.page.evaluate(
+        () => new Promise<string[]>((ok) => document.querySelector<SplineLookupElement>('#a')!.addEventListener('spline-error', (e) => ok(e.detail.errors.map((x) => x.message)), { once: true })),
+      );
+      await set(s.page, { interpolation: 'linear', tangents: null, tension: null, mode: 'exercise' });
+      expect(await error).toEqual([expect.stringMatching(/^mode: the exercise could not be loaded \(.+\); showing the figure, the next change tries again$/)]);
+      expect(await alertsOf(s.page, '#a')).toContain('mode: the exercise could not be loaded');
+      // The figure shows the state it was given, explored: the worked example at t = 3.
+      await ready(s.page, '#a');
+      const h = await hooksOf(s.page, '#a');
+      expect([num(h.segment), num(h.u), num(h.p)]).toEqual([1, expect.closeTo(1 / 3, 12), expect.closeTo(0, 12)]);
+      expect(await s.page.evaluate(() => {
+        const el = document.querySelector<SplineLookupElement>('#a')!;
+        return { mode: el.mode, keys: el.keys, interpolation: el.interpolation, t: el.t };
+      })).toEqual({ mode: 'exercise', keys: '0:0,2:2,5:-4', interpolation: 'linear', t: 3 });
+      expect(await s.page.locator(`#a ${statement}`).count()).toBe(0);
+      expect(await shadowText(s.page)).not.toMatch(/NaN|undefined/);
+      // What went wrong is the missing files, said by the browser, and nothing else: no uncaught error.
+      expect(s.problems.filter((m) => !/Failed to load resource: .*404/.test(m))).toEqual([]);
+      expect(s.scripts.filter((f) => f.startsWith('/no-folder/spline-lookup/')).length).toBeGreaterThanOrEqual(3);
+
+      // The folder copied in (the network back): the next change loads the exercise.
+      cpSync(join(DIST, 'spline-lookup'), join(site, 'no-folder/spline-lookup'), { recursive: true });
+      await set(s.page, { t: '4' });
+      await s.page.locator(`#a ${statement}`).waitFor();
+      expect(await s.page.locator(`#a ${statement}`).textContent()).toBe('A linear spline through the keys ⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩. Look up p at t = 4, step by step.');
+      expect(await alertsOf(s.page, '#a')).toBe('');
+    } finally {
+      await s.close();
+    }
+  });
+});
+
+describe('dist/spline-lookup.single.js alone in a folder', () => {
+  it('needs no other file: every part is inside it', async () => {
+    const s = await course('one-file/figures.html');
+    try {
+      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      await everyPart(s.page);
+      expect(s.scripts).toEqual(['/one-file/spline-lookup.single.js']);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
