@@ -1,7 +1,7 @@
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { join, posix, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 /**
@@ -35,12 +35,32 @@ beforeAll(() => {
 afterAll(() => rmSync(work, { recursive: true, force: true }));
 
 describe('the packed library', () => {
-  it('holds the math, the element and the one-file embed, and needs no dependencies', () => {
+  it('holds the math, the element, the embed with its chunks and the one-file embed, and needs no dependencies', () => {
     expect(files).toContain('lib/spline/index.js');
     expect(files).toContain('lib/spline/index.d.ts');
     expect(files).toContain('lib/embed/spline-lookup-element.js');
     expect(files).toContain('lib/embed/define.d.ts');
     expect(files.some((f) => f.startsWith('src/') || f.startsWith('tests/'))).toBe(false);
+    // Both embeds to copy: the entry with its folder of chunks, and the one file.
+    expect(files).toContain('dist/spline-lookup.js');
+    expect(files).toContain('dist/spline-lookup.single.js');
+    // Every file the embeds and the element import is in the package (their chunks are hashed: found by reading them).
+    const installed = join(project, 'node_modules/spline-lookup');
+    const imports = (file: string) =>
+      [...readFileSync(join(installed, file), 'utf8').matchAll(/(?:\bfrom\s*|\bimport\s*\(?\s*)["'`](\.{1,2}\/[^"'`]+\.js)["'`]/g)].map((m) => posix.join(posix.dirname(file), m[1]!));
+    const reached = new Set<string>();
+    const todo = ['dist/spline-lookup.js', 'dist/spline-lookup.single.js', 'lib/embed/define.js'];
+    for (let file = todo.pop(); file !== undefined; file = todo.pop()) {
+      if (reached.has(file)) continue;
+      reached.add(file);
+      todo.push(...imports(file));
+    }
+    for (const file of reached) expect(files, file).toContain(file);
+    const chunks = (dir: string) => files.filter((f) => f.startsWith(dir));
+    expect(chunks('dist/spline-lookup/').length).toBeGreaterThan(0);
+    expect(chunks('lib/embed/parts/').length).toBeGreaterThan(0);
+    expect([...reached].filter((f) => f.startsWith('dist/spline-lookup/')).sort()).toEqual(chunks('dist/spline-lookup/').sort());
+    expect([...reached].filter((f) => f.startsWith('lib/embed/parts/')).sort()).toEqual(chunks('lib/embed/parts/').sort());
     expect(readdirSync(join(project, 'node_modules')).filter((n) => !n.startsWith('.'))).toEqual(['spline-lookup']);
   });
 
