@@ -120,7 +120,7 @@ export function mountShareDialog(
   const close = el('button', 'sl-share-close', 'Close');
   close.type = 'button';
   close.addEventListener('click', () => dialog.close());
-  const note = el('p', 'sl-share-note', 'The element needs spline-lookup.js from this site (or a copy on yours); both work offline and under a strict Content-Security-Policy.');
+  const note = el('p', 'sl-share-note', 'The element needs spline-lookup.js and its folder spline-lookup/ from this site (or copies on yours, or spline-lookup.single.js alone); both ways work offline and under a strict Content-Security-Policy.');
   dialog.append(title, link.wrap, element.wrap, frame.wrap, test.wrap, note, status, close);
 
   const open = () => {
