@@ -74,6 +74,9 @@ const DEMO_ALL_BUDGET = 107.2 * 1024;
 const EMBED_BUDGET = 69.4 * 1024;
 const EMBED_ALL_BUDGET = 105.4 * 1024;
 const EMBED_SINGLE_BUDGET = 102.7 * 1024;
+// embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
+// (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
+const EMBED_PAGE_FIRST_BUDGET = 71.7 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -136,6 +139,15 @@ describe('size budgets (gzip -9)', () => {
     }
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
     expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
+  });
+
+  it(`embed.html's first load is at most ${kb(EMBED_PAGE_FIRST_BUDGET)}: the element's parts load when first needed`, () => {
+    const { first } = scriptsOf(join(DIST, 'embed.html'));
+    const size = first.reduce((sum, f) => sum + gzip(f), 0);
+    console.log(`embed.html JS, first load: ${first.map((f) => `${f.slice(DIST.length + 1)} ${kb(gzip(f))}`).join(', ')}; ${kb(size)} (budget ${kb(EMBED_PAGE_FIRST_BUDGET)})`);
+    const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session']) expect(first.map(name), lazy).not.toContain(lazy);
+    expect(size).toBeLessThanOrEqual(EMBED_PAGE_FIRST_BUDGET);
   });
 
   const EMBED = join(DIST, 'spline-lookup.js');
