@@ -3,6 +3,8 @@ import './demo.css';
 import { mountFigure } from '../view/figure';
 import { provideLateRows } from '../view/steps/late';
 import { provideTangentSliders } from '../view/tangent-sliders';
+import { provideSchemes, withSchemes } from '../view/schemes';
+import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
 import { parseExerciseParams, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
@@ -13,7 +15,14 @@ import type { AppState } from '../model/state';
 const host = document.querySelector<HTMLElement>('#demo')!;
 const actions = document.querySelector<HTMLElement>('.demo-actions')!;
 const params = new URLSearchParams(location.search);
-const { state, errors } = parseState((name) => params.get(name));
+// The math's schemes beyond the lecture's come as a chunk, when a state first asks for one; the
+// first render waits for it only when the URL does (?interpolation=natural, compare=b-spline, …).
+provideSchemes(() => import('../spline/schemes'));
+const { state, errors } = await withSchemes(() => {
+  const parsed = parseState((name) => params.get(name));
+  requireStateSchemes(parsed.state);
+  return parsed;
+});
 const page = parseExerciseParams((name) => params.get(name), state);
 /** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
 const exercising = page.mode === 'exercise';

@@ -1,5 +1,5 @@
 /// <reference types="vite/client" />
-import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
+import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/core.ts';
 import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import { browserStorage, mountExercise } from '../view/exercise/session.ts';
@@ -12,6 +12,8 @@ import * as lateSteps from '../view/steps/late-rows.ts';
 import { provideLateRows } from '../view/steps/late.ts';
 import * as tangentControl from '../view/tangent-control.ts';
 import { provideTangentSliders } from '../view/tangent-sliders.ts';
+import * as schemes from '../spline/schemes.ts';
+import { provideSchemes } from '../view/schemes.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
@@ -42,9 +44,11 @@ export interface SplineErrorDetail {
   readonly errors: readonly Problem[];
 }
 
-// The one file carries every step card's rows and the tangent sliders: nothing waits for a chunk.
+// The one file carries every step card's rows, the tangent sliders and the schemes: nothing waits for a chunk.
 provideLateRows(lateSteps);
 provideTangentSliders(tangentControl);
+// Likewise the math's schemes beyond the lecture's: registered now, so every state builds at once.
+provideSchemes(schemes);
 
 let sheets: CSSStyleSheet[] | null = null;
 

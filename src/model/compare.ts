@@ -1,4 +1,4 @@
-import { createSpline, optionValues, type Interpolation, type Key, type PlainTangentRule, type Spline } from '../spline';
+import { createSpline, optionValues, type Interpolation, type Key, type PlainTangentRule, type Spline, type SplineOptions } from '../spline/core';
 
 /*
  * compare=linear,catmull-rom,natural,b-spline,monotone: several schemes on the same keys, side by
@@ -31,14 +31,19 @@ export const COMPARE_LABELS: Readonly<Record<CompareEntry, string>> = {
   flat: 'Flat tangents',
 };
 
-/** The entry's spline on these keys, with the figure's rule outside them. */
-export function compareSpline(entry: CompareEntry, keys: readonly Key[], extrapolation: Spline['options']['extrapolation']): Spline {
+/** The entry's options: a scheme with the lecture's tangents, or Catmull-Rom with a rule; the figure's rule outside the keys. */
+export function compareOptions(entry: CompareEntry, extrapolation: Spline['options']['extrapolation']): Required<SplineOptions> & { tangents: PlainTangentRule } {
   const rule = (COMPARE_RULES as readonly string[]).includes(entry);
-  return createSpline(keys.map((k) => ({ t: k.t, p: k.p })), {
+  return {
     interpolation: rule ? 'catmull-rom' : (entry as Interpolation),
     tangents: rule ? (entry as PlainTangentRule) : 'uniform',
     extrapolation,
-  });
+  };
+}
+
+/** The entry's spline on these keys, with the figure's rule outside them. */
+export function compareSpline(entry: CompareEntry, keys: readonly Key[], extrapolation: Spline['options']['extrapolation']): Spline {
+  return createSpline(keys.map((k) => ({ t: k.t, p: k.p })), compareOptions(entry, extrapolation));
 }
 
 export interface Overshoot {

@@ -1,4 +1,4 @@
-import type { Handle } from '../spline';
+import type { Handle } from '../spline/core';
 import { clampWeight, handleAtPoint, keyHandleState, setHandles, setHandleSlope, type Edited, type HandleSide } from './key-edits';
 import { formatNumber } from './number';
 import { parseHandle } from './key-fields';

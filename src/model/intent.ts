@@ -1,4 +1,4 @@
-import type { Ends, Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline';
+import type { Ends, Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline/core';
 import type { CompareEntry } from './compare';
 import { setKeyHandles, setKeyInterpolation, setKeyTcb, toggleBroken, type HandleSide } from './key-edits';
 import { dragHandle, nudgeHandle, typeHandles } from './handle-intents';

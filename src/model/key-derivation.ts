@@ -1,4 +1,4 @@
-import { Rational, type Ends, type ExactLookup, type KeyTangents, type Spline } from '../spline';
+import { Rational, type Ends, type ExactLookup, type KeyTangents, type Spline } from '../spline/core';
 
 /*
  * The slope view's derivation at key i under the figure's own rule (issues 14, 15): the inputs

@@ -1,4 +1,4 @@
-import type { Handle, HandleMode, Key, KeyInterpolation, Spline } from '../spline';
+import type { Handle, HandleMode, Key, KeyInterpolation, Spline } from '../spline/core';
 import { keyFieldsProblem, withField } from './key-fields';
 import { keyAt, keyCount, keysOf, splineOf, toExplicit, withKeys, type AppState } from './state';
 import type { Tcb } from './tangents';

@@ -1,4 +1,5 @@
-import { createSpline, SplineError, type Handle, type HandleMode, type Key, type KeyFields, type KeyInterpolation } from '../spline';
+import { createSpline, SplineError, type Handle, type HandleMode, type Key, type KeyFields, type KeyInterpolation } from '../spline/core';
+import { hasOwnFields } from '../spline/key-modes';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import { parseTcb } from './tangents';
 
@@ -49,12 +50,10 @@ export function parseKeyFields(parts: readonly string[]): Parsed<KeyFields> {
   return { ok: true, value: fields };
 }
 
-const hasFields = (key: Key): boolean =>
-  key.interpolation !== undefined || key.tcb !== undefined || key.handles !== undefined || key.in !== undefined || key.out !== undefined;
 
 /** Why keys with modes cannot make a spline (the math's own message: a weight out of (0, 1), aligned slopes that differ, …), or null. */
 export function keyFieldsProblem(keys: readonly Key[]): string | null {
-  if (!keys.some(hasFields)) return null;
+  if (!keys.some(hasOwnFields)) return null;
   try {
     createSpline(keys as Key[], { interpolation: 'catmull-rom' });
     return null;
@@ -68,7 +67,7 @@ const handleText = (h: Handle) => formatNumber(h.slope) + (h.weight === undefine
 
 /** A key's fields as `~` parts, in the order parseKeyFields reads them; '' for a key without. */
 export function formatKeyFields(key: Key): string {
-  if (!hasFields(key)) return '';
+  if (!hasOwnFields(key)) return '';
   const parts: string[] = [];
   if (key.interpolation) parts.push(key.interpolation);
   if (key.tcb) parts.push(`tcb(${key.tcb.map(formatNumber).join(';')})`);

@@ -1,4 +1,4 @@
-import { endsOf, optionValues, type Ends, type Key } from '../spline';
+import { endsOf, optionValues, type Ends, type Key } from '../spline/core';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import type { Problem } from './problem';
 import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/limits';

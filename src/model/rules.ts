@@ -1,4 +1,4 @@
-import type { Key } from '../spline';
+import type { Key } from '../spline/core';
 import { formatNumber as f } from './number';
 
 /** At most this many keys: enough for any lecture, small enough to draw and serialise at once. */

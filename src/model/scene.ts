@@ -1,4 +1,5 @@
-import { createSpline, keySlope, optionValues, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline';
+import { createSpline, keySlope, optionValues, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline/core';
+import { SchemesNotLoaded } from '../spline/parts';
 import { compareSpline, type CompareEntry } from './compare';
 import { keyAt, keysMovedInPlace, sameSplineInput, slopeOf, splineOf, type AppState } from './state';
 
@@ -115,7 +116,8 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
       builtFor.set(spline, state);
       moved = inPlace;
     } catch (e) {
-      if (!previous) throw e;
+      // Schemes still to load are not bad keys: the figure loads them and builds this state again.
+      if (!previous || e instanceof SchemesNotLoaded) throw e;
       spline = previous.spline;
     }
   }

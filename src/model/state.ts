@@ -1,12 +1,13 @@
-import { createSpline, endsOf } from '../spline';
-import type { CreateSplineOptions, Ends, Extrapolation, Interpolation, Key, ResolvedTangentRule, Spline, Step, UniformKeys } from '../spline';
+import { createSpline, endsOf } from '../spline/core';
+import { SchemesNotLoaded } from '../spline/parts';
+import type { CreateSplineOptions, Ends, Extrapolation, Interpolation, Key, ResolvedTangentRule, Spline, Step, UniformKeys } from '../spline/core';
 import type { CompareEntry } from './compare';
 import { sameKeyFields } from './key-fields';
 import { parseNumber } from './number';
 import { clampT, keysProblem, MAX_KEYS, MAX_TIME, uniformTimes } from './rules';
 
 /** The step the figure shows is the lookup's own; here too for readers of the state. */
-export type { Step } from '../spline';
+export type { Step } from '../spline/core';
 
 /** Optional extra panels, in the order they are shown (and serialised). */
 export const VIEWS = ['derivative', 'second-derivative', 'continuity', 'slope', 'casteljau', 'arm', 'matrix'] as const;
@@ -115,6 +116,8 @@ export function buildProblem(state: AppState): string | null {
     splineOf(state);
     return null;
   } catch (e) {
+    // Not the state's fault: the figure loads the schemes and checks again (model/schemes.ts).
+    if (e instanceof SchemesNotLoaded) throw e;
     return e instanceof Error ? e.message : String(e);
   }
 }

@@ -1,4 +1,4 @@
-import { SHAPE_RANGE, type ResolvedTangentRule, type TangentRuleName } from '../spline';
+import { SHAPE_RANGE, type ResolvedTangentRule, type TangentRuleName } from '../spline/core';
 import { formatNumber, parseNumber, type Parsed } from './number';
 
 /*

@@ -7,7 +7,7 @@ import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } fr
 import { type CycleSpan, isCycle } from './cycles.ts';
 import { requireFinite, requireSegment } from './errors.ts';
 import { type ExactLookup, exactBernsteinWeights, exactKeys } from './exact-lookup.ts';
-import { replaceMode } from './key-modes.ts';
+import { replaceMode } from './key-mode-check.ts';
 import { type KeyTable, keyList, replaceKey, timeOf } from './keys.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';

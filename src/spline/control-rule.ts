@@ -1,13 +1,12 @@
-import { type Arithmetic, floats } from './arithmetic.ts';
+import type { Arithmetic } from './arithmetic.ts';
 import { type KeyAccess, catmullRomControls } from './catmull-rom.ts';
 import type { KeyModes } from './key-modes.ts';
 import { linearControls } from './linear.ts';
+import { schemes } from './parts.ts';
 import type { PlainRule } from './plain-fill.ts';
-import { naturalControls, naturalSlopes, naturalSystem } from './natural.ts';
-import { naturalFloatSlopes } from './natural-fill.ts';
 import { type SegmentBezier, segmentBezier } from './segment-bezier.ts';
 import type { Tridiagonal } from './tridiagonal.ts';
-import type { Ends, ResolvedOptions } from './types.ts';
+import type { ResolvedOptions } from './types.ts';
 
 /**
  * Step 3 for the schemes whose segments are the key intervals (linear, Catmull-Rom, natural), in
@@ -30,14 +29,8 @@ export interface ControlRule<T> {
 
 export function controlRule<T>(A: Arithmetic<T>, keys: KeyAccess<T>, options: ResolvedOptions, modes: KeyModes = null): ControlRule<T> {
   const { interpolation, tangents, ends } = options;
-  if (interpolation === 'natural') {
-    const p = keys.p(0);
-    if (keys.count === 1) return cubicRule(() => [p, p, p, p], null, null);
-    if (A === (floats as Arithmetic<unknown>)) return naturalFloatRule(keys as KeyAccess<unknown> as KeyAccess<number>, ends ?? 'natural') as ControlRule<unknown> as ControlRule<T>;
-    const system = naturalSystem(A, keys, ends ?? 'natural');
-    const slopes = naturalSlopes(A, system, keys.count);
-    return cubicRule((i) => naturalControls(A, keys, slopes, i), system, slopes);
-  }
+  // The natural rule is one of the schemes (natural-rule.ts), registered before such a spline is built.
+  if (interpolation === 'natural') return schemes().naturalRule(A, keys, ends ?? 'natural');
   const linear = interpolation === 'linear';
   const closed = ends === 'closed';
   const step3 = (i: number): SegmentBezier<T> => segmentBezier(A, keys, modes, tangents, linear, i, closed);
@@ -47,19 +40,4 @@ export function controlRule<T>(A: Arithmetic<T>, keys: KeyAccess<T>, options: Re
   const controls = linear ? (i: number) => linearControls(keys, i) : (i: number) => catmullRomControls(A, keys, i, tangents, closed);
   const plain = linear ? 'linear' : closed ? null : tangents;
   return { controls, step3, system: null, slopes: null, plain };
-}
-
-/** A rule whose every segment is a cubic from its own solve (natural): no tangent rule or key modes to report. */
-function cubicRule<T>(controls: (i: number) => T[], system: Tridiagonal<T> | null, slopes: readonly T[] | null): ControlRule<T> {
-  return { controls, step3: (i) => ({ mode: 'cubic', controls: controls(i), timeControls: null, tangents: null }), system, slopes, plain: null };
-}
-
-/**
- * The natural rule in floats: the slopes from natural-fill.ts (the same numbers as the generic
- * solve, without a call and a boxed number per operation); the system and its solution are
- * shown from the exact lookup's rule only, so none here.
- */
-function naturalFloatRule(keys: KeyAccess<number>, ends: Ends): ControlRule<number> {
-  const slopes = naturalFloatSlopes(keys, ends);
-  return { ...cubicRule((i) => naturalControls(floats, keys, slopes, i), null, null), floatSlopes: slopes };
 }

@@ -3,9 +3,9 @@ import type { ControlRule } from './control-rule.ts';
 import type { KeyInterpolation } from './key-modes.ts';
 import type { KeyTangents } from './key-tangents.ts';
 import type { KeyTable } from './keys.ts';
+import { schemes } from './parts.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
 import type { SolveStep, SolvedU } from './solve-u.ts';
-import { denseMatrix } from './tridiagonal.ts';
 import type { CycleWrap, Region, ResolvedOptions } from './types.ts';
 
 /** The four-step lookup in exact fractions: what the lecture writes on the board. */
@@ -145,7 +145,7 @@ export function exactLookup(
     lookup.solve = solved.steps;
   }
   if (rule.system && rule.slopes && table.count <= TRACED_SYSTEM_KEYS) {
-    lookup.system = { matrix: denseMatrix(rationals, rule.system), rhs: rule.system.rhs, slopes: rule.slopes };
+    lookup.system = { matrix: schemes().denseMatrix(rationals, rule.system), rhs: rule.system.rhs, slopes: rule.slopes };
   }
   if (region !== 'inside' && options.extrapolation === 'extrapolate') {
     // dt/du at the end: the duration, or 3(a1 − a0) (3(a3 − a2)) when time is a cubic of u.

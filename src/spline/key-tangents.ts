@@ -1,11 +1,8 @@
 import type { Arithmetic } from './arithmetic.ts';
-import { autoClampedSlope } from './auto-clamped.ts';
-import { cardinalTangent } from './cardinal.ts';
 import { type KeyAccess, catmullRomTangent } from './catmull-rom.ts';
 import { type TangentUnit, handleOffset } from './handle-offset.ts';
 import type { HandleMode, KeyModes } from './key-modes.ts';
-import { kochanekBartelsTangents } from './kochanek-bartels.ts';
-import { monotoneSlope } from './monotone.ts';
+import { schemes } from './parts.ts';
 import { type ResolvedTangentRule, type TangentRuleName, ruleName } from './tangent-rules.ts';
 
 /** One side of a key, as step 3 uses it. */
@@ -44,34 +41,16 @@ interface RawTangent<T> {
 
 function ruleTangents<T>(A: Arithmetic<T>, keys: KeyAccess<T>, rule: ResolvedTangentRule, j: number, closed: boolean): [T, T, TangentUnit] {
   if (keys.count === 1) return [A.int(0), A.int(0), 't'];
-  if (typeof rule !== 'string') {
-    if (rule.rule === 'cardinal') {
-      const d = cardinalTangent(A, keys, j, A.num(rule.tension));
-      return [d, d, 'u'];
-    }
-    const [dIn, dOut] = kochanekBartelsTangents(A, keys, j, [A.num(rule.tension), A.num(rule.continuity), A.num(rule.bias)]);
-    return [dIn, dOut, 'u'];
+  if (rule === 'uniform') {
+    const d = catmullRomTangent(A, keys, j, 'uniform', closed);
+    return [d, d, 'u'];
   }
-  let m: T;
-  switch (rule) {
-    case 'uniform': {
-      const d = catmullRomTangent(A, keys, j, 'uniform', closed);
-      return [d, d, 'u'];
-    }
-    case 'time-scaled':
-      m = catmullRomTangent(A, keys, j, 'time-scaled', closed);
-      break;
-    case 'monotone':
-      m = monotoneSlope(A, keys, j);
-      break;
-    case 'auto-clamped':
-      m = autoClampedSlope(A, keys, j);
-      break;
-    case 'flat':
-      m = A.int(0);
-      break;
+  if (rule === 'time-scaled') {
+    const m = catmullRomTangent(A, keys, j, 'time-scaled', closed);
+    return [m, m, 't'];
   }
-  return [m, m, 't'];
+  // The other rules are among the schemes (rule-tangents.ts), registered before such a spline is built.
+  return schemes().ruleTangents(A, keys, rule, j);
 }
 
 /** Key j's raw tangents: [in, out] in their units, with the handles' weights, and their source. */
@@ -86,7 +65,7 @@ function rawTangents<T>(
   const mode = modes?.[j] ?? null;
   if (mode?.tcb) {
     const tcb = [A.num(mode.tcb[0]), A.num(mode.tcb[1]), A.num(mode.tcb[2])] as const;
-    const [dIn, dOut] = kochanekBartelsTangents(A, keys, j, tcb);
+    const [dIn, dOut] = schemes().kochanekBartelsTangents(A, keys, j, tcb);
     return { in: { value: dIn, unit: 'u', weight: null }, out: { value: dOut, unit: 'u', weight: null }, source: 'tcb', tcb };
   }
   const ruled = mode?.in && mode.out ? null : ruleTangents(A, keys, rule, j, closed);

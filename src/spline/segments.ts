@@ -1,7 +1,7 @@
 import type { KeyAccess } from './catmull-rom.ts';
 import type { ControlRule } from './control-rule.ts';
 import { type KeyTable, timeOf } from './keys.ts';
-import { fillNaturalSegments } from './natural-fill.ts';
+import { schemes } from './parts.ts';
 import { fillPlainSegments } from './plain-fill.ts';
 import type { ResolvedOptions } from './types.ts';
 
@@ -48,7 +48,7 @@ export function powerCoefficients(table: KeyTable, rule: ControlRule<number>, we
 /** (Re)compute the records of segments first..last in place, from step 3's rule over the keys in table. */
 export function fillSegments(into: SegmentTable, table: KeyTable, rule: ControlRule<number>, first: number, last: number): void {
   if (rule.plain !== null && !into.weighted) return fillPlainSegments(into, table, rule.plain, first, last);
-  if (rule.floatSlopes && !into.weighted) return fillNaturalSegments(into, table, rule.floatSlopes, first, last);
+  if (rule.floatSlopes && !into.weighted) return schemes().fillNaturalSegments(into, table, rule.floatSlopes, first, last);
   const { data: c, stride, offset } = into;
   const times = table.times;
   for (let i = first; i <= last; i++) {

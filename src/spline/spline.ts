@@ -1,18 +1,17 @@
 import { floats } from './arithmetic.ts';
-import { createBSpline } from './b-spline-spline.ts';
 import { bernsteinWeights } from './bezier.ts';
 import { checkKeyModes } from './combinations.ts';
 import { type ContinuityJoin, continuityReport } from './continuity.ts';
 import { type ControlRule, controlRule } from './control-rule.ts';
-import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
 import { type CycleSpan, isCycle } from './cycles.ts';
 import { checkEnds } from './ends.ts';
 import { SplineError, requireFinite, requireSegment } from './errors.ts';
 import { type ExactLookup, exactKeys, exactLookup } from './exact-lookup.ts';
 import { timeDerivatives } from './handles.ts';
-import { type KeyModes, hasWeights, keyModes, replaceMode } from './key-modes.ts';
+import { type KeyModes, hasOwnFields, hasWeights } from './key-modes.ts';
 import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
+import { requireSchemes, schemes } from './parts.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';
 import { Rational, rationals } from './rational.ts';
 import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
@@ -158,9 +157,11 @@ class KeyedSpline implements Spline {
   }
 
   withKey(index: number, key: Key): Spline {
+    requireSchemes(this.options, [key]);
     const table = replaceKey(this.table, index, key);
     checkEnds(table, this.options);
-    const modes = replaceMode(this.modes, index, key, table.count, table.times !== null);
+    // A key's own fields are checked by the schemes (key-mode-check.ts), which requireSchemes made sure of.
+    const modes = this.modes === null && !hasOwnFields(key) ? null : schemes().replaceMode(this.modes, index, key, table.count, table.times !== null);
     checkKeyModes(this.options, modes);
     const rule = controlRule(floats, floatKeys(table), this.options, modes);
     let segments: SegmentTable;
@@ -286,7 +287,7 @@ class KeyedSpline implements Spline {
     if (t > this.start && t < this.end) return this.evaluateAt(this.locateInside(t), this.u);
     if (t - t !== 0) throw new SplineError(`t must be a finite number, got ${String(t)}`);
     if (this.cycle !== null && (t < this.start || t > this.end)) {
-      const wrap = floatCycle(this.cycle, t, this.span);
+      const wrap = schemes().floatCycle(this.cycle, t, this.span);
       return this.evaluate(wrap.wrapped) + wrap.offset;
     }
     if (t <= this.start) {
@@ -308,7 +309,7 @@ class KeyedSpline implements Spline {
   lookup(t: number): Lookup {
     requireFinite('t', t);
     const region = this.regionOf(t);
-    if (this.cycle !== null && region !== 'inside') return cycledLookup(this.cycle, t, region, this.span, (w) => this.lookup(w));
+    if (this.cycle !== null && region !== 'inside') return schemes().cycledLookup(this.cycle, t, region, this.span, (w) => this.lookup(w));
     let segment = 0;
     let u = 0;
     let solve: readonly SolveStep[] | null = null;
@@ -350,7 +351,7 @@ class KeyedSpline implements Spline {
     // A weighted segment's u solves a cubic, irrational in general: the exact lookup takes the float solve's u.
     const solveAt = (i: number, at: Rational): SolvedU | null => (this.weighted?.[i] ? this.solveTime(i, at.toNumber()) : null);
     if (this.cycle !== null && region !== 'inside') {
-      const cycle = exactCycle(this.cycle, Rational.from(t), keys);
+      const cycle = schemes().exactCycle(this.cycle, Rational.from(t), keys);
       const inner = exactLookup(this.table, this.options, cycle.wrapped, 'inside', null, this.exactRule, keys, solveAt);
       return { ...inner, t: Rational.from(t), region, p: inner.p.add(cycle.offset), cycle };
     }
@@ -386,7 +387,7 @@ class KeyedSpline implements Spline {
       this.table.count,
       (i) => (this.weighted?.[i] ? (this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4) : null),
     );
-    return this.cycle === null ? joins : joins.concat(cycleSeams(this, this.span, this.cycle, this.table.count - 1));
+    return this.cycle === null ? joins : joins.concat(schemes().cycleSeams(this, this.span, this.cycle, this.table.count - 1));
   }
 
   private regionOf(t: number): Region {
@@ -448,7 +449,7 @@ class KeyedSpline implements Spline {
     const before = side === 'left' ? t <= this.start : t < this.start;
     const after = side === 'right' ? t >= this.end : t > this.end;
     if (this.cycle !== null && (before || after)) {
-      return cycledDerivative(this.cycle, order, t, this.span, side, (o, w, s) => this.derivativeOfOrder(o, w, s));
+      return schemes().cycledDerivative(this.cycle, order, t, this.span, side, (o, w, s) => this.derivativeOfOrder(o, w, s));
     }
     if (before || after) return this.extrapolates && order === 1 ? (before ? this.startSlope : this.endSlope) : 0;
     if (this.table.count === 1) return 0;
@@ -514,11 +515,12 @@ class KeyedSpline implements Spline {
  */
 export function createSpline(keys: readonly Key[] | UniformKeys, options?: CreateSplineOptions): Spline {
   const resolved = resolveOptions(options);
+  requireSchemes(resolved, keys);
   const table = keyTable(keys);
   checkEnds(table, resolved);
-  const modes = isUniformKeys(keys) ? null : keyModes(keys);
+  const modes = isUniformKeys(keys) || !keys.some(hasOwnFields) ? null : schemes().keyModes(keys);
   checkKeyModes(resolved, modes);
-  if (resolved.interpolation === 'b-spline') return createBSpline(table, resolved);
+  if (resolved.interpolation === 'b-spline') return schemes().createBSpline(table, resolved);
   const rule = controlRule(floats, floatKeys(table), resolved, modes);
   const segments = powerCoefficients(table, rule, hasWeights(modes));
   const grid = table.times ? timeGrid(table.times) : null;

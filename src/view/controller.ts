@@ -1,6 +1,8 @@
 import { History } from '../model/history';
 import { applyIntent, type Intent } from '../model/intent';
 import { buildScene, type Scene } from '../model/scene';
+import { requireStateSchemes } from '../model/schemes';
+import { SchemesNotLoaded } from '../spline/parts';
 import { setStep, setT, snap, statesEqual, type AppState } from '../model/state';
 import type { PlotMistake, PlotModel } from './model';
 import { createPlayer, pauseGrid } from './play';
@@ -29,6 +31,10 @@ export interface ControllerOptions {
   readonly onChange?: (state: AppState) => void;
   /** Exercise mode from the first drawing on: how many steps are answered (see PlotModel.answered). */
   readonly answered?: number;
+  /** Loads the math's schemes (view/schemes.ts) when a change needs them; the change applies once they are in. */
+  readonly loadSchemes?: () => Promise<void>;
+  /** The schemes are loading (true), in (false), or could not be loaded (the reason): the figure is aria-busy meanwhile and says why. */
+  readonly schemesLoading?: (loading: boolean, failure?: string) => void;
 }
 
 export interface Controller {
@@ -82,12 +88,13 @@ export function createController(initial: AppState, drawing: Drawing, options: C
 
   const status = (): Status => ({ canUndo: history.canUndo, canRedo: history.canRedo, playing: player.playing });
 
-  function show(next: AppState, force = false): void {
+  function show(next: AppState, force = false, built: Scene | null = null): void {
     const prev = state;
-    state = next;
     // A forced redraw of the state already shown (the first drawing, a resize) draws the scene it has:
     // rebuilding would only repeat the same lookups, exact one included.
-    if (next !== prev || !force) scene = buildScene(next, scene);
+    const nextScene = built ?? (next !== prev || !force ? buildScene(next, scene) : scene);
+    state = next;
+    scene = nextScene;
     const redraw = planRedraw({ prev, next, frame, scene, size: options.size, dragging: keyDrag, force });
     frame = redraw.frame;
     if (redraw.kind === 'all' && selected !== null && selected >= scene.spline.keys.length) selected = null;
@@ -101,14 +108,42 @@ export function createController(initial: AppState, drawing: Drawing, options: C
    */
   function change(next: AppState, force = false): void {
     if (statesEqual(next, state)) return;
+    // Built before anything is recorded: a state whose schemes are still to load throws here, untouched.
+    requireStateSchemes(next);
+    const built = buildScene(next, scene);
     const edit = !stepOnly(state, next);
     if (edit && gesture === 'recording') history.replace(next);
     else if (edit && !statesEqual(next, history.current)) {
       history.push(next);
       if (gesture === 'waiting') gesture = 'recording';
     }
-    show(next, force);
+    show(next, force, built);
     options.onChange?.(state);
+  }
+
+  /**
+   * run() now, or, when the state it makes needs the math's schemes first (a menu's natural, a
+   * typed key's tcb), once they are loaded: then again, on the state of that moment. Nothing is
+   * recorded before: a change that waited is one undo entry, and a failed load keeps the last good state.
+   */
+  function whenSchemes(run: () => void): void {
+    try {
+      run();
+    } catch (e) {
+      if (!(e instanceof SchemesNotLoaded) || !options.loadSchemes) throw e;
+      options.schemesLoading?.(true);
+      options.loadSchemes().then(
+        () => {
+          options.schemesLoading?.(false);
+          run();
+        },
+        (failure: unknown) => {
+          options.schemesLoading?.(false, failure instanceof Error ? failure.message : String(failure));
+          // The menus show the state again, not the choice that could not be applied.
+          show(state, true);
+        },
+      );
+    }
   }
 
   const player = createPlayer(options.win, (t) => show(applyIntent(state, { kind: 'set-t', t, place: 'exact' }).state), () => {
@@ -148,10 +183,14 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       return selected;
     },
     emit(intent) {
-      const { state: next, problem } = applyIntent(state, intent);
-      // Only a pointer drags a key; while it does, the scales stay put.
-      if (intent.kind === 'move-key' || intent.kind === 'drag-handle') keyDrag = true;
-      change(next);
+      let problem: string | null = null;
+      whenSchemes(() => {
+        const applied = applyIntent(state, intent);
+        problem = applied.problem;
+        // Only a pointer drags a key; while it does, the scales stay put.
+        if (intent.kind === 'move-key' || intent.kind === 'drag-handle') keyDrag = true;
+        change(applied.state);
+      });
       return problem;
     },
     gesture(active) {
@@ -173,13 +212,17 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     redo: () => travel(() => setStep(history.redo(), state.step)),
     reset(next) {
       player.stop();
-      history = newHistory(next);
-      show(next, true);
+      whenSchemes(() => {
+        requireStateSchemes(next);
+        const built = buildScene(next, scene);
+        history = newHistory(next);
+        show(next, true, built);
+      });
     },
     load(next) {
       player.stop();
       gesture = 'off';
-      change(next, true);
+      whenSchemes(() => change(next, true));
     },
     redraw: () => show(state, true),
     setAnswered(steps, wrong) {

@@ -10,6 +10,7 @@ import { button, el } from './kit/dom';
 import { createLayout } from './layout';
 import type { PlotMistake, PlotModel } from './model';
 import { createPlot, type MistakeLayers } from './plot/plot';
+import { loadSchemes } from './schemes';
 import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
 import { createKeyTable } from './table';
@@ -87,7 +88,19 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const editable = options.editable && !exercise;
   const win = container.ownerDocument.defaultView ?? window;
   // First, before any DOM is made: a state the math rejects throws here and leaves the page as it was.
-  const controller = createController(initial, { draw, drawSelection }, { win, size: () => layout.size(), onChange: options.onChange, answered: exercise ? 0 : undefined });
+  const controller = createController(initial, { draw, drawSelection }, {
+    win,
+    size: () => layout.size(),
+    onChange: options.onChange,
+    answered: exercise ? 0 : undefined,
+    loadSchemes,
+    schemesLoading(loading, failure) {
+      // The whole figure waits for the change (a scheme's code loading); tests and screen readers read it as busy.
+      if (loading) root.setAttribute('aria-busy', 'true');
+      else root.removeAttribute('aria-busy');
+      alert.show('schemes', failure === undefined ? [] : [`The choice could not be applied: its code could not be loaded (${failure}); the figure shows the last state, and choosing again tries again.`]);
+    },
+  });
   const emit: Emit = (intent) => controller.emit(intent);
 
   const root = el('div', 'sl-figure');
@@ -102,7 +115,9 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   main.append(plotCol);
   const plot = createPlot(plotWrap, uid, exercise?.marks);
   // The why views (issue 5): derivatives right under the plot, the rest below the steps.
-  const why = createWhyViews(uid, plot.svg, emit, options.loadViews, (m) => plot.arrange(m));
+  // The views draw other schemes beside the figure's (compare, the lecture's Catmull-Rom): they come with the schemes.
+  const loadViews = options.loadViews;
+  const why = createWhyViews(uid, plot.svg, emit, loadViews && (() => Promise.all([loadViews(), loadSchemes()]).then(([m]) => m)), (m) => plot.arrange(m));
   plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,

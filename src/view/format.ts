@@ -1,4 +1,4 @@
-import { Rational } from '../spline';
+import { Rational } from '../spline/core';
 import { mfrac, mn, mo, mrow, paren } from './mathml';
 import type { VElement } from './vnode';
 

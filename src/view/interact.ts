@@ -1,6 +1,6 @@
 import { drag, type D3DragEvent } from 'd3-drag';
 import { select, selectAll, type BaseType, type Selection } from 'd3-selection';
-import type { Key } from '../spline';
+import type { Key } from '../spline/core';
 import type { Emit } from './action';
 import { formatDecimal } from './format';
 import type { PlotModel } from './model';

@@ -1,4 +1,4 @@
-import type { Spline } from '../spline';
+import type { Spline } from '../spline/core';
 import { xDomain } from './plot/frame';
 
 export interface Player {

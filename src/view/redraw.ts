@@ -1,6 +1,6 @@
 import type { Scene } from '../model/scene';
 import { sameSplineInput, type AppState } from '../model/state';
-import type { Spline } from '../spline';
+import type { Spline } from '../spline/core';
 import { fitsFrame, makeFrame, type Frame } from './plot/frame';
 
 /** A plot size in plot units, and the screen px per unit (see Frame). */

@@ -2,7 +2,7 @@ import { handleModeOf } from '../model/key-edits';
 import { formatNumber, parseNumber } from '../model/number';
 import { keyAt, keyCount, type AppState } from '../model/state';
 import type { Intent } from '../model/intent';
-import type { HandleMode, Key, KeyInterpolation } from '../spline';
+import type { HandleMode, Key, KeyInterpolation } from '../spline/core';
 import type { Emit } from './action';
 import { formatDecimal, MINUS } from './format';
 import { button, el, titledSection } from './kit/dom';

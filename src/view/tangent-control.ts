@@ -1,6 +1,6 @@
 import { keyAt, keyCount, snap, type AppState } from '../model/state';
 import { ruleShape, TCB_PARTS, tangentRule, type Tcb } from '../model/tangents';
-import { SHAPE_RANGE } from '../spline';
+import { SHAPE_RANGE } from '../spline/core';
 import type { Emit } from './action';
 import { formatDecimal } from './format';
 import { el } from './kit/dom';

@@ -1,5 +1,5 @@
 import { formatNumber, parseNumber } from '../model/number';
-import type { Spline } from '../spline';
+import type { Spline } from '../spline/core';
 import type { Action, Emit } from './action';
 import { MINUS } from './format';
 import { button, el } from './kit/dom';

@@ -1,7 +1,7 @@
 import { button, el } from './kit/dom';
 import type { AppState } from '../model/state';
 import { tangentRule } from '../model/tangents';
-import { endsOf, OPTIONS, optionValues, type Ends, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type TangentRuleName } from '../spline';
+import { endsOf, OPTIONS, optionValues, type Ends, type Extrapolation, type Interpolation, type OptionName, type OptionValue, type TangentRuleName } from '../spline/core';
 import { createTangentSliders } from './tangent-sliders';
 import type { Action, Emit } from './action';
 

@@ -6,12 +6,14 @@
 
 /**
  * The figure (in the document, or in `host`'s shadow root) is completely drawn: its curve has
- * a path, and nothing in it is aria-busy (a long key table builds its later rows a frame after).
+ * a path, and neither it nor anything in it is aria-busy (a long key table builds its later rows a frame
+ * after; a change waits for a scheme's code).
  */
 export function figureDrawn(host: string | null): boolean {
   const figure = (host ? document.querySelector(host)?.shadowRoot : document)?.querySelector('.sl-figure');
   const drawn = Boolean(figure?.querySelector('svg[data-plot="main"] path.sl-curve')?.getAttribute('d'));
-  return drawn && !figure!.querySelector('[aria-busy="true"]');
+  // The figure itself is aria-busy while a change waits for a scheme's code (view/schemes.ts).
+  return drawn && !figure!.matches('[aria-busy="true"]') && !figure!.querySelector('[aria-busy="true"]');
 }
 
 /** Every hook of a figure by name (the first of each name), as data-value strings. */

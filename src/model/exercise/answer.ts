@@ -1,4 +1,4 @@
-import { Rational } from '../../spline/index.ts';
+import { Rational } from '../../spline/core.ts';
 import { parseNumber, quote } from '../number.ts';
 
 /**

@@ -1,4 +1,4 @@
-import { Rational, type FigureOptions, type Key } from '../../spline/index.ts';
+import { Rational, type FigureOptions, type Key } from '../../spline/core.ts';
 
 /** One exercise: the keys, the spline's options and the time t whose value the student looks up. */
 export interface Exercise {

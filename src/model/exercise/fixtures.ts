@@ -1,4 +1,4 @@
-import type { FigureOptions, Key, Region } from '../../spline/index.ts';
+import type { FigureOptions, Key, Region } from '../../spline/core.ts';
 import type { Exercise } from './exercise.ts';
 import { generateExercises, LEVELS, type ExerciseKind, type Level } from './generate.ts';
 import { exerciseTrace } from './trace.ts';

@@ -1,4 +1,4 @@
-import type { FigureOptions, Key } from '../../spline/index.ts';
+import type { FigureOptions, Key } from '../../spline/core.ts';
 import type { Exercise } from './exercise.ts';
 import { pick, prng, randomInt } from './prng.ts';
 

@@ -1,4 +1,4 @@
-import { Rational } from '../../spline/index.ts';
+import { Rational } from '../../spline/core.ts';
 import { formatNumber } from '../number.ts';
 import type { MistakeId } from './mistakes.ts';
 import type { ExerciseTrace, FieldName } from './trace.ts';

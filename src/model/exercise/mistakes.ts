@@ -1,4 +1,4 @@
-import { exactBernsteinWeights, Rational, type Tangents } from '../../spline/index.ts';
+import { exactBernsteinWeights, Rational, type Tangents } from '../../spline/core.ts';
 import { type ExactKey, type Exercise, exactKeys } from './exercise.ts';
 import { controlFieldNames, exerciseTrace, type ExerciseTrace, type NumberFieldName } from './trace.ts';
 

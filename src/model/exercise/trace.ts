@@ -1,4 +1,4 @@
-import { createSpline, Rational, type ExactLookup, type Extrapolation, type Step } from '../../spline/index.ts';
+import { createSpline, Rational, type ExactLookup, type Extrapolation, type Step } from '../../spline/core.ts';
 import type { Exercise } from './exercise.ts';
 
 /** A field that takes a number: step 1's segment, step 2's u, step 3's control points, step 4's p. */

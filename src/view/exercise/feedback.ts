@@ -9,7 +9,7 @@ import {
   type MistakeId,
   type Verdict,
 } from '../../model/exercise/index.ts';
-import type { Rational } from '../../spline';
+import type { Rational } from '../../spline/core';
 import type { Feedback } from './cards';
 
 /** A checked answer: its verdict, the mistakes diagnosed when it is wrong, and the grader's message. */

@@ -1,5 +1,5 @@
 import type { Exercise } from '../../model/exercise/index.ts';
-import { OPTIONS } from '../../spline';
+import { OPTIONS } from '../../spline/core';
 import { formatDecimal } from '../format';
 
 const splineWords = (e: Exercise) =>

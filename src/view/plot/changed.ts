@@ -1,4 +1,4 @@
-import type { Spline } from '../../spline';
+import type { Spline } from '../../spline/core';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
 import { isNarrow } from '../kit/narrow';

@@ -1,4 +1,5 @@
-import { applyMatrix, controlTime, segmentMatrix, type Spline } from '../../spline';
+import { controlTime, type Spline } from '../../spline/core';
+import { schemes } from '../../spline/parts';
 import type { Frame } from './frame';
 import { stepAnswered, type PlotModel } from '../model';
 import type { Group, Layer } from './layer';
@@ -26,14 +27,8 @@ export function linearMap(scale: Frame['x']): (v: number) => number {
   };
 }
 
-/**
- * A B-spline segment's Bezier points in time: its segments are not the key intervals, and its time
- * is the de Boor conversion of the keys' times (C·g on the time geometry, matrix.ts).
- */
-function bSplineTimes(spline: Spline, i: number): number[] {
-  const m = segmentMatrix(spline, i);
-  return applyMatrix(m.conversion, m.timeGeometry!);
-}
+/** A B-spline segment's Bezier points in time (its segments are not the key intervals): the schemes have it, loaded with the B-spline. */
+const bSplineTimes = (spline: Spline, i: number): number[] => schemes().bSplineTimes(spline, i);
 
 /** One segment's path command: `L` for linear, the exact cubic `C` for the cubic schemes. */
 function segmentCommand(spline: Spline, i: number, X: (v: number) => number, Y: (v: number) => number): string {

@@ -1,6 +1,6 @@
 import { isNarrow } from '../kit/narrow';
 import { linearScale, niceDomain, padDomain, type LinearScale } from './scale';
-import type { Spline } from '../../spline';
+import type { Spline } from '../../spline/core';
 
 export interface Frame {
   /** The plot's own units: what its labels, margins and markers are laid out in. */

@@ -1,6 +1,6 @@
 import { drag, type D3DragEvent } from 'd3-drag';
 import { select, type Selection } from 'd3-selection';
-import type { HandleMode, Spline } from '../../spline';
+import type { HandleMode, Spline } from '../../spline/core';
 import { keyHandleState, type HandleSide } from '../../model/key-edits';
 import type { AppState } from '../../model/state';
 import type { Emit } from '../action';

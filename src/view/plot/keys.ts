@@ -1,5 +1,5 @@
 import { selectAll, type BaseType, type Selection } from 'd3-selection';
-import type { Key } from '../../spline';
+import type { Key } from '../../spline/core';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
 import { linearMap } from './curve';

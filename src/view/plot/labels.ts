@@ -1,5 +1,5 @@
 import { select } from 'd3-selection';
-import type { Key } from '../../spline';
+import type { Key } from '../../spline/core';
 import { drawnStep, stepAnswered, type PlotModel } from '../model';
 import { casteljauPoints } from '../why/casteljau-points';
 import type { Group } from './layer';

@@ -1,4 +1,4 @@
-import { controlTime } from '../../spline';
+import { controlTime } from '../../spline/core';
 import { MINUS, toNumber } from '../format';
 import type { PlotModel } from '../model';
 import type { Layer } from './layer';

@@ -1,5 +1,5 @@
 import { select, type Selection } from 'd3-selection';
-import { OPTIONS } from '../../spline';
+import { OPTIONS } from '../../spline/core';
 import { formatDecimal } from '../format';
 import { drawnStep, stepAnswered, type PlotModel } from '../model';
 import { axes } from './axes';
@@ -7,7 +7,7 @@ import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
 import { B_SPLINE_NOTE, deBoorLayer } from './de-boor';
 import { changedLayer, segmentChange } from './changed';
-import type { Spline } from '../../spline';
+import type { Spline } from '../../spline/core';
 import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
 import { SVG_NS, type Group, type Layer } from './layer';

@@ -1,4 +1,4 @@
-import { bezier, controlTime } from '../../spline';
+import { bezier, controlTime } from '../../spline/core';
 import { isNarrow } from '../kit/narrow';
 import { formatDecimal, formatText } from '../format';
 import { lookupNumbers, otherRuleAt, stepAnswered, type PlotModel } from '../model';

@@ -1,4 +1,4 @@
-import { controlTime, type Spline } from '../../spline';
+import { controlTime, type Spline } from '../../spline/core';
 import type { Frame } from './frame';
 import type { BaseType, Selection } from 'd3-selection';
 import { stepAnswered, type PlotModel } from '../model';

@@ -1,4 +1,4 @@
-import { Rational } from '../../spline';
+import { Rational } from '../../spline/core';
 import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
 import { math, mfrac, mn, mrow, paren, sub } from '../mathml';
 import type { PlotModel } from '../model';

@@ -1,4 +1,4 @@
-import { Rational, type CycleWrap } from '../../spline';
+import { Rational, type CycleWrap } from '../../spline/core';
 import { formatText, mathNumber as N, spokenNumber as say, type Num } from '../format';
 import { math, mfrac, mi, mn, mo, mrow, paren, sub } from '../mathml';
 import { hookValues, type PlotModel } from '../model';

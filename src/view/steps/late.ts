@@ -1,5 +1,5 @@
 import type { PlotModel } from '../model';
-import type { KeyTangents } from '../../spline';
+import type { KeyTangents } from '../../spline/core';
 import type { Num } from '../format';
 import type { StepContent } from './content';
 

@@ -1,4 +1,4 @@
-import type { SolveStep } from '../../spline';
+import type { SolveStep } from '../../spline/core';
 import { formatText, type Num } from '../format';
 import { math, mi, mn, mo, mrow } from '../mathml';
 import { h, type VChild } from '../vnode';

@@ -1,5 +1,5 @@
 import { formatNumber } from '../../model/number';
-import { Rational, type KeyTangents, type SideTangent } from '../../spline';
+import { Rational, type KeyTangents, type SideTangent } from '../../spline/core';
 import { formatText, mathNumber as N, spokenNumber as say, toNumber, type Num } from '../format';
 import { math, mfrac, mi, mn, mrow, paren, sub, type MathChild } from '../mathml';
 import type { PlotModel, LookupNumbers } from '../model';

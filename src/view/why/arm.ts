@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import { OPTIONS, type Interpolation, type Spline } from '../../spline';
+import { OPTIONS, type Interpolation, type Spline } from '../../spline/core';
 import type { Comparisons } from '../../model/scene';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';

@@ -1,4 +1,4 @@
-import { deCasteljau } from '../../spline';
+import { deCasteljau } from '../../spline/core';
 import type { PlotModel } from '../model';
 
 /**

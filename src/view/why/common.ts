@@ -1,5 +1,5 @@
 import { select, type Selection } from 'd3-selection';
-import { Rational, type ContinuityJoin, type Spline } from '../../spline';
+import { Rational, type ContinuityJoin, type Spline } from '../../spline/core';
 import { formatDecimal, formatText } from '../format';
 import { SVG_NS } from '../plot/layer';
 

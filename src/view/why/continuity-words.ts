@@ -1,4 +1,4 @@
-import type { ContinuityJoin, ResolvedOptions } from '../../spline';
+import type { ContinuityJoin, ResolvedOptions } from '../../spline/core';
 import { formatText } from '../format';
 
 /*

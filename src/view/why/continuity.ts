@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import { holdContinuity, type ContinuityJoin, type Rational, type Key, type Spline } from '../../spline';
+import { holdContinuity, type ContinuityJoin, type Rational, type Key, type Spline } from '../../spline/core';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
 import { curvePath } from '../plot/curve';

@@ -1,7 +1,7 @@
 import { el } from '../kit/dom';
 import { isNarrow } from '../kit/narrow';
 import { axisBottom, axisLeft } from 'd3-axis';
-import type { ContinuityJoin, Spline } from '../../spline';
+import type { ContinuityJoin, Spline } from '../../spline/core';
 import { jumpReason } from './continuity-words';
 import { hookElement } from '../steps/content';
 import { formatDecimal, formatText } from '../format';

@@ -1,4 +1,6 @@
-import { applyMatrix, basisFunctions, bezierConversionIn, characteristicMatrixIn, rationals, segmentMatrix, type MatrixScheme, type Rational, type SegmentMatrix } from '../../spline';
+import { rationals, type Rational } from '../../spline/core';
+// The matrix forms come with this view's chunk: the library's entry has them, the figure's core does not.
+import { applyMatrix, basisFunctions, bezierConversionIn, characteristicMatrixIn, segmentMatrix, type MatrixScheme, type SegmentMatrix } from '../../spline/matrix';
 import { el } from '../kit/dom';
 import { formatText, toNumber, type Num } from '../format';
 import { lookupNumbers, type PlotModel } from '../model';

@@ -1,4 +1,4 @@
-import { Rational, type Key } from '../../spline';
+import { Rational, type Key } from '../../spline/core';
 import type { KeyDerivation } from '../../model/key-derivation';
 import { formatText, mathNumber as N } from '../format';
 import { math, mfrac, mi, mn, mo, mrow, msup, paren, sub, MATHML_NS, type MathChild } from '../mathml';

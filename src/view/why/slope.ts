@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import type { Key, Spline } from '../../spline';
+import type { Key, Spline } from '../../spline/core';
 import { keyDerivation, type KeyDerivation } from '../../model/key-derivation';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
