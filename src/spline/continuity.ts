@@ -1,4 +1,4 @@
-import { timeDerivatives } from './handles.ts';
+import { schemes } from './parts.ts';
 
 /** How two segments meet at an interior key: the jump (right minus left) of p, dp/dt, d²p/dt². */
 export interface ContinuityJoin {
@@ -60,8 +60,9 @@ export function continuityReport(
     const [lp1, lp2, rp1, rp2] = [l1 + 2 * l2 + 3 * l3, 2 * l2 + 6 * l3, r1, 2 * r2];
     const tl = timeControls?.(key - 1) ?? null;
     const tr = timeControls?.(key) ?? null;
-    const [lt1, lt2] = tl ? timeDerivatives(tl, 1) : [hl, 0];
-    const [rt1, rt2] = tr ? timeDerivatives(tr, 0) : [hr, 0];
+    // Weighted handles' time is a cubic of u (handles.ts, among the schemes, as every key's own field is).
+    const [lt1, lt2] = tl ? schemes().timeDerivatives(tl, 1) : [hl, 0];
+    const [rt1, rt2] = tr ? schemes().timeDerivatives(tr, 0) : [hr, 0];
     const left: JoinSide = {
       value: leftValue,
       slope: tl ? lp1 / lt1 : lp1 / hl,

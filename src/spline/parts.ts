@@ -7,6 +7,7 @@ import { type CycleSpan, isCycle } from './cycles.ts';
 import type { TangentUnit } from './handle-offset.ts';
 import { type KeyFields, type KeyModes, hasOwnFields } from './key-modes.ts';
 import type { KeyTable } from './keys.ts';
+import type { SolvedU } from './solve-u.ts';
 import type { Rational } from './rational.ts';
 import type { SegmentTable } from './segments.ts';
 import type { Spline } from './spline.ts';
@@ -17,7 +18,7 @@ import type { Cycle, CycleWrap, Ends, Key, Lookup, Region, ResolvedOptions, Side
 /*
  * The math beyond the lecture's schemes and rules (linear and Catmull-Rom with its two tangents,
  * clamp and extrapolate): the natural spline's solve, the B-spline, the other tangent rules, the
- * keys' own fields (interpolation, tcb, handles) and the cycles. The library's entry (index.ts) registers them on import; the figure imports
+ * keys' own fields (interpolation, tcb, handles, their weights' solve) and the cycles. The library's entry (index.ts) registers them on import; the figure imports
  * core.ts, which does not, and loads schemes.ts when a state first asks for one of them, so a first
  * visit to the worked example does not download them.
  */
@@ -35,6 +36,11 @@ export interface Schemes {
   /** The keys' own fields checked (key-mode-check.ts): every key's, and one key's replaced (withKey). */
   readonly keyModes: (keys: readonly KeyFields[]) => KeyModes;
   readonly replaceMode: (modes: KeyModes, index: number, key: KeyFields, count: number, explicit: boolean) => KeyModes;
+  /** Weighted handles (handles.ts, solve-u.ts): time a cubic of u, and step 2 its solve. */
+  readonly handleTimes: <T>(A: Arithmetic<T>, t0: T, t1: T, out: T | null, into: T | null) => [T, T, T, T];
+  readonly timeDerivatives: (a: ArrayLike<number>, u: number) => [number, number];
+  readonly solveU: (times: readonly [number, number, number, number], t: number) => SolvedU;
+  readonly solveUValue: (a0: number, a1: number, a2: number, a3: number, t: number) => number;
   readonly floatCycle: (rule: Cycle, t: number, span: CycleSpan<number>, side?: Side) => CycleWrap<number>;
   readonly exactCycle: (rule: Cycle, t: Rational, keys: KeyAccess<Rational>) => CycleWrap<Rational>;
   readonly cycleSeams: (curve: CycledCurve, span: CycleSpan<number>, rule: Cycle, lastKey: number) => ContinuityJoin[];

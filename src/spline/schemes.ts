@@ -1,5 +1,6 @@
 import { createBSpline } from './b-spline-spline.ts';
 import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { handleTimes, timeDerivatives } from './handles.ts';
 import { keyModes, replaceMode } from './key-mode-check.ts';
 import { kochanekBartelsTangents } from './kochanek-bartels.ts';
 import { applyMatrix, segmentMatrix } from './matrix.ts';
@@ -7,6 +8,7 @@ import { fillNaturalSegments } from './natural-fill.ts';
 import { naturalRule } from './natural-rule.ts';
 import type { Schemes } from './parts.ts';
 import { ruleTangents } from './rule-tangents.ts';
+import { solveU, solveUValue } from './solve-u.ts';
 import type { Spline } from './spline.ts';
 import { denseMatrix } from './tridiagonal.ts';
 
@@ -27,6 +29,10 @@ export const SCHEMES: Schemes = {
   kochanekBartelsTangents,
   keyModes,
   replaceMode,
+  handleTimes,
+  timeDerivatives,
+  solveU,
+  solveUValue,
   floatCycle,
   exactCycle,
   cycleSeams,

@@ -1,8 +1,8 @@
 import type { Arithmetic } from './arithmetic.ts';
 import type { KeyAccess } from './catmull-rom.ts';
-import { handleTimes } from './handles.ts';
 import { type KeyInterpolation, type KeyModes, segmentMode } from './key-modes.ts';
 import { type KeyTangents, keyTangents } from './key-tangents.ts';
+import { schemes } from './parts.ts';
 import type { ResolvedTangentRule } from './tangent-rules.ts';
 
 /** Step 3 for one segment, with where its numbers come from. */
@@ -44,6 +44,6 @@ export function segmentBezier<T>(
   const into = end.in!;
   const controls = [b0, A.add(b0, out.offset), A.sub(b3, into.offset), b3];
   const weighted = out.weight !== null || into.weight !== null;
-  const timeControls = weighted ? handleTimes(A, keys.t(i), keys.t(i + 1), out.weight, into.weight) : null;
+  const timeControls = weighted ? schemes().handleTimes(A, keys.t(i), keys.t(i + 1), out.weight, into.weight) : null;
   return { mode, controls, timeControls, tangents: [start, end] };
 }

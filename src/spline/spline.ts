@@ -7,7 +7,6 @@ import { type CycleSpan, isCycle } from './cycles.ts';
 import { checkEnds } from './ends.ts';
 import { SplineError, requireFinite, requireSegment } from './errors.ts';
 import { type ExactLookup, exactKeys, exactLookup } from './exact-lookup.ts';
-import { timeDerivatives } from './handles.ts';
 import { type KeyModes, hasOwnFields, hasWeights } from './key-modes.ts';
 import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
@@ -17,7 +16,7 @@ import { Rational, rationals } from './rational.ts';
 import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
 import { type GuessMode, type TimeGuess, guessMode, moveGuessKey, timeGuess } from './time-guess.ts';
 import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
-import { type SolveStep, type SolvedU, solveU, solveUValue } from './solve-u.ts';
+import type { SolveStep, SolvedU } from './solve-u.ts';
 import type { CreateSplineOptions, Cycle, Key, Lookup, Region, ResolvedOptions, Side, UniformKeys } from './types.ts';
 
 export interface Spline {
@@ -363,7 +362,7 @@ class KeyedSpline implements Spline {
   /** Step 2 of weighted segment i: solve t(u) = t on its time control points. */
   private solveTime(i: number, t: number): SolvedU {
     const c = this.timeControls as Float64Array;
-    return solveU([c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number], t);
+    return schemes().solveU([c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number], t);
   }
 
   controls(segment: number): readonly number[] {
@@ -421,7 +420,7 @@ class KeyedSpline implements Spline {
       this.u = (t - a) / ((times[i + 1] as number) - a);
       if (this.weighted?.[i]) {
         const c = this.timeControls as Float64Array;
-        this.u = solveUValue(c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number, t);
+        this.u = schemes().solveUValue(c[4 * i] as number, c[4 * i + 1] as number, c[4 * i + 2] as number, c[4 * i + 3] as number, t);
       }
       return i;
     }
@@ -501,7 +500,7 @@ class KeyedSpline implements Spline {
     const c = this.coefficients;
     const j = this.stride * i + this.offset;
     const [c1, c2, c3] = [c[j + 1] as number, c[j + 2] as number, c[j + 3] as number];
-    const [dt, ddt] = timeDerivatives((this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4), u);
+    const [dt, ddt] = schemes().timeDerivatives((this.timeControls as Float64Array).subarray(4 * i, 4 * i + 4), u);
     const dp = c1 + u * (2 * c2 + 3 * u * c3);
     if (order === 1) return dp / dt;
     const ddp = 2 * c2 + 6 * u * c3;

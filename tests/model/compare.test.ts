@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { compareRow, compareSpline, continuityOrder, interpolatesKeys, overshoot, segmentsMoved } from '../../src/model/compare';
+import { compareSpline } from '../../src/model/compare';
+import { compareRow, continuityOrder, interpolatesKeys, overshoot, segmentsMoved } from '../../src/model/compare-measures';
 import { parseCompare, parseState, serializeState } from '../../src/model/parse';
 import { buildScene } from '../../src/model/scene';
 import { presetById } from '../../src/model/presets';

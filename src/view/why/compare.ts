@@ -1,5 +1,6 @@
 import { select } from 'd3-selection';
-import { COMPARE_LABELS, compareRow, type CompareRow } from '../../model/compare';
+import { COMPARE_LABELS } from '../../model/compare';
+import { compareRow, type CompareRow } from '../../model/compare-measures';
 import { el } from '../kit/dom';
 import { formatDecimal } from '../format';
 import type { PlotModel } from '../model';
