@@ -61,9 +61,15 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // with every chunk, 101.8 KB embed (each just above the printed tenth). Budgets: 0.2 KB above.
 // Issue 12's 45 KB targets are open: the math's rules and schemes by a registry, and the embed's
 // lazy parts as files beside it, are the way there.
-const DEMO_FIRST_BUDGET = 65.4 * 1024;
-const DEMO_ALL_BUDGET = 107.2 * 1024;
-const EMBED_BUDGET = 102.0 * 1024;
+// Issue 12 (s5-registry): the math's schemes beyond the lecture's (natural, B-spline, the other tangent
+// rules, the keys' own fields and weights, the cycles: spline/schemes.ts) register when a state first
+// needs them, as a chunk; the matrix forms come with the views and the schemes, compare's measures with
+// its view. Measured 58.71 KB first load (65.2 before, same command), 109.65 KB with every chunk (+2.6:
+// the chunks' own headers and imports, and the loading code) and 103.64 KB embed (+1.8: it bundles the
+// schemes as before, plus the registry and the code that waits for it). Budgets: those, rounded up.
+const DEMO_FIRST_BUDGET = 58.8 * 1024;
+const DEMO_ALL_BUDGET = 109.7 * 1024;
+const EMBED_BUDGET = 103.7 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -111,10 +117,11 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the tangent
-    // sliders, Share, the export and the service worker's registration each have a chunk of their own.
+    // sliders, Share, the export, the service worker's registration and the math's schemes beyond the
+    // lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'share', 'export', 'offline']) {
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
