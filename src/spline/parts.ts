@@ -1,19 +1,17 @@
-import type { Arithmetic } from './arithmetic.ts';
-import type { KeyAccess } from './catmull-rom.ts';
-import type { CycledCurve } from './cycle-lookup.ts';
-import type { ContinuityJoin } from './continuity.ts';
-import type { ControlRule } from './control-rule.ts';
-import { type CycleSpan, isCycle } from './cycles.ts';
-import type { TangentUnit } from './handle-offset.ts';
-import { type KeyFields, type KeyModes, hasOwnFields } from './key-modes.ts';
-import type { KeyTable } from './keys.ts';
-import type { SolvedU } from './solve-u.ts';
-import type { Rational } from './rational.ts';
-import type { SegmentTable } from './segments.ts';
+import type { createBSpline } from './b-spline-spline.ts';
+import type { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
+import { isCycle } from './cycles.ts';
+import type { handleTimes, timeDerivatives } from './handles.ts';
+import type { keyModes, replaceMode } from './key-mode-check.ts';
+import { hasOwnFields } from './key-modes.ts';
+import type { kochanekBartelsTangents } from './kochanek-bartels.ts';
+import type { fillNaturalSegments } from './natural-fill.ts';
+import type { naturalRule } from './natural-rule.ts';
+import type { ruleTangents } from './rule-tangents.ts';
+import type { solveU, solveUValue } from './solve-u.ts';
 import type { Spline } from './spline.ts';
-import type { ResolvedTangentRule } from './tangent-rules.ts';
-import type { Tridiagonal } from './tridiagonal.ts';
-import type { Cycle, CycleWrap, Ends, Key, Lookup, Region, ResolvedOptions, Side, SplineOptions, UniformKeys } from './types.ts';
+import type { denseMatrix } from './tridiagonal.ts';
+import type { Key, ResolvedOptions, SplineOptions, UniformKeys } from './types.ts';
 
 /*
  * The math beyond the lecture's schemes and rules (linear and Catmull-Rom with its two tangents,
@@ -23,36 +21,29 @@ import type { Cycle, CycleWrap, Ends, Key, Lookup, Region, ResolvedOptions, Side
  * visit to the worked example does not download them.
  */
 export interface Schemes {
-  readonly createBSpline: (table: KeyTable, options: ResolvedOptions) => Spline;
+  readonly createBSpline: typeof createBSpline;
   /** A B-spline segment's Bezier points in time: the de Boor conversion of the keys' times. */
   readonly bSplineTimes: (spline: Spline, segment: number) => number[];
-  /** Step 3's rule of interpolation 'natural', over at least two keys. */
-  readonly naturalRule: <T>(A: Arithmetic<T>, keys: KeyAccess<T>, ends: Ends) => ControlRule<T>;
-  readonly fillNaturalSegments: (into: SegmentTable, table: KeyTable, slopes: Float64Array, first: number, last: number) => void;
-  readonly denseMatrix: <T>(A: Arithmetic<T>, system: Tridiagonal<T>) => T[][];
-  /** Key j's [in, out] tangents under a rule beyond the lecture's two, in their unit. */
-  readonly ruleTangents: <T>(A: Arithmetic<T>, keys: KeyAccess<T>, rule: ResolvedTangentRule, j: number) => [T, T, TangentUnit];
-  readonly kochanekBartelsTangents: <T>(A: Arithmetic<T>, keys: KeyAccess<T>, j: number, tcb: readonly [T, T, T]) => [T, T];
-  /** The keys' own fields checked (key-mode-check.ts): every key's, and one key's replaced (withKey). */
-  readonly keyModes: (keys: readonly KeyFields[]) => KeyModes;
-  readonly replaceMode: (modes: KeyModes, index: number, key: KeyFields, count: number, explicit: boolean) => KeyModes;
-  /** Weighted handles (handles.ts, solve-u.ts): time a cubic of u, and step 2 its solve. */
-  readonly handleTimes: <T>(A: Arithmetic<T>, t0: T, t1: T, out: T | null, into: T | null) => [T, T, T, T];
-  readonly timeDerivatives: (a: ArrayLike<number>, u: number) => [number, number];
-  readonly solveU: (times: readonly [number, number, number, number], t: number) => SolvedU;
-  readonly solveUValue: (a0: number, a1: number, a2: number, a3: number, t: number) => number;
-  readonly floatCycle: (rule: Cycle, t: number, span: CycleSpan<number>, side?: Side) => CycleWrap<number>;
-  readonly exactCycle: (rule: Cycle, t: Rational, keys: KeyAccess<Rational>) => CycleWrap<Rational>;
-  readonly cycleSeams: (curve: CycledCurve, span: CycleSpan<number>, rule: Cycle, lastKey: number) => ContinuityJoin[];
-  readonly cycledLookup: (rule: Cycle, t: number, region: Region, span: CycleSpan<number>, lookupAt: (t: number) => Lookup) => Lookup;
-  readonly cycledDerivative: (
-    rule: Cycle,
-    order: 1 | 2,
-    t: number,
-    span: CycleSpan<number>,
-    side: Side | undefined,
-    inside: (order: 1 | 2, t: number, side: Side | undefined) => number,
-  ) => number;
+  /** Step 3's rule of interpolation 'natural', over at least two keys, and its table and system. */
+  readonly naturalRule: typeof naturalRule;
+  readonly fillNaturalSegments: typeof fillNaturalSegments;
+  readonly denseMatrix: typeof denseMatrix;
+  /** Key j's [in, out] tangents under a rule beyond the lecture's two, in their unit; a key's own tcb. */
+  readonly ruleTangents: typeof ruleTangents;
+  readonly kochanekBartelsTangents: typeof kochanekBartelsTangents;
+  /** The keys' own fields checked: every key's, and one key's replaced (withKey). */
+  readonly keyModes: typeof keyModes;
+  readonly replaceMode: typeof replaceMode;
+  /** Weighted handles: time a cubic of u, and step 2 its solve. */
+  readonly handleTimes: typeof handleTimes;
+  readonly timeDerivatives: typeof timeDerivatives;
+  readonly solveU: typeof solveU;
+  readonly solveUValue: typeof solveUValue;
+  readonly floatCycle: typeof floatCycle;
+  readonly exactCycle: typeof exactCycle;
+  readonly cycleSeams: typeof cycleSeams;
+  readonly cycledLookup: typeof cycledLookup;
+  readonly cycledDerivative: typeof cycledDerivative;
 }
 
 /**

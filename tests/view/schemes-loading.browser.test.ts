@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, currentUrl, hookValue, openDemo, ready, withDemo } from '../support/page';
+import { closeBrowser, currentUrl, hooksOf, hookValue, openDemo, openPage, ready, withDemo } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -62,6 +62,23 @@ describe('the schemes load with the state that needs them', () => {
       expect(await s.page.locator('[role="alert"]').textContent()).toBe('');
     } finally {
       await s.context.setOffline(false);
+      await s.close();
+    }
+  });
+
+  it('the element bundles them: its attribute set to natural shows p(3) = 1 on the lecture’s keys, with no script fetched beside spline-lookup.js (and the host’s own)', async () => {
+    const s = await openPage('fixtures/host.html');
+    try {
+      await ready(s.page, '#a');
+      await s.page.evaluate(() => document.querySelector('#a')!.setAttribute('interpolation', 'natural'));
+      await expect.poll(async () => (await hooksOf(s.page, '#a')).controls).toBe('2,1.8,-1.1,-4');
+      await ready(s.page, '#a');
+      expect((await hooksOf(s.page, '#a')).p).toBe('1');
+      const scripts = await s.page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name).filter((n) => n.endsWith('.js')));
+      // The host page's own script and the element's one file: no chunk.
+      expect(scripts.map((n) => n.replace(/^.*\//, '')).sort()).toEqual(['host.js', 'spline-lookup.js']);
+      expect(s.problems).toEqual([]);
+    } finally {
       await s.close();
     }
   });
