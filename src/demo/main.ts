@@ -22,6 +22,11 @@ const { state, errors } = await withSchemes(() => {
   const parsed = parseState((name) => params.get(name));
   requireStateSchemes(parsed.state);
   return parsed;
+}).catch((e: unknown) => {
+  // The chunk did not come (offline without the cache): the worked example, and the address's wish in words.
+  const lecture = parseState(() => null);
+  const why = e instanceof Error ? e.message : String(e);
+  return { ...lecture, errors: [{ param: 'address', message: `This address asks for a scheme whose code could not be loaded (${why}); the figure shows the worked example. Reload to try again.` }] };
 });
 const page = parseExerciseParams((name) => params.get(name), state);
 /** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */

@@ -64,11 +64,12 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Issue 12 (s5-registry): the math's schemes beyond the lecture's (natural, B-spline, the other tangent
 // rules, the keys' own fields and weights, the cycles: spline/schemes.ts) register when a state first
 // needs them, as a chunk; the matrix forms come with the views and the schemes, compare's measures with
-// its view. Measured 58.71 KB first load (65.2 before, same command), 109.65 KB with every chunk (+2.6:
-// the chunks' own headers and imports, and the loading code) and 103.64 KB embed (+1.8: it bundles the
-// schemes as before, plus the registry and the code that waits for it). Budgets: those, rounded up.
-const DEMO_FIRST_BUDGET = 58.8 * 1024;
-const DEMO_ALL_BUDGET = 109.7 * 1024;
+// its view. Measured 58.84 KB first load (65.2 before, same command; the demo's message for a chunk
+// that did not come at its first render included), 109.77 KB with every chunk (+2.8: the chunks' own
+// headers and imports, and the loading code) and 103.64 KB embed (+1.8: it bundles the schemes as
+// before, plus the registry and the code that waits for it). Budgets: those, rounded up.
+const DEMO_FIRST_BUDGET = 58.9 * 1024;
+const DEMO_ALL_BUDGET = 109.8 * 1024;
 const EMBED_BUDGET = 103.7 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;

@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, currentUrl, hooksOf, hookValue, openDemo, openPage, ready, withDemo } from '../support/page';
+import { closeBrowser, currentUrl, hooksOf, hookValue, openDemo, openPage, ready, url, withDemo } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -62,6 +62,20 @@ describe('the schemes load with the state that needs them', () => {
       expect(await s.page.locator('[role="alert"]').textContent()).toBe('');
     } finally {
       await s.context.setOffline(false);
+      await s.close();
+    }
+  });
+
+  it('a URL asking for natural when the chunk cannot be fetched: the worked example (p = 0) and a message that says why', async () => {
+    const s = await openPage('');
+    try {
+      await s.page.route(/\/assets\/schemes-[\w-]+\.js$/, (route) => route.abort());
+      await s.page.goto(url('index.html?interpolation=natural&t=3'));
+      await ready(s.page);
+      expect(await hookValue(s.page, 'p')).toBe('0');
+      expect(await interpolation(s.page)).toBe('linear');
+      expect(await s.page.locator('[role="alert"]').textContent()).toContain('could not be loaded');
+    } finally {
       await s.close();
     }
   });
