@@ -3,6 +3,8 @@ import './demo.css';
 import { mountFigure } from '../view/figure';
 import { provideLateRows } from '../view/steps/late';
 import { provideTangentSliders } from '../view/tangent-sliders';
+import { provideSchemes, withSchemes } from '../view/schemes';
+import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
 import { parseExerciseParams, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
@@ -13,7 +15,19 @@ import type { AppState } from '../model/state';
 const host = document.querySelector<HTMLElement>('#demo')!;
 const actions = document.querySelector<HTMLElement>('.demo-actions')!;
 const params = new URLSearchParams(location.search);
-const { state, errors } = parseState((name) => params.get(name));
+// The math's schemes beyond the lecture's come as a chunk, when a state first asks for one; the
+// first render waits for it only when the URL does (?interpolation=natural, compare=b-spline, …).
+provideSchemes(() => import('../spline/schemes'));
+const { state, errors } = await withSchemes(() => {
+  const parsed = parseState((name) => params.get(name));
+  requireStateSchemes(parsed.state);
+  return parsed;
+}).catch((e: unknown) => {
+  // The chunk did not come (offline without the cache): the worked example, and the address's wish in words.
+  const lecture = parseState(() => null);
+  const why = e instanceof Error ? e.message : String(e);
+  return { ...lecture, errors: [{ param: 'address', message: `This address asks for a scheme whose code could not be loaded (${why}); the figure shows the worked example. Reload to try again.` }] };
+});
 const page = parseExerciseParams((name) => params.get(name), state);
 /** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
 const exercising = page.mode === 'exercise';

@@ -3,6 +3,7 @@ import type { LateRows } from '../view/steps/late.ts';
 
 type Sliders = typeof import('../view/tangent-control.ts');
 type Exercise = typeof import('../view/exercise/session.ts');
+type Schemes = typeof import('../spline/schemes.ts');
 
 /** A part of the figure most pages never show: the module itself, bundled, or a loader of its chunk. */
 export type Part<M> = M | (() => Promise<M>);
@@ -18,6 +19,7 @@ export interface EmbedParts {
   readonly lateRows: Part<LateRows>;
   readonly tangentSliders: Part<Sliders>;
   readonly exercise: Part<Exercise>;
+  readonly schemes: Part<Schemes>;
 }
 
 export const parts: EmbedParts = {
@@ -25,4 +27,5 @@ export const parts: EmbedParts = {
   lateRows: () => import('../view/steps/late-rows.ts'),
   tangentSliders: () => import('../view/tangent-control.ts'),
   exercise: () => import('../view/exercise/session.ts'),
+  schemes: () => import('../spline/schemes.ts'),
 };

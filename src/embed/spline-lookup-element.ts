@@ -1,5 +1,5 @@
 /// <reference types="vite/client" />
-import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/index.ts';
+import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/core.ts';
 import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import type { Problem } from '../model/problem.ts';
@@ -8,6 +8,7 @@ import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../mo
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import { provideLateRows } from '../view/steps/late.ts';
 import { provideTangentSliders } from '../view/tangent-sliders.ts';
+import { provideSchemes } from '../view/schemes.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { parts, type Part } from './parts.ts';
@@ -44,6 +45,8 @@ export interface SplineErrorDetail {
 // part would be, and the next change tries again.
 provideLateRows(parts.lateRows);
 provideTangentSliders(parts.tangentSliders);
+// The math's schemes beyond the lecture's (natural, B-spline, the other rules, cycles, keys' own fields).
+provideSchemes(parts.schemes);
 const loadViews = loaderOf(parts.views);
 type ExerciseModule = typeof import('../view/exercise/session.ts');
 let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;

@@ -69,14 +69,24 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // the element's wait for the exercise's chunk, and the parts' module objects). Budgets: those,
 // rounded up to 0.1 KB. The 45 KB target for the entry is open: it is the core the demo loads first
 // (65 KB), with the element and the figure's CSS.
-const DEMO_FIRST_BUDGET = 65.4 * 1024;
-const DEMO_ALL_BUDGET = 107.2 * 1024;
-const EMBED_BUDGET = 69.4 * 1024;
-const EMBED_ALL_BUDGET = 105.4 * 1024;
-const EMBED_SINGLE_BUDGET = 102.7 * 1024;
+// Issue 12 (s5-registry): the math's schemes beyond the lecture's (natural, B-spline, the other tangent
+// rules, the keys' own fields and weights, the cycles: spline/schemes.ts) register when a state first
+// needs them, as a chunk; the matrix forms come with the views and the schemes, compare's measures with
+// its view. Measured 58.84 KB first load (65.2 before, same command; the demo's message for a chunk
+// that did not come at its first render included), 109.77 KB with every chunk (+2.8: the chunks' own
+// headers and imports, and the loading code) and 103.64 KB embed (+1.8: it bundles the schemes as
+// before, plus the registry and the code that waits for it). Budgets: those, rounded up.
+// Both merged (s5-embed's parts list gives the element the schemes as a chunk too; `npm run build &&
+// npx vitest run tests/budget`): 58.97 KB demo first load, 109.34 KB with every chunk; 62.81 KB
+// spline-lookup.js, 108.27 KB with its chunks; 104.91 KB the one file; 65.29 KB embed.html's first load.
+const DEMO_FIRST_BUDGET = 59.0 * 1024;
+const DEMO_ALL_BUDGET = 109.4 * 1024;
+const EMBED_BUDGET = 62.9 * 1024;
+const EMBED_ALL_BUDGET = 108.3 * 1024;
+const EMBED_SINGLE_BUDGET = 105.0 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 71.7 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 65.3 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -130,10 +140,11 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the tangent
-    // sliders, Share, the export and the service worker's registration each have a chunk of their own.
+    // sliders, Share, the export, the service worker's registration and the math's schemes beyond the
+    // lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'share', 'export', 'offline']) {
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
@@ -146,7 +157,7 @@ describe('size budgets (gzip -9)', () => {
     const size = first.reduce((sum, f) => sum + gzip(f), 0);
     console.log(`embed.html JS, first load: ${first.map((f) => `${f.slice(DIST.length + 1)} ${kb(gzip(f))}`).join(', ')}; ${kb(size)} (budget ${kb(EMBED_PAGE_FIRST_BUDGET)})`);
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session']) expect(first.map(name), lazy).not.toContain(lazy);
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes']) expect(first.map(name), lazy).not.toContain(lazy);
     expect(size).toBeLessThanOrEqual(EMBED_PAGE_FIRST_BUDGET);
   });
 
@@ -170,7 +181,7 @@ describe('size budgets (gzip -9)', () => {
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
-    expect(dynamic.map(name).sort()).toEqual(['late-rows', 'session', 'tangent-control', 'views']);
+    expect(dynamic.map(name).sort()).toEqual(['late-rows', 'schemes', 'session', 'tangent-control', 'views']);
     for (const file of [EMBED, ...chunks]) {
       for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
         const target = resolve(dirname(file), ref);

@@ -1,5 +1,5 @@
 import { el } from '../kit/dom';
-import { Rational, type Key, type Spline } from '../../spline';
+import { Rational, type Key, type Spline } from '../../spline/core';
 import { keyDerivation, type KeyDerivation } from '../../model/key-derivation';
 import { formatText } from '../format';
 import type { PlotModel } from '../model';
