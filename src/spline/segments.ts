@@ -34,8 +34,11 @@ export interface SegmentTable {
 export function powerCoefficients(table: KeyTable, rule: ControlRule<number>, weighted = false): SegmentTable {
   const segments = Math.max(1, table.count - 1);
   const stride = table.times ? 6 : 4;
+  const data = new Float64Array(stride * segments + (table.times ? 2 : 0));
+  // Explicit times end in a record [∞, ∞]: the last segment's next, for step 1's sweep test.
+  if (table.times) data.fill(Infinity, stride * segments);
   const out = {
-    data: new Float64Array(stride * segments),
+    data,
     stride,
     offset: table.times ? 2 : 0,
     weighted: weighted ? new Uint8Array(segments) : null,

@@ -101,6 +101,9 @@ class KeyedSpline implements Spline {
   private readonly span: CycleSpan<number>;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
+  /** Explicit times: where the record of the segment step 1 found last starts, and where the times its sweep test reads end (recordAt). */
+  private lastRecord = 0;
+  private sweepLimit = 1;
   /** The keys' own modes (key-modes.ts), null when no key has any. */
   private readonly modes: KeyModes;
   /** Weighted handles: per segment 1 where time is a cubic of u, and its time control points; else null. */
@@ -238,7 +241,18 @@ class KeyedSpline implements Spline {
    */
   private recordAt(t: number, times: Float64Array): number {
     const c = this.coefficients;
-    let r = -1;
+    let r = this.lastRecord;
+    // A sorted sweep: t in the segment found last, or in the next one once the one before also
+    // landed there (sweepLimit is then the next record's end; the table ends in a record [∞, ∞],
+    // so the last segment has a next). A lookup found by the search below sets the limit to its own
+    // segment's end, in the cache line it read: a random lookup then reads no line for this test,
+    // where reading the next record's end cost a line per lookup (+1 to 2.5 ns at 10⁵–10⁶ keys).
+    if (t >= (c[r] as number) && t < (c[this.sweepLimit] as number)) {
+      if (t >= (c[r + 1] as number)) this.lastRecord = r += 6;
+      this.sweepLimit = r + 7;
+      return r;
+    }
+    r = -1;
     if (this.guessFirst !== 'grid') {
       // The segment an even spacing or the model of the keys' times gives, or a neighbour (its
       // record beside it), else the grid.
@@ -274,6 +288,8 @@ class KeyedSpline implements Spline {
         if (t >= (c[r + 1] as number)) r = 6 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
       }
     }
+    this.lastRecord = r;
+    this.sweepLimit = r + 1;
     return r;
   }
 

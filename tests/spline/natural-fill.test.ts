@@ -62,7 +62,7 @@ describe('natural-fill: the natural spline’s slopes and table in floats, witho
         expect(Array.from(naturalFloatSlopes(floatKeys(table), end))).toEqual(want.slopes);
         const rule = controlRule(floats, floatKeys(table), resolveOptions({ interpolation: 'natural', ends: end }));
         expect(rule.floatSlopes).toBeInstanceOf(Float64Array);
-        expect(Array.from(powerCoefficients(table, rule).data)).toEqual(want.records);
+        expect(Array.from(powerCoefficients(table, rule).data)).toEqual([...want.records, Infinity, Infinity]);
       }),
       { numRuns: 300 },
     );

@@ -67,7 +67,8 @@ describe('plain-fill: the lecture rules’ coefficient table without control-poi
       fc.property(explicitKeys, plainRule, (keys, rule) => {
         const table = keyTable(keys);
         const segments = powerCoefficients(table, controlRule(floats, floatKeys(table), optionsOf(rule)));
-        expect(Array.from(segments.data)).toEqual(recordsByKernel(keys, rule));
+        // Then the end record [∞, ∞] that step 1's sweep test reads past the last segment.
+        expect(Array.from(segments.data)).toEqual([...recordsByKernel(keys, rule), Infinity, Infinity]);
       }),
       { numRuns: 300 },
     );

@@ -129,6 +129,21 @@ describe('step 1 for explicit times: the bucket grid', () => {
     );
   });
 
+  it('a sorted sweep, then a jump back and a sweep again, finds the segment holding each t (the path that walks on from the last segment; property)', () => {
+    fc.assert(
+      fc.property(keySet, options, fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 20, maxLength: 60 }), (keys, opts, fractions) => {
+        const spline = createSpline(keys, opts);
+        // Every key, the float below each, and the random times, in time order: most steps stay in
+        // the segment or move to the next, some skip several (a long gap's keys, a dense cluster).
+        const sweep = probeTimes(keys, fractions).sort((a, b) => a - b);
+        for (const t of sweep) expectFound(spline, keys, t);
+        for (const t of sweep.slice(sweep.length >> 1)) expectFound(spline, keys, t);
+        for (const t of sweep.reverse()) expectFound(spline, keys, t);
+      }),
+      { numRuns: 200 },
+    );
+  });
+
   it('by hand: the even-spacing guess is right for all of 0, 1, 2 and for 1.5 of the 2 time units of 0, 0.5, 2', () => {
     expect(evenGuessHits(Float64Array.of(0, 1, 2))).toBe(1);
     // Guess cells [0, 1) and [1, 2); segments [0, 0.5) and [0.5, 2) overlap them by 0.5 and 1.
