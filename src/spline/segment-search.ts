@@ -1,3 +1,5 @@
+import type { GuessMode } from './time-guess.ts';
+
 /*
  * Step 1 of the lookup for explicit key times: the segment i with t_i ≤ t < t_{i+1}.
  *
@@ -18,20 +20,29 @@ export interface TimeGrid {
   readonly limit: number;
   /** first[b] for b = 0 … m + 1: b = m is where t = limit can round to, m + 1 its upper bound. */
   readonly first: Int32Array;
+  /** m over the segments, as asked for: a grid rebuilt (moveKey) keeps it. */
+  readonly bucketsPerSegment: number;
 }
 
 export const BUCKETS_PER_SEGMENT = 2;
+
+/**
+ * Where the even-spacing guess goes first (guessMode 'even'), the grid only answers the few t that
+ * neither the guess nor a neighbour holds: one bucket per 32 segments serves those with a short
+ * search, at a 64th of the full grid's building (a tenth of a build of 10⁵ keys).
+ */
+export const SPARSE_BUCKETS_PER_SEGMENT = 1 / 32;
 
 export function bucketOf(grid: TimeGrid, t: number): number {
   return ((t - grid.origin) * grid.scale) | 0;
 }
 
 /** The grid over times[0] … times[last], built in a pass over the keys and one over the buckets: O(n + m). */
-export function timeGrid(times: Float64Array): TimeGrid {
+export function timeGrid(times: Float64Array, bucketsPerSegment = BUCKETS_PER_SEGMENT): TimeGrid {
   const segments = Math.max(1, times.length - 1);
   const origin = times[0] as number;
   const limit = times[times.length - 1] as number;
-  const m = BUCKETS_PER_SEGMENT * segments;
+  const m = Math.ceil(bucketsPerSegment * segments);
   let scale = m / (limit - origin);
   // A span so short that the scale overflows: one bucket, searched (b·scale stays below 2³¹ otherwise).
   if (!Number.isFinite(scale)) scale = 0;
@@ -45,7 +56,12 @@ export function timeGrid(times: Float64Array): TimeGrid {
     run = Math.max(run, first[b] as number);
     first[b] = run;
   }
-  return { origin, scale, limit, first };
+  return { origin, scale, limit, first, bucketsPerSegment };
+}
+
+/** The grid step 1 falls back on after the first try guessMode chose: a sparse one behind the even guess. */
+export function gridFor(times: Float64Array, mode: GuessMode): TimeGrid {
+  return timeGrid(times, mode === 'even' ? SPARSE_BUCKETS_PER_SEGMENT : BUCKETS_PER_SEGMENT);
 }
 
 /**
@@ -56,7 +72,7 @@ export function timeGrid(times: Float64Array): TimeGrid {
  */
 export function moveKey(grid: TimeGrid, times: Float64Array, k: number, was: number): TimeGrid {
   const now = times[k] as number;
-  if (now < grid.origin || now > grid.limit || grid.scale === 0) return timeGrid(times);
+  if (now < grid.origin || now > grid.limit || grid.scale === 0) return timeGrid(times, grid.bucketsPerSegment);
   const first = grid.first.slice();
   const segments = Math.max(1, times.length - 1);
   const from = bucketOf(grid, was);
@@ -83,29 +99,4 @@ export function searchBucket(times: Float64Array, t: number, lo: number, hi: num
     else above = mid;
   }
   return lo;
-}
-
-/**
- * How much of [t_0, t_last] the even-spacing guess ⌊(t − t_0)/h⌋, h = span/segments, gets right:
- * the overlap of each segment with the guess's cell for it, over the span. Near-even keyframe
- * data scores about 0.9; there the guess costs one read where the grid costs two.
- */
-export function evenGuessHits(times: Float64Array): number {
-  const segments = times.length - 1;
-  if (segments < 1) return 0;
-  const t0 = times[0] as number;
-  const span = (times[segments] as number) - t0;
-  const h = span / segments;
-  let hits = 0;
-  let keyStart = t0;
-  let cellStart = t0;
-  for (let i = 0; i < segments; i++) {
-    const keyEnd = times[i + 1] as number;
-    const cellEnd = t0 + (i + 1) * h;
-    const overlap = Math.min(keyEnd, cellEnd) - Math.max(keyStart, cellStart);
-    if (overlap > 0) hits += overlap;
-    keyStart = keyEnd;
-    cellStart = cellEnd;
-  }
-  return hits / span;
 }

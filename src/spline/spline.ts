@@ -15,7 +15,7 @@ import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } f
 import { resolveOptions } from './options.ts';
 import { sampleEvenly, sampleTimes } from './sampling.ts';
 import { Rational, rationals } from './rational.ts';
-import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
+import { type TimeGrid, gridFor, moveKey, searchBucket } from './segment-search.ts';
 import { type GuessMode, type TimeGuess, guessMode, moveGuessKey, timeGuess } from './time-guess.ts';
 import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
 import { type SolveStep, type SolvedU, solveU, solveUValue } from './solve-u.ts';
@@ -183,11 +183,14 @@ class KeyedSpline implements Spline {
       const [first, last] = segmentsOfKey(index, table.count, this.options);
       fillSegments(segments, table, rule, first, last);
     }
-    const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
     const guess = this.guess && table.times ? moveGuessKey(this.guess, table.times, index) : null;
     // One key moves two segments' share of the guess's hits: keep the choice unless the guess was rebuilt.
     const rebuilt = guess !== null && (guess.origin !== this.guess?.origin || guess.scale !== this.guess.scale);
     const guessFirst = rebuilt && table.times ? guessMode(table.times, guess) : this.guessFirst;
+    let grid: TimeGrid | null = null;
+    if (table.times) {
+      grid = guessFirst === this.guessFirst && this.grid ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : gridFor(table.times, guessFirst);
+    }
     let keyList: Key[] | null = null;
     if (this.keyList) {
       keyList = this.keyList.slice();
@@ -537,8 +540,8 @@ export function createSpline(keys: readonly Key[] | UniformKeys, options?: Creat
   if (resolved.interpolation === 'b-spline') return createBSpline(table, resolved);
   const rule = controlRule(floats, floatKeys(table), resolved, modes);
   const segments = powerCoefficients(table, rule, hasWeights(modes));
-  const grid = table.times ? timeGrid(table.times) : null;
   const guess = table.times && table.count > 1 ? timeGuess(table.times) : null;
   const guessFirst = guess !== null && table.times ? guessMode(table.times, guess) : 'grid';
+  const grid = table.times ? gridFor(table.times, guessFirst) : null;
   return new KeyedSpline(resolved, rule, table, segments, grid, guess, guessFirst, null, modes);
 }

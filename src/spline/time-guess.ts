@@ -1,5 +1,3 @@
-import { evenGuessHits } from './segment-search.ts';
-
 /*
  * Step 1's first try for explicit key times: the segment a coarse model of the keys' times gives.
  * The model is the key index as a function of time, x(t) (x(t_i) = i, linear between keys),
@@ -71,8 +69,31 @@ export function guessOf(guess: TimeGuess, t: number, segments: number): number {
   return i < segments ? i : segments - 1;
 }
 
-/** How much of the span the guess gets right, from HIT_SAMPLES evenly spread times (or 8 per segment, if fewer). */
+/** How much of the span the model's guess gets right (hitShare). */
 export function guessHits(guess: TimeGuess, times: Float64Array): number {
+  const segments = times.length - 1;
+  return hitShare(times, (t) => guessOf(guess, t, segments));
+}
+
+/**
+ * How much of the span the even-spacing guess ⌊(t − t_0)/h⌋, h = span/segments, gets right
+ * (hitShare). Near-even keyframe data scores about 0.9; there the guess costs one read where
+ * the model costs three.
+ */
+export function evenGuessHits(times: Float64Array): number {
+  const segments = times.length - 1;
+  if (segments < 1) return 0;
+  const origin = times[0] as number;
+  const scale = segments / ((times[segments] as number) - origin);
+  return hitShare(times, (t) => Math.min(((t - origin) * scale) | 0, segments - 1));
+}
+
+/**
+ * The share of HIT_SAMPLES evenly spread times (or 8 per segment, if fewer) whose segment a guess
+ * names: 4,096 guesses and one walk over the times, where measuring each segment's overlap with
+ * its cell took a build of 10⁵ keys a tenth of its time.
+ */
+function hitShare(times: Float64Array, guess: (t: number) => number): number {
   const segments = times.length - 1;
   const origin = times[0] as number;
   const span = (times[segments] as number) - origin;
@@ -82,7 +103,7 @@ export function guessHits(guess: TimeGuess, times: Float64Array): number {
   for (let s = 0; s < samples; s++) {
     const t = origin + ((s + 0.5) / samples) * span;
     while (i < segments - 1 && (times[i + 1] as number) <= t) i++;
-    if (guessOf(guess, t, segments) === i) hits++;
+    if (guess(t) === i) hits++;
   }
   return hits / samples;
 }

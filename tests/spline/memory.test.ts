@@ -28,7 +28,8 @@ const float64PerKey = (spline: Spline, n: number): number => typedArrayBytes(spl
 
 const n = 1000;
 const values = Array.from({ length: n }, (_, i) => Math.sin(i));
-const explicitKeys: Key[] = values.map((p, i) => ({ t: i + 0.3 * Math.sin(7 * i), p }));
+// Times i ± 40 %: the even guess is right for 74 % of the span, under guessMode's 80 %, so the model goes first, with the full grid.
+const explicitKeys: Key[] = values.map((p, i) => ({ t: i + 0.4 * Math.sin(7 * i), p }));
 
 describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => {
   it('explicit times: 9n − 4 + ⌈(n − 1)/32⌉ + 2 Float64 = 9.030 per key at n = 1000', () => {
@@ -43,12 +44,15 @@ describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => 
     expect(float64PerKey(spline, n)).toBeLessThanOrEqual(10);
   });
 
-  it('the same for near-even times (the even-spacing guess goes first) and after withKey', () => {
+  it('near-even times (the even-spacing guess goes first): a grid of one bucket per 32 segments, 8n + 47 Float64, also after withKey', () => {
     const nearEven = values.map((p, i) => ({ t: i + (i % 3 === 0 ? 0.05 : -0.05), p }));
     nearEven[0] = { t: 0, p: values[0] as number };
+    // The key table, the records and their end, the knots as above; the grid ⌈(n − 1)/32⌉ + 2 = 34 Int32.
+    const expected = n + n + 6 * (n - 1) + 2 + (Math.ceil((n - 1) / 32) + 2) / 2 + Math.ceil((n - 1) / 32) + 2;
+    expect(expected).toBe(8 * n + 47);
     const spline = createSpline(nearEven);
-    expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 4 + 34));
-    expect(typedArrayBytes(spline.withKey(500, { t: 500.02, p: 3 }))).toBe(8 * (9 * n - 4 + 34));
+    expect(typedArrayBytes(spline)).toBe(8 * expected);
+    expect(typedArrayBytes(spline.withKey(500, { t: 500.02, p: 3 }))).toBe(8 * expected);
   });
 
   it('uniform times: n values + 4 coefficients per segment = 5n − 4 Float64, no index', () => {

@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { type Key, type Spline, bezier, createSpline } from '../../src/spline/index.ts';
-import { type TimeGrid, bucketOf, evenGuessHits, moveKey, searchBucket, timeGrid } from '../../src/spline/segment-search.ts';
+import { type TimeGrid, bucketOf, moveKey, searchBucket, timeGrid } from '../../src/spline/segment-search.ts';
+import { evenGuessHits, guessMode, timeGuess } from '../../src/spline/time-guess.ts';
 
 /** first[b] by its definition: the last key (at most the last segment) whose bucket is before b, else 0. */
 function firstByDefinition(grid: TimeGrid, times: Float64Array, b: number): number {
@@ -95,11 +96,12 @@ describe('step 1 for explicit times: the bucket grid', () => {
     expect([rebuilt.origin, rebuilt.scale, rebuilt.limit]).toEqual([0, 1.2, 5]);
   });
 
-  it('first[b] is the last key before bucket b for keys of any spread, and stays so after any moves (property)', () => {
+  it('first[b] is the last key before bucket b for keys of any spread, at 2 buckets a segment and at 1 per 4 or per 32 (the even guess’s), and stays so after any moves (property)', () => {
     fc.assert(
-      fc.property(keySet, fc.array(fc.tuple(fc.nat(), fc.double({ min: -0.5, max: 1.5, noNaN: true })), { maxLength: 30 }), (keys, moves) => {
+      fc.property(keySet, fc.constantFrom(2, 1 / 4, 1 / 32), fc.array(fc.tuple(fc.nat(), fc.double({ min: -0.5, max: 1.5, noNaN: true })), { maxLength: 30 }), (keys, density, moves) => {
         const times = Float64Array.from(keys, (k) => k.t);
-        let grid = timeGrid(times);
+        let grid = timeGrid(times, density);
+        expect(grid.first.length).toBe(Math.ceil(density * (times.length - 1)) + 2);
         expectGridRight(grid, times);
         for (const [n, f] of moves) {
           const k = n % times.length;
@@ -112,6 +114,7 @@ describe('step 1 for explicit times: the bucket grid', () => {
           const was = times[k] as number;
           times[k] = t;
           grid = moveKey(grid, times, k, was);
+          expect(grid.bucketsPerSegment).toBe(density);
           expectGridRight(grid, times);
         }
       }),
@@ -175,6 +178,18 @@ describe('step 1 for explicit times: the bucket grid', () => {
       }),
       { numRuns: 100 },
     );
+  });
+
+  it('by hand: even keys with ten squeezed into one time unit keep the even guess first, and the sparse grid finds the t it misses by 4 segments', () => {
+    // Keys at t = i, except keys 40 … 49 at 39.1 … 40.0: the even guess (⌊t⌋) is wrong on [39, 50), 11 % of the span.
+    const keys: Key[] = Array.from({ length: 101 }, (_, i) => ({ t: i >= 40 && i <= 49 ? 39 + (i - 39) / 10 : i, p: i % 5 }));
+    const times = Float64Array.from(keys, (k) => k.t);
+    expect(guessMode(times, timeGuess(times))).toBe('even');
+    const spline = createSpline(keys, { interpolation: 'linear' });
+    // t = 45 lies in segment 49 ([40, 50)), four past the guess's 45: linear from p = 4 to p = 0.
+    expect(spline.lookup(45)).toMatchObject({ segment: 49, u: 0.5 });
+    expect(spline.evaluate(45)).toBe(2);
+    for (const t of probeTimes(keys, Array.from({ length: 200 }, (_, k) => k / 200))) expectFound(spline, keys, t);
   });
 
   it('exponential spacing, 3,000 keys with gaps doubling every 75 keys: every key and the midpoints between them', () => {
