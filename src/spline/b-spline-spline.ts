@@ -10,7 +10,7 @@ import { type ExactLookup, exactBernsteinWeights, exactKeys } from './exact-look
 import { replaceMode } from './key-modes.ts';
 import { type KeyTable, keyList, replaceKey, timeOf } from './keys.ts';
 import { ONE, Rational, ZERO, rationals } from './rational.ts';
-import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { eachOf, sampleEvenly, sampleTimes } from './sampling.ts';
 import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
 import { floatKeys } from './segments.ts';
 import { solveU, solveUValue } from './solve-u.ts';
@@ -221,11 +221,11 @@ class BSpline implements Spline {
   }
 
   sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
-    return sampleTimes(this, times, out);
+    return sampleTimes(eachOf(this), times, out);
   }
 
   sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
-    return sampleEvenly(this, tStart, tEnd, count, out);
+    return sampleEvenly(eachOf(this), tStart, tEnd, count, out);
   }
 
   /** The joins between segments (`key` numbers the join: segment key − 1 meets segment key), then any seams. */

@@ -5,16 +5,26 @@ export interface Evaluates {
   evaluate(t: number): number;
 }
 
-export function sampleTimes(spline: Evaluates, times: ArrayLike<number>, out: Float64Array): Float64Array {
+/** The value at times[k] into out[k] for k < count; out may be times itself. */
+export type EvaluateEach = (times: ArrayLike<number>, count: number, out: Float64Array) => void;
+
+/** A loop of evaluate: the bulk calls of a spline without a faster one. */
+export function eachOf(spline: Evaluates): EvaluateEach {
+  return (times, count, out) => {
+    for (let k = 0; k < count; k++) out[k] = spline.evaluate(times[k] as number);
+  };
+}
+
+export function sampleTimes(each: EvaluateEach, times: ArrayLike<number>, out: Float64Array): Float64Array {
   if (out.length < times.length) {
     throw new SplineError(`out has room for ${out.length} values, ${times.length} needed`);
   }
-  for (let k = 0; k < times.length; k++) out[k] = spline.evaluate(times[k] as number);
+  each(times, times.length, out);
   return out;
 }
 
 /** count evenly spaced times from tStart to tEnd, both ends included (tEnd itself, not a rounded sum). */
-export function sampleEvenly(spline: Evaluates, tStart: number, tEnd: number, count: number, out: Float64Array): Float64Array {
+export function sampleEvenly(each: EvaluateEach, tStart: number, tEnd: number, count: number, out: Float64Array): Float64Array {
   requireFinite('tStart', tStart);
   requireFinite('tEnd', tEnd);
   if (!Number.isInteger(count) || count < 1) {
@@ -22,7 +32,9 @@ export function sampleEvenly(spline: Evaluates, tStart: number, tEnd: number, co
   }
   if (out.length < count) throw new SplineError(`out has room for ${out.length} values, ${count} needed`);
   const step = count > 1 ? (tEnd - tStart) / (count - 1) : 0;
-  for (let k = 0; k < count - 1; k++) out[k] = spline.evaluate(tStart + k * step);
-  out[count - 1] = spline.evaluate(count > 1 ? tEnd : tStart);
+  // The times first, then their values over them: one loop of the spline's own for both calls.
+  for (let k = 0; k < count - 1; k++) out[k] = tStart + k * step;
+  out[count - 1] = count > 1 ? tEnd : tStart;
+  each(out, count, out);
   return out;
 }

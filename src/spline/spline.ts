@@ -13,7 +13,7 @@ import { timeDerivatives } from './handles.ts';
 import { type KeyModes, hasWeights, keyModes, replaceMode } from './key-modes.ts';
 import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
-import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { type EvaluateEach, eachOf, sampleEvenly, sampleTimes } from './sampling.ts';
 import { Rational, rationals } from './rational.ts';
 import { type TimeGrid, gridFor, moveKey, searchBucket } from './segment-search.ts';
 import { type GuessMode, type TimeGuess, guessMode, moveGuessKey, timeGuess } from './time-guess.ts';
@@ -390,11 +390,41 @@ class KeyedSpline implements Spline {
   }
 
   sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
-    return sampleTimes(this, times, out);
+    return sampleTimes(this.each, times, out);
   }
 
   sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
-    return sampleEvenly(this, tStart, tEnd, count, out);
+    return sampleEvenly(this.each, tStart, tEnd, count, out);
+  }
+
+  /** The bulk calls' loop: explicit times walk on from the last segment in a local (walkEach); others evaluate each t. */
+  private get each(): EvaluateEach {
+    return this.times !== null && this.weighted === null ? (times, count, out) => this.walkEach(times, count, out) : eachOf(this);
+  }
+
+  /**
+   * evaluate at each time with step 1 a walk: the segment found last, held in a local, or the
+   * next (sorted times need no search and no field written per point). A t outside those two segments
+   * or outside the keys is evaluate's, which then leaves the segment it found to walk on from.
+   * The same float operations as evaluate's hot path, so the same values bit for bit.
+   */
+  private walkEach(times: ArrayLike<number>, count: number, out: Float64Array): void {
+    const c = this.coefficients;
+    const start = this.start;
+    const end = this.end;
+    let r = this.lastRecord;
+    for (let k = 0; k < count; k++) {
+      const t = times[k] as number;
+      if (t > start && t < end && t >= (c[r] as number) && t < (c[r + 7] as number)) {
+        if (t >= (c[r + 1] as number)) r += 6;
+        const a = c[r] as number;
+        const u = (t - a) / ((c[r + 1] as number) - a);
+        out[k] = (c[r + 2] as number) + u * ((c[r + 3] as number) + u * ((c[r + 4] as number) + u * (c[r + 5] as number)));
+      } else {
+        out[k] = this.evaluate(t);
+        r = this.lastRecord;
+      }
+    }
   }
 
   continuity(): ContinuityJoin[] {
