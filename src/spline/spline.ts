@@ -101,9 +101,10 @@ class KeyedSpline implements Spline {
   private readonly span: CycleSpan<number>;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
-  /** Explicit times: where the record of the segment step 1 found last starts, and where the times its sweep test reads end (recordAt). */
+  /** Explicit times, for sweeps (recordAt): the walk's record and where its test's times end, and the record the last lookup found. */
   private lastRecord = 0;
   private sweepLimit = 1;
+  private lastFound = 0;
   /** The keys' own modes (key-modes.ts), null when no key has any. */
   private readonly modes: KeyModes;
   /** Weighted handles: per segment 1 where time is a cubic of u, and its time control points; else null. */
@@ -245,14 +246,16 @@ class KeyedSpline implements Spline {
   private recordAt(t: number, times: Float64Array): number {
     const c = this.coefficients;
     let r = this.lastRecord;
-    // A sorted sweep: t in the segment found last, or in the next one once the one before also
-    // landed there (sweepLimit is then the next record's end; the table ends in a record [∞, ∞],
-    // so the last segment has a next). A lookup found by the search below sets the limit to its own
-    // segment's end, in the cache line it read: a random lookup then reads no line for this test,
-    // where reading the next record's end cost a line per lookup (+1 to 2.5 ns at 10⁵–10⁶ keys).
+    // A sorted sweep: t in the walk's segment, or in the next one once a lookup has landed in it
+    // (sweepLimit is then the next record's end; the table ends in a record [∞, ∞], so the last
+    // segment has a next). A walk starts where two searches in a row find the same or adjacent
+    // segments, with the limit at the segment's own end, in the line the search read. Random
+    // lookups then neither read a new line for this test nor load a field the lookup before them
+    // stored (each cost them 1–2 ns at 10³–10⁶ keys).
     if (t >= (c[r] as number) && t < (c[this.sweepLimit] as number)) {
       if (t >= (c[r + 1] as number)) this.lastRecord = r += 6;
       this.sweepLimit = r + 7;
+      this.lastFound = r;
       return r;
     }
     r = -1;
@@ -291,8 +294,13 @@ class KeyedSpline implements Spline {
         if (t >= (c[r + 1] as number)) r = 6 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
       }
     }
-    this.lastRecord = r;
-    this.sweepLimit = r + 1;
+    // A walk starting: the search found the segment the last lookup found, or the next one.
+    const found = this.lastFound;
+    this.lastFound = r;
+    if (r === found || r === found + 6) {
+      this.lastRecord = r;
+      this.sweepLimit = r + 1;
+    }
     return r;
   }
 
@@ -404,15 +412,15 @@ class KeyedSpline implements Spline {
 
   /**
    * evaluate at each time with step 1 a walk: the segment found last, held in a local, or the
-   * next (sorted times need no search and no field written per point). A t outside those two segments
-   * or outside the keys is evaluate's, which then leaves the segment it found to walk on from.
+   * next (sorted times need no search and no field written per point). A t off those two
+   * segments, or outside the keys, is evaluate's, and the walk goes on from the segment it found.
    * The same float operations as evaluate's hot path, so the same values bit for bit.
    */
   private walkEach(times: ArrayLike<number>, count: number, out: Float64Array): void {
     const c = this.coefficients;
     const start = this.start;
     const end = this.end;
-    let r = this.lastRecord;
+    let r = this.lastFound;
     for (let k = 0; k < count; k++) {
       const t = times[k] as number;
       if (t > start && t < end && t >= (c[r] as number) && t < (c[r + 7] as number)) {
@@ -422,7 +430,7 @@ class KeyedSpline implements Spline {
         out[k] = (c[r + 2] as number) + u * ((c[r + 3] as number) + u * ((c[r + 4] as number) + u * (c[r + 5] as number)));
       } else {
         out[k] = this.evaluate(t);
-        r = this.lastRecord;
+        r = this.lastFound;
       }
     }
   }
