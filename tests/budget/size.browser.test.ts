@@ -61,9 +61,12 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // with every chunk, 101.8 KB embed (each just above the printed tenth). Budgets: 0.2 KB above.
 // Issue 12's 45 KB targets are open: the math's rules and schemes by a registry, and the embed's
 // lazy parts as files beside it, are the way there.
-const DEMO_FIRST_BUDGET = 65.4 * 1024;
-const DEMO_ALL_BUDGET = 107.2 * 1024;
-const EMBED_BUDGET = 102.0 * 1024;
+// Issue 16's fourth stop (s5-perf16: step 1's walk for sorted lookups, sample's and sampleRange's
+// walk, the sparse grid behind the even guess): +0.3 KB on each, measured 65.6 / 107.3 / 102.2 KB
+// against 65.3 / 107.0 / 101.9 for the same build with its base's src/spline. Budgets 0.1 KB above.
+const DEMO_FIRST_BUDGET = 65.7 * 1024;
+const DEMO_ALL_BUDGET = 107.4 * 1024;
+const EMBED_BUDGET = 102.3 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
