@@ -11,9 +11,9 @@ import { type KeyModes, hasOwnFields, hasWeights } from './key-modes.ts';
 import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
 import { requireSchemes, schemes } from './parts.ts';
-import { sampleEvenly, sampleTimes } from './sampling.ts';
+import { type EvaluateEach, eachOf, sampleEvenly, sampleTimes } from './sampling.ts';
 import { Rational, rationals } from './rational.ts';
-import { type TimeGrid, moveKey, searchBucket, timeGrid } from './segment-search.ts';
+import { type TimeGrid, gridFor, moveKey, searchBucket } from './segment-search.ts';
 import { type GuessMode, type TimeGuess, guessMode, moveGuessKey, timeGuess } from './time-guess.ts';
 import { type SegmentTable, fillSegments, floatKeys, powerCoefficients, segmentsOfKey } from './segments.ts';
 import type { SolveStep, SolvedU } from './solve-u.ts';
@@ -99,6 +99,10 @@ class KeyedSpline implements Spline {
   private readonly span: CycleSpan<number>;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
+  /** Explicit times, for sweeps (recordAt): the walk's record and where its test's times end, and the record the last lookup found. */
+  private lastRecord = 0;
+  private sweepLimit = 1;
+  private lastFound = 0;
   /** The keys' own modes (key-modes.ts), null when no key has any. */
   private readonly modes: KeyModes;
   /** Weighted handles: per segment 1 where time is a cubic of u, and its time control points; else null. */
@@ -180,11 +184,14 @@ class KeyedSpline implements Spline {
       const [first, last] = segmentsOfKey(index, table.count, this.options);
       fillSegments(segments, table, rule, first, last);
     }
-    const grid = this.grid && table.times ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : null;
     const guess = this.guess && table.times ? moveGuessKey(this.guess, table.times, index) : null;
     // One key moves two segments' share of the guess's hits: keep the choice unless the guess was rebuilt.
     const rebuilt = guess !== null && (guess.origin !== this.guess?.origin || guess.scale !== this.guess.scale);
     const guessFirst = rebuilt && table.times ? guessMode(table.times, guess) : this.guessFirst;
+    let grid: TimeGrid | null = null;
+    if (table.times) {
+      grid = guessFirst === this.guessFirst && this.grid ? moveKey(this.grid, table.times, index, timeOf(this.table, index)) : gridFor(table.times, guessFirst);
+    }
     let keyList: Key[] | null = null;
     if (this.keyList) {
       keyList = this.keyList.slice();
@@ -238,7 +245,20 @@ class KeyedSpline implements Spline {
    */
   private recordAt(t: number, times: Float64Array): number {
     const c = this.coefficients;
-    let r = -1;
+    let r = this.lastRecord;
+    // A sorted sweep: t in the walk's segment, or in the next one once a lookup has landed in it
+    // (sweepLimit is then the next record's end; the table ends in a record [∞, ∞], so the last
+    // segment has a next). A walk starts where two searches in a row find the same or adjacent
+    // segments, with the limit at the segment's own end, in the line the search read. Random
+    // lookups then neither read a new line for this test nor load a field the lookup before them
+    // stored (each cost them 1–2 ns at 10³–10⁶ keys).
+    if (t >= (c[r] as number) && t < (c[this.sweepLimit] as number)) {
+      if (t >= (c[r + 1] as number)) this.lastRecord = r += 6;
+      this.sweepLimit = r + 7;
+      this.lastFound = r;
+      return r;
+    }
+    r = -1;
     if (this.guessFirst !== 'grid') {
       // The segment an even spacing or the model of the keys' times gives, or a neighbour (its
       // record beside it), else the grid.
@@ -273,6 +293,13 @@ class KeyedSpline implements Spline {
         r += 6;
         if (t >= (c[r + 1] as number)) r = 6 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
       }
+    }
+    // A walk starting: the search found the segment the last lookup found, or the next one.
+    const found = this.lastFound;
+    this.lastFound = r;
+    if (r === found || r === found + 6) {
+      this.lastRecord = r;
+      this.sweepLimit = r + 1;
     }
     return r;
   }
@@ -371,11 +398,41 @@ class KeyedSpline implements Spline {
   }
 
   sample(times: ArrayLike<number>, out: Float64Array = new Float64Array(times.length)): Float64Array {
-    return sampleTimes(this, times, out);
+    return sampleTimes(this.each, times, out);
   }
 
   sampleRange(tStart: number, tEnd: number, count: number, out: Float64Array = new Float64Array(count)): Float64Array {
-    return sampleEvenly(this, tStart, tEnd, count, out);
+    return sampleEvenly(this.each, tStart, tEnd, count, out);
+  }
+
+  /** The bulk calls' loop: explicit times walk on from the last segment in a local (walkEach); others evaluate each t. */
+  private get each(): EvaluateEach {
+    return this.times !== null && this.weighted === null ? (times, count, out) => this.walkEach(times, count, out) : eachOf(this);
+  }
+
+  /**
+   * evaluate at each time with step 1 a walk: the segment found last, held in a local, or the
+   * next (sorted times need no search and no field written per point). A t off those two
+   * segments, or outside the keys, is evaluate's, and the walk goes on from the segment it found.
+   * The same float operations as evaluate's hot path, so the same values bit for bit.
+   */
+  private walkEach(times: ArrayLike<number>, count: number, out: Float64Array): void {
+    const c = this.coefficients;
+    const start = this.start;
+    const end = this.end;
+    let r = this.lastFound;
+    for (let k = 0; k < count; k++) {
+      const t = times[k] as number;
+      if (t > start && t < end && t >= (c[r] as number) && t < (c[r + 7] as number)) {
+        if (t >= (c[r + 1] as number)) r += 6;
+        const a = c[r] as number;
+        const u = (t - a) / ((c[r + 1] as number) - a);
+        out[k] = (c[r + 2] as number) + u * ((c[r + 3] as number) + u * ((c[r + 4] as number) + u * (c[r + 5] as number)));
+      } else {
+        out[k] = this.evaluate(t);
+        r = this.lastFound;
+      }
+    }
   }
 
   continuity(): ContinuityJoin[] {
@@ -522,8 +579,8 @@ export function createSpline(keys: readonly Key[] | UniformKeys, options?: Creat
   if (resolved.interpolation === 'b-spline') return schemes().createBSpline(table, resolved);
   const rule = controlRule(floats, floatKeys(table), resolved, modes);
   const segments = powerCoefficients(table, rule, hasWeights(modes));
-  const grid = table.times ? timeGrid(table.times) : null;
   const guess = table.times && table.count > 1 ? timeGuess(table.times) : null;
   const guessFirst = guess !== null && table.times ? guessMode(table.times, guess) : 'grid';
+  const grid = table.times ? gridFor(table.times, guessFirst) : null;
   return new KeyedSpline(resolved, rule, table, segments, grid, guess, guessFirst, null, modes);
 }

@@ -79,14 +79,19 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Both merged (s5-embed's parts list gives the element the schemes as a chunk too; `npm run build &&
 // npx vitest run tests/budget`): 58.97 KB demo first load, 109.34 KB with every chunk; 62.81 KB
 // spline-lookup.js, 108.27 KB with its chunks; 104.91 KB the one file; 65.29 KB embed.html's first load.
-const DEMO_FIRST_BUDGET = 59.0 * 1024;
-const DEMO_ALL_BUDGET = 109.4 * 1024;
-const EMBED_BUDGET = 62.9 * 1024;
-const EMBED_ALL_BUDGET = 108.3 * 1024;
-const EMBED_SINGLE_BUDGET = 105.0 * 1024;
+// Issue 16's fourth stop (s5-perf16: step 1's walk for sorted lookups, sample's and sampleRange's
+// walk, the sparse grid behind the even guess): +0.3 KB on each, measured 65.6 / 107.3 / 102.2 KB
+// against 65.3 / 107.0 / 101.9 for the same build with its base's src/spline. Budgets 0.1 KB above.
+// Merged with the above (same command): 59.29 / 109.68 KB demo, 63.12 / 108.58 KB spline-lookup.js,
+// 105.22 KB the one file, 65.61 KB embed.html's first load; budgets those, rounded up.
+const DEMO_FIRST_BUDGET = 59.3 * 1024;
+const DEMO_ALL_BUDGET = 109.7 * 1024;
+const EMBED_BUDGET = 63.2 * 1024;
+const EMBED_ALL_BUDGET = 108.6 * 1024;
+const EMBED_SINGLE_BUDGET = 105.3 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 65.3 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 65.7 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
