@@ -2,6 +2,8 @@ import '../view/figure.css';
 import './demo.css';
 import { mountFigure } from '../view/figure';
 import { provideLateRows } from '../view/steps/late';
+import { provideKeyTable } from '../view/late-table';
+import { provideKeymap } from '../view/late-keymap';
 import { provideTangentSliders } from '../view/tangent-sliders';
 import { button as kitButton } from '../view/kit/dom';
 import { parseExerciseParams, parseState, serializeState } from '../model/parse';
@@ -83,6 +85,10 @@ const loadViews = () => import('../view/why/views');
 // loaded the first time a state needs them (their place aria-busy until then).
 provideLateRows(() => import('../view/steps/late-rows'));
 provideTangentSliders(() => import('../view/tangent-control'));
+// The key table, below the plot: its chunk comes while the plot is drawn, its rows a task after (aria-busy until then).
+provideKeyTable(() => import('../view/table'));
+// The "?" list likewise, hidden until asked for (a "?" before it is there opens it when it comes).
+provideKeymap(() => import('../view/keymap'));
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
   : exercising

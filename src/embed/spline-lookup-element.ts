@@ -12,6 +12,10 @@ import * as lateSteps from '../view/steps/late-rows.ts';
 import { provideLateRows } from '../view/steps/late.ts';
 import * as tangentControl from '../view/tangent-control.ts';
 import { provideTangentSliders } from '../view/tangent-sliders.ts';
+import * as keyTable from '../view/table.ts';
+import { provideKeyTable } from '../view/late-table.ts';
+import * as keymapView from '../view/keymap.ts';
+import { provideKeymap } from '../view/late-keymap.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
@@ -42,9 +46,12 @@ export interface SplineErrorDetail {
   readonly errors: readonly Problem[];
 }
 
-// The one file carries every step card's rows and the tangent sliders: nothing waits for a chunk.
+// The one file carries every step card's rows, the tangent sliders, the key table and the "?" list:
+// nothing waits for a chunk (the table and the list are still built a task after the first drawing).
 provideLateRows(lateSteps);
 provideTangentSliders(tangentControl);
+provideKeyTable(keyTable);
+provideKeymap(keymapView);
 
 let sheets: CSSStyleSheet[] | null = null;
 

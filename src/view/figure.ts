@@ -5,14 +5,14 @@ import { createAlert, createNarration } from './announce';
 import { createController, type Status } from './controller';
 import { createInteraction } from './interact';
 import { figureCommand, keyCommand, type Command } from './keyboard';
-import { createKeymapView } from './keymap';
 import { button, el } from './kit/dom';
 import { createLayout } from './layout';
 import type { PlotMistake, PlotModel } from './model';
 import { createPlot, type MistakeLayers } from './plot/plot';
 import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
-import { createKeyTable } from './table';
+import { createLateKeymap } from './late-keymap';
+import { createLateTable } from './late-table';
 import { createTimeControl } from './time-control';
 import { createToolbar } from './toolbar';
 import { createWhyViews, type WhyMakers } from './why';
@@ -117,10 +117,10 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   if (exercise) main.append(exercise.aside);
   const toolbar = has('toolbar') ? createToolbar(uid, { emit, act, gesture: (active) => controller.gesture(active) }) : null;
   const table = has('table')
-    ? createKeyTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
+    ? createLateTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;
   const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view }), (entries) => emit({ kind: 'compare', entries })) : null;
-  const keymap = createKeymapView(uid);
+  const keymap = createLateKeymap(uid);
   if (skip) root.append(skip);
   root.append(alert.root);
   if (toolbar) root.append(toolbar.root);

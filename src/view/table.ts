@@ -6,6 +6,7 @@ import type { HandleMode, Key, KeyInterpolation } from '../spline';
 import type { Emit } from './action';
 import { formatDecimal, MINUS } from './format';
 import { button, el, titledSection } from './kit/dom';
+import { afterPaint } from './kit/part';
 
 export interface KeyTableHandlers {
   /** Cell edits (answered with what is wrong with the text, if anything), adding and removing keys. */
@@ -320,7 +321,7 @@ export function createKeyTable(uid: string, editable: boolean, handlers: KeyTabl
     const shown = firstDraw && limit > FIRST_ROWS ? FIRST_ROWS : limit;
     if (firstDraw && shown < limit) {
       const win = root.ownerDocument.defaultView ?? window;
-      win.requestAnimationFrame(() => win.setTimeout(() => current && render(current)));
+      afterPaint(win, () => current && render(current));
     }
     firstDraw = false;
     // Busy until those rows are there: a reader of the table (a screen reader, a test) waits for them.
