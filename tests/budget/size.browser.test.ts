@@ -61,9 +61,13 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // with every chunk, 101.8 KB embed (each just above the printed tenth). Budgets: 0.2 KB above.
 // Issue 12's 45 KB targets are open: the math's rules and schemes by a registry, and the embed's
 // lazy parts as files beside it, are the way there.
-const DEMO_FIRST_BUDGET = 65.4 * 1024;
-const DEMO_ALL_BUDGET = 107.2 * 1024;
-const EMBED_BUDGET = 102.0 * 1024;
+// s5-lazyview: the key table (table.ts) and the "?" list (keymap.ts) out of the first load, built a
+// task after the first paint: 62.92 KB first load (65.26 before, the same build), 108.67 KB with every
+// chunk (+1.6: two chunks and their small re-export files, and the stand-ins that wait for them) and
+// 102.55 KB embed (+0.7: the stand-ins and the loader, all bundled). Budgets at those sizes, rounded up.
+const DEMO_FIRST_BUDGET = 63.0 * 1024;
+const DEMO_ALL_BUDGET = 108.7 * 1024;
+const EMBED_BUDGET = 102.6 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -111,13 +115,17 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the tangent
-    // sliders, Share, the export and the service worker's registration each have a chunk of their own.
+    // sliders, the key table, the "?" list, Share, the export and the service worker's registration
+    // each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'share', 'export', 'offline']) {
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'share', 'export', 'offline']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
+    // Their code, not only a file's name: words only table.ts and keymap.ts hold are not in the first load.
+    const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
+    for (const words of ['Keys table (scrolls sideways', 'show / hide this list']) expect(firstCode, words).not.toContain(words);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
     expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
   });

@@ -1,0 +1,100 @@
+import type { Page, Route } from 'playwright-core';
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, hookValue, openPage, ready, url } from '../support/page';
+
+afterAll(closeBrowser);
+
+/*
+ * The key table and the "?" list come after the first drawing (issue 12: out of the first load,
+ * and out of its long task). Their chunks are held here until the test lets them go, so what the
+ * page does in between is certain rather than a race with the network.
+ */
+
+/** Hold the chunk whose name starts with `name` (e.g. 'table'); `release` lets it through, `fail` aborts it. */
+async function hold(page: Page, name: string) {
+  const held: Route[] = [];
+  let verdict: 'continue' | 'abort' | null = null;
+  let arrived!: () => void;
+  const requested = new Promise<void>((ok) => (arrived = ok));
+  // The chunk may come in two files (a small one that imports the other): what comes after the verdict gets it at once.
+  await page.route(new RegExp(`/assets/${name}-[\\w-]{8}\\.js$`), (route) => {
+    if (verdict === 'continue') return route.continue();
+    if (verdict === 'abort') return route.abort('internetdisconnected');
+    held.push(route);
+    arrived();
+  });
+  const settle = async (how: 'continue' | 'abort') => {
+    verdict = how;
+    await Promise.all(held.splice(0).map((r) => (how === 'continue' ? r.continue() : r.abort('internetdisconnected'))));
+  };
+  return { requested, release: () => settle('continue'), fail: () => settle('abort') };
+}
+
+describe('parts built after the first drawing', () => {
+  it('the key table: its place is aria-busy (no fields) until its chunk is in; a value typed the moment it is there is kept', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      // The lecture's keys (0,0), (2,2), (5,−4) at t = 3, linear: segment 1, u = 1/3, p = 2·(2/3) − 4·(1/3) = 0.
+      const table = await hold(page, 'table');
+      await page.goto(url('index.html'));
+      await table.requested;
+      await page.waitForSelector('.sl-card-result');
+      expect(await page.getAttribute('.sl-table', 'aria-busy')).toBe('true');
+      expect(await page.locator('.sl-table input').count()).toBe(0);
+      expect(await hookValue(page, 'p')).toBe('0');
+      await table.release();
+      // Typed as soon as the field exists, before the page says it is ready.
+      const field = page.locator('.sl-table input[data-field="p"][data-key="1"]');
+      await field.waitFor();
+      await field.fill('5');
+      await ready(page);
+      // p₁ = 5: p = 5·(2/3) − 4·(1/3) = 2.
+      expect(await hookValue(page, 'p')).toBe('2');
+      expect(await field.inputValue()).toBe('5');
+      expect(await page.getAttribute('.sl-table', 'aria-busy')).toBeNull();
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('the key table that could not be loaded says so in its place, not a blank, and is not busy', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const table = await hold(page, 'table');
+      await page.goto(url('index.html'));
+      await table.requested;
+      await table.fail();
+      await ready(page);
+      expect(await page.locator('.sl-table').innerText()).toMatch(/The key table could not be loaded \(.+\); the next change tries again\./);
+      expect(await page.getAttribute('.sl-table', 'aria-busy')).toBeNull();
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('"?" pressed before the keyboard list is in opens it when it comes', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const keymap = await hold(page, 'keymap');
+      await page.goto(url('index.html'));
+      await keymap.requested;
+      await page.waitForSelector('.sl-card-result');
+      await page.keyboard.press('?');
+      expect(await page.locator('.sl-keymap').isVisible()).toBe(false);
+      await keymap.release();
+      await ready(page);
+      const map = page.locator('.sl-keymap');
+      expect(await map.isVisible()).toBe(true);
+      expect(await map.innerText()).toContain('show / hide this list');
+      await page.keyboard.press('Escape');
+      expect(await map.isVisible()).toBe(false);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
