@@ -3,6 +3,8 @@ import * as lateRows from '../view/steps/late-rows.ts';
 import * as tangentSliders from '../view/tangent-control.ts';
 import * as exercise from '../view/exercise/session.ts';
 import * as schemes from '../spline/schemes.ts';
+import * as keyTable from '../view/table.ts';
+import * as keymap from '../view/keymap.ts';
 import type { EmbedParts } from './parts.ts';
 
 /**
@@ -10,4 +12,4 @@ import type { EmbedParts } from './parts.ts';
  * page that can hold only one file. A dynamic import here would not split that file but wrap each
  * part in a lazy initialiser.
  */
-export const parts: EmbedParts = { views, lateRows, tangentSliders, exercise, schemes };
+export const parts: EmbedParts = { views, lateRows, tangentSliders, exercise, schemes, keyTable, keymap };

@@ -4,6 +4,8 @@ import type { LateRows } from '../view/steps/late.ts';
 type Sliders = typeof import('../view/tangent-control.ts');
 type Exercise = typeof import('../view/exercise/session.ts');
 type Schemes = typeof import('../spline/schemes.ts');
+type KeyTable = typeof import('../view/table.ts');
+type Keymap = typeof import('../view/keymap.ts');
 
 /** A part of the figure most pages never show: the module itself, bundled, or a loader of its chunk. */
 export type Part<M> = M | (() => Promise<M>);
@@ -20,6 +22,8 @@ export interface EmbedParts {
   readonly tangentSliders: Part<Sliders>;
   readonly exercise: Part<Exercise>;
   readonly schemes: Part<Schemes>;
+  readonly keyTable: Part<KeyTable>;
+  readonly keymap: Part<Keymap>;
 }
 
 export const parts: EmbedParts = {
@@ -28,4 +32,6 @@ export const parts: EmbedParts = {
   tangentSliders: () => import('../view/tangent-control.ts'),
   exercise: () => import('../view/exercise/session.ts'),
   schemes: () => import('../spline/schemes.ts'),
+  keyTable: () => import('../view/table.ts'),
+  keymap: () => import('../view/keymap.ts'),
 };

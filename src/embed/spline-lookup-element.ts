@@ -9,6 +9,8 @@ import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import { provideLateRows } from '../view/steps/late.ts';
 import { provideTangentSliders } from '../view/tangent-sliders.ts';
 import { provideSchemes } from '../view/schemes.ts';
+import { provideKeyTable } from '../view/late-table.ts';
+import { provideKeymap } from '../view/late-keymap.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { parts, type Part } from './parts.ts';
@@ -47,6 +49,9 @@ provideLateRows(parts.lateRows);
 provideTangentSliders(parts.tangentSliders);
 // The math's schemes beyond the lecture's (natural, B-spline, the other rules, cycles, keys' own fields).
 provideSchemes(parts.schemes);
+// The key table and the "?" list, built a task after the first drawing.
+provideKeyTable(parts.keyTable);
+provideKeymap(parts.keymap);
 const loadViews = loaderOf(parts.views);
 type ExerciseModule = typeof import('../view/exercise/session.ts');
 let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;

@@ -5,7 +5,6 @@ import { createAlert, createNarration } from './announce';
 import { createController, type Status } from './controller';
 import { createInteraction } from './interact';
 import { figureCommand, keyCommand, type Command } from './keyboard';
-import { createKeymapView } from './keymap';
 import { button, el } from './kit/dom';
 import { createLayout } from './layout';
 import type { PlotMistake, PlotModel } from './model';
@@ -13,7 +12,8 @@ import { createPlot, type MistakeLayers } from './plot/plot';
 import { loadSchemes } from './schemes';
 import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
-import { createKeyTable } from './table';
+import { createLateKeymap } from './late-keymap';
+import { createLateTable } from './late-table';
 import { createTimeControl } from './time-control';
 import { createToolbar } from './toolbar';
 import { createWhyViews, type WhyMakers } from './why';
@@ -132,10 +132,10 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   if (exercise) main.append(exercise.aside);
   const toolbar = has('toolbar') ? createToolbar(uid, { emit, act, gesture: (active) => controller.gesture(active) }) : null;
   const table = has('table')
-    ? createKeyTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
+    ? createLateTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;
   const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view }), (entries) => emit({ kind: 'compare', entries })) : null;
-  const keymap = createKeymapView(uid);
+  const keymap = createLateKeymap(uid);
   if (skip) root.append(skip);
   root.append(alert.root);
   if (toolbar) root.append(toolbar.root);

@@ -84,14 +84,20 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // against 65.3 / 107.0 / 101.9 for the same build with its base's src/spline. Budgets 0.1 KB above.
 // Merged with the above (same command): 59.29 / 109.68 KB demo, 63.12 / 108.58 KB spline-lookup.js,
 // 105.22 KB the one file, 65.61 KB embed.html's first load; budgets those, rounded up.
-const DEMO_FIRST_BUDGET = 59.3 * 1024;
-const DEMO_ALL_BUDGET = 109.7 * 1024;
-const EMBED_BUDGET = 63.2 * 1024;
-const EMBED_ALL_BUDGET = 108.6 * 1024;
-const EMBED_SINGLE_BUDGET = 105.3 * 1024;
+// s5-lazyview: the key table (table.ts) and the "?" list (keymap.ts) out of the first load, built a
+// task after the first paint: 62.92 KB first load (65.26 before, the same build), 108.67 KB with every
+// chunk (+1.6: two chunks and their small re-export files, and the stand-ins that wait for them) and
+// 102.55 KB embed (+0.7: the stand-ins and the loader, all bundled). Budgets at those sizes, rounded up.
+// Merged with the above (same command; the element's table and "?" list chunks in parts.ts): 56.92 /
+// 111.16 KB demo, 60.73 / 110.02 KB spline-lookup.js, 105.91 KB the one file, 63.27 KB embed.html.
+const DEMO_FIRST_BUDGET = 57.0 * 1024;
+const DEMO_ALL_BUDGET = 111.2 * 1024;
+const EMBED_BUDGET = 60.8 * 1024;
+const EMBED_ALL_BUDGET = 110.1 * 1024;
+const EMBED_SINGLE_BUDGET = 106.0 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 65.7 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 63.3 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -145,14 +151,17 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the tangent
-    // sliders, Share, the export, the service worker's registration and the math's schemes beyond the
-    // lecture's each have a chunk of their own.
+    // sliders, the key table, the "?" list, Share, the export, the service worker's registration and the
+    // math's schemes beyond the lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'share', 'export', 'offline', 'schemes']) {
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
+    // Their code, not only a file's name: words only table.ts and keymap.ts hold are not in the first load.
+    const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
+    for (const words of ['Keys table (scrolls sideways', 'show / hide this list']) expect(firstCode, words).not.toContain(words);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
     expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
   });
@@ -162,7 +171,7 @@ describe('size budgets (gzip -9)', () => {
     const size = first.reduce((sum, f) => sum + gzip(f), 0);
     console.log(`embed.html JS, first load: ${first.map((f) => `${f.slice(DIST.length + 1)} ${kb(gzip(f))}`).join(', ')}; ${kb(size)} (budget ${kb(EMBED_PAGE_FIRST_BUDGET)})`);
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes']) expect(first.map(name), lazy).not.toContain(lazy);
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes', 'table', 'keymap']) expect(first.map(name), lazy).not.toContain(lazy);
     expect(size).toBeLessThanOrEqual(EMBED_PAGE_FIRST_BUDGET);
   });
 
@@ -186,7 +195,7 @@ describe('size budgets (gzip -9)', () => {
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
-    expect(dynamic.map(name).sort()).toEqual(['late-rows', 'schemes', 'session', 'tangent-control', 'views']);
+    expect(dynamic.map(name).sort()).toEqual(['keymap', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
     for (const file of [EMBED, ...chunks]) {
       for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
         const target = resolve(dirname(file), ref);
