@@ -107,11 +107,14 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
     const s = await course('course/week-3/figures.html');
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
-      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js']);
-      await everyPart(s.page);
       const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
-      expect(s.scripts.slice(1).sort()).toEqual([
+      // The first render is the entry's alone; a task after it the hidden "?" list comes.
+      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap'))]);
+      await everyPart(s.page);
+      expect(s.scripts.slice(2).sort()).toEqual([
         expect.stringMatching(chunk('late-rows')),
+        expect.stringMatching(chunk('matrix')),
+        expect.stringMatching(chunk('schemes')),
         expect.stringMatching(chunk('session')),
         expect.stringMatching(chunk('tangent-control')),
         expect.stringMatching(chunk('views')),
@@ -128,11 +131,14 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
     const s = await course('no-folder/figures.html');
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      // Cardinal's math is in the folder: the change says it could not be applied and the figure keeps linear's p = 0.
       await set(s.page, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
-      await s.page.waitForFunction(() => /rows could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
-      await s.page.waitForFunction(() => /tangent sliders could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
-      // Step 3's result line has its numbers from the lookup, which is in the entry.
-      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(11 / 27, 12);
+      await s.page.waitForFunction(() => /The choice could not be applied: its code could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
+      await ready(s.page, '#a');
+      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      // Catmull-Rom with the lecture's tangents is in the entry: it applies, its step 3 rows too.
+      await set(s.page, { tangents: null, tension: null });
+      await expect.poll(async () => num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(10 / 27, 12);
 
       const error = s.page.evaluate(
         () => new Promise<string[]>((ok) => document.querySelector<SplineLookupElement>('#a')!.addEventListener('spline-error', (e) => ok(e.detail.errors.map((x) => x.message)), { once: true })),

@@ -80,17 +80,19 @@ describe('the schemes load with the state that needs them', () => {
     }
   });
 
-  it('the element bundles them: its attribute set to natural shows p(3) = 1 on the lecture’s keys, with no script fetched beside spline-lookup.js (and the host’s own)', async () => {
+  it('the element loads them from the folder beside spline-lookup.js when its attribute asks: natural shows p(3) = 1 on the lecture’s keys', async () => {
     const s = await openPage('fixtures/host.html');
+    const scripts = () => s.page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname).filter((n) => n.endsWith('.js')));
     try {
       await ready(s.page, '#a');
+      // The first render of the host's linear figures needs no scheme: nothing named schemes fetched yet.
+      expect((await scripts()).filter((n) => n.includes('schemes'))).toEqual([]);
       await s.page.evaluate(() => document.querySelector('#a')!.setAttribute('interpolation', 'natural'));
       await expect.poll(async () => (await hooksOf(s.page, '#a')).controls).toBe('2,1.8,-1.1,-4');
       await ready(s.page, '#a');
       expect((await hooksOf(s.page, '#a')).p).toBe('1');
-      const scripts = await s.page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name).filter((n) => n.endsWith('.js')));
-      // The host page's own script and the element's one file: no chunk.
-      expect(scripts.map((n) => n.replace(/^.*\//, '')).sort()).toEqual(['host.js', 'spline-lookup.js']);
+      // One chunk, from the folder beside the script.
+      expect((await scripts()).filter((n) => n.includes('schemes'))).toEqual([expect.stringMatching(/^\/spline-lookup\/schemes-[\w-]{8}\.js$/)]);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();
