@@ -2,46 +2,25 @@ import type { PlotModel } from '../model';
 import type { KeyTangents } from '../../spline/core';
 import type { Num } from '../format';
 import type { StepContent } from './content';
+import { latePart } from '../kit/part';
 
 /** late-rows.ts's builders. */
 export type LateRows = typeof import('./late-rows');
 
-let rows: LateRows | null = null;
-let source: (() => Promise<LateRows>) | null = null;
-let loading: Promise<LateRows> | null = null;
-/** Why the last load failed (a lost network without the offline cache), until one succeeds. */
-let failure: string | null = null;
+const rows = latePart<LateRows>('step rows', 'provideLateRows');
 
 /** The builders if they are here; null until the first loadLateRows() has finished. */
-export const lateRows = (): LateRows | null => rows;
+export const lateRows = (): LateRows | null => rows.module;
 
 /**
  * Where the builders come from, as the page says, like FigureOptions.loadViews: a chunk loaded when
  * first needed (the demo: `() => import(…late-rows)`), or the module itself, bundled (the one-file
  * embed, where a dynamic import would cost the whole file lazy-initialising wrappers).
  */
-export function provideLateRows(from: LateRows | (() => Promise<LateRows>)): void {
-  if (typeof from === 'function') source = from;
-  else rows = from;
-}
+export const provideLateRows = (from: LateRows | (() => Promise<LateRows>)): void => rows.provide(from);
 
-/** Load the builders (once). */
-export function loadLateRows(): Promise<LateRows> {
-  if (rows) return Promise.resolve(rows);
-  if (!source) return Promise.reject(new Error('the page gave no step rows (provideLateRows)'));
-  loading ??= source().then(
-    (m) => {
-      failure = null;
-      return (rows = m);
-    },
-    (e: unknown) => {
-      loading = null;
-      failure = e instanceof Error ? e.message : String(e);
-      throw e;
-    },
-  );
-  return loading;
-}
+/** Load the builders (once; a failed load is tried again by the next call). */
+export const loadLateRows = (): Promise<LateRows> => rows.load();
 
 /** Does segment i need tangent-rows.ts: a rule or a key's own tangents beyond the lecture's two rules, or a constant segment? */
 export function ownRule(model: PlotModel, tangents: readonly KeyTangents<Num>[] | undefined): boolean {
@@ -57,6 +36,7 @@ export function ownRule(model: PlotModel, tangents: readonly KeyTangents<Num>[] 
  * or why they did not come.
  */
 export function waitingStep(step: number, result: StepContent['result']): StepContent {
-  const rows = failure === null ? '…' : `This step's rows could not be loaded (${failure}); the next change tries again.`;
-  return { rows: [[rows]], result, spoken: `Step ${step} of 4.`, waiting: true };
+  const failure = rows.failure;
+  const line = failure === null ? '…' : `This step's rows could not be loaded (${failure}); the next change tries again.`;
+  return { rows: [[line]], result, spoken: `Step ${step} of 4.`, waiting: true };
 }
