@@ -8,6 +8,7 @@ import { provideTangentSliders } from '../view/tangent-sliders';
 import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
+import { loadFailure } from '../view/kit/part';
 import { parseExerciseParams, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
 import { shareButton } from './share-button';
@@ -27,7 +28,7 @@ const { state, errors } = await withSchemes(() => {
 }).catch((e: unknown) => {
   // The chunk did not come (offline without the cache): the worked example, and the address's wish in words.
   const lecture = parseState(() => null);
-  const why = e instanceof Error ? e.message : String(e);
+  const why = loadFailure(e);
   return { ...lecture, errors: [{ param: 'address', message: `This address asks for a scheme whose code could not be loaded (${why}); the figure shows the worked example. Reload to try again.` }] };
 });
 const page = parseExerciseParams((name) => params.get(name), state);

@@ -6,6 +6,7 @@ import { SchemesNotLoaded } from '../spline/parts';
 import { setStep, setT, snap, statesEqual, type AppState } from '../model/state';
 import type { PlotMistake, PlotModel } from './model';
 import { createPlayer, pauseGrid } from './play';
+import { loadFailure } from './kit/part';
 import type { Frame } from './plot/frame';
 import { planRedraw, type Redraw, type Size } from './redraw';
 
@@ -108,9 +109,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
    */
   function change(next: AppState, force = false): void {
     if (statesEqual(next, state)) return;
-    // Built before anything is recorded: a state whose schemes are still to load throws here, untouched.
-    requireStateSchemes(next);
-    const built = buildScene(next, scene);
+    const built = sceneBefore(next);
     const edit = !stepOnly(state, next);
     if (edit && gesture === 'recording') history.replace(next);
     else if (edit && !statesEqual(next, history.current)) {
@@ -119,6 +118,12 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     }
     show(next, force, built);
     options.onChange?.(state);
+  }
+
+  /** next's scene, built before anything is recorded: a state whose schemes are still to load throws here, untouched. */
+  function sceneBefore(next: AppState): Scene {
+    requireStateSchemes(next);
+    return buildScene(next, scene);
   }
 
   /**
@@ -138,7 +143,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
           run();
         },
         (failure: unknown) => {
-          options.schemesLoading?.(false, failure instanceof Error ? failure.message : String(failure));
+          options.schemesLoading?.(false, loadFailure(failure));
           // The menus show the state again, not the choice that could not be applied.
           show(state, true);
         },
@@ -213,8 +218,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     reset(next) {
       player.stop();
       whenSchemes(() => {
-        requireStateSchemes(next);
-        const built = buildScene(next, scene);
+        const built = sceneBefore(next);
         history = newHistory(next);
         show(next, true, built);
       });

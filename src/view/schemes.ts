@@ -1,12 +1,12 @@
 import { registerSchemes, SchemesNotLoaded, schemesLoaded, type Schemes } from '../spline/parts';
+import { latePart } from './kit/part';
 
 /** The module that holds the math's schemes beyond the lecture's (spline/schemes.ts). */
 export interface SchemesModule {
   readonly SCHEMES: Schemes;
 }
 
-let source: (() => Promise<SchemesModule>) | null = null;
-let loading: Promise<void> | null = null;
+const part = latePart<SchemesModule>('schemes', 'provideSchemes');
 
 /**
  * Where the schemes come from, as the page says (see provideLateRows): a chunk loaded when a state
@@ -14,22 +14,14 @@ let loading: Promise<void> | null = null;
  * one-file element), which registers them at once.
  */
 export function provideSchemes(from: SchemesModule | (() => Promise<SchemesModule>)): void {
-  if (typeof from === 'function') source = from;
+  if (typeof from === 'function') part.provide(from);
   else registerSchemes(from.SCHEMES);
 }
 
 /** Load and register the schemes (once; a failed load is tried again on the next call). */
 export function loadSchemes(): Promise<void> {
   if (schemesLoaded()) return Promise.resolve();
-  if (!source) return Promise.reject(new Error('the page gave no schemes (provideSchemes)'));
-  loading ??= source().then(
-    (m) => registerSchemes(m.SCHEMES),
-    (e: unknown) => {
-      loading = null;
-      throw e;
-    },
-  );
-  return loading;
+  return part.load().then((m) => registerSchemes(m.SCHEMES));
 }
 
 /** run(), and when the math asks for its schemes first, run() again once they are in. */

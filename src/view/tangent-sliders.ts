@@ -2,6 +2,7 @@ import type { AppState } from '../model/state';
 import { ruleShape } from '../model/tangents';
 import type { Emit } from './action';
 import { el } from './kit/dom';
+import { loadFailure } from './kit/part';
 import type { TangentSliders } from './tangent-control';
 
 type Sliders = typeof import('./tangent-control');
@@ -47,7 +48,7 @@ export function createTangentSliders(uid: string, emit: Emit, gesture: (active: 
         // Said where the sliders would be; the next change tries again.
         loading = false;
         stand.removeAttribute('aria-busy');
-        stand.textContent = `The tangent sliders could not be loaded (${e instanceof Error ? e.message : String(e)}).`;
+        stand.textContent = `The tangent sliders could not be loaded (${loadFailure(e)}).`;
       },
     );
   }

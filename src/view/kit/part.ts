@@ -40,7 +40,7 @@ export function latePart<M>(what: string, provider: string): LatePart<M> {
         },
         (e: unknown) => {
           loading = null;
-          failure = e instanceof Error ? e.message : String(e);
+          failure = loadFailure(e);
           throw e;
         },
       );

@@ -1,4 +1,5 @@
 import { el } from '../kit/dom';
+import { loadFailure } from '../kit/part';
 import type { View } from '../../model/state';
 import type { Emit } from '../action';
 import type { PlotModel } from '../model';
@@ -66,7 +67,7 @@ export function createWhyViews(uid: string, mainPlot: SVGSVGElement, emit: Emit,
       })
       .catch((e: unknown) => {
         loading = false;
-        failed.textContent = `The views could not be loaded (${e instanceof Error ? e.message : String(e)}); turn one off and on to try again.`;
+        failed.textContent = `The views could not be loaded (${loadFailure(e)}); turn one off and on to try again.`;
         panel.hidden = false;
         panel.prepend(failed);
       })
