@@ -21,6 +21,10 @@ export default defineConfig({
           name: 'browser',
           include: ['tests/**/*.browser.test.ts'],
           environment: 'node',
+          // The tests' own Node side checks the page against the math (soak, a11y, journeys): with
+          // every scheme, as the unit tests have it, or a state the page reached by chance (a key
+          // given its own tangent by a handle drag) throws SchemesNotLoaded here, not in the page.
+          setupFiles: ['tests/support/register-schemes.ts'],
           // Builds the site once and serves dist/ under the strict CSP.
           globalSetup: ['tests/support/global-setup.ts'],
           testTimeout: 60_000,
