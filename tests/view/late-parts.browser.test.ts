@@ -1,11 +1,11 @@
 import type { Page, Route } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, hookValue, openPage, ready, url } from '../support/page';
+import { closeBrowser, currentUrl, hookValue, openPage, ready, url } from '../support/page';
 
 afterAll(closeBrowser);
 
 /*
- * The key table and the "?" list come after the first drawing (issue 12: out of the first load,
+ * The key table and the "?" list come after the first drawing, and the step rows beyond the lecture when first needed (issue 12: out of the first load,
  * and out of its long task). Their chunks are held here until the test lets them go, so what the
  * page does in between is certain rather than a race with the network.
  */
@@ -93,6 +93,35 @@ describe('parts built after the first drawing', () => {
       await page.keyboard.press('Escape');
       expect(await map.isVisible()).toBe(false);
       expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it("step 3's rows that could not be loaded: the card says so under its result line, the lookup is right, and the next change loads them", async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      // Cardinal's rows (tangent-rows.ts) come in the late step rows' chunk; the schemes' chunk comes as usual.
+      const rows = await hold(page, 'late-rows');
+      await page.goto(url('index.html?keys=0:0,2:2,5:-4&interpolation=catmull-rom&tangents=cardinal&tension=0.5&t=3&step=3'));
+      await rows.requested;
+      await rows.fail();
+      await ready(page);
+      // By hand: tension ½ halves the lecture's offsets, b1 = 2 + ½·(−4 − 0)/6 = 5/3 and b2 = −4 − ½·(−4 − 2)/6 = −7/2
+      // (p2 stands in for p3); at u = 1/3, p = (8·2 + 12·5/3 + 6·(−7/2) + 1·(−4))/27 = 11/27.
+      expect(Number(await hookValue(page, 'p'))).toBeCloseTo(11 / 27, 12);
+      const card = page.locator('[data-step="3"]');
+      expect(await card.innerText()).toMatch(/This step's rows could not be loaded \(.+\); the next change tries again\./);
+      expect(await card.locator('.sl-card-result').innerText()).toMatch(/control points 2, 5\/3, −3.5, −4/);
+      expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBeNull();
+      await rows.release();
+      await page.locator('.sl-cards').focus();
+      await page.keyboard.press(']');
+      await ready(page);
+      expect(await currentUrl(page)).toContain('t=3.1');
+      expect(await card.innerText()).not.toContain('could not be loaded');
+      expect(await card.innerText()).toContain('tension');
     } finally {
       await s.close();
     }
