@@ -15,6 +15,16 @@ describe('what the figure says and how it tells things apart', () => {
       await expect.poll(() => page.locator('[data-step="3"]').innerText()).toContain('p₋₁ does not exist; the end key p₀ stands in');
     }));
 
+  it('so do the other rules’ tangent rows: cardinal names the missing key and its stand-in', () =>
+    withDemo('?keys=0:0,2:2,5:-4&interpolation=catmull-rom&tangents=cardinal&tension=0.5&t=3&step=3', async ({ page }) => {
+      // Segment 1's d₂⁻ = (1 − c)(p₃ − p₁)/2 needs p₃; keys 0..2 end at p₂.
+      const card = () => page.locator('[data-step="3"]').innerText();
+      await expect.poll(card).toContain('p₃ does not exist; the end key p₂ stands in');
+      await page.fill('input.sl-t-input', '1');
+      await page.press('input.sl-t-input', 'Enter');
+      await expect.poll(card).toContain('p₋₁ does not exist; the end key p₀ stands in');
+    }));
+
   it('the “Clamp vs extrapolate” preset shows both rules at t, on the plot and in step 4', () =>
     withDemo('', async ({ page }) => {
       await page.selectOption('select[data-control="preset"]', 'clamp-vs-extrapolate');

@@ -76,7 +76,8 @@ function tangentRows(model: PlotModel, k: KeyTangents<Num>, side: SideTangent<Nu
   const name = mrow(sub('d', j), mn(leaving ? '⁺' : '⁻'));
   const tcb = tcbOf(k, model);
   const rule = model.spline.options.tangents;
-  const end = j === 0 || j === last ? ['(end rule: the end key stands in for the missing neighbour)'] : [];
+  // As step 3's lecture rows say it: which neighbour is missing, and which key stands in.
+  const end = j === 0 || j === last ? [`(end rule: ${subscript('p', j === 0 ? -1 : last + 1)} does not exist; the end key ${subscript('p', j)} stands in)`] : [];
   if (tcb) {
     const [T, C, B] = tcb;
     // d⁺ weighs (1 + C) on the segment before and (1 − C) after; d⁻ the other way round.
