@@ -99,10 +99,9 @@ class KeyedSpline implements Spline {
   private readonly span: CycleSpan<number>;
   /** u found by the last locate(), kept in a field so evaluate allocates nothing. */
   private u = 0;
-  /** Explicit times, for sweeps (recordAt): the walk's record and where its test's times end, and the record the last lookup found. */
-  private lastRecord = 0;
-  private sweepLimit = 1;
+  /** Explicit times, for sweeps (recordAt): the record the last lookup found, and whether lookups walk on from it. */
   private lastFound = 0;
+  private walking = false;
   /** The keys' own modes (key-modes.ts), null when no key has any. */
   private readonly modes: KeyModes;
   /** Weighted handles: per segment 1 where time is a cubic of u, and its time control points; else null. */
@@ -250,18 +249,18 @@ class KeyedSpline implements Spline {
    */
   private recordAt(t: number, times: Float64Array): number {
     const c = this.coefficients;
-    let r = this.lastRecord;
-    // A sorted sweep: t in the walk's segment, or in the next one once a lookup has landed in it
-    // (sweepLimit is then the next record's end; the table ends in a record [∞, ∞], so the last
-    // segment has a next). A walk starts where two searches in a row find the same or adjacent
-    // segments, with the limit at the segment's own end, in the line the search read. Random
-    // lookups then neither read a new line for this test nor load a field the lookup before them
-    // stored (each cost them 1–2 ns at 10³–10⁶ keys).
-    if (t >= (c[r] as number) && t < (c[this.sweepLimit] as number)) {
-      if (t >= (c[r + 1] as number)) this.lastRecord = r += 6;
-      this.sweepLimit = r + 7;
-      this.lastFound = r;
-      return r;
+    let r: number;
+    if (this.walking) {
+      // A sorted sweep: t in the segment the last lookup found, or the next one (the table ends in
+      // a record [∞, ∞], so the last segment has a next); the field is stored only on a step. Random
+      // lookups load only the flag, which they seldom set (two finds in a row a segment apart): the
+      // walk's own test first, with its loads of the walk's record, cost them 1–2 ns at 10³–10⁶ keys.
+      r = this.lastFound;
+      if (t >= (c[r] as number) && t < (c[r + 7] as number)) {
+        if (t >= (c[r + 1] as number)) this.lastFound = r += 6;
+        return r;
+      }
+      this.walking = false;
     }
     r = -1;
     if (this.guessFirst !== 'grid') {
@@ -285,6 +284,9 @@ class KeyedSpline implements Spline {
       } else if ((c[r] as number) > t) {
         r -= 6;
         if ((c[r] as number) > t) r = -1;
+      } else {
+        // The guess itself: random lookups' usual case, done without reading the field.
+        return (this.lastFound = r);
       }
     }
     if (r < 0) {
@@ -302,10 +304,7 @@ class KeyedSpline implements Spline {
     // A walk starting: the search found the segment the last lookup found, or the next one.
     const found = this.lastFound;
     this.lastFound = r;
-    if (r === found || r === found + 6) {
-      this.lastRecord = r;
-      this.sweepLimit = r + 1;
-    }
+    if (r === found || r === found + 6) this.walking = true;
     return r;
   }
 

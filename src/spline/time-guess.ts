@@ -19,6 +19,14 @@ export interface TimeGuess {
 export const SEGMENTS_PER_KNOT = 32;
 
 /**
+ * At most this many knots (32 KB), so the table stays in the first-level cache beside the records
+ * random lookups read: at 10⁶ keys its 250 KB made every lookup wait on two loads from memory, not one.
+ * A density that changes slowly is still modelled within a segment (x'' is small), and the rest
+ * is the neighbours' and the grid's.
+ */
+export const MAX_KNOTS = 4096;
+
+/**
  * What step 1 tries first: the segment an even spacing gives (near-even keyframe data, where it
  * is right for ≥ 80 % of the span and costs two operations), the model's (right for ≥ 50 %:
  * clustered, geometric, jittered keys at 10³ keys and more), or the grid alone.
@@ -26,9 +34,20 @@ export const SEGMENTS_PER_KNOT = 32;
 export type GuessMode = 'even' | 'model' | 'grid';
 
 export function guessMode(times: Float64Array, guess: TimeGuess): GuessMode {
-  if (evenGuessHits(times) >= 0.8) return 'even';
-  return guessHits(guess, times) >= 0.5 ? 'model' : 'grid';
+  const even = evenGuessHits(times);
+  if (even >= 0.8) return 'even';
+  const model = guessHits(guess, times);
+  if (even >= 0.5 && even >= model - EVEN_MARGIN) return 'even';
+  return model >= 0.5 ? 'model' : 'grid';
 }
+
+/**
+ * The even guess goes first where it hits about as often as the model (jittered or alternating
+ * keys, whose neighbours catch the rest): it saves the model's load of two knots per lookup, worth
+ * more than a tenth of the lookups' neighbour branch (random lookups, jitter ±40 %, alternating
+ * 1 and 10: 1.3–1.7× the floor reference, was 2.0–2.9× with the model first).
+ */
+const EVEN_MARGIN = 0.1;
 
 /** x(τ), walking on from segment `from` (at or before τ's segment). */
 function indexAt(times: Float64Array, tau: number, from: number): number {
@@ -44,7 +63,7 @@ function indexAt(times: Float64Array, tau: number, from: number): number {
 export function timeGuess(times: Float64Array): TimeGuess {
   const segments = times.length - 1;
   const origin = times[0] as number;
-  const count = Math.max(1, Math.ceil(segments / SEGMENTS_PER_KNOT));
+  const count = Math.min(MAX_KNOTS, Math.max(1, Math.ceil(segments / SEGMENTS_PER_KNOT)));
   let scale = count / ((times[segments] as number) - origin);
   // A span so short that the scale overflows: every t guesses segment 0.
   if (!Number.isFinite(scale)) scale = 0;
@@ -89,7 +108,7 @@ export function evenGuessHits(times: Float64Array): number {
 }
 
 /**
- * The share of HIT_SAMPLES evenly spread times (or 8 per segment, if fewer) whose segment a guess
+ * The share of HIT_SAMPLES spread times (or 8 per segment, if fewer) whose segment a guess
  * names: 4,096 guesses and one walk over the times, where measuring each segment's overlap with
  * its cell took a build of 10⁵ keys a tenth of its time.
  */
@@ -101,7 +120,9 @@ function hitShare(times: Float64Array, guess: (t: number) => number): number {
   let hits = 0;
   let i = 0;
   for (let s = 0; s < samples; s++) {
-    const t = origin + ((s + 0.5) / samples) * span;
+    // One time in each of `samples` equal strata, at a phase that varies (s·φ mod 1): at a fixed
+    // phase the samples would sit at the same place between the model's knots when their counts agree.
+    const t = origin + ((s + ((s * GOLDEN) % 1)) / samples) * span;
     while (i < segments - 1 && (times[i + 1] as number) <= t) i++;
     if (guess(t) === i) hits++;
   }
@@ -109,6 +130,7 @@ function hitShare(times: Float64Array, guess: (t: number) => number): number {
 }
 
 const HIT_SAMPLES = 1 << 12;
+const GOLDEN = 0.6180339887498949;
 
 /**
  * The knots after key k (not an end key) moved, times holding its new time: x changes between

@@ -28,8 +28,9 @@ const float64PerKey = (spline: Spline, n: number): number => typedArrayBytes(spl
 
 const n = 1000;
 const values = Array.from({ length: n }, (_, i) => Math.sin(i));
-// Times i ± 40 %: the even guess is right for 74 % of the span, under guessMode's 80 %, so the model goes first, with the full grid.
-const explicitKeys: Key[] = values.map((p, i) => ({ t: i + 0.4 * Math.sin(7 * i), p }));
+// Gaps growing 10× along the span: the even guess is right almost nowhere, so the model goes first, with the full grid.
+let time = 0;
+const explicitKeys: Key[] = values.map((p, i) => ({ t: i === 0 ? 0 : (time += 10 ** ((i - 1) / (n - 2))), p }));
 
 describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => {
   it('explicit times: 9n − 4 + ⌈(n − 1)/32⌉ + 2 Float64 = 9.030 per key at n = 1000', () => {
@@ -53,6 +54,9 @@ describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => 
     const spline = createSpline(nearEven);
     expect(typedArrayBytes(spline)).toBe(8 * expected);
     expect(typedArrayBytes(spline.withKey(500, { t: 500.02, p: 3 }))).toBe(8 * expected);
+    // Times i ± 40 %: the even guess is right for 0.75 of the span, within a tenth of the model, and goes first too.
+    const jitter = values.map((p, i) => ({ t: i + 0.4 * Math.sin(7 * i), p }));
+    expect(typedArrayBytes(createSpline(jitter))).toBe(8 * expected);
   });
 
   it('uniform times: n values + 4 coefficients per segment = 5n − 4 Float64, no index', () => {
@@ -71,7 +75,7 @@ describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => 
     // The lookup's 9n − 4 + 34 (as above) + a slope per key (natural-fill.ts), which spline.controls(i) reads.
     const spline = createSpline(explicitKeys, { interpolation: 'natural' });
     expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 4 + 34 + n));
-    expect(typedArrayBytes(spline.withKey(500, { t: 500.02, p: 3 }))).toBe(8 * (10 * n + 30));
+    expect(typedArrayBytes(spline.withKey(500, { t: (explicitKeys[500] as Key).t + 0.02, p: 3 }))).toBe(8 * (10 * n + 30));
   });
 
   it('a B-spline keeps its own records (n + 1 segments of 13) and segment starts: 17n + 17 Float64, above the lookup’s 10', () => {

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { type Key, createSpline } from '../../src/spline/index.ts';
-import { SEGMENTS_PER_KNOT, guessHits, guessMode, guessOf, moveGuessKey, timeGuess } from '../../src/spline/time-guess.ts';
+import { MAX_KNOTS, SEGMENTS_PER_KNOT, evenGuessHits, guessHits, guessMode, guessOf, moveGuessKey, timeGuess } from '../../src/spline/time-guess.ts';
 
 /** x(τ) by its definition: i + (τ − t_i)/(t_{i+1} − t_i) in the segment holding τ, found by a scan. */
 function indexByDefinition(times: Float64Array, tau: number): number {
@@ -45,7 +45,7 @@ describe('time-guess: the model of the keys’ times that step 1 tries first', (
       fc.property(smoothTimes, (times) => {
         const guess = timeGuess(times);
         const count = guess.knots.length - 2;
-        expect(count).toBe(Math.ceil((times.length - 1) / SEGMENTS_PER_KNOT));
+        expect(count).toBe(Math.min(MAX_KNOTS, Math.ceil((times.length - 1) / SEGMENTS_PER_KNOT)));
         for (let k = 0; k <= count; k++) {
           expect(guess.knots[k]).toBeCloseTo(indexByDefinition(times, guess.origin + k / guess.scale), 9);
         }
@@ -64,13 +64,39 @@ describe('time-guess: the model of the keys’ times that step 1 tries first', (
     // Near-even keys keep the even-spacing guess: two operations, no table.
     const nearEven = Float64Array.from({ length: 1000 }, (_, i) => (i === 0 || i === 999 ? i : i + 0.05 * Math.sin(i)));
     expect(guessMode(nearEven, timeGuess(nearEven))).toBe('even');
-    // Gaps alternating 1 and 10: the model is right for about 0.59 of the span (and a neighbour for the rest).
+    // Gaps alternating 1 and 10: the model is right for about 0.59 of the span (and a neighbour for
+    // the rest), and so is the even guess: of each pair's 11 units it names the short segment in the
+    // first 5.5 and the long one after, right in 1 + 5.5 (13/22 = 0.59). The cheaper guess goes first.
     const alternating = fromGaps(1000, (i) => (i % 2 === 0 ? 1 : 10));
     expect(guessHits(timeGuess(alternating), alternating)).toBeCloseTo(0.59, 1);
-    expect(guessMode(alternating, timeGuess(alternating))).toBe('model');
+    expect(evenGuessHits(alternating)).toBeCloseTo(13 / 22, 2);
+    expect(guessMode(alternating, timeGuess(alternating))).toBe('even');
     // Gaps from 10⁻³ to 10³ in no order: no model of the density helps; the grid alone.
     const scattered = fromGaps(1000, (i) => 10 ** (3 * Math.sin(12.9898 * i)));
     expect(guessMode(scattered, timeGuess(scattered))).toBe('grid');
+  });
+
+  it('jitter of ±40 %: the even guess is right for under 80 % of the span, within a tenth of the model, and goes first', () => {
+    // t_i = i + δ_i, δ_i = 0.4 sin(7i): ⌊t⌋ names t's segment unless t lies between i and t_i (δ_i > 0)
+    // or between t_i and i (δ_i < 0), E|δ| = 0.8/π ≈ 0.25 of each unit: about 0.75 of the span.
+    const jitter = Float64Array.from({ length: 1000 }, (_, i) => (i === 0 || i === 999 ? i : i + 0.4 * Math.sin(7 * i)));
+    const guess = timeGuess(jitter);
+    const even = evenGuessHits(jitter);
+    expect(even).toBeLessThan(0.8);
+    expect(even).toBeGreaterThan(0.7);
+    expect(even).toBeGreaterThanOrEqual(guessHits(guess, jitter) - 0.1);
+    expect(guessMode(jitter, guess)).toBe('even');
+  });
+
+  it(`at most MAX_KNOTS = ${MAX_KNOTS} knots, and the hit share is not fooled by samples between the same knots`, () => {
+    // 32 · 4096 segments alternating 1 and 10: 4096 knots, as many as the hit share's samples. Samples at
+    // one phase between knots all see the model at the same place in its pattern (0.94 measured so);
+    // the model is right for about 0.59 of the span, as at 10³ keys.
+    const n = SEGMENTS_PER_KNOT * MAX_KNOTS * 2 + 1;
+    const alternating = fromGaps(n, (i) => (i % 2 === 0 ? 1 : 10));
+    const guess = timeGuess(alternating);
+    expect(guess.knots.length).toBe(MAX_KNOTS + 2);
+    expect(guessHits(guess, alternating)).toBeCloseTo(0.59, 1);
   });
 
   it('a spline on model-first keys finds t_i ≤ t < t_{i+1} for random t, every key, the float below it and both ends (property)', () => {
