@@ -23,12 +23,26 @@ function extendedTimeAt(times: Float64Array | null, start: number, dt: number, l
   return timeAt(times, start, dt, j);
 }
 
+/**
+ * Key j's term of its two segments' inner control points: the lecture's (p_{j+1} − p_{j−1})/6, as
+ * tangent/2 then /3, or the time-scaled slope (p_{j+1} − p_{j−1})/(t_{j+1} − t_{j−1}) that (h/3)·m scales.
+ */
+function keyTerm(p: Float64Array, times: Float64Array | null, start: number, dt: number, lastKey: number, timeScaled: boolean, j: number): number {
+  const rise = (p[j + 1 <= lastKey ? j + 1 : lastKey] as number) - (p[j > 0 ? j - 1 : 0] as number);
+  if (!timeScaled) return rise / 2 / 3;
+  return rise / (extendedTimeAt(times, start, dt, lastKey, j + 1) - extendedTimeAt(times, start, dt, lastKey, j - 1));
+}
+
 /** Segments first..last of a spline with at least two keys, in place. */
 export function fillPlainSegments(into: SegmentTable, table: KeyTable, rule: PlainRule, first: number, last: number): void {
   const { data: c, stride, offset } = into;
   const { values: p, times, start, dt } = table;
   const lastKey = table.count - 1;
   const timeScaled = rule === 'time-scaled';
+  // Segment i's arriving term is key i + 1's, which is segment i + 1's leaving one: each key's is
+  // computed once and carried (the same operations, so the same bits; a build of 10⁵ keys did every
+  // division twice).
+  let term = rule === 'linear' ? 0 : keyTerm(p, times, start, dt, lastKey, timeScaled, first);
   for (let i = first; i <= last; i++) {
     const r = stride * i;
     if (times) {
@@ -45,23 +59,16 @@ export function fillPlainSegments(into: SegmentTable, table: KeyTable, rule: Pla
       c[j + 3] = 0;
       continue;
     }
-    const before = p[i > 0 ? i - 1 : 0] as number;
-    const after = p[i + 2 <= lastKey ? i + 2 : lastKey] as number;
-    let leaving: number;
-    let arriving: number;
+    const next = keyTerm(p, times, start, dt, lastKey, timeScaled, i + 1);
+    let leaving = term;
+    let arriving = next;
     if (timeScaled) {
-      // (h/3)·m, m = (p_{j+1} − p_{j−1})/(t_{j+1} − t_{j−1}) at j = i and i + 1.
-      const h = timeAt(times, start, dt, i + 1) - timeAt(times, start, dt, i);
-      const third = h / 3;
-      const slopeOut = (b3 - before) / (extendedTimeAt(times, start, dt, lastKey, i + 1) - extendedTimeAt(times, start, dt, lastKey, i - 1));
-      const slopeIn = (after - b0) / (extendedTimeAt(times, start, dt, lastKey, i + 2) - extendedTimeAt(times, start, dt, lastKey, i));
-      leaving = third * slopeOut;
-      arriving = third * slopeIn;
-    } else {
-      // The lecture's (p_{i+1} − p_{i−1})/6, as tangent/2 then /3.
-      leaving = (b3 - before) / 2 / 3;
-      arriving = (after - b0) / 2 / 3;
+      // (h/3)·m at j = i and i + 1.
+      const third = (timeAt(times, start, dt, i + 1) - timeAt(times, start, dt, i)) / 3;
+      leaving = third * term;
+      arriving = third * next;
     }
+    term = next;
     const b1 = b0 + leaving;
     const b2 = b3 - arriving;
     c[j] = b0;
