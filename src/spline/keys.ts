@@ -1,5 +1,5 @@
 import { SplineError } from './errors.ts';
-import type { KeyModes } from './key-modes.ts';
+import { type KeyModes, hasOwnFields } from './key-modes.ts';
 import type { Key, UniformKeys } from './types.ts';
 
 /**
@@ -38,11 +38,12 @@ function checkTime(i: number, key: Key): number {
   return t;
 }
 
-function explicitTable(keys: readonly Key[]): KeyTable {
+function explicitTable(keys: readonly Key[]): CheckedKeys {
   const count = keys.length;
   const values = new Float64Array(count);
   const times = new Float64Array(count);
   let previous = -Infinity;
+  let ownFields = false;
   // The checks inline, the messages in badKey: a call per key that returns a double boxes it
   // (two heap numbers per key, 2.3 MB of garbage for 10⁵ keys, and the scavenges it costs).
   for (let i = 0; i < count; i++) {
@@ -55,8 +56,11 @@ function explicitTable(keys: readonly Key[]): KeyTable {
     values[i] = p;
     times[i] = t;
     previous = t;
+    // Here, on the key just read, rather than in a second pass over the keys: that pass took a
+    // build of 10⁵ keys 0.3 ms of its 2.5.
+    if (!ownFields && hasOwnFields(key)) ownFields = true;
   }
-  return { count, values, times, start: times[0] as number, dt: 0 };
+  return { table: { count, values, times, start: times[0] as number, dt: 0 }, ownFields };
 }
 
 /** Throws the SplineError for key i, the first key explicitTable's checks refused (keys before it are in times). */
@@ -90,13 +94,23 @@ function uniformTable(input: UniformKeys): KeyTable {
   return { count, values, times: null, start, dt };
 }
 
-export function keyTable(input: readonly Key[] | UniformKeys): KeyTable {
+/** A key table, and whether some key has fields of its own (interpolation, tcb, handles: hasOwnFields). */
+export interface CheckedKeys {
+  readonly table: KeyTable;
+  readonly ownFields: boolean;
+}
+
+export function checkedKeys(input: readonly Key[] | UniformKeys): CheckedKeys {
   if (input === null || typeof input !== 'object') {
     throw new SplineError('keys must be an array of { t, p } or { values, start, dt }');
   }
-  const table = isUniformKeys(input) ? uniformTable(input) : explicitTable(input);
-  if (table.count === 0) throw new SplineError('no keys: a spline needs at least one key');
-  return table;
+  const checked = isUniformKeys(input) ? { table: uniformTable(input), ownFields: false } : explicitTable(input);
+  if (checked.table.count === 0) throw new SplineError('no keys: a spline needs at least one key');
+  return checked;
+}
+
+export function keyTable(input: readonly Key[] | UniformKeys): KeyTable {
+  return checkedKeys(input).table;
 }
 
 export function timeOf(table: KeyTable, i: number): number {

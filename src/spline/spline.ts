@@ -8,7 +8,7 @@ import { checkEnds } from './ends.ts';
 import { SplineError, requireFinite, requireSegment } from './errors.ts';
 import { type ExactLookup, exactKeys, exactLookup } from './exact-lookup.ts';
 import { type KeyModes, hasOwnFields, hasWeights } from './key-modes.ts';
-import { type KeyTable, isUniformKeys, keyList, keyTable, replaceKey, timeOf } from './keys.ts';
+import { type KeyTable, checkedKeys, isUniformKeys, keyList, replaceKey, timeOf } from './keys.ts';
 import { resolveOptions } from './options.ts';
 import { requireSchemes, schemes } from './parts.ts';
 import { type EvaluateEach, eachOf, sampleEvenly, sampleTimes } from './sampling.ts';
@@ -576,9 +576,9 @@ class KeyedSpline implements Spline {
 export function createSpline(keys: readonly Key[] | UniformKeys, options?: CreateSplineOptions): Spline {
   const resolved = resolveOptions(options);
   requireSchemes(resolved, keys);
-  const table = keyTable(keys);
+  const { table, ownFields } = checkedKeys(keys);
   checkEnds(table, resolved);
-  const modes = isUniformKeys(keys) || !keys.some(hasOwnFields) ? null : schemes().keyModes(keys);
+  const modes = isUniformKeys(keys) || !ownFields ? null : schemes().keyModes(keys);
   checkKeyModes(resolved, modes);
   if (resolved.interpolation === 'b-spline') return schemes().createBSpline(table, resolved);
   const rule = controlRule(floats, floatKeys(table), resolved, modes);

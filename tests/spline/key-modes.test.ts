@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { type Key, createSpline } from '../../src/spline/index.ts';
+import { checkedKeys } from '../../src/spline/keys.ts';
 import { errorOf } from '../support/error-of.ts';
 import { WORKED_KEYS } from '../support/lecture.ts';
 
@@ -19,6 +20,17 @@ describe('per-key interpolation: the segment that starts at a key', () => {
     // Segment 0 keeps the lecture's cubic: b1 = 0 + (2 − 0)/6 = 1/3, b2 = 2 − (−4 − 0)/6 = 8/3.
     expect(s.lookupExact(1).controls.map(String)).toEqual(['0', '1/3', '8/3', '2']);
     expect(s.lookup(1).mode).toBe('cubic');
+  });
+
+  it('fields on one key near the end of a long list are found (the key table\'s pass notes them): constant holds p₉₉₈ = 5 over [998, 999)', () => {
+    const keys: Key[] = Array.from({ length: 1000 }, (_, i) => ({ t: i, p: Math.sin(i) }));
+    keys[998] = { t: 998, p: 5, interpolation: 'constant' };
+    expect(checkedKeys(keys).ownFields).toBe(true);
+    expect(checkedKeys(keys.slice(0, 998)).ownFields).toBe(false);
+    expect(checkedKeys({ values: [1, 2, 3] }).ownFields).toBe(false);
+    const s = createSpline(keys);
+    expect(s.evaluate(998.5)).toBe(5);
+    expect(s.lookup(998.5).mode).toBe('constant');
   });
 
   it('linear on one key of a Catmull-Rom spline gives the worked example’s answer there: p(3) = 2·(2/3) + (−4)·(1/3) = 0', () => {
