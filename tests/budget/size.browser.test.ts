@@ -90,14 +90,19 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // 102.55 KB embed (+0.7: the stand-ins and the loader, all bundled). Budgets at those sizes, rounded up.
 // Merged with the above (same command; the element's table and "?" list chunks in parts.ts): 56.92 /
 // 111.16 KB demo, 60.73 / 110.02 KB spline-lookup.js, 105.91 KB the one file, 63.27 KB embed.html.
-const DEMO_FIRST_BUDGET = 57.0 * 1024;
-const DEMO_ALL_BUDGET = 111.2 * 1024;
-const EMBED_BUDGET = 60.8 * 1024;
-const EMBED_ALL_BUDGET = 110.1 * 1024;
+// Issue 16's fifth stop (s6-perf16: the end keys in evaluate, the walk behind a flag, the even guess
+// for jitter, capped knots, the carried tangent term, the fields noted in the key table's pass) measured
+// against its base's build, gzip -9: the app chunk +188 B (first load 56.89 → 57.08 KB, embed.html
+// 63.26 → 63.44), spline-lookup.js +168 B (60.66 → 60.82), the one file +128 B (105.86 → 105.99).
+// Budgets those, rounded up to 0.1 KB.
+const DEMO_FIRST_BUDGET = 57.1 * 1024;
+const DEMO_ALL_BUDGET = 111.4 * 1024;
+const EMBED_BUDGET = 60.9 * 1024;
+const EMBED_ALL_BUDGET = 110.2 * 1024;
 const EMBED_SINGLE_BUDGET = 106.0 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 63.3 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 63.5 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
