@@ -6,6 +6,7 @@ import { createController, type Status } from './controller';
 import { createInteraction } from './interact';
 import { figureCommand, keyCommand, type Command } from './keyboard';
 import { button, el } from './kit/dom';
+import { afterPaint } from './kit/part';
 import { createLayout } from './layout';
 import type { PlotMistake, PlotModel } from './model';
 import { createPlot, type MistakeLayers } from './plot/plot';
@@ -155,9 +156,36 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     resized: () => controller.redraw(),
   });
 
+  /**
+   * The first drawing is what the first view shows: the plot, the t control and the current step's
+   * card. The rest (the other cards, the keys' pointer and keyboard handles) comes in a task after
+   * that is painted, so the first render is two shorter tasks, not one long one (issue 12's TBT);
+   * `main` is aria-busy until then (the README's "a figure is complete when nothing in it is aria-busy").
+   */
+  let firstView = true;
+  let latest: PlotModel | null = null;
+  let destroyed = false;
+  main.setAttribute('aria-busy', 'true');
+  function completeView(): void {
+    if (destroyed) return;
+    firstView = false;
+    if (latest) interaction.render(latest);
+    steps?.complete();
+    main.removeAttribute('aria-busy');
+  }
+
   function draw(model: PlotModel, redraw: Redraw, status: Status): void {
     const { state } = model;
-    if (redraw.kind === 'keys') {
+    if (firstView && !latest) afterPaint(win, completeView);
+    latest = model;
+    if (firstView) {
+      // Only what the first view shows; completeView() draws the rest from the latest model.
+      if (redraw.kind === 'keys') plot.renderKeys(model, redraw.moved);
+      else if (redraw.kind === 'all') plot.render(model);
+      else plot.renderLookup(model);
+      table?.render(state);
+      why.render(model);
+    } else if (redraw.kind === 'keys') {
       plot.renderKeys(model, redraw.moved);
       interaction.renderKeys(model, redraw.moved);
       table?.renderRows(state, redraw.moved);
@@ -183,8 +211,9 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   }
 
   function drawSelection(model: PlotModel, indices: readonly number[]): void {
+    latest = model;
     plot.renderSelection(model, indices);
-    interaction.renderKeys(model, indices);
+    if (!firstView) interaction.renderKeys(model, indices);
   }
 
   function deselect(): void {
@@ -265,6 +294,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     },
     measure: () => layout.measure(),
     destroy() {
+      destroyed = true;
       controller.stop();
       layout.destroy();
       narration.destroy();

@@ -20,8 +20,10 @@ export interface StepsPanel {
   readonly root: HTMLElement;
   /** Cap the cards' height (they scroll inside) and keep the current card in view; null: no cap. */
   fit(maxHeight: number | null): void;
-  /** Refill the cards; returns the narration of the current step. */
+  /** Refill the cards; returns the narration of the current step. Until complete(), only the current step's card is filled. */
   update(model: PlotModel): string;
+  /** Fill the other cards too, from the latest model, and from now on every card at every update. */
+  complete(): void;
 }
 
 
@@ -106,25 +108,36 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
   let kept: { spline: PlotModel['spline']; segment: number; region: string; content: StepContent } | null = null;
 
   /**
+   * The first drawing fills the current step's card alone (the first view needs it; the others come
+   * a task later, see figure.ts): the rest keep their reserved height (figure.css) and the list is
+   * aria-busy until complete().
+   */
+  let completed = false;
+  /**
    * A card whose rows are not loaded yet (late.ts) shows its result line; the list is aria-busy
    * (tests and screen readers wait) until the rows are here and the cards drawn again from the latest model.
    */
   let latest: PlotModel | null = null;
   let waiting = false;
   let retry = true;
+  const showBusy = () => {
+    if (waiting || !completed) list.setAttribute('aria-busy', 'true');
+    else list.removeAttribute('aria-busy');
+  };
+  showBusy();
   function awaitRows(): void {
     if (waiting) return;
     waiting = true;
-    list.setAttribute('aria-busy', 'true');
+    showBusy();
     loadLateRows()
       .then(() => {
         waiting = false;
-        list.removeAttribute('aria-busy');
+        showBusy();
         if (latest) update(latest);
       })
       .catch(() => {
         waiting = false;
-        list.removeAttribute('aria-busy');
+        showBusy();
         // The cards say why (waitingStep); the next change, not this redraw, tries again.
         retry = false;
         if (latest) update(latest);
@@ -140,6 +153,10 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
     let spoken = '';
     STEPS.forEach((s, k) => {
       const card = cards[k]!;
+      if (!completed && k + 1 !== step) {
+        card.li.removeAttribute('aria-current');
+        return;
+      }
       let content: StepContent;
       if (k === 2 && kept && kept.spline === spline && kept.segment === lookup.segment && kept.region === lookup.region) content = kept.content;
       else {
@@ -198,6 +215,12 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
         scheduleReveal();
       }
       return s;
+    },
+    complete() {
+      if (completed) return;
+      completed = true;
+      showBusy();
+      if (latest) update(latest);
     },
     fit,
   };
