@@ -11,8 +11,7 @@ import { provideTangentSliders } from '../view/tangent-sliders.ts';
 import { provideSchemes } from '../view/schemes.ts';
 import { provideKeyTable } from '../view/late-table.ts';
 import { provideKeymap } from '../view/late-keymap.ts';
-import figureCss from '../view/figure.css?inline';
-import embedCss from './spline-lookup.css?inline';
+import { elementSheets } from './element-css.ts';
 import { parts, type Part } from './parts.ts';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
@@ -61,8 +60,6 @@ function loaderOf<M>(part: Part<M>): () => Promise<M> {
   return typeof part === 'function' ? (part as () => Promise<M>) : () => Promise.resolve(part);
 }
 
-let sheets: CSSStyleSheet[] | null = null;
-
 /**
  * Figures mounted in this task, drawn together at its end: first every one's size is read (one
  * layout, with only their empty frames in the page), then every one is drawn. Drawn one by one,
@@ -82,17 +79,6 @@ function drawSoon(figure: Figure): void {
     });
   }
   toDraw.push(figure);
-}
-/** One pair of constructable sheets shared by every element: CSP-safe (no <style>) and parsed once. */
-function styleSheets(): CSSStyleSheet[] {
-  if (!sheets) {
-    sheets = [figureCss, embedCss].map((css) => {
-      const sheet = new CSSStyleSheet();
-      sheet.replaceSync(css);
-      return sheet;
-    });
-  }
-  return sheets;
 }
 
 /**
@@ -126,7 +112,7 @@ export class SplineLookupElement extends HTMLElement {
   constructor() {
     super();
     this.#root = this.attachShadow({ mode: 'open' });
-    this.#root.adoptedStyleSheets = styleSheets();
+    this.#root.adoptedStyleSheets = elementSheets();
     this.#container = document.createElement('div');
     this.#container.className = 'sl-embed';
     this.#container.setAttribute('part', 'figure');
@@ -135,7 +121,21 @@ export class SplineLookupElement extends HTMLElement {
 
   /** Sizing needs nothing here: the figure's own ResizeObserver follows its container's width. */
   connectedCallback(): void {
+    this.#upgradeProperties();
     this.#sync('attribute');
+  }
+
+  /**
+   * A property a page set before the element was defined (dist/spline-lookup.js defines it once its
+   * CSS is in) is the element's own and hides the class's setter: set it again, through the setter.
+   */
+  #upgradeProperties(): void {
+    for (const [name, d] of Object.entries(Object.getOwnPropertyDescriptors(SplineLookupElement.prototype))) {
+      if (!d.set || !Object.hasOwn(this, name)) continue;
+      const value: unknown = Reflect.get(this, name);
+      Reflect.deleteProperty(this, name);
+      Reflect.set(this, name, value);
+    }
   }
 
   disconnectedCallback(): void {

@@ -56,17 +56,40 @@ afterAll(async () => {
   rmSync(site, { recursive: true, force: true });
 });
 
-/** The page at `path`, with the path of every script it has requested so far. */
-async function course(path: string): Promise<Session & { scripts: string[] }> {
+/** The page at `path`, with the path of every script and every other file it has requested so far, and its console warnings. */
+async function course(path: string): Promise<Session & { scripts: string[]; fetched: string[]; warnings: string[] }> {
   const s = await openPage('');
   const scripts: string[] = [];
+  const fetched: string[] = [];
+  const warnings: string[] = [];
   s.page.on('request', (r) => {
     if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
+    else if (r.resourceType() === 'fetch') fetched.push(new URL(r.url()).pathname);
+  });
+  s.page.on('console', (m) => {
+    if (m.type() === 'warning') warnings.push(m.text());
   });
   await s.page.goto(`${base}/${path}`);
   await ready(s.page, '#a');
-  return { ...s, scripts };
+  return { ...s, scripts, fetched, warnings };
 }
+
+/**
+ * Three rules of the element's CSS, as the figure computes them: the element's frame
+ * (spline-lookup.css: 14 px, where the page's default is 16), a card that is not the current
+ * step's (figure.css: a 6 px left border, where an unstyled <li> has none), and the visually hidden
+ * "Step 1: " of a card's heading (figure.css: 1 px wide, where unstyled it is as wide as its text).
+ */
+const styled = (p: Page) =>
+  p.evaluate(() => {
+    const root = document.querySelector('#a')!.shadowRoot!;
+    return {
+      frame: getComputedStyle(root.querySelector('.sl-embed')!).fontSize,
+      card: getComputedStyle(root.querySelector('.sl-card[data-step="2"]')!).borderLeftWidth,
+      hidden: Math.round(root.querySelector('.sl-card-head .sl-visually-hidden')!.getBoundingClientRect().width),
+    };
+  });
+const STYLED = { frame: '14px', card: '6px', hidden: 1 };
 
 const set = (p: Page, attributes: Record<string, string | null>) =>
   p.evaluate((attrs) => {
@@ -110,6 +133,10 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
       const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
       // The first render is the entry's alone; a task after it the hidden "?" list comes.
       expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap'))]);
+      // Its CSS is the one file beside it, fetched from the script's folder, not the page's.
+      expect(s.fetched).toEqual([expect.stringMatching(/^\/course\/week-3\/spline-lookup\/spline-lookup-[\w-]{8}\.css$/)]);
+      expect(await styled(s.page)).toEqual(STYLED);
+      expect(s.warnings).toEqual([]);
       await everyPart(s.page);
       expect(s.scripts.slice(2).sort()).toEqual([
         expect.stringMatching(chunk('late-rows')),
@@ -131,6 +158,11 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
     const s = await course('no-folder/figures.html');
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      // Without its CSS the figure is drawn unstyled, works, and the console says why.
+      const unstyled = await styled(s.page);
+      expect([unstyled.frame, unstyled.card]).toEqual(['16px', '0px']);
+      expect(unstyled.hidden).toBeGreaterThan(20);
+      expect(s.warnings).toEqual([expect.stringMatching(/^<spline-lookup>: its styles \(http:.+\/no-folder\/spline-lookup\/spline-lookup-[\w-]{8}\.css\) could not be loaded \(HTTP 404\); the figures work, unstyled$/)]);
       // Cardinal's math is in the folder: the change says it could not be applied and the figure keeps linear's p = 0.
       await set(s.page, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
       await s.page.waitForFunction(() => /The choice could not be applied: its code could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
@@ -177,8 +209,11 @@ describe('dist/spline-lookup.single.js alone in a folder', () => {
     const s = await course('one-file/figures.html');
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      // Its CSS is inside it too.
+      expect(await styled(s.page)).toEqual(STYLED);
       await everyPart(s.page);
       expect(s.scripts).toEqual(['/one-file/spline-lookup.single.js']);
+      expect(s.fetched).toEqual([]);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();
