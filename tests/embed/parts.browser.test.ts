@@ -19,13 +19,13 @@ let site: string;
 let server: Server;
 let base: string;
 
-const page = (script: string) => `<!doctype html>
+const page = (script: string, after = '') => `<!doctype html>
 <html lang="en">
   <head>
     <meta charset="utf-8" />
     <link rel="icon" href="data:," />
     <title>Week 3: keyframes</title>
-    <script type="module" src="./${script}"></script>
+    <script type="module" src="./${script}"></script>${after && `\n    <script type="module" src="./${after}"></script>`}
   </head>
   <body>
     <p>The lecture's worked example:</p>
@@ -41,6 +41,9 @@ beforeAll(async () => {
   cpSync(join(DIST, 'spline-lookup.js'), join(week, 'spline-lookup.js'));
   cpSync(join(DIST, 'spline-lookup'), join(week, 'spline-lookup'), { recursive: true });
   writeFileSync(join(week, 'figures.html'), page('spline-lookup.js'));
+  // A course script that runs before the element is defined (its CSS still loading) and sets a property.
+  writeFileSync(join(week, 'early.js'), `const el = document.querySelector('#a'); el.dataset.definedEarly = String(Boolean(customElements.get('spline-lookup'))); el.t = 4;\n`);
+  writeFileSync(join(week, 'early.html'), page('spline-lookup.js', 'early.js'));
   mkdirSync(join(site, 'no-folder'));
   cpSync(join(DIST, 'spline-lookup.js'), join(site, 'no-folder/spline-lookup.js'));
   writeFileSync(join(site, 'no-folder/figures.html'), page('spline-lookup.js'));
@@ -146,6 +149,22 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
         expect.stringMatching(chunk('tangent-control')),
         expect.stringMatching(chunk('views')),
       ]);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
+describe('dist/spline-lookup.js, defined once its CSS is in', () => {
+  it('takes a property a course script set before it was defined', async () => {
+    const s = await course('course/week-3/early.html');
+    try {
+      // Linear on segment 1 at t = 4: u = (4 − 2)/3 = 2/3, p = 2 + (2/3)(−4 − 2) = −2.
+      expect(await s.page.getAttribute('#a', 'data-defined-early')).toBe('false');
+      expect(await s.page.getAttribute('#a', 't')).toBe('4');
+      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(-2, 12);
+      expect(await s.page.evaluate(() => Object.hasOwn(document.querySelector('#a')!, 't'))).toBe(false);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();

@@ -31,6 +31,39 @@ async function hold(page: Page, name: string) {
 }
 
 describe('parts built after the first drawing', () => {
+  it('the first drawing is the plot and the current step\'s card; the other cards and the keys\' handles come a task later, the figure aria-busy until then', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      // What the page holds when the demo marks figure-ready, right after mounting the figure (src/demo/main.ts).
+      await page.addInitScript(() => {
+        const mark = performance.mark.bind(performance);
+        performance.mark = (name: string, options?: PerformanceMarkOptions) => {
+          if (name === 'figure-ready') {
+            (window as unknown as { first: unknown }).first = {
+              curve: Boolean(document.querySelector('svg[data-plot="main"] path.sl-curve')?.getAttribute('d')),
+              filled: [...document.querySelectorAll('.sl-card')].map((c) => c.querySelector('.sl-card-result')!.textContent !== ''),
+              handles: document.querySelectorAll('circle.sl-key-handle').length,
+              busy: document.querySelector('.sl-main')!.getAttribute('aria-busy'),
+            };
+          }
+          return mark(name, options);
+        };
+      });
+      // The lecture's keys at t = 3 on step 2: segment 1 from t = 2 to 5, u = (3 − 2)/(5 − 2) = 1/3.
+      await page.goto(url('index.html?step=2'));
+      await ready(page);
+      expect(await page.evaluate(() => (window as unknown as { first: unknown }).first)).toEqual({ curve: true, filled: [false, true, false, false], handles: 0, busy: 'true' });
+      expect(Number(await hookValue(page, 'u'))).toBeCloseTo(1 / 3, 12);
+      expect(await page.$$eval('.sl-card', (cs) => cs.map((c) => c.querySelector('.sl-card-result')!.textContent !== ''))).toEqual([true, true, true, true]);
+      expect(await page.locator('circle.sl-key-handle').count()).toBe(3);
+      expect(await page.locator('.sl-main').getAttribute('aria-busy')).toBeNull();
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
   it('the key table: its place is aria-busy (no fields) until its chunk is in; a value typed the moment it is there is kept', async () => {
     const s = await openPage('');
     try {
