@@ -90,14 +90,20 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // 102.55 KB embed (+0.7: the stand-ins and the loader, all bundled). Budgets at those sizes, rounded up.
 // Merged with the above (same command; the element's table and "?" list chunks in parts.ts): 56.92 /
 // 111.16 KB demo, 60.73 / 110.02 KB spline-lookup.js, 105.91 KB the one file, 63.27 KB embed.html.
-const DEMO_FIRST_BUDGET = 57.0 * 1024;
+// s6-tbt: the first render in two tasks (figure.ts, steps/panel.ts) and dist/spline-lookup.js's CSS as
+// a file beside it: 57.04 KB demo first load (+0.12), 55.77 KB spline-lookup.js (−4.96: the CSS out,
+// 5.10 KB on its own, the code that fetches it and defines the element after it in), 105.01 KB with
+// its chunks, 106.16 KB the one file (+0.25) and 63.57 KB embed.html (+0.30: the first view's split and
+// the properties set before the element was defined). Budgets: those, rounded up to 0.1 KB.
+const DEMO_FIRST_BUDGET = 57.1 * 1024;
 const DEMO_ALL_BUDGET = 111.2 * 1024;
-const EMBED_BUDGET = 60.8 * 1024;
-const EMBED_ALL_BUDGET = 110.1 * 1024;
-const EMBED_SINGLE_BUDGET = 106.0 * 1024;
+const EMBED_BUDGET = 55.8 * 1024;
+const EMBED_ALL_BUDGET = 105.1 * 1024;
+const EMBED_CSS_BUDGET = 5.2 * 1024;
+const EMBED_SINGLE_BUDGET = 106.2 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 63.3 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 63.6 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -191,7 +197,7 @@ describe('size budgets (gzip -9)', () => {
 
   it('dist/spline-lookup.js statically imports nothing (its first render needs no chunk); it and its chunks import only files in dist/spline-lookup/, and the entry, that exist', () => {
     expect(importsOf(EMBED, false)).toEqual([]);
-    const chunks = readdirSync(CHUNKS).map((f) => join(CHUNKS, f));
+    const chunks = readdirSync(CHUNKS).filter((f) => f.endsWith('.js')).map((f) => join(CHUNKS, f));
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
@@ -205,6 +211,26 @@ describe('size budgets (gzip -9)', () => {
     }
     // Every chunk in the folder is one the entry can reach: none is left over from another build.
     expect(loadsOf([EMBED]).later.sort()).toEqual(chunks.sort());
+  });
+
+  it(`dist/spline-lookup.js fetches its CSS, at most ${kb(EMBED_CSS_BUDGET)}, from the one .css file in dist/spline-lookup/, named by its hash; the one-file build has the CSS inside`, () => {
+    const code = readFileSync(EMBED, 'utf8');
+    const css = readdirSync(CHUNKS).filter((f) => f.endsWith('.css'));
+    expect(css).toEqual([expect.stringMatching(/^spline-lookup-[\w-]{8}\.css$/)]);
+    const [file] = css as [string];
+    // The entry names the file relative to itself (new URL(…, import.meta.url)), and nothing else of the CSS.
+    expect(code.match(/["'`][^"'`]*\.css["'`]/g)?.map((q) => q.slice(1, -1))).toEqual([`./spline-lookup/${file}`]);
+    const sheet = readFileSync(join(CHUNKS, file), 'utf8');
+    // The figure's rules and the element's frame, minified; none of them in the script.
+    for (const rule of ['.sl-figure .sl-card{', ':host{min-width:0', '.sl-embed{all:initial']) {
+      expect(sheet, rule).toContain(rule);
+      expect(code, rule).not.toContain(rule);
+      expect(readFileSync(SINGLE, 'utf8'), rule).toContain(rule);
+    }
+    expect(sheet.split('\n').length).toBeLessThan(5);
+    const size = gzip(join(CHUNKS, file));
+    console.log(`dist/spline-lookup/${file}: ${kb(size)} gzip (budget ${kb(EMBED_CSS_BUDGET)}); with the entry, the first render's ${kb(size + gzip(EMBED))}`);
+    expect(size).toBeLessThanOrEqual(EMBED_CSS_BUDGET);
   });
 
   it(`dist/spline-lookup.single.js is at most ${kb(EMBED_SINGLE_BUDGET)}`, () => {
