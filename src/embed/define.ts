@@ -5,7 +5,7 @@ import { whenStyled } from './element-css.ts';
  * Importing this module registers <spline-lookup> (once; a second copy of the script is a
  * no-op rather than an error): at once, or, in dist/spline-lookup.js, whose CSS is a file beside it,
  * once that has loaded (element-css.file.ts); a page script waits with customElements.whenDefined.
- * To use another tag name, import the class from 'spline-lookup/embed' and call
+ * To use another tag name, import the class (the package's 'spline-lookup/embed') and call
  * SplineLookupElement.define('my-tag') instead.
  */
 whenStyled(() => SplineLookupElement.define());

@@ -91,12 +91,12 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Merged with the above (same command; the element's table and "?" list chunks in parts.ts): 56.92 /
 // 111.16 KB demo, 60.73 / 110.02 KB spline-lookup.js, 105.91 KB the one file, 63.27 KB embed.html.
 // s6-tbt: the first render in two tasks (figure.ts, steps/panel.ts) and dist/spline-lookup.js's CSS as
-// a file beside it: 57.04 KB demo first load (+0.12), 55.77 KB spline-lookup.js (−4.96: the CSS out,
+// a file beside it: 57.04 KB demo first load (+0.12), 111.22 KB with every chunk (+0.06), 55.77 KB spline-lookup.js (−4.96: the CSS out,
 // 5.10 KB on its own, the code that fetches it and defines the element after it in), 105.01 KB with
 // its chunks, 106.16 KB the one file (+0.25) and 63.57 KB embed.html (+0.30: the first view's split and
 // the properties set before the element was defined). Budgets: those, rounded up to 0.1 KB.
 const DEMO_FIRST_BUDGET = 57.1 * 1024;
-const DEMO_ALL_BUDGET = 111.2 * 1024;
+const DEMO_ALL_BUDGET = 111.3 * 1024;
 const EMBED_BUDGET = 55.8 * 1024;
 const EMBED_ALL_BUDGET = 105.1 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;

@@ -55,6 +55,10 @@ describe('the packed library', () => {
       reached.add(file);
       todo.push(...imports(file));
     }
+    // And the CSS file dist/spline-lookup.js fetches from beside itself (new URL(…, import.meta.url)).
+    const css = [...readFileSync(join(installed, 'dist/spline-lookup.js'), 'utf8').matchAll(/["'`](\.\/spline-lookup\/[^"'`]+\.css)["'`]/g)].map((m) => posix.join('dist', m[1]!));
+    expect(css).toEqual([expect.stringMatching(/^dist\/spline-lookup\/spline-lookup-[\w-]{8}\.css$/)]);
+    for (const file of css) reached.add(file);
     for (const file of reached) expect(files, file).toContain(file);
     const chunks = (dir: string) => files.filter((f) => f.startsWith(dir));
     expect(chunks('dist/spline-lookup/').length).toBeGreaterThan(0);
