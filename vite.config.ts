@@ -106,15 +106,34 @@ function firstLoadChunk(): (id: string, ctx: { getModuleInfo(id: string): { impo
   };
 }
 
+/**
+ * Vite wraps each dynamic import of a client build in its preload helper, which fetches the chunk's
+ * own imports and CSS beside it. modulePreload: false empties those lists but keeps the helper and
+ * its call (vitejs/vite#13952): 1.4 KB of the first load for nothing, the lazy chunks being small
+ * and flat (their imports are the first-load chunk, here already) and their CSS none (share.css is
+ * in the demo's). In its place, the import itself.
+ */
+const PRELOAD_HELPER = '\0vite/preload-helper.js';
+function importWithoutPreload(): Plugin {
+  return {
+    name: 'spline-lookup-import-without-preload',
+    apply: 'build',
+    enforce: 'pre',
+    load: { filter: { id: new RegExp(`^${PRELOAD_HELPER}$`) }, handler: () => 'export const __vitePreload = (load) => load();' },
+  };
+}
+
 /** The demo and the iframe page. public/ (the example course page, the icons) is copied as it is. */
 export default defineConfig({
   base: './',
-  plugins: [embedInDev(), offline, manifestOnlyInDemo()],
+  plugins: [embedInDev(), importWithoutPreload(), offline, manifestOnlyInDemo()],
   build: {
     target: 'es2022',
     // Every browser the figure targets (es2022) but Safari < 17 knows <link rel="modulepreload">; the rest
     // fetch the shared chunk when the entry imports it. The polyfill would cost every visitor 0.4 KB.
-    modulePreload: { polyfill: false },
+    // The pages keep their modulepreload links (the first-load chunk fetched beside the entry); a dynamic
+    // import, whose helper is gone (importWithoutPreload above), needs no list.
+    modulePreload: { polyfill: false, resolveDependencies: (_file, deps, { hostType }) => (hostType === 'html' ? deps : []) },
     rollupOptions: {
       input: {
         index: 'index.html',

@@ -1,5 +1,6 @@
 import '../view/figure.css';
 import './demo.css';
+import './share.css';
 import { mountFigure } from '../view/figure';
 import { provideLateRows } from '../view/steps/late';
 import { provideKeyTable } from '../view/late-table';

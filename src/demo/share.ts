@@ -3,7 +3,6 @@ import { serializeState } from '../model/parse';
 import { keyCount, type AppState } from '../model/state';
 import { el } from '../view/kit/dom';
 import { shareButton } from './share-button';
-import './share.css';
 
 export interface EmbedSnippets {
   /** The demo at this state. */

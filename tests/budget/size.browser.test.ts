@@ -162,6 +162,8 @@ describe('size budgets (gzip -9)', () => {
     // Their code, not only a file's name: words only table.ts and keymap.ts hold are not in the first load.
     const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
     for (const words of ['Keys table (scrolls sideways', 'show / hide this list']) expect(firstCode, words).not.toContain(words);
+    // Nor Vite's preload helper (it asks whether the browser knows modulepreload): a lazy chunk's import is the import alone.
+    expect(firstCode, 'the preload helper').not.toMatch(/relList/);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
     expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
   });
