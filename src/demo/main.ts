@@ -5,6 +5,7 @@ import { mountFigure } from '../view/figure';
 import { provideLateRows } from '../view/steps/late';
 import { provideKeyTable } from '../view/late-table';
 import { provideKeymap } from '../view/late-keymap';
+import { provideHandleControls } from '../view/plot/late-handles';
 import { provideTangentSliders } from '../view/tangent-sliders';
 import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
@@ -105,6 +106,8 @@ provideTangentSliders(() => import('../view/tangent-control'));
 provideKeyTable(() => import('../view/table'));
 // The "?" list likewise, hidden until asked for (a "?" before it is there opens it when it comes).
 provideKeymap(() => import('../view/keymap'));
+// The b1/b2 controls, which Catmull-Rom shows from step 3 on: loaded the first time a state shows them.
+provideHandleControls(() => import('../view/plot/handle-drag'));
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
   : exercising

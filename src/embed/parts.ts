@@ -6,6 +6,7 @@ type Exercise = typeof import('../view/exercise/session.ts');
 type Schemes = typeof import('../spline/schemes.ts');
 type KeyTable = typeof import('../view/table.ts');
 type Keymap = typeof import('../view/keymap.ts');
+type Handles = typeof import('../view/plot/handle-drag.ts');
 
 /** A part of the figure most pages never show: the module itself, bundled, or a loader of its chunk. */
 export type Part<M> = M | (() => Promise<M>);
@@ -24,6 +25,7 @@ export interface EmbedParts {
   readonly schemes: Part<Schemes>;
   readonly keyTable: Part<KeyTable>;
   readonly keymap: Part<Keymap>;
+  readonly handles: Part<Handles>;
 }
 
 export const parts: EmbedParts = {
@@ -34,4 +36,5 @@ export const parts: EmbedParts = {
   schemes: () => import('../spline/schemes.ts'),
   keyTable: () => import('../view/table.ts'),
   keymap: () => import('../view/keymap.ts'),
+  handles: () => import('../view/plot/handle-drag.ts'),
 };

@@ -11,6 +11,7 @@ import { provideTangentSliders } from '../view/tangent-sliders.ts';
 import { provideSchemes } from '../view/schemes.ts';
 import { provideKeyTable } from '../view/late-table.ts';
 import { provideKeymap } from '../view/late-keymap.ts';
+import { provideHandleControls } from '../view/plot/late-handles.ts';
 import figureCss from '../view/figure.css?inline';
 import embedCss from './spline-lookup.css?inline';
 import { parts, type Part } from './parts.ts';
@@ -52,6 +53,8 @@ provideSchemes(parts.schemes);
 // The key table and the "?" list, built a task after the first drawing.
 provideKeyTable(parts.keyTable);
 provideKeymap(parts.keymap);
+// The b1/b2 controls, the first time a state shows them (Catmull-Rom from step 3).
+provideHandleControls(parts.handles);
 const loadViews = loaderOf(parts.views);
 type ExerciseModule = typeof import('../view/exercise/session.ts');
 let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;

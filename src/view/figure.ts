@@ -121,7 +121,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   plotCol.append(why.under);
   const interaction = createInteraction(
     plotWrap,
-    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (text) => narration.say(text) },
+    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (text) => narration.say(text), problems: (messages) => alert.show('handles', messages) },
     editable,
     !exercise,
   );

@@ -7,7 +7,7 @@ import type { PlotModel } from './model';
 import { KEY_NODE_LIMIT } from './plot/keys';
 import { SVG_NS } from './plot/layer';
 import { sizeSvg } from './plot/frame';
-import { createHandleControls } from './plot/handle-drag';
+import { createLateHandleControls } from './plot/late-handles';
 
 /** What the interaction layer tells the figure; the controller owns state, history and the selection. */
 export interface InteractHandlers {
@@ -20,6 +20,8 @@ export interface InteractHandlers {
   keydown(index: number, event: KeyboardEvent): void;
   /** A sentence for the aria-live line (what a handle drag or key press did). */
   say(text: string): void;
+  /** Why the b1/b2 controls are not there (their code could not be loaded); none once they are. */
+  problems(messages: readonly string[]): void;
 }
 
 export interface Interaction {
@@ -57,7 +59,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
   // b1 and b2 under the keys: where a short handle overlaps its key, the key is grabbed.
   const handleLayer = svg.append('g').attr('class', 'sl-b-handles');
   const keyLayer = svg.append('g').attr('class', 'sl-key-handles');
-  const bHandles = editable ? createHandleControls(handleLayer, () => el, handlers) : null;
+  const bHandles = editable ? createLateHandleControls(handleLayer, () => el, handlers) : null;
   let model: PlotModel | null = null;
 
   const setT = (e: PointerDrag) => {

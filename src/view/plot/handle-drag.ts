@@ -6,7 +6,8 @@ import type { AppState } from '../../model/state';
 import type { Emit } from '../action';
 import { formatDecimal } from '../format';
 import { handleCommand } from '../handle-keys';
-import { stepAnswered, type PlotModel } from '../model';
+import type { PlotModel } from '../model';
+import { handlesShown } from './handles-shown';
 import { SVG_NS } from './layer';
 
 /*
@@ -64,8 +65,8 @@ function targetOf(model: PlotModel, index: number, side: HandleSide): Target | n
 
 /** The squares that are controls now. */
 export function handleTargets(model: PlotModel): Target[] {
-  const { spline, lookup, selected } = model;
-  if (spline.options.interpolation !== 'catmull-rom' || spline.keys.length < 2 || !stepAnswered(model, 3)) return [];
+  const { lookup, selected } = model;
+  if (!handlesShown(model)) return [];
   const s = lookup.segment;
   const wanted: [number, HandleSide][] = [[s, 'out'], [s + 1, 'in']];
   if (selected !== null) wanted.push([selected, 'in'], [selected, 'out']);
