@@ -5,7 +5,7 @@ import { closeBrowser, hookValue, openPage, ready, url } from '../support/page';
 afterAll(closeBrowser);
 
 /*
- * The key table and the "?" list come after the first drawing (issue 12: out of the first load,
+ * The key table, the "?" list and the b1/b2 controls come after the first drawing (issue 12: out of the first load,
  * and out of its long task). Their chunks are held here until the test lets them go, so what the
  * page does in between is certain rather than a race with the network.
  */
@@ -93,6 +93,51 @@ describe('parts built after the first drawing', () => {
       await page.keyboard.press('Escape');
       expect(await map.isVisible()).toBe(false);
       expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('the b1/b2 controls: the linear first view never asks for their chunk; Catmull-Rom’s first view holds its layer aria-busy, with no square, until it is in; then b1 of segment 1 has slope (4/3 − 2)/(3/3) = −2/3', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const scripts: string[] = [];
+      page.on('request', (r) => {
+        if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
+      });
+      await page.goto(url('index.html'));
+      await ready(page);
+      expect(scripts.filter((f) => f.includes('/handle-drag-'))).toEqual([]);
+      // The worked example under Catmull-Rom: b1 = p1 + (p2 − p0)/6 = 2 + (−4 − 0)/6 = 4/3, a third of h = 3 after key 1.
+      const handles = await hold(page, 'handle-drag');
+      await page.goto(url('index.html?interpolation=catmull-rom'));
+      await handles.requested;
+      await page.waitForSelector('.sl-card-result');
+      expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBe('true');
+      expect(await page.locator('rect.sl-b-handle').count()).toBe(0);
+      await handles.release();
+      await ready(page);
+      expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
+      expect(Number(await page.getAttribute('rect.sl-b-handle[data-handle="1out"]', 'aria-valuenow'))).toBeCloseTo(-2 / 3, 5);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('the b1/b2 controls that could not be loaded say so in the figure’s alert, and are not busy', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const handles = await hold(page, 'handle-drag');
+      await page.goto(url('index.html?interpolation=catmull-rom'));
+      await handles.requested;
+      await handles.fail();
+      await ready(page);
+      expect(await page.locator('[role="alert"]').innerText()).toMatch(/The b₁ and b₂ handles could not be loaded \(.+\); the next change tries again\./);
+      expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
+      expect(await page.locator('rect.sl-b-handle').count()).toBe(0);
     } finally {
       await s.close();
     }
