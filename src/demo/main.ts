@@ -11,7 +11,7 @@ import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
 import { loadFailure } from '../view/kit/part';
-import { parseExerciseParams, parseState, serializeState } from '../model/parse';
+import { EXERCISE_PARAMS, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
 import { shareButton } from './share-button';
 import type { AppState } from '../model/state';
@@ -33,7 +33,12 @@ const { state, errors } = await withSchemes(() => {
   const why = loadFailure(e);
   return { ...lecture, errors: [{ param: 'address', message: `This address asks for a scheme whose code could not be loaded (${why}); the figure shows the worked example. Reload to try again.` }] };
 });
-const page = parseExerciseParams((name) => params.get(name), state);
+// The mode and exercise set's reader comes with an address that names one (a chunk): a first visit explores.
+const page = EXERCISE_PARAMS.some((name) => params.has(name))
+  ? await import('../model/exercise/params')
+    .then((m) => m.parseExerciseParams((name) => params.get(name), state))
+    .catch((e: unknown) => ({ mode: 'explore' as const, set: null, errors: [{ param: 'mode', message: `mode: the exercise could not be loaded (${loadFailure(e)}); showing the figure. Reload to try again.` }] }))
+  : { mode: 'explore' as const, set: null, errors: [] };
 /** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
 const exercising = page.mode === 'exercise';
 /** Worksheet mode: the exercises as a print layout, the answer key on a page of its own. */

@@ -1,6 +1,7 @@
 /// <reference types="vite/client" />
 import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/core.ts';
-import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
+import { EXERCISE_PARAMS, serializeState, type ExerciseParam, type Param } from '../model/parse.ts';
+import { parseExerciseParams, type ExerciseSet } from '../model/exercise/params.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';

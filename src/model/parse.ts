@@ -1,8 +1,6 @@
 import { endsOf, optionValues, type Ends, type Key } from '../spline/core';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
 import type { Problem } from './problem';
-import { DEFAULT_COUNT, MAX_COUNT, type Level } from './exercise/limits';
-import { exerciseScopeProblem } from './exercise/from-state';
 import { COMPARE_ENTRIES, MAX_COMPARE, type CompareEntry } from './compare';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, endsProblem, keysOf, setEnds, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
@@ -16,8 +14,8 @@ export type { Parsed } from './number';
 export const PARAMS = ['keys', 'values', 't0', 'dt', 'interpolation', 'extrapolation', 'tangents', 'tension', 'tcb', 'ends', 't', 'step', 'views', 'compare', 'slope-key', 'slope-line'] as const;
 export type Param = (typeof PARAMS)[number];
 
-const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
-const fail = <T>(message: string): Parsed<T> => ({ ok: false, message });
+export const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
+export const fail = <T>(message: string): Parsed<T> => ({ ok: false, message });
 
 function tooLong(text: string): string | null {
   return text.length > MAX_INPUT_LENGTH
@@ -88,7 +86,7 @@ export function parseValues(text: string): Parsed<number[]> {
   return ok(values);
 }
 
-function parseLimitedNumber(text: string): Parsed<number> {
+export function parseLimitedNumber(text: string): Parsed<number> {
   const long = tooLong(text);
   return long ? fail(long) : parseNumber(text);
 }
@@ -107,7 +105,7 @@ export function parseDt(text: string): Parsed<number> {
   return dt;
 }
 
-function oneOf<T extends string>(allowed: readonly T[]): (text: string) => Parsed<T> {
+export function oneOf<T extends string>(allowed: readonly T[]): (text: string) => Parsed<T> {
   return (text) => {
     const s = text.trim().toLowerCase();
     if ((allowed as readonly string[]).includes(s)) return ok(s as T);
@@ -130,7 +128,7 @@ export function parseStep(text: string): Parsed<Step> {
 }
 
 /** A whole number from lo to hi, e.g. the slope view's key index or line. */
-function wholeIn(lo: number, hi: number, what: string): (text: string) => Parsed<number> {
+export function wholeIn(lo: number, hi: number, what: string): (text: string) => Parsed<number> {
   return (text) => {
     const n = parseLimitedNumber(text);
     const expected = `expected a whole number from ${lo} to ${hi} (${what})`;
@@ -210,7 +208,7 @@ export function stateProblems(state: AppState): string[] {
  * Reads one parameter with its parser: undefined when it is missing, or when it is malformed, which
  * adds an error naming the parameter to `errors`.
  */
-function reader<P extends string>(get: (name: string) => string | null, errors: Problem<P>[]) {
+export function reader<P extends string>(get: (name: string) => string | null, errors: Problem<P>[]) {
   return <T>(param: P, parse: (text: string) => Parsed<T>): T | undefined => {
     const text = get(param);
     if (text === null || text === undefined) return undefined;
@@ -342,70 +340,6 @@ export function serializeState(state: AppState): string {
   return [keyParams(state.keys), ...parts.map(([name, value]) => param(name, value))].join('&');
 }
 
-/**
- * What the page is for: `explore` (the figure as it is, the default), `exercise` (ask each step,
- * then show it) or `worksheet` (the exercises as a print layout with the answer key after them).
- */
-export const MODES = ['explore', 'exercise', 'worksheet'] as const;
-export type Mode = (typeof MODES)[number];
-/** The parameters (and attributes) that choose the mode and a generated exercise set, beside the state's. */
+/** The parameters (and attributes) that choose the mode and a generated exercise set, beside the state's (exercise/params.ts reads them). */
 export const EXERCISE_PARAMS = ['mode', 'exercise', 'level', 'count'] as const;
 export type ExerciseParam = (typeof EXERCISE_PARAMS)[number];
-
-/** A generated set (`exercise=<seed>&level=…&count=…`), as generateExercises takes it. */
-export interface ExerciseSet {
-  readonly seed: number;
-  readonly level: Level;
-  readonly count: number;
-}
-
-export const parseMode = oneOf(MODES);
-
-/** The seed: a whole number, as generateExercises takes it. */
-export function parseSeed(text: string): Parsed<number> {
-  const n = parseLimitedNumber(text);
-  const expected = `expected a whole number like 7 (the seed of an exercise set)`;
-  if (!n.ok) return fail(`${n.message}; ${expected}`);
-  if (!Number.isSafeInteger(n.value)) return fail(`${formatNumber(n.value)} is not allowed; ${expected}`);
-  return ok(n.value);
-}
-
-export const parseLevel = (text: string): Parsed<Level> => {
-  const n = wholeIn(1, 3, 'the exercise level')(text);
-  return n.ok ? ok(n.value as Level) : n;
-};
-export const parseCount = wholeIn(1, MAX_COUNT, 'how many exercises');
-
-/**
- * The mode and the exercise set, read as parseState reads the state: a missing parameter takes its
- * default (explore; level 1; count 5), a malformed one its default and an error. Without `exercise`
- * there is no set (the exercise is the state's own), and level and count are reported as ignored.
- */
-export function parseExerciseParams(get: (name: string) => string | null, state?: AppState): { mode: Mode; set: ExerciseSet | null; errors: Problem<ExerciseParam>[] } {
-  const errors: Problem<ExerciseParam>[] = [];
-  const read = reader(get, errors);
-  let mode = read('mode', parseMode) ?? 'explore';
-  // Without a seed the exercise is the figure's own state: one the exercises teach.
-  const scope = mode !== 'explore' && get('exercise') == null && state ? exerciseScopeProblem(state) : null;
-  if (scope) {
-    errors.push({ param: 'mode', message: `mode: ${scope}: showing the figure` });
-    mode = 'explore';
-  }
-  const seed = read('exercise', parseSeed);
-  const level = read('level', parseLevel) ?? 1;
-  const count = read('count', parseCount) ?? DEFAULT_COUNT;
-  if (seed === undefined && get('exercise') == null) {
-    for (const param of ['level', 'count'] as const) {
-      if (get(param) != null) errors.push({ param, message: `${param}: ignored, because there is no exercise=<seed> to generate a set from` });
-    }
-  }
-  return { mode, set: seed === undefined ? null : { seed, level, count }, errors };
-}
-
-/** The mode and set as query parameters (without "?"); explore without a set writes nothing. */
-export function serializeExerciseParams(mode: Mode, set: ExerciseSet | null): string {
-  const parts: string[] = [];
-  if (mode !== 'explore') parts.push(`mode=${mode}`);
-  if (set) parts.push(`exercise=${set.seed}`, `level=${set.level}`, `count=${set.count}`);
-  return parts.join('&');
-}

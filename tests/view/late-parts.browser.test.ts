@@ -142,4 +142,28 @@ describe('parts built after the first drawing', () => {
       await s.close();
     }
   });
+
+  it('an address with mode=exercise whose reader could not be loaded shows the figure and says why; the first visit never asks for it', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const scripts: string[] = [];
+      page.on('request', (r) => {
+        if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
+      });
+      await page.goto(url('index.html'));
+      await ready(page);
+      expect(scripts.filter((f) => f.includes('/params-'))).toEqual([]);
+      const params = await hold(page, 'params');
+      await page.goto(url('index.html?mode=exercise'));
+      await params.requested;
+      await params.fail();
+      await ready(page);
+      expect(await page.locator('[role="alert"]').innerText()).toMatch(/mode: the exercise could not be loaded \(.+\); showing the figure\. Reload to try again\./);
+      // The worked example, explored: p = 0 at t = 3.
+      expect(await hookValue(page, 'p')).toBe('0');
+    } finally {
+      await s.close();
+    }
+  });
 });

@@ -1,4 +1,4 @@
-import type { ExerciseSet } from '../../model/parse';
+import type { ExerciseSet } from '../../model/exercise/params';
 import type { AppState } from '../../model/state';
 import {
   answeredSteps,

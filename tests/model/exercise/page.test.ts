@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { parseExerciseParams, parseState, serializeExerciseParams, serializeState } from '../../../src/model/parse.ts';
+import { parseState, serializeState } from '../../../src/model/parse.ts';
+import { parseExerciseParams, serializeExerciseParams } from '../../../src/model/exercise/params.ts';
 import { answeredSteps, emptyProgress, exerciseOf, exerciseTrace, recordAnswer, recordHint, stateOfExercise, type Exercise } from '../../../src/model/exercise/index.ts';
 import { DEFAULT_STATE } from '../../../src/model/state.ts';
 import { WORKED_KEYS } from '../../support/lecture.ts';
