@@ -1,7 +1,6 @@
 import type { Ends, Extrapolation, HandleMode, Interpolation, KeyInterpolation, ResolvedTangentRule } from '../spline/core';
 import type { CompareEntry } from './compare';
-import { setKeyHandles, setKeyInterpolation, setKeyTcb, toggleBroken, type HandleSide } from './key-edits';
-import { dragHandle, nudgeHandle, typeHandles } from './handle-intents';
+import type { Edited, HandleSide } from './key-edits';
 import type { Tcb } from './tangents';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
@@ -62,6 +61,19 @@ export type Intent =
   | { readonly kind: 'compare'; readonly entries: readonly CompareEntry[] }
   /** The slope view's key i and how many of its derivation lines show. */
   | { readonly kind: 'slope'; readonly key: number; readonly line: number };
+
+/** The intents that edit one key's own mode, handles or T, C, B (key-intents.ts applies them). */
+export type KeyIntent = Extract<Intent, { readonly kind: 'key-interpolation' | 'key-handles' | 'key-tcb' | 'drag-handle' | 'nudge-handle' | 'toggle-handles' | 'type-handles' }>;
+
+/**
+ * Who applies the key intents: key-intents.ts, registered by the modules that emit them (the key
+ * table, the b1/b2 controls, the tangent sliders), which all load after the first view; so their
+ * edits (key-edits.ts, handle-intents.ts) come with them, out of the first load.
+ */
+let keyIntents: ((state: AppState, intent: KeyIntent) => Edited) | null = null;
+export function registerKeyIntents(apply: (state: AppState, intent: KeyIntent) => Edited): void {
+  keyIntents = apply;
+}
 
 /** The new state, and what is wrong with the request when it was refused (the state is then unchanged). */
 export interface Applied {
@@ -150,19 +162,13 @@ export function applyIntent(state: AppState, intent: Intent): Applied {
     case 'tangents':
       return builds(state, setTangents(state, intent.value));
     case 'key-interpolation':
-      return builds(state, setKeyInterpolation(state, intent.index, intent.mode));
     case 'key-handles':
-      return builds(state, setKeyHandles(state, intent.index, intent.mode));
     case 'drag-handle':
-      return builds(state, dragHandle(state, intent));
     case 'nudge-handle':
-      return builds(state, nudgeHandle(state, intent));
     case 'toggle-handles':
-      return builds(state, toggleBroken(state, intent.index));
     case 'type-handles':
-      return builds(state, typeHandles(state, intent.index, intent.text));
     case 'key-tcb':
-      return builds(state, setKeyTcb(state, intent.index, intent.tcb));
+      return keyIntents ? builds(state, keyIntents(state, intent)) : { state, problem: `${intent.kind}: the key edits are not loaded (key-intents.ts)` };
     case 'ends':
       return setEndsChecked(state, intent.value);
     case 'toggle-view':

@@ -1,4 +1,6 @@
 import { handleModeOf } from '../model/key-edits';
+// The mode, handle and slopes cells' intents: applied by key-intents.ts, which comes with the table.
+import '../model/key-intents';
 import { formatNumber, parseNumber } from '../model/number';
 import { keyAt, keyCount, type AppState } from '../model/state';
 import type { Intent } from '../model/intent';

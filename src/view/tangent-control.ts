@@ -1,3 +1,5 @@
+// A key's own T, C, B (key-tcb): applied by key-intents.ts, which comes with the sliders.
+import '../model/key-intents';
 import { keyAt, keyCount, snap, type AppState } from '../model/state';
 import { ruleShape, TCB_PARTS, tangentRule, type Tcb } from '../model/tangents';
 import { SHAPE_RANGE } from '../spline/core';

@@ -151,17 +151,19 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the tangent
-    // sliders, the key table, the "?" list, the b1/b2 controls, the exercise parameters' reader, Share, the
-    // export, the service worker's registration and the math's schemes beyond the lecture's each have a chunk of their own.
+    // sliders, the key table, the "?" list, the b1/b2 controls, a key's own edits (which only those emit), the
+    // exercise parameters' reader, Share, the export, the service worker's registration and the math's schemes
+    // beyond the lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'handle-drag', 'params', 'share', 'export', 'offline', 'schemes']) {
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
-    // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts and exercise/from-state.ts hold are not in the first load.
+    // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts, handle-intents.ts and
+    // exercise/from-state.ts hold are not in the first load.
     const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
-    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'is for exploring']) expect(firstCode, words).not.toContain(words);
+    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring']) expect(firstCode, words).not.toContain(words);
     // Nor Vite's preload helper (it asks whether the browser knows modulepreload): a lazy chunk's import is the import alone.
     expect(firstCode, 'the preload helper').not.toMatch(/relList/);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);

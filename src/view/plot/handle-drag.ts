@@ -2,6 +2,8 @@ import { drag, type D3DragEvent } from 'd3-drag';
 import { select, type Selection } from 'd3-selection';
 import type { HandleMode, Spline } from '../../spline/core';
 import { keyHandleState, type HandleSide } from '../../model/key-edits';
+// The drags' and keys' intents: applied by key-intents.ts, which comes with the controls.
+import '../../model/key-intents';
 import type { AppState } from '../../model/state';
 import type { Emit } from '../action';
 import { formatDecimal } from '../format';
