@@ -90,14 +90,24 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // 102.55 KB embed (+0.7: the stand-ins and the loader, all bundled). Budgets at those sizes, rounded up.
 // Merged with the above (same command; the element's table and "?" list chunks in parts.ts): 56.92 /
 // 111.16 KB demo, 60.73 / 110.02 KB spline-lookup.js, 105.91 KB the one file, 63.27 KB embed.html.
-const DEMO_FIRST_BUDGET = 57.0 * 1024;
-const DEMO_ALL_BUDGET = 111.2 * 1024;
-const EMBED_BUDGET = 60.8 * 1024;
-const EMBED_ALL_BUDGET = 110.1 * 1024;
-const EMBED_SINGLE_BUDGET = 106.0 * 1024;
+// s6-first (issue 12; `npm run build && npx vitest run tests/budget`, main at faac024 measured 56.88 /
+// 111.13 demo, 60.68 spline-lookup.js, 105.85 the one file, 63.23 embed.html): Vite's preload helper
+// gone (-0.9 first load: modulePreload's polyfill off keeps it, vitejs/vite#13952, and the lazy chunks
+// import only the first-load chunk), the b1/b2 controls loaded the first time a state shows them
+// (-0.9), the mode and exercise set's reader with an address that names one (-0.5), and a key's own
+// edits with the table, the handles or the sliders, their only emitters (-1.2): 53.40 / 112.25 KB demo
+// (+1.1 with every chunk: four more chunks' headers and imports, and the code that waits for them),
+// 58.67 / 111.44 KB spline-lookup.js, 106.59 KB the one file (+0.7: it bundles the parts and the
+// loaders beside them), 60.85 KB embed.html. Compare's picker as a chunk measured no gain (54.56 →
+// 54.59: its entries and labels stay for the parser and the scene) and was left in. Budgets: those, rounded up.
+const DEMO_FIRST_BUDGET = 53.4 * 1024;
+const DEMO_ALL_BUDGET = 112.3 * 1024;
+const EMBED_BUDGET = 58.7 * 1024;
+const EMBED_ALL_BUDGET = 111.5 * 1024;
+const EMBED_SINGLE_BUDGET = 106.6 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 63.3 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 60.9 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
