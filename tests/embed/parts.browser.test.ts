@@ -111,7 +111,9 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
       // The first render is the entry's alone; a task after it the hidden "?" list comes.
       expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap'))]);
       await everyPart(s.page);
+      // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set.
       expect(s.scripts.slice(2).sort()).toEqual([
+        expect.stringMatching(chunk('key-intents')),
         expect.stringMatching(chunk('late-rows')),
         expect.stringMatching(chunk('matrix')),
         expect.stringMatching(chunk('schemes')),

@@ -1,4 +1,4 @@
-import type { Page, Route } from 'playwright-core';
+import type { Page, Request, Route } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, hookValue, openPage, ready, url } from '../support/page';
 
@@ -28,6 +28,28 @@ async function hold(page: Page, name: string) {
     await Promise.all(held.splice(0).map((r) => (how === 'continue' ? r.continue() : r.abort('internetdisconnected'))));
   };
   return { requested, release: () => settle('continue'), fail: () => settle('abort') };
+}
+
+/** The paths of the scripts the demo's first visit (the worked example) asks for, once it is done. */
+async function firstVisitScripts(page: Page): Promise<string[]> {
+  const scripts: string[] = [];
+  const asked = (r: Request) => {
+    if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
+  };
+  page.on('request', asked);
+  await page.goto(url('index.html'));
+  await ready(page);
+  page.off('request', asked);
+  return scripts;
+}
+
+/** The demo at `query` with the chunk `name` aborted, once the page says it is done. */
+async function withoutChunk(page: Page, name: string, query = ''): Promise<void> {
+  const chunk = await hold(page, name);
+  await page.goto(url(`index.html${query}`));
+  await chunk.requested;
+  await chunk.fail();
+  await ready(page);
 }
 
 describe('parts built after the first drawing', () => {
@@ -63,11 +85,7 @@ describe('parts built after the first drawing', () => {
     const s = await openPage('');
     try {
       const { page } = s;
-      const table = await hold(page, 'table');
-      await page.goto(url('index.html'));
-      await table.requested;
-      await table.fail();
-      await ready(page);
+      await withoutChunk(page, 'table');
       expect(await page.locator('.sl-table').innerText()).toMatch(/The key table could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-table', 'aria-busy')).toBeNull();
     } finally {
@@ -102,13 +120,7 @@ describe('parts built after the first drawing', () => {
     const s = await openPage('');
     try {
       const { page } = s;
-      const scripts: string[] = [];
-      page.on('request', (r) => {
-        if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
-      });
-      await page.goto(url('index.html'));
-      await ready(page);
-      expect(scripts.filter((f) => f.includes('/handle-drag-'))).toEqual([]);
+      expect((await firstVisitScripts(page)).filter((f) => f.includes('/handle-drag-'))).toEqual([]);
       // The worked example under Catmull-Rom: b1 = p1 + (p2 − p0)/6 = 2 + (−4 − 0)/6 = 4/3, a third of h = 3 after key 1.
       const handles = await hold(page, 'handle-drag');
       await page.goto(url('index.html?interpolation=catmull-rom'));
@@ -130,11 +142,7 @@ describe('parts built after the first drawing', () => {
     const s = await openPage('');
     try {
       const { page } = s;
-      const handles = await hold(page, 'handle-drag');
-      await page.goto(url('index.html?interpolation=catmull-rom'));
-      await handles.requested;
-      await handles.fail();
-      await ready(page);
+      await withoutChunk(page, 'handle-drag', '?interpolation=catmull-rom');
       expect(await page.locator('[role="alert"]').innerText()).toMatch(/The b₁ and b₂ handles could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
       expect(await page.locator('rect.sl-b-handle').count()).toBe(0);
@@ -147,18 +155,8 @@ describe('parts built after the first drawing', () => {
     const s = await openPage('');
     try {
       const { page } = s;
-      const scripts: string[] = [];
-      page.on('request', (r) => {
-        if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
-      });
-      await page.goto(url('index.html'));
-      await ready(page);
-      expect(scripts.filter((f) => f.includes('/params-'))).toEqual([]);
-      const params = await hold(page, 'params');
-      await page.goto(url('index.html?mode=exercise'));
-      await params.requested;
-      await params.fail();
-      await ready(page);
+      expect((await firstVisitScripts(page)).filter((f) => f.includes('/params-'))).toEqual([]);
+      await withoutChunk(page, 'params', '?mode=exercise');
       expect(await page.locator('[role="alert"]').innerText()).toMatch(/mode: the exercise could not be loaded \(.+\); showing the figure\. Reload to try again\./);
       // The worked example, explored: p = 0 at t = 3.
       expect(await hookValue(page, 'p')).toBe('0');
