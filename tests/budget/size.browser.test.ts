@@ -95,16 +95,16 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // gone (-0.9 first load: modulePreload's polyfill off keeps it, vitejs/vite#13952, and the lazy chunks
 // import only the first-load chunk), the b1/b2 controls loaded the first time a state shows them
 // (-0.9), the mode and exercise set's reader with an address that names one (-0.5), and a key's own
-// edits with the table, the handles or the sliders, their only emitters (-1.2): 53.40 / 112.25 KB demo
+// edits with the table, the handles or the sliders, their only emitters (-1.2): 53.42 / 112.27 KB demo
 // (+1.1 with every chunk: four more chunks' headers and imports, and the code that waits for them),
-// 58.67 / 111.44 KB spline-lookup.js, 106.59 KB the one file (+0.7: it bundles the parts and the
-// loaders beside them), 60.85 KB embed.html. Compare's picker as a chunk measured no gain (54.56 →
+// 58.69 / 111.46 KB spline-lookup.js, 106.61 KB the one file (+0.8: it bundles the parts and the
+// loaders beside them), 60.87 KB embed.html. Compare's picker as a chunk measured no gain (54.56 →
 // 54.59: its entries and labels stay for the parser and the scene) and was left in. Budgets: those, rounded up.
-const DEMO_FIRST_BUDGET = 53.4 * 1024;
+const DEMO_FIRST_BUDGET = 53.5 * 1024;
 const DEMO_ALL_BUDGET = 112.3 * 1024;
 const EMBED_BUDGET = 58.7 * 1024;
 const EMBED_ALL_BUDGET = 111.5 * 1024;
-const EMBED_SINGLE_BUDGET = 106.6 * 1024;
+const EMBED_SINGLE_BUDGET = 106.7 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
 const EMBED_PAGE_FIRST_BUDGET = 60.9 * 1024;

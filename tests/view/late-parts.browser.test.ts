@@ -138,7 +138,7 @@ describe('parts built after the first drawing', () => {
     }
   });
 
-  it('the b1/b2 controls that could not be loaded say so in the figure’s alert, and are not busy', async () => {
+  it('the b1/b2 controls that could not be loaded say so in the figure’s alert, and are not busy; a state without them drops the message', async () => {
     const s = await openPage('');
     try {
       const { page } = s;
@@ -146,6 +146,10 @@ describe('parts built after the first drawing', () => {
       expect(await page.locator('[role="alert"]').innerText()).toMatch(/The b₁ and b₂ handles could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
       expect(await page.locator('rect.sl-b-handle').count()).toBe(0);
+      // Linear shows no handles: the alert has nothing to say about them.
+      await page.selectOption('select[data-control="interpolation"]', 'linear');
+      await ready(page);
+      expect(await page.locator('[role="alert"]').innerText()).not.toContain('b₁ and b₂');
     } finally {
       await s.close();
     }

@@ -33,11 +33,16 @@ export function createLateHandleControls(
   let real: HandleControls | null = null;
   let latest: PlotModel | null = null;
   let waiting = false;
+  let failed = false;
+  const forgetFailure = () => {
+    if (failed) handlers.problems([]);
+    failed = false;
+  };
 
   function build(m: Handles): void {
     waiting = false;
     node.removeAttribute('aria-busy');
-    handlers.problems([]);
+    forgetFailure();
     real = m.createHandleControls(layer, container, handlers);
     if (latest) real.render(latest);
   }
@@ -51,6 +56,7 @@ export function createLateHandleControls(
     afterPaint(win, () => {
       loading.then(build, (e: unknown) => {
         waiting = false;
+        failed = true;
         node.removeAttribute('aria-busy');
         handlers.problems([`The b₁ and b₂ handles could not be loaded (${loadFailure(e)}); the next change tries again.`]);
       });
@@ -61,7 +67,8 @@ export function createLateHandleControls(
     render(model) {
       if (real) return real.render(model);
       latest = model;
-      if (!handlesShown(model)) return;
+      // A state without them needs no word about controls that did not come.
+      if (!handlesShown(model)) return forgetFailure();
       if (handles.module) build(handles.module);
       else later();
     },
