@@ -1,15 +1,17 @@
 import '../view/figure.css';
 import './demo.css';
+import './share.css';
 import { mountFigure } from '../view/figure';
 import { provideLateRows } from '../view/steps/late';
 import { provideKeyTable } from '../view/late-table';
 import { provideKeymap } from '../view/late-keymap';
+import { provideHandleControls } from '../view/plot/late-handles';
 import { provideTangentSliders } from '../view/tangent-sliders';
 import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
 import { loadFailure } from '../view/kit/part';
-import { parseExerciseParams, parseState, serializeState } from '../model/parse';
+import { EXERCISE_PARAMS, parseState, serializeState } from '../model/parse';
 import { PRESETS } from '../model/presets';
 import { shareButton } from './share-button';
 import type { AppState } from '../model/state';
@@ -31,7 +33,12 @@ const { state, errors } = await withSchemes(() => {
   const why = loadFailure(e);
   return { ...lecture, errors: [{ param: 'address', message: `This address asks for a scheme whose code could not be loaded (${why}); the figure shows the worked example. Reload to try again.` }] };
 });
-const page = parseExerciseParams((name) => params.get(name), state);
+// The mode and exercise set's reader comes with an address that names one (a chunk): a first visit explores.
+const page = EXERCISE_PARAMS.some((name) => params.has(name))
+  ? await import('../model/exercise/params')
+    .then((m) => m.parseExerciseParams((name) => params.get(name), state))
+    .catch((e: unknown) => ({ mode: 'explore' as const, set: null, errors: [{ param: 'mode', message: `mode: the exercise could not be loaded (${loadFailure(e)}); showing the figure. Reload to try again.` }] }))
+  : { mode: 'explore' as const, set: null, errors: [] };
 /** Exercise mode (issue 13): the figure asks each step before it shows it; nothing on the page edits it. */
 const exercising = page.mode === 'exercise';
 /** Worksheet mode: the exercises as a print layout, the answer key on a page of its own. */
@@ -104,6 +111,8 @@ provideTangentSliders(() => import('../view/tangent-control'));
 provideKeyTable(() => import('../view/table'));
 // The "?" list likewise, hidden until asked for (a "?" before it is there opens it when it comes).
 provideKeymap(() => import('../view/keymap'));
+// The b1/b2 controls, which Catmull-Rom shows from step 3 on: loaded the first time a state shows them.
+provideHandleControls(() => import('../view/plot/handle-drag'));
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
   : exercising

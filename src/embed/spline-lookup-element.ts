@@ -1,6 +1,7 @@
 /// <reference types="vite/client" />
 import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/core.ts';
-import { EXERCISE_PARAMS, parseExerciseParams, serializeState, type ExerciseParam, type ExerciseSet, type Param } from '../model/parse.ts';
+import { EXERCISE_PARAMS, serializeState, type ExerciseParam, type Param } from '../model/parse.ts';
+import { parseExerciseParams, type ExerciseSet } from '../model/exercise/params.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
@@ -12,6 +13,7 @@ import { provideSchemes } from '../view/schemes.ts';
 import { provideKeyTable } from '../view/late-table.ts';
 import { provideKeymap } from '../view/late-keymap.ts';
 import { elementSheets } from './element-css.ts';
+import { provideHandleControls } from '../view/plot/late-handles.ts';
 import { parts, type Part } from './parts.ts';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
@@ -51,6 +53,8 @@ provideSchemes(parts.schemes);
 // The key table and the "?" list, built a task after the first drawing.
 provideKeyTable(parts.keyTable);
 provideKeymap(parts.keymap);
+// The b1/b2 controls, the first time a state shows them (Catmull-Rom from step 3).
+provideHandleControls(parts.handles);
 const loadViews = loaderOf(parts.views);
 type ExerciseModule = typeof import('../view/exercise/session.ts');
 let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;

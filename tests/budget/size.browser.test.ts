@@ -102,15 +102,27 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // the properties set before the element was defined). Budgets: those, rounded up to 0.1 KB.
 // Both merged (`npm run build && npx vitest run tests/budget`): 57.22 / 111.38 KB demo, 55.93 / 105.19
 // KB spline-lookup.js (its CSS 5.10), 106.32 KB the one file, 63.74 KB embed.html; budgets those, rounded up.
-const DEMO_FIRST_BUDGET = 57.3 * 1024;
-const DEMO_ALL_BUDGET = 111.4 * 1024;
-const EMBED_BUDGET = 56.0 * 1024;
-const EMBED_ALL_BUDGET = 105.2 * 1024;
+// s6-first (issue 12; `npm run build && npx vitest run tests/budget`, main at faac024 measured 56.88 /
+// 111.13 demo, 60.68 spline-lookup.js, 105.85 the one file, 63.23 embed.html): Vite's preload helper
+// gone (-0.9 first load: modulePreload's polyfill off keeps it, vitejs/vite#13952, and the lazy chunks
+// import only the first-load chunk), the b1/b2 controls loaded the first time a state shows them
+// (-0.9), the mode and exercise set's reader with an address that names one (-0.5), and a key's own
+// edits with the table, the handles or the sliders, their only emitters (-1.2): 53.42 / 112.27 KB demo
+// (+1.1 with every chunk: four more chunks' headers and imports, and the code that waits for them),
+// 58.69 / 111.46 KB spline-lookup.js, 106.61 KB the one file (+0.8: it bundles the parts and the
+// loaders beside them), 60.87 KB embed.html. Compare's picker as a chunk measured no gain (54.56 →
+// 54.59: its entries and labels stay for the parser and the scene) and was left in. Budgets: those, rounded up.
+// All three merged (same command): 53.70 / 112.53 KB demo, 53.93 / 106.72 KB spline-lookup.js (its CSS
+// beside it 5.10), 107.05 KB the one file, 61.31 KB embed.html; budgets those, rounded up.
+const DEMO_FIRST_BUDGET = 53.8 * 1024;
+const DEMO_ALL_BUDGET = 112.6 * 1024;
+const EMBED_BUDGET = 54.0 * 1024;
+const EMBED_ALL_BUDGET = 106.8 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 106.4 * 1024;
+const EMBED_SINGLE_BUDGET = 107.1 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 63.8 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 61.4 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -164,17 +176,21 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the tangent
-    // sliders, the key table, the "?" list, Share, the export, the service worker's registration and the
-    // math's schemes beyond the lecture's each have a chunk of their own.
+    // sliders, the key table, the "?" list, the b1/b2 controls, a key's own edits (which only those emit), the
+    // exercise parameters' reader, Share, the export, the service worker's registration and the math's schemes
+    // beyond the lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'share', 'export', 'offline', 'schemes']) {
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
-    // Their code, not only a file's name: words only table.ts and keymap.ts hold are not in the first load.
+    // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts, handle-intents.ts and
+    // exercise/from-state.ts hold are not in the first load.
     const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
-    for (const words of ['Keys table (scrolls sideways', 'show / hide this list']) expect(firstCode, words).not.toContain(words);
+    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring']) expect(firstCode, words).not.toContain(words);
+    // Nor Vite's preload helper (it asks whether the browser knows modulepreload): a lazy chunk's import is the import alone.
+    expect(firstCode, 'the preload helper').not.toMatch(/relList/);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
     expect(sum(a) + sum(b)).toBeLessThanOrEqual(DEMO_ALL_BUDGET);
   });
@@ -184,7 +200,7 @@ describe('size budgets (gzip -9)', () => {
     const size = first.reduce((sum, f) => sum + gzip(f), 0);
     console.log(`embed.html JS, first load: ${first.map((f) => `${f.slice(DIST.length + 1)} ${kb(gzip(f))}`).join(', ')}; ${kb(size)} (budget ${kb(EMBED_PAGE_FIRST_BUDGET)})`);
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes', 'table', 'keymap']) expect(first.map(name), lazy).not.toContain(lazy);
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes', 'table', 'keymap', 'handle-drag']) expect(first.map(name), lazy).not.toContain(lazy);
     expect(size).toBeLessThanOrEqual(EMBED_PAGE_FIRST_BUDGET);
   });
 
@@ -208,7 +224,7 @@ describe('size budgets (gzip -9)', () => {
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
-    expect(dynamic.map(name).sort()).toEqual(['keymap', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
+    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'keymap', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
     for (const file of [EMBED, ...chunks]) {
       for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
         const target = resolve(dirname(file), ref);

@@ -141,7 +141,9 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
       expect(await styled(s.page)).toEqual(STYLED);
       expect(s.warnings).toEqual([]);
       await everyPart(s.page);
+      // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set.
       expect(s.scripts.slice(2).sort()).toEqual([
+        expect.stringMatching(chunk('key-intents')),
         expect.stringMatching(chunk('late-rows')),
         expect.stringMatching(chunk('matrix')),
         expect.stringMatching(chunk('schemes')),

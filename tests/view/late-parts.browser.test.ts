@@ -1,11 +1,12 @@
-import type { Page, Route } from 'playwright-core';
+import type { Page, Request, Route } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, currentUrl, hookValue, openPage, ready, url } from '../support/page';
 
 afterAll(closeBrowser);
 
 /*
- * The key table and the "?" list come after the first drawing, and the step rows beyond the lecture when first needed (issue 12: out of the first load,
+ * The key table, the "?" list and the b1/b2 controls come after the first drawing, and the step rows
+ * beyond the lecture's when first needed (issue 12: out of the first load,
  * and out of its long task). Their chunks are held here until the test lets them go, so what the
  * page does in between is certain rather than a race with the network.
  */
@@ -28,6 +29,28 @@ async function hold(page: Page, name: string) {
     await Promise.all(held.splice(0).map((r) => (how === 'continue' ? r.continue() : r.abort('internetdisconnected'))));
   };
   return { requested, release: () => settle('continue'), fail: () => settle('abort') };
+}
+
+/** The paths of the scripts the demo's first visit (the worked example) asks for, once it is done. */
+async function firstVisitScripts(page: Page): Promise<string[]> {
+  const scripts: string[] = [];
+  const asked = (r: Request) => {
+    if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
+  };
+  page.on('request', asked);
+  await page.goto(url('index.html'));
+  await ready(page);
+  page.off('request', asked);
+  return scripts;
+}
+
+/** The demo at `query` with the chunk `name` aborted, once the page says it is done. */
+async function withoutChunk(page: Page, name: string, query = ''): Promise<void> {
+  const chunk = await hold(page, name);
+  await page.goto(url(`index.html${query}`));
+  await chunk.requested;
+  await chunk.fail();
+  await ready(page);
 }
 
 describe('parts built after the first drawing', () => {
@@ -96,11 +119,7 @@ describe('parts built after the first drawing', () => {
     const s = await openPage('');
     try {
       const { page } = s;
-      const table = await hold(page, 'table');
-      await page.goto(url('index.html'));
-      await table.requested;
-      await table.fail();
-      await ready(page);
+      await withoutChunk(page, 'table');
       expect(await page.locator('.sl-table').innerText()).toMatch(/The key table could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-table', 'aria-busy')).toBeNull();
     } finally {
@@ -155,6 +174,59 @@ describe('parts built after the first drawing', () => {
       expect(await currentUrl(page)).toContain('t=3.1');
       expect(await card.innerText()).not.toContain('could not be loaded');
       expect(await card.innerText()).toContain('tension');
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('the b1/b2 controls: the linear first view never asks for their chunk; Catmull-Rom’s first view holds its layer aria-busy, with no square, until it is in; then b1 of segment 1 has slope (4/3 − 2)/(3/3) = −2/3', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      expect((await firstVisitScripts(page)).filter((f) => f.includes('/handle-drag-'))).toEqual([]);
+      // The worked example under Catmull-Rom: b1 = p1 + (p2 − p0)/6 = 2 + (−4 − 0)/6 = 4/3, a third of h = 3 after key 1.
+      const handles = await hold(page, 'handle-drag');
+      await page.goto(url('index.html?interpolation=catmull-rom'));
+      await handles.requested;
+      await page.waitForSelector('.sl-card-result');
+      expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBe('true');
+      expect(await page.locator('rect.sl-b-handle').count()).toBe(0);
+      await handles.release();
+      await ready(page);
+      expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
+      expect(Number(await page.getAttribute('rect.sl-b-handle[data-handle="1out"]', 'aria-valuenow'))).toBeCloseTo(-2 / 3, 5);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('the b1/b2 controls that could not be loaded say so in the figure’s alert, and are not busy; a state without them drops the message', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      await withoutChunk(page, 'handle-drag', '?interpolation=catmull-rom');
+      expect(await page.locator('[role="alert"]').innerText()).toMatch(/The b₁ and b₂ handles could not be loaded \(.+\); the next change tries again\./);
+      expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
+      expect(await page.locator('rect.sl-b-handle').count()).toBe(0);
+      // Linear shows no handles: the alert has nothing to say about them.
+      await page.selectOption('select[data-control="interpolation"]', 'linear');
+      await ready(page);
+      expect(await page.locator('[role="alert"]').innerText()).not.toContain('b₁ and b₂');
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('an address with mode=exercise whose reader could not be loaded shows the figure and says why; the first visit never asks for it', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      expect((await firstVisitScripts(page)).filter((f) => f.includes('/params-'))).toEqual([]);
+      await withoutChunk(page, 'params', '?mode=exercise');
+      expect(await page.locator('[role="alert"]').innerText()).toMatch(/mode: the exercise could not be loaded \(.+\); showing the figure\. Reload to try again\./);
+      // The worked example, explored: p = 0 at t = 3.
+      expect(await hookValue(page, 'p')).toBe('0');
     } finally {
       await s.close();
     }
