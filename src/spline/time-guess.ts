@@ -109,8 +109,9 @@ export function evenGuessHits(times: Float64Array): number {
 
 /**
  * The share of HIT_SAMPLES spread times (or 8 per segment, if fewer) whose segment a guess
- * names: 4,096 guesses and one walk over the times, where measuring each segment's overlap with
- * its cell took a build of 10⁵ keys a tenth of its time.
+ * names, each checked against the guessed segment's own times (t_g ≤ t < t_{g+1}, the last segment
+ * closed): 4,096 guesses and two reads each. A walk over the times to each sample's segment took a
+ * build of 10⁵ keys 0.15 ms per share, and measuring each segment's overlap with its cell a tenth of it.
  */
 function hitShare(times: Float64Array, guess: (t: number) => number): number {
   const segments = times.length - 1;
@@ -118,13 +119,12 @@ function hitShare(times: Float64Array, guess: (t: number) => number): number {
   const span = (times[segments] as number) - origin;
   const samples = Math.min(HIT_SAMPLES, 8 * segments);
   let hits = 0;
-  let i = 0;
   for (let s = 0; s < samples; s++) {
     // One time in each of `samples` equal strata, at a phase that varies (s·φ mod 1): at a fixed
     // phase the samples would sit at the same place between the model's knots when their counts agree.
     const t = origin + ((s + ((s * GOLDEN) % 1)) / samples) * span;
-    while (i < segments - 1 && (times[i + 1] as number) <= t) i++;
-    if (guess(t) === i) hits++;
+    const g = guess(t);
+    if (g >= 0 && (times[g] as number) <= t && (g >= segments - 1 || (times[g + 1] as number) > t)) hits++;
   }
   return hits / samples;
 }
