@@ -49,11 +49,32 @@ export function guessMode(times: Float64Array, guess: TimeGuess): GuessMode {
  */
 const EVEN_MARGIN = 0.1;
 
-/** x(τ), walking on from segment `from` (at or before τ's segment). */
+/**
+ * The first segment i ≥ from with t_{i+1} > τ (or the last segment): where a walk on from `from`
+ * stops, found by doubling steps then halving them. The knots lie about 32 segments apart, and the
+ * walk over every key took a build of 10⁵ keys 0.1 ms.
+ */
+function segmentFrom(times: Float64Array, tau: number, from: number): number {
+  const last = times.length - 2;
+  if (from >= last || (times[from + 1] as number) > tau) return from;
+  // Segment lo is passed (t_{lo+1} ≤ τ); hi is where the walk stops or beyond it.
+  let lo = from;
+  let hi = from + 1;
+  for (let step = 2; hi < last && (times[hi + 1] as number) <= tau; step *= 2) {
+    lo = hi;
+    hi = Math.min(last, hi + step);
+  }
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >>> 1;
+    if ((times[mid + 1] as number) <= tau) lo = mid;
+    else hi = mid;
+  }
+  return hi;
+}
+
+/** x(τ), from segment `from` on (at or before τ's segment). */
 function indexAt(times: Float64Array, tau: number, from: number): number {
-  const segments = times.length - 1;
-  let i = from;
-  while (i < segments - 1 && (times[i + 1] as number) <= tau) i++;
+  const i = segmentFrom(times, tau, from);
   const a = times[i] as number;
   const x = i + (tau - a) / ((times[i + 1] as number) - a);
   return Math.min(Math.max(x, i), i + 1);
