@@ -47,16 +47,45 @@ export function timeGrid(times: Float64Array, bucketsPerSegment = BUCKETS_PER_SE
   // A span so short that the scale overflows: one bucket, searched (b·scale stays below 2³¹ otherwise).
   if (!Number.isFinite(scale)) scale = 0;
   const first = new Int32Array(m + 2);
-  // first[b] = max{k : bucket(t_k) < b}: key k marks the bucket after its own, then a running
-  // maximum. Two passes without a data-dependent branch; the one pass that filled each key's
-  // buckets in an inner loop took 3–8× as long (its trip count, 0–3 for bounded spacing, mispredicted).
-  for (let k = 1; k < segments; k++) first[((((times[k] as number) - origin) * scale) | 0) + 1] = k;
-  let run = 0;
-  for (let b = 0; b < first.length; b++) {
-    run = Math.max(run, first[b] as number);
-    first[b] = run;
+  if (m < segments) sparseFirst(first, times, origin, scale, segments);
+  else {
+    // first[b] = max{k : bucket(t_k) < b}: key k marks the bucket after its own, then a running
+    // maximum. Two passes without a data-dependent branch; the one pass that filled each key's
+    // buckets in an inner loop took 3–8× as long (its trip count, 0–3 for bounded spacing, mispredicted).
+    for (let k = 1; k < segments; k++) first[((((times[k] as number) - origin) * scale) | 0) + 1] = k;
+    let run = 0;
+    for (let b = 0; b < first.length; b++) {
+      run = Math.max(run, first[b] as number);
+      first[b] = run;
+    }
   }
   return { origin, scale, limit, first, bucketsPerSegment };
+}
+
+/**
+ * first[b] for fewer buckets than keys: keys 1 … k − 1 are the ones in buckets before b, so first[b]
+ * is k − 1 for the first key k (≥ 1) at or after bucket b. It is looked for where the last bucket's
+ * count of keys puts it, and walked to from there: a few reads per bucket of about 32 keys, where
+ * the pass over every key took a build of 10⁵ keys 0.19 ms. Each walk back is at most the last
+ * advance, so the whole stays O(n).
+ */
+function sparseFirst(first: Int32Array, times: Float64Array, origin: number, scale: number, segments: number): void {
+  // Key `segments` (the last) stands for "none left".
+  const before = (k: number, b: number): boolean => k < segments && ((((times[k] as number) - origin) * scale) | 0) < b;
+  let k = 1;
+  let advance = 0;
+  for (let b = 0; b < first.length; b++) {
+    let c = Math.min(segments, k + advance);
+    if (before(c, b)) {
+      do c++;
+      while (before(c, b));
+    } else {
+      while (c > k && !before(c - 1, b)) c--;
+    }
+    advance = c - k;
+    k = c;
+    first[b] = k - 1;
+  }
 }
 
 /** The grid step 1 falls back on after the first try guessMode chose: a sparse one behind the even guess. */

@@ -122,6 +122,22 @@ describe('step 1 for explicit times: the bucket grid', () => {
     );
   });
 
+  it('the sparse grid (1 bucket per 32 segments) over 300 … 3,000 keys with runs of short and long gaps: first[b] is the last key before bucket b (property)', () => {
+    // Runs of up to 200 gaps of one length, 10⁻³ … 10³: buckets empty, buckets of one key, and buckets
+    // of hundreds, each after buckets of other counts, for the walk from the last bucket's count.
+    const runs = fc.array(fc.tuple(fc.integer({ min: 1, max: 200 }), fc.double({ min: -3, max: 3, noNaN: true })), { minLength: 1, maxLength: 30 });
+    fc.assert(
+      fc.property(fc.integer({ min: 300, max: 3000 }), runs, (n, spec) => {
+        const gaps: number[] = [];
+        while (gaps.length < n - 1) for (const [length, e] of spec) for (let j = 0; j < length && gaps.length < n - 1; j++) gaps.push(10 ** e);
+        const times = new Float64Array(n);
+        for (let i = 1; i < n; i++) times[i] = (times[i - 1] as number) + (gaps[i - 1] as number);
+        expectGridRight(timeGrid(times, 1 / 32), times);
+      }),
+      { numRuns: 40 },
+    );
+  });
+
   it('the segment found holds t (t_i ≤ t < t_{i+1}, the last one at the last key) for keys of any spread (property)', () => {
     fc.assert(
       fc.property(keySet, options, fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 20, maxLength: 20 }), (keys, opts, fractions) => {
