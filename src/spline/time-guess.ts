@@ -143,7 +143,9 @@ function hitShare(times: Float64Array, guess: (t: number) => number): number {
   for (let s = 0; s < samples; s++) {
     // One time in each of `samples` equal strata, at a phase that varies (s·φ mod 1): at a fixed
     // phase the samples would sit at the same place between the model's knots when their counts agree.
-    const t = origin + ((s + ((s * GOLDEN) % 1)) / samples) * span;
+    // x − ⌊x⌋ is x % 1 exactly for x ≥ 0, without the call to fmod that % on doubles makes.
+    const phase = s * GOLDEN;
+    const t = origin + ((s + (phase - Math.floor(phase))) / samples) * span;
     const g = guess(t);
     if (g >= 0 && (times[g] as number) <= t && (g >= segments - 1 || (times[g + 1] as number) > t)) hits++;
   }
