@@ -51,30 +51,24 @@ const EVEN_MARGIN = 0.1;
 
 /**
  * The first segment i ≥ from with t_{i+1} > τ (or the last segment): where a walk on from `from`
- * stops, found by doubling steps then halving them. The knots lie about 32 segments apart, and the
- * walk over every key took a build of 10⁵ keys 0.1 ms.
+ * stops, walked to from segment `near` (the knots lie about 32 segments apart, and a walk from the
+ * last knot's segment over every key took a build of 10⁵ keys 0.1 ms).
  */
-function segmentFrom(times: Float64Array, tau: number, from: number): number {
+function segmentFrom(times: Float64Array, tau: number, from: number, near: number): number {
   const last = times.length - 2;
-  if (from >= last || (times[from + 1] as number) > tau) return from;
-  // Segment lo is passed (t_{lo+1} ≤ τ); hi is where the walk stops or beyond it.
-  let lo = from;
-  let hi = from + 1;
-  for (let step = 2; hi < last && (times[hi + 1] as number) <= tau; step *= 2) {
-    lo = hi;
-    hi = Math.min(last, hi + step);
+  let i = Math.min(Math.max(near, from), last);
+  if (i < last && (times[i + 1] as number) <= tau) {
+    do i++;
+    while (i < last && (times[i + 1] as number) <= tau);
+    return i;
   }
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >>> 1;
-    if ((times[mid + 1] as number) <= tau) lo = mid;
-    else hi = mid;
-  }
-  return hi;
+  while (i > from && (times[i] as number) > tau) i--;
+  return i;
 }
 
-/** x(τ), from segment `from` on (at or before τ's segment). */
-function indexAt(times: Float64Array, tau: number, from: number): number {
-  const i = segmentFrom(times, tau, from);
+/** x(τ), from segment `from` on (at or before τ's segment), looked for from segment `near`. */
+function indexAt(times: Float64Array, tau: number, from: number, near = from): number {
+  const i = segmentFrom(times, tau, from, near);
   const a = times[i] as number;
   const x = i + (tau - a) / ((times[i + 1] as number) - a);
   return Math.min(Math.max(x, i), i + 1);
@@ -90,10 +84,15 @@ export function timeGuess(times: Float64Array): TimeGuess {
   if (!Number.isFinite(scale)) scale = 0;
   const knots = new Float64Array(count + 2);
   let i = 0;
+  // Each knot's segment is looked for as far on as the last knot's was: O(n) in all (a walk back is
+  // at most the last advance), a few reads per knot for bounded spacing.
+  let advance = 0;
   for (let k = 1; k < count && scale > 0; k++) {
-    const x = indexAt(times, origin + k / scale, i);
+    const x = indexAt(times, origin + k / scale, i, i + advance);
     knots[k] = x;
-    i = Math.min(x | 0, segments - 1);
+    const next = Math.min(x | 0, segments - 1);
+    advance = next - i;
+    i = next;
   }
   knots[count] = segments;
   knots[count + 1] = segments;
