@@ -114,15 +114,18 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // 54.59: its entries and labels stay for the parser and the scene) and was left in. Budgets: those, rounded up.
 // All three merged (same command): 53.70 / 112.53 KB demo, 53.93 / 106.72 KB spline-lookup.js (its CSS
 // beside it 5.10), 107.05 KB the one file, 61.31 KB embed.html; budgets those, rounded up.
-const DEMO_FIRST_BUDGET = 53.8 * 1024;
-const DEMO_ALL_BUDGET = 112.6 * 1024;
-const EMBED_BUDGET = 54.0 * 1024;
-const EMBED_ALL_BUDGET = 106.8 * 1024;
+// s6-build16 (issue 16: construction's grid and guess found from the last knot's and bucket's place, not
+// in passes over every key; same command): 53.87 / 112.75 KB demo (the app chunk +173 B), 54.08 / 106.87 KB
+// spline-lookup.js, 107.22 KB the one file, 61.49 KB embed.html; budgets those, rounded up.
+const DEMO_FIRST_BUDGET = 53.9 * 1024;
+const DEMO_ALL_BUDGET = 112.8 * 1024;
+const EMBED_BUDGET = 54.1 * 1024;
+const EMBED_ALL_BUDGET = 106.9 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 107.1 * 1024;
+const EMBED_SINGLE_BUDGET = 107.3 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 61.4 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 61.5 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
