@@ -1,4 +1,4 @@
-import { afterPaint, latePart, loadFailure } from './kit/part';
+import { latePart, useAfterPaint } from './kit/part';
 import { el } from './kit/dom';
 import type { KeymapView } from './keymap';
 
@@ -18,30 +18,25 @@ export function createLateKeymap(uid: string): KeymapView {
   const stand = el('section', 'sl-keymap');
   stand.hidden = true;
   stand.setAttribute('aria-busy', 'true');
-  const win = stand.ownerDocument.defaultView ?? window;
   let real: KeymapView | null = null;
   /** What the last toggle asked for while the list was not there. */
   let wanted: boolean | undefined;
   let asked = false;
 
   function load(): void {
-    stand.setAttribute('aria-busy', 'true');
-    const loading = keymap.load();
-    loading.catch(() => undefined);
-    afterPaint(win, () => {
-      loading.then(
-        (m) => {
-          real = m.createKeymapView(uid);
-          stand.replaceWith(real.root);
-          if (asked) real.toggle(wanted);
-        },
-        (e: unknown) => {
-          stand.removeAttribute('aria-busy');
-          stand.textContent = `The keyboard list could not be loaded (${loadFailure(e)}).`;
-          stand.hidden = !(asked && wanted !== false);
-        },
-      );
-    });
+    useAfterPaint(
+      keymap,
+      stand,
+      (m) => {
+        real = m.createKeymapView(uid);
+        stand.replaceWith(real.root);
+        if (asked) real.toggle(wanted);
+      },
+      (why) => {
+        stand.textContent = `The keyboard list could not be loaded (${why}).`;
+        stand.hidden = !(asked && wanted !== false);
+      },
+    );
   }
   load();
 

@@ -1,5 +1,5 @@
 import type { AppState } from '../model/state';
-import { afterPaint, latePart, loadFailure } from './kit/part';
+import { latePart, useAfterPaint } from './kit/part';
 import { el, titledSection } from './kit/dom';
 import type { KeyTable, KeyTableHandlers } from './table';
 
@@ -22,7 +22,6 @@ export function createLateTable(uid: string, editable: boolean, handlers: KeyTab
   const note = el('p', 'sl-table-note', 'The key table is on its way.');
   stand.append(note);
   stand.setAttribute('aria-busy', 'true');
-  const win = stand.ownerDocument.defaultView ?? window;
   let real: KeyTable | null = null;
   let latest: AppState | null = null;
   let waiting = false;
@@ -37,15 +36,9 @@ export function createLateTable(uid: string, editable: boolean, handlers: KeyTab
   function later(): void {
     if (waiting) return;
     waiting = true;
-    stand.setAttribute('aria-busy', 'true');
-    const loading = table.load();
-    loading.catch(() => undefined);
-    afterPaint(win, () => {
-      loading.then(build, (e: unknown) => {
-        waiting = false;
-        stand.removeAttribute('aria-busy');
-        note.textContent = `The key table could not be loaded (${loadFailure(e)}); the next change tries again.`;
-      });
+    useAfterPaint(table, stand, build, (why) => {
+      waiting = false;
+      note.textContent = `The key table could not be loaded (${why}); the next change tries again.`;
     });
   }
 

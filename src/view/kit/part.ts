@@ -56,3 +56,26 @@ export const loadFailure = (e: unknown) => (e instanceof Error ? e.message : Str
 export function afterPaint(win: Window, fn: () => void): void {
   win.requestAnimationFrame(() => win.setTimeout(fn));
 }
+
+/**
+ * Load `part` at once (its download starts now) and `use` it in a task after the next paint, `place`
+ * aria-busy until then; a load that did not come leaves `place` not busy and `failed` told why.
+ */
+export function useAfterPaint<M>(part: LatePart<M>, place: Element, use: (m: M) => void, failed: (why: string) => void): void {
+  place.setAttribute('aria-busy', 'true');
+  const loading = part.load();
+  // Handled after the paint: not an unhandled rejection meanwhile.
+  loading.catch(() => undefined);
+  afterPaint(place.ownerDocument.defaultView ?? window, () => {
+    loading.then(
+      (m) => {
+        place.removeAttribute('aria-busy');
+        use(m);
+      },
+      (e: unknown) => {
+        place.removeAttribute('aria-busy');
+        failed(loadFailure(e));
+      },
+    );
+  });
+}

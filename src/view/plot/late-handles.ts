@@ -1,5 +1,5 @@
 import type { Selection } from 'd3-selection';
-import { afterPaint, latePart, loadFailure } from '../kit/part';
+import { latePart, useAfterPaint } from '../kit/part';
 import type { PlotModel } from '../model';
 import type { HandleControls, HandleHandlers } from './handle-drag';
 import { handlesShown } from './handles-shown';
@@ -29,7 +29,6 @@ export function createLateHandleControls(
   handlers: LateHandleHandlers,
 ): HandleControls {
   const node = layer.node()!;
-  const win = node.ownerDocument.defaultView ?? window;
   let real: HandleControls | null = null;
   let latest: PlotModel | null = null;
   let waiting = false;
@@ -41,7 +40,6 @@ export function createLateHandleControls(
 
   function build(m: Handles): void {
     waiting = false;
-    node.removeAttribute('aria-busy');
     forgetFailure();
     real = m.createHandleControls(layer, container, handlers);
     if (latest) real.render(latest);
@@ -50,16 +48,10 @@ export function createLateHandleControls(
   function later(): void {
     if (waiting) return;
     waiting = true;
-    node.setAttribute('aria-busy', 'true');
-    const loading = handles.load();
-    loading.catch(() => undefined);
-    afterPaint(win, () => {
-      loading.then(build, (e: unknown) => {
-        waiting = false;
-        failed = true;
-        node.removeAttribute('aria-busy');
-        handlers.problems([`The b₁ and b₂ handles could not be loaded (${loadFailure(e)}); the next change tries again.`]);
-      });
+    useAfterPaint(handles, node, build, (why) => {
+      waiting = false;
+      failed = true;
+      handlers.problems([`The b₁ and b₂ handles could not be loaded (${why}); the next change tries again.`]);
     });
   }
 
