@@ -178,21 +178,26 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     const { state } = model;
     if (firstView && !latest) afterPaint(win, completeView);
     latest = model;
-    // The keys' handles are not in the first view: completeView() draws them from the latest model.
-    const handles = !firstView;
-    if (redraw.kind === 'keys') {
+    if (firstView) {
+      // Only what the first view shows; completeView() draws the rest from the latest model.
+      if (redraw.kind === 'keys') plot.renderKeys(model, redraw.moved);
+      else if (redraw.kind === 'all') plot.render(model);
+      else plot.renderLookup(model);
+      table?.render(state);
+      why.render(model);
+    } else if (redraw.kind === 'keys') {
       plot.renderKeys(model, redraw.moved);
-      if (handles) interaction.renderKeys(model, redraw.moved);
+      interaction.renderKeys(model, redraw.moved);
       table?.renderRows(state, redraw.moved);
       why.render(model);
     } else if (redraw.kind === 'all') {
       plot.render(model);
-      if (handles) interaction.render(model);
+      interaction.render(model);
       table?.render(state);
       why.render(model);
     } else {
       plot.renderLookup(model);
-      if (handles) interaction.renderLookup(model);
+      interaction.renderLookup(model);
       if (redraw.whyViews === 'all') why.render(model);
       else why.renderLookup(model);
     }
