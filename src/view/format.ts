@@ -69,6 +69,9 @@ export function toNumber(x: Num): number {
   return typeof x === 'number' ? x : x.toNumber();
 }
 
+/** |x|, exact for a fraction. */
+export const magnitude = (x: Num): Num => (typeof x === 'number' ? Math.abs(x) : x.sign() < 0 ? x.neg() : x);
+
 /** Plain text: "1/3", "−4", "≈ 0.142857". */
 export function formatText(x: Num): string {
   const s = shapeOf(x);

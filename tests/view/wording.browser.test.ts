@@ -25,6 +25,20 @@ describe('what the figure says and how it tells things apart', () => {
       await expect.poll(card).toContain('p₋₁ does not exist; the end key p₀ stands in');
     }));
 
+  it('a negative offset is subtracted with the numbers in, as a student writes it: 2 − 1/3, not 2 + −1/3', () =>
+    withDemo('?keys=0:0,2:2,5:-4&interpolation=catmull-rom&tangents=cardinal&tension=0.5&t=3&step=3', async ({ page }) => {
+      // textContent: MathML's fractions lose their bar, so 1/3 reads "13".
+      const rows = () => page.locator('[data-step="3"] math').evaluateAll((ms) => ms.map((m) => m.textContent));
+      // Cardinal, c = ½: d₁⁺ = (1 − ½)(p₂ − p₀)/2 = −1, so b₁ = 2 + (−1)/3 = 2 − 1/3 = 5/3;
+      // d₂⁻ = (1 − ½)(p₂ − p₁)/2 = −3/2 (p₂ stands in for p₃), so b₂ = −4 − (−1.5)/3 = −4 + 1.5/3 = −3.5.
+      await expect.poll(rows).toContain('=2−13=53');
+      expect(await rows()).toContain('=−4+1.53=−3.5');
+      // Monotone, a slope in time units: m₂⁻ = −3, so b₂ = −4 − (−3)·(5 − 2)/3 = −4 + 3·(5 − 2)/3 = −1.
+      await page.selectOption('select[data-control="tangents"]', 'monotone');
+      await expect.poll(rows).toContain('=−4+3·(5−2)3=−1');
+      for (const row of await rows()) expect(row).not.toMatch(/[+−]−/);
+    }));
+
   it('the “Clamp vs extrapolate” preset shows both rules at t, on the plot and in step 4', () =>
     withDemo('', async ({ page }) => {
       await page.selectOption('select[data-control="preset"]', 'clamp-vs-extrapolate');

@@ -1,6 +1,6 @@
 import { formatNumber } from '../../model/number';
 import { Rational, type KeyTangents, type SideTangent } from '../../spline/core';
-import { formatText, mathNumber as N, spokenNumber as say, toNumber, type Num } from '../format';
+import { formatText, magnitude, mathNumber as N, spokenNumber as say, toNumber, type Num } from '../format';
 import { math, mfrac, mi, mn, mrow, paren, sub, type MathChild } from '../mathml';
 import type { PlotModel, LookupNumbers } from '../model';
 import { hookValues } from '../model';
@@ -136,19 +136,25 @@ function controlRow(model: PlotModel, n: LookupNumbers, k: KeyTangents<Num>, sid
   const i = model.lookup.segment;
   const b = sub('b', leaving ? 1 : 2);
   const p = sub('p', k.key);
-  const op = leaving ? '+' : '−';
   const value = n.controls[leaving ? 1 : 2]!;
   const inU = tcbOf(k, model) !== null || (k.source === 'rule' && typeof model.spline.options.tangents !== 'string');
   const dt = minus(sub('t', i + 1), sub('t', i));
   const dtValue = paren(N(model.lookup.t1, true), '−', N(model.lookup.t0, true));
   const sign = mn(leaving ? '⁺' : '⁻');
+  const op = leaving ? '+' : '−';
+  // With the numbers in, a negative offset is subtracted (2 − 1/3), as a student writes it, not added as a negative (2 + −1/3).
+  const offset = inU ? side.d : side.slope;
+  const negative = toNumber(offset) < 0;
+  const numberOp = negative ? (leaving ? '−' : '+') : op;
+  const size = N(magnitude(offset), !inU);
+  const pValue = N(model.spline.keys[k.key]!.p);
   if (inU) {
-    return [math([b, '=', p, op, mfrac(mrow(sub('d', k.key), sign), mn('3'))]), math(['=', N(model.spline.keys[k.key]!.p), op, mfrac(N(side.d), mn('3')), '=', N(value)])];
+    return [math([b, '=', p, op, mfrac(mrow(sub('d', k.key), sign), mn('3'))]), math(['=', pValue, numberOp, mfrac(size, mn('3')), '=', N(value)])];
   }
   const m = mrow(sub('m', k.key), sign);
   const length: MathChild[] = side.weight === null ? [mfrac(dt, mn('3'))] : [N(side.weight), dot, dt];
   const lengthValue: MathChild[] = side.weight === null ? [mfrac(dtValue, mn('3'))] : [N(side.weight), dot, dtValue];
-  return [math([b, '=', p, op, m, dot, ...length]), math(['=', N(model.spline.keys[k.key]!.p), op, N(side.slope, true), dot, ...lengthValue, '=', N(value)])];
+  return [math([b, '=', p, op, m, dot, ...length]), math(['=', pValue, numberOp, size, dot, ...lengthValue, '=', N(value)])];
 }
 
 const THIRDS =
