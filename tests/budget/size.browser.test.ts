@@ -117,15 +117,17 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // s6-build16 (issue 16: construction's grid and guess found from the last knot's and bucket's place, not
 // in passes over every key; same command): 53.87 / 112.75 KB demo (the app chunk +173 B), 54.08 / 106.87 KB
 // spline-lookup.js, 107.22 KB the one file, 61.49 KB embed.html; budgets those, rounded up.
-const DEMO_FIRST_BUDGET = 53.9 * 1024;
-const DEMO_ALL_BUDGET = 112.8 * 1024;
-const EMBED_BUDGET = 54.1 * 1024;
-const EMBED_ALL_BUDGET = 106.9 * 1024;
+// The labels kept off the dashed lines outside the keys (s7, same command): 54.00 / 112.92 KB demo,
+// 54.21 / 107.00 KB spline-lookup.js, 107.38 KB the one file, 61.62 KB embed.html; budgets those, rounded up.
+const DEMO_FIRST_BUDGET = 54.1 * 1024;
+const DEMO_ALL_BUDGET = 113.0 * 1024;
+const EMBED_BUDGET = 54.3 * 1024;
+const EMBED_ALL_BUDGET = 107.1 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 107.3 * 1024;
+const EMBED_SINGLE_BUDGET = 107.4 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 61.5 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 61.7 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;

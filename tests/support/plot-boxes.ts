@@ -50,6 +50,17 @@ export const plotBoxesInPage: InPage<null, PlotBoxes> = () => {
       markers.push({ x0: X, y0: Y, x1: X + 12 * m.a, y1: Y + 12 * m.d, what: 'faint square' });
     }
   }
+  // The straight dashed lines outside the keys (clamp, extrapolate; a cycle's repeated curve is not one):
+  // a label on one reads as "p₂ = = =". Points every 4 px along the path, as the browser measures it.
+  for (const p of svg.querySelectorAll<SVGPathElement>('g.sl-outside path.sl-outside-line')) {
+    if (!shown(p) || !/^M[^A-Za-z]*L[^A-Za-z]*$/.test(p.getAttribute('d') ?? '')) continue;
+    const ctm = p.getScreenCTM()!;
+    const length = p.getTotalLength();
+    for (let s = 0; s <= length; s += 4) {
+      const q = new DOMPoint(p.getPointAtLength(s).x, p.getPointAtLength(s).y).matrixTransform(ctm);
+      markers.push({ x0: q.x - 2, y0: q.y - 2, x1: q.x + 2, y1: q.y + 2, what: 'the line outside the keys' });
+    }
+  }
   return { labels, markers };
 };
 

@@ -6,7 +6,7 @@ import { collisions, plotBoxes as boxes } from '../support/plot-boxes';
 
 /*
  * Labels on the plot never cover each other or a marker (key dot, control point, the current
- * point, the faint handle squares, de Casteljau's points), over the presets, the lecture's bad
+ * point, the faint handle squares, de Casteljau's points, the dashed lines outside the keys), over the presets, the lecture's bad
  * cases, all four steps, both interpolations and four viewports. Boxes come from the browser's
  * own layout (getBoundingClientRect; the squares from their path), not from the placement code.
  */

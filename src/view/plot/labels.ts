@@ -34,7 +34,6 @@ const spotOf = (t: SVGTextElement, dx = 0, dy = 0): Spot => ({
 
 const text = (t: Element | null | undefined): t is SVGTextElement => !!t && (t.textContent ?? '') !== '';
 
-/** The markers labels must leave free: key dots, the current point, control points, handle squares, de Casteljau's points. */
 /** The other out-of-range rule's point at t (step 4, outside the keys), where it is drawn. */
 function otherPoint(svg: SVGSVGElement): [number, number] | null {
   const c = svg.querySelector<SVGCircleElement>('g.sl-other-rule:not([display="none"]) circle.sl-other-point');
@@ -46,6 +45,7 @@ function overshootMarks(svg: SVGSVGElement): [number, number, SVGGElement][] {
   return [...svg.querySelectorAll<SVGGElement>('g.sl-compare-overlay g.sl-overshoot')].map((g) => [Number(g.dataset.x), Number(g.dataset.y), g]);
 }
 
+/** The markers labels must leave free: key dots, the current point, control points, handle squares, de Casteljau's points, the lines outside the keys. */
 function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
   const { frame, lookup, spline, state } = model;
   const { x, y } = frame;
@@ -86,7 +86,24 @@ function markersOf(svg: SVGSVGElement, model: PlotModel): Box[] {
     levels.slice(1).forEach((lv, j) => lv.forEach(([t, p]) => out.push(around(x(t), y(p), j + 2 === levels.length ? 10 : 7))));
   }
   for (const [mx, my] of overshootMarks(svg)) out.push(around(mx, my, 9));
+  for (const [x0, y0, x1, y1] of outsideLines(svg)) {
+    const steps = Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 8);
+    for (let k = 0; k <= steps; k++) out.push(around(x0 + ((x1 - x0) * k) / steps, y0 + ((y1 - y0) * k) / steps, 4));
+  }
   return out;
+}
+
+/**
+ * The straight dashed lines outside the keys (clamp's flat one, extrapolate's along the end slope):
+ * a label on one reads as "p₂ = = =". A cycle's repeated curve is left to the labels, as the curve is.
+ */
+function outsideLines(svg: SVGSVGElement): [number, number, number, number][] {
+  const lines: [number, number, number, number][] = [];
+  for (const path of svg.querySelectorAll('g.sl-outside path.sl-outside-line')) {
+    const m = /^M(-?[\d.]+),(-?[\d.]+)L(-?[\d.]+),(-?[\d.]+)$/.exec(path.getAttribute('d') ?? '');
+    if (m) lines.push([Number(m[1]), Number(m[2]), Number(m[3]), Number(m[4])]);
+  }
+  return lines;
 }
 
 function fixed(node: SVGTextElement, size: number, bold: boolean): Item {
