@@ -171,3 +171,39 @@ describe('keyboard details (item 9)', () => {
       expect(await activeName(page)).toMatch(/^Key 0:/);
     }));
 });
+
+describe('the step list at 1280×720', () => {
+  /** Where each card is against the list it scrolls in: whole, out of view, or cut at the list's top or bottom. */
+  const cardsSeen = (page: Page) =>
+    page.evaluate(() => {
+      const list = document.querySelector('.sl-cards')!.getBoundingClientRect();
+      return [...document.querySelectorAll<HTMLElement>('.sl-card')].map((card) => {
+        const r = card.getBoundingClientRect();
+        if (r.bottom <= list.top + 0.5 || r.top >= list.bottom - 0.5) return 'out';
+        if (r.top < list.top - 0.5) return 'cut at the top';
+        return r.bottom > list.bottom + 0.5 ? 'cut at the bottom' : 'whole';
+      });
+    });
+
+  it('scrolls the current card in whole and starts at a card’s top: no card is cut across its heading', () =>
+    withDemo('?keys=0:0,2:2,5:-4&interpolation=catmull-rom&t=3&step=1', async ({ page }) => {
+      // Catmull-Rom's step 3 card is the tallest: the four cards do not fit in 720 px, so the list scrolls.
+      const current = (step: number) => expect.poll(async () => (await cardsSeen(page))[step - 1]).toBe('whole');
+      const noneCutAtTheTop = async () => expect(await cardsSeen(page)).not.toContain('cut at the top');
+      await current(1);
+      await noneCutAtTheTop();
+      await page.click('button:has-text("Next")');
+      await page.click('button:has-text("Next")');
+      await current(3);
+      // The least scroll that shows card 3 whole cuts card 1 across its middle; the list starts at card 2 instead.
+      expect((await cardsSeen(page)).slice(0, 3)).toEqual(['out', 'whole', 'whole']);
+      await page.click('button:has-text("Next")');
+      // Card 4 ends the list: scrolled to its end, the card above may be cut, as card 4 is at step 1.
+      await current(4);
+      await page.click('button:has-text("Previous")');
+      await page.click('button:has-text("Previous")');
+      await page.click('button:has-text("Previous")');
+      await current(1);
+      await noneCutAtTheTop();
+    }, { width: 1280, height: 720 }));
+});

@@ -176,12 +176,18 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
     return spoken;
   }
 
+  /**
+   * Scroll the current card into the list, the view starting at a card's top (a card cut across its
+   * heading reads as a different card): the earliest card from which the current one is whole.
+   */
   function reveal(): void {
     const li = list.querySelector<HTMLElement>('[aria-current="step"]');
     if (!li || list.scrollHeight <= list.clientHeight) return;
-    const top = li.offsetTop - list.offsetTop;
-    if (top < list.scrollTop) list.scrollTop = top;
-    else if (top + li.offsetHeight > list.scrollTop + list.clientHeight) list.scrollTop = top + li.offsetHeight - list.clientHeight;
+    const top = (card: HTMLElement) => card.offsetTop - cards[0]!.li.offsetTop;
+    const bottom = top(li) + li.offsetHeight;
+    if (top(li) >= list.scrollTop && bottom <= list.scrollTop + list.clientHeight) return;
+    const first = cards.map((card) => card.li).find((card) => top(card) <= top(li) && bottom - top(card) <= list.clientHeight) ?? li;
+    list.scrollTop = top(first);
   }
 
   /**
