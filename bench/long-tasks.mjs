@@ -10,6 +10,7 @@
 // summed: TBT's definition, unsimulated). On a shared machine those wall times grow with the load
 // (a task waits for a core), so the same is also computed from the trace's CPU time of each task on
 // the pages' main threads (devtools.timeline RunTask, its thread time, times the rate): "CPU".
+// The same trace counts the synchronous font lookups the pages' main threads waited on, and the wait.
 //
 // Usage: node bench/long-tasks.mjs [--runs=7] [--dist=DIR] [--against=DIR] [--pages=demo,course,embed] [--rate=4]
 // --against alternates a second build (e.g. main's dist/) run by run with this one.
@@ -58,12 +59,25 @@ function allDrawn() {
   return figures.every((f) => f.querySelector('svg[data-plot="main"] path.sl-curve')?.getAttribute('d') && !f.matches('[aria-busy="true"]') && !f.querySelector('[aria-busy="true"]'));
 }
 
-/** The thread time (ms) of every task on a renderer's main thread, times RATE: what it would take on the slowed CPU, unshared. */
-function mainThreadTasks(events) {
-  // The pages' renderers, not the browser's own (its new-tab page is a "WebUI Top Renderer").
+/** The events on the pages' renderers' main threads (not the browser's own: its new-tab page is a "WebUI Top Renderer"). */
+function onMainThreads(events) {
   const renderers = new Set(events.filter((e) => e.ph === 'M' && e.name === 'process_name' && e.args?.name === 'Renderer').map((e) => e.pid));
   const main = new Set(events.filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain' && renderers.has(e.pid)).map((e) => `${e.pid}:${e.tid}`));
-  return events.filter((e) => e.name === 'RunTask' && e.ph === 'X' && e.tdur !== undefined && main.has(`${e.pid}:${e.tid}`)).map((e) => (e.tdur / 1000) * RATE);
+  return events.filter((e) => e.ph === 'X' && main.has(`${e.pid}:${e.tid}`));
+}
+
+/** The thread time (ms) of every task on a renderer's main thread, times RATE: what it would take on the slowed CPU, unshared. */
+const mainThreadTasks = (main) => main.filter((e) => e.name === 'RunTask' && e.tdur !== undefined).map((e) => (e.tdur / 1000) * RATE);
+
+/**
+ * Chromium on Linux asks the browser process, synchronously, for each font family a layout meets
+ * first, each size and style of a face (its render style), and each character its fonts lack: the
+ * renderer waits (wall time, not its CPU), however fast the page's own code is. How many, and the wait.
+ */
+const FONT_LOOKUPS = ['FontDataManager::onMatchFamilyStyle', 'WebSandboxSupportLinux::GetWebFontRenderStyleForStrike', 'WebSandboxSupportLinux::GetFallbackFontForCharacter'];
+function fontLookups(main) {
+  const found = main.filter((e) => FONT_LOOKUPS.includes(e.name));
+  return { count: found.length, ms: found.reduce((s, e) => s + e.dur / 1000, 0) };
 }
 
 async function run(url) {
@@ -74,13 +88,15 @@ async function run(url) {
     await page.addInitScript(observeLongTasks);
     const cdp = await context.newCDPSession(page);
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: RATE });
-    await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', '__metadata'] });
+    await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'fonts', '__metadata'] });
     await page.goto(url);
     await page.waitForFunction(allDrawn, null, { timeout: 60_000, polling: 50 });
     const drawnAt = await page.evaluate(() => performance.now());
     await page.waitForTimeout(1500);
     const tasks = await page.evaluate(() => window.__longTasks);
-    const cpu = mainThreadTasks(JSON.parse((await browser.stopTracing()).toString()).traceEvents).filter((ms) => ms >= 50);
+    const main = onMainThreads(JSON.parse((await browser.stopTracing()).toString()).traceEvents);
+    const cpu = mainThreadTasks(main).filter((ms) => ms >= 50);
+    const fonts = fontLookups(main);
     return {
       longest: Math.max(0, ...tasks.map((t) => t.duration)),
       count: tasks.length,
@@ -90,6 +106,8 @@ async function run(url) {
       cpuLongest: Math.max(0, ...cpu),
       cpuBlocking: cpu.reduce((s, ms) => s + ms - 50, 0),
       cpuTasks: cpu.map(Math.round),
+      fontLookups: fonts.count,
+      fontWait: fonts.ms,
     };
   } finally {
     await browser.close();
@@ -110,10 +128,10 @@ try {
 }
 
 console.log(`Long tasks of the first render, Chromium ${CHROME}, CPU ${RATE}× (CDP), 412×823, fresh browser per run; median of ${RUNS}${AGAINST ? ', the builds alternated run by run' : ''}`);
-console.log('| page | build | longest task (ms) | long tasks | blocking time (ms) | all drawn at (ms) | CPU: longest task (ms) | CPU: blocking time (ms) |');
-console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |');
+console.log('| page | build | longest task (ms) | long tasks | blocking time (ms) | all drawn at (ms) | CPU: longest task (ms) | CPU: blocking time (ms) | sync font lookups | their wait (ms) |');
+console.log('| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
 for (const r of rows) {
   const m = (k) => Math.round(median(r.runs.map((x) => x[k])));
-  console.log(`| ${r.page} | ${r.build} | ${m('longest')} | ${m('count')} | ${m('blocking')} | ${m('drawnAt')} | ${m('cpuLongest')} | ${m('cpuBlocking')} |`);
+  console.log(`| ${r.page} | ${r.build} | ${m('longest')} | ${m('count')} | ${m('blocking')} | ${m('drawnAt')} | ${m('cpuLongest')} | ${m('cpuBlocking')} | ${m('fontLookups')} | ${m('fontWait')} |`);
 }
-for (const r of rows) console.log(`${r.page}, ${r.build}: long tasks per run ${r.runs.map((x) => `[${x.tasks.join(' ')}]`).join(' ')}; CPU ${r.runs.map((x) => `[${x.cpuTasks.join(' ')}]`).join(' ')}`);
+for (const r of rows) console.log(`${r.page}, ${r.build}: long tasks per run ${r.runs.map((x) => `[${x.tasks.join(' ')}]`).join(' ')}; CPU ${r.runs.map((x) => `[${x.cpuTasks.join(' ')}]`).join(' ')}; sync font lookups ${r.runs.map((x) => x.fontLookups).join(' ')}`);
