@@ -6,6 +6,7 @@ import { provideLateRows } from '../view/steps/late';
 import { provideKeyTable } from '../view/late-table';
 import { provideKeymap } from '../view/late-keymap';
 import { provideHandleControls } from '../view/plot/late-handles';
+import { provideInteraction } from '../view/late-interact';
 import { provideTangentSliders } from '../view/tangent-sliders';
 import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
@@ -113,6 +114,8 @@ provideKeyTable(() => import('../view/table'));
 provideKeymap(() => import('../view/keymap'));
 // The b1/b2 controls, which Catmull-Rom shows from step 3 on: loaded the first time a state shows them.
 provideHandleControls(() => import('../view/plot/handle-drag'));
+// The keys' pointer and keyboard handles and the t line's drag (with d3-drag): the first view is a drawing, they come a task after it.
+provideInteraction(() => import('../view/interact'));
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
   : exercising

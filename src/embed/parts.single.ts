@@ -6,6 +6,7 @@ import * as schemes from '../spline/schemes.ts';
 import * as keyTable from '../view/table.ts';
 import * as keymap from '../view/keymap.ts';
 import * as handles from '../view/plot/handle-drag.ts';
+import * as interact from '../view/interact.ts';
 import type { EmbedParts } from './parts.ts';
 
 /**
@@ -13,4 +14,4 @@ import type { EmbedParts } from './parts.ts';
  * page that can hold only one file. A dynamic import here would not split that file but wrap each
  * part in a lazy initialiser.
  */
-export const parts: EmbedParts = { views, lateRows, tangentSliders, exercise, schemes, keyTable, keymap, handles };
+export const parts: EmbedParts = { views, lateRows, tangentSliders, exercise, schemes, keyTable, keymap, handles, interact };

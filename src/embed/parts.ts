@@ -7,6 +7,7 @@ type Schemes = typeof import('../spline/schemes.ts');
 type KeyTable = typeof import('../view/table.ts');
 type Keymap = typeof import('../view/keymap.ts');
 type Handles = typeof import('../view/plot/handle-drag.ts');
+type Interact = typeof import('../view/interact.ts');
 
 /** A part of the figure most pages never show: the module itself, bundled, or a loader of its chunk. */
 export type Part<M> = M | (() => Promise<M>);
@@ -26,6 +27,7 @@ export interface EmbedParts {
   readonly keyTable: Part<KeyTable>;
   readonly keymap: Part<Keymap>;
   readonly handles: Part<Handles>;
+  readonly interact: Part<Interact>;
 }
 
 export const parts: EmbedParts = {
@@ -37,4 +39,5 @@ export const parts: EmbedParts = {
   keyTable: () => import('../view/table.ts'),
   keymap: () => import('../view/keymap.ts'),
   handles: () => import('../view/plot/handle-drag.ts'),
+  interact: () => import('../view/interact.ts'),
 };

@@ -14,6 +14,7 @@ import { provideKeyTable } from '../view/late-table.ts';
 import { provideKeymap } from '../view/late-keymap.ts';
 import { elementSheets } from './element-css.ts';
 import { provideHandleControls } from '../view/plot/late-handles.ts';
+import { provideInteraction } from '../view/late-interact.ts';
 import { parts, type Part } from './parts.ts';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
@@ -55,6 +56,8 @@ provideKeyTable(parts.keyTable);
 provideKeymap(parts.keymap);
 // The b1/b2 controls, the first time a state shows them (Catmull-Rom from step 3).
 provideHandleControls(parts.handles);
+// The keys' pointer and keyboard handles and the t line's drag, a task after the first drawing.
+provideInteraction(parts.interact);
 const loadViews = loaderOf(parts.views);
 type ExerciseModule = typeof import('../view/exercise/session.ts');
 let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;

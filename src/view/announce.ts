@@ -2,20 +2,20 @@ import { el } from './kit/dom';
 
 export interface Alert {
   readonly root: HTMLElement;
-  /** Replace the messages from one source: the page (URL, attributes, export), the key table's cells, or a part's code that did not load (a scheme's, the b1/b2 controls'). */
-  show(source: 'page' | 'table' | 'schemes' | 'handles', messages: readonly string[]): void;
+  /** Replace the messages from one source: the page (URL, attributes, export), the key table's cells, or a part's code that did not load (a scheme's, the b1/b2 controls', the keys' handles'). */
+  show(source: 'page' | 'table' | 'schemes' | 'handles' | 'interaction', messages: readonly string[]): void;
 }
 
 /** The figure's role="alert" list: the page's messages first, then a load's, then the table's. */
 export function createAlert(): Alert {
   const root = el('div', 'sl-alert');
   root.setAttribute('role', 'alert');
-  const shown = { page: [] as readonly string[], table: [] as readonly string[], schemes: [] as readonly string[], handles: [] as readonly string[] };
+  const shown = { page: [] as readonly string[], table: [] as readonly string[], schemes: [] as readonly string[], handles: [] as readonly string[], interaction: [] as readonly string[] };
   return {
     root,
     show(source, messages) {
       shown[source] = messages;
-      root.replaceChildren(...[...shown.page, ...shown.schemes, ...shown.handles, ...shown.table].map((m) => el('p', '', m)));
+      root.replaceChildren(...[...shown.page, ...shown.schemes, ...shown.interaction, ...shown.handles, ...shown.table].map((m) => el('p', '', m)));
     },
   };
 }

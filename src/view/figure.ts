@@ -3,10 +3,8 @@ import type { Problem } from '../model/problem';
 import type { Action, Emit } from './action';
 import { createAlert, createNarration } from './announce';
 import { createController, type Status } from './controller';
-import { createInteraction } from './interact';
 import { figureCommand, keyCommand, type Command } from './keyboard';
 import { button, el } from './kit/dom';
-import { afterPaint } from './kit/part';
 import { createLayout } from './layout';
 import type { PlotMistake, PlotModel } from './model';
 import { createPlot, type MistakeLayers } from './plot/plot';
@@ -15,6 +13,7 @@ import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
 import { createLateKeymap } from './late-keymap';
 import { createLateTable } from './late-table';
+import { createLateInteraction } from './late-interact';
 import { createTimeControl } from './time-control';
 import { createToolbar } from './toolbar';
 import { createWhyViews, type WhyMakers } from './why';
@@ -120,11 +119,12 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const loadViews = options.loadViews;
   const why = createWhyViews(uid, plot.svg, emit, loadViews && (() => Promise.all([loadViews(), loadSchemes()]).then(([m]) => m)), (m) => plot.arrange(m));
   plotCol.append(why.under);
-  const interaction = createInteraction(
+  const interaction = createLateInteraction(
     plotWrap,
     { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (text) => narration.say(text), problems: (messages) => alert.show('handles', messages) },
     editable,
     !exercise,
+    (messages) => alert.show('interaction', messages),
   );
   const steps = has('steps') ? createStepsPanel(uid, emit) : null;
   const time = createTimeControl(uid, { emit, act });
@@ -158,8 +158,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   /**
    * The first drawing is what the first view shows: the plot, the t control and the current step's
-   * card. The rest (the other cards, the keys' pointer and keyboard handles) comes in a task after
-   * that is painted, so the first render is two shorter tasks, not one long one (issue 12's TBT);
+   * card. The rest (the other cards, the keys' pointer and keyboard handles, whose code loads
+   * meanwhile: late-interact.ts) comes in a task after that is painted, so the first render is two shorter tasks, not one long one (issue 12's TBT);
    * `main` is aria-busy until then (the README's "a figure is complete when nothing in it is aria-busy").
    */
   let firstView = true;
@@ -176,7 +176,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   function draw(model: PlotModel, redraw: Redraw, status: Status): void {
     const { state } = model;
-    if (firstView && !latest) afterPaint(win, completeView);
+    if (firstView && !latest) interaction.build(main, completeView);
     latest = model;
     if (firstView) {
       // Only what the first view shows; completeView() draws the rest from the latest model.

@@ -59,7 +59,7 @@ export function createInteraction(container: HTMLElement, handlers: InteractHand
   // b1 and b2 under the keys: where a short handle overlaps its key, the key is grabbed.
   const handleLayer = svg.append('g').attr('class', 'sl-b-handles');
   const keyLayer = svg.append('g').attr('class', 'sl-key-handles');
-  const bHandles = editable ? createLateHandleControls(handleLayer, () => el, handlers) : null;
+  const bHandles = editable ? createLateHandleControls(handleLayer, () => el, handlers, drag) : null;
   let model: PlotModel | null = null;
 
   const setT = (e: PointerDrag) => {

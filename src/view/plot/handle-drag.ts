@@ -1,4 +1,4 @@
-import { drag, type D3DragEvent } from 'd3-drag';
+import type { D3DragEvent, drag as d3Drag } from 'd3-drag';
 import { select, type Selection } from 'd3-selection';
 import type { HandleMode, Spline } from '../../spline/core';
 import { keyHandleState, type HandleSide } from '../../model/key-edits';
@@ -108,7 +108,17 @@ export function handleChange(before: HandleMode, state: AppState, index: number,
 const toggled = (mode: 'aligned' | 'broken') => (mode === 'aligned' ? 'broken' : 'aligned');
 const idOf = (t: Target) => `${t.index}${t.side}`;
 
-export function createHandleControls(layer: Selection<SVGGElement, unknown, null, undefined>, container: () => SVGSVGElement, handlers: HandleHandlers): HandleControls {
+/**
+ * `drag` is d3-drag's, as the interaction layer (interact.ts) has it: its chunk, loaded first, holds
+ * d3-drag, where an import of its own here would put d3-drag in a third chunk that the interaction
+ * layer waits for, a round trip after its own.
+ */
+export function createHandleControls(
+  layer: Selection<SVGGElement, unknown, null, undefined>,
+  container: () => SVGSVGElement,
+  handlers: HandleHandlers,
+  drag: typeof d3Drag,
+): HandleControls {
   let model: PlotModel | null = null;
   const targetOfEvent = (e: EventTarget | null): Target | null => {
     const node = (e as Element | null)?.closest?.('rect.sl-b-handle');

@@ -1,3 +1,4 @@
+import type { drag as d3Drag } from 'd3-drag';
 import type { Selection } from 'd3-selection';
 import { latePart, useAfterPaint } from '../kit/part';
 import type { PlotModel } from '../model';
@@ -27,6 +28,7 @@ export function createLateHandleControls(
   layer: Selection<SVGGElement, unknown, null, undefined>,
   container: () => SVGSVGElement,
   handlers: LateHandleHandlers,
+  drag: typeof d3Drag,
 ): HandleControls {
   const node = layer.node()!;
   let real: HandleControls | null = null;
@@ -41,7 +43,7 @@ export function createLateHandleControls(
   function build(m: Handles): void {
     waiting = false;
     forgetFailure();
-    real = m.createHandleControls(layer, container, handlers);
+    real = m.createHandleControls(layer, container, handlers, drag);
     if (latest) real.render(latest);
   }
 

@@ -1,0 +1,69 @@
+import { latePart, useAfterPaint } from './kit/part';
+import type { Interaction, InteractHandlers } from './interact';
+import type { PlotModel } from './model';
+
+type Interact = typeof import('./interact');
+
+const interact = latePart<Interact>('pointer and keyboard handles', 'provideInteraction');
+
+/** Where the interaction layer's code comes from (see provideLateRows): a chunk (the demo) or the module, bundled (the element). */
+export const provideInteraction = (from: Interact | (() => Promise<Interact>)) => interact.provide(from);
+
+export interface LateInteraction extends Omit<Interaction, 'svg'> {
+  /**
+   * Load the layer (its download starts now) and build it a task after the next paint, `place`
+   * aria-busy until then; `then` runs once it is built, or once the figure has said why it is not.
+   */
+  build(place: Element, then: () => void): void;
+}
+
+/**
+ * The keys' pointer and keyboard handles and the t line's drag (interact.ts, with d3-drag), out of
+ * the first load: the first view is a drawing, and the figure draws its handles a task after the
+ * first paint anyway (figure.ts completeView). Nothing can be pressed or dragged before they are
+ * there, so nothing is lost; a failed load says so in the figure's alert, and the next change tries again.
+ */
+export function createLateInteraction(
+  container: HTMLElement,
+  handlers: InteractHandlers,
+  editable: boolean,
+  movableT: boolean,
+  /** Why the layer is not there; none once it is. */
+  problems: (messages: readonly string[]) => void,
+): LateInteraction {
+  let real: Interaction | null = null;
+  let latest: PlotModel | null = null;
+  let retry: { place: Element; then: () => void } | null = null;
+
+  function build(place: Element, then: () => void): void {
+    retry = null;
+    useAfterPaint(
+      interact,
+      place,
+      (m) => {
+        real = m.createInteraction(container, handlers, editable, movableT);
+        problems([]);
+        then();
+      },
+      (why) => {
+        retry = { place, then: () => latest && real?.render(latest) };
+        problems([`The keys’ drag and keyboard handles could not be loaded (${why}); the next change tries again.`]);
+        then();
+      },
+    );
+  }
+
+  /** A change while the layer is not there: remembered, and after a failed load, another try. */
+  const wait = (model: PlotModel) => {
+    latest = model;
+    if (retry) build(retry.place, retry.then);
+  };
+
+  return {
+    build,
+    render: (model) => (real ? real.render(model) : wait(model)),
+    renderLookup: (model) => (real ? real.renderLookup(model) : wait(model)),
+    renderKeys: (model, indices) => (real ? real.renderKeys(model, indices) : wait(model)),
+    focusKey: (index) => real?.focusKey(index),
+  };
+}
