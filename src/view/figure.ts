@@ -5,6 +5,7 @@ import { createAlert, createNarration } from './announce';
 import { createController, type Status } from './controller';
 import { figureCommand, keyCommand, type Command } from './keyboard';
 import { button, el } from './kit/dom';
+import { afterPaint } from './kit/part';
 import { createLayout } from './layout';
 import type { PlotMistake, PlotModel } from './model';
 import { createPlot, type MistakeLayers } from './plot/plot';
@@ -158,9 +159,10 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   /**
    * The first drawing is what the first view shows: the plot, the t control and the current step's
-   * card. The rest (the other cards, the keys' pointer and keyboard handles, whose code loads
-   * meanwhile: late-interact.ts) comes in a task after that is painted, so the first render is two shorter tasks, not one long one (issue 12's TBT);
-   * `main` is aria-busy until then (the README's "a figure is complete when nothing in it is aria-busy").
+   * card. The rest (the other cards, the keys' pointer and keyboard handles) comes in a task after
+   * that is painted, so the first render is two shorter tasks, not one long one (issue 12's TBT);
+   * `main` is aria-busy until then (the README's "a figure is complete when nothing in it is
+   * aria-busy"). The handles' code loads meanwhile (late-interact.ts), the plot's wrapper busy until they are in.
    */
   let firstView = true;
   let latest: PlotModel | null = null;
@@ -176,7 +178,11 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   function draw(model: PlotModel, redraw: Redraw, status: Status): void {
     const { state } = model;
-    if (firstView && !latest) interaction.build(main, completeView);
+    if (firstView && !latest) {
+      afterPaint(win, completeView);
+      // Their own place busy until they are in: their chunk may come after the other cards.
+      interaction.build(plotWrap, () => latest && interaction.render(latest));
+    }
     latest = model;
     if (firstView) {
       // Only what the first view shows; completeView() draws the rest from the latest model.

@@ -1,6 +1,5 @@
 import { latePart, useAfterPaint } from './kit/part';
 import type { Interaction, InteractHandlers } from './interact';
-import type { PlotModel } from './model';
 
 type Interact = typeof import('./interact');
 
@@ -12,16 +11,17 @@ export const provideInteraction = (from: Interact | (() => Promise<Interact>)) =
 export interface LateInteraction extends Omit<Interaction, 'svg'> {
   /**
    * Load the layer (its download starts now) and build it a task after the next paint, `place`
-   * aria-busy until then; `then` runs once it is built, or once the figure has said why it is not.
+   * aria-busy until then; `then` runs once it is built (a failed load is said in the figure's alert,
+   * and the next change tries again).
    */
   build(place: Element, then: () => void): void;
 }
 
 /**
  * The keys' pointer and keyboard handles and the t line's drag (interact.ts, with d3-drag), out of
- * the first load: the first view is a drawing, and the figure draws its handles a task after the
- * first paint anyway (figure.ts completeView). Nothing can be pressed or dragged before they are
- * there, so nothing is lost; a failed load says so in the figure's alert, and the next change tries again.
+ * the first load: the first view is a drawing, and the figure drew its handles a task after the
+ * first paint anyway. Nothing can be pressed or dragged before they are there, so nothing is lost;
+ * a failed load says so in the figure's alert, and the next change tries again.
  */
 export function createLateInteraction(
   container: HTMLElement,
@@ -32,7 +32,6 @@ export function createLateInteraction(
   problems: (messages: readonly string[]) => void,
 ): LateInteraction {
   let real: Interaction | null = null;
-  let latest: PlotModel | null = null;
   let retry: { place: Element; then: () => void } | null = null;
 
   function build(place: Element, then: () => void): void {
@@ -46,24 +45,22 @@ export function createLateInteraction(
         then();
       },
       (why) => {
-        retry = { place, then: () => latest && real?.render(latest) };
+        retry = { place, then };
         problems([`The keys’ drag and keyboard handles could not be loaded (${why}); the next change tries again.`]);
-        then();
       },
     );
   }
 
-  /** A change while the layer is not there: remembered, and after a failed load, another try. */
-  const wait = (model: PlotModel) => {
-    latest = model;
+  /** A change while the layer is not there: after a failed load, another try (`then` draws the latest). */
+  const wait = () => {
     if (retry) build(retry.place, retry.then);
   };
 
   return {
     build,
-    render: (model) => (real ? real.render(model) : wait(model)),
-    renderLookup: (model) => (real ? real.renderLookup(model) : wait(model)),
-    renderKeys: (model, indices) => (real ? real.renderKeys(model, indices) : wait(model)),
+    render: (model) => (real ? real.render(model) : wait()),
+    renderLookup: (model) => (real ? real.renderLookup(model) : wait()),
+    renderKeys: (model, indices) => (real ? real.renderKeys(model, indices) : wait()),
     focusKey: (index) => real?.focusKey(index),
   };
 }

@@ -117,15 +117,22 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // s6-build16 (issue 16: construction's grid and guess found from the last knot's and bucket's place, not
 // in passes over every key; same command): 53.87 / 112.75 KB demo (the app chunk +173 B), 54.08 / 106.87 KB
 // spline-lookup.js, 107.22 KB the one file, 61.49 KB embed.html; budgets those, rounded up.
-const DEMO_FIRST_BUDGET = 53.9 * 1024;
-const DEMO_ALL_BUDGET = 112.8 * 1024;
-const EMBED_BUDGET = 54.1 * 1024;
-const EMBED_ALL_BUDGET = 106.9 * 1024;
+// s7-size (issue 12; same command, main at 5e3fc59 measured 53.84 / 112.73 demo, 54.06 / 106.85
+// spline-lookup.js, 107.19 the one file, 61.46 embed.html): the keys' pointer and keyboard handles and
+// the t line's drag (interact.ts with d3-drag and d3-dispatch: view/late-interact.ts) loaded while the
+// first view is drawn, built a task after its paint as before: 51.37 / 113.60 KB demo (+0.9 with every
+// chunk: the chunk's header and imports, the stand-in and its message), 51.56 / 107.48 KB
+// spline-lookup.js, 107.48 KB the one file (+0.3: the stand-in, bundled), 59.00 KB embed.html. Budgets:
+// those, rounded up to 0.1 KB. The 45 KB targets are still open (see BENCHMARKS.md, seventh stop).
+const DEMO_FIRST_BUDGET = 51.4 * 1024;
+const DEMO_ALL_BUDGET = 113.6 * 1024;
+const EMBED_BUDGET = 51.6 * 1024;
+const EMBED_ALL_BUDGET = 107.5 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 107.3 * 1024;
+const EMBED_SINGLE_BUDGET = 107.5 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 61.5 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 59.1 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -179,19 +186,19 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the tangent
-    // sliders, the key table, the "?" list, the b1/b2 controls, a key's own edits (which only those emit), the
+    // sliders, the key table, the "?" list, the keys' handles (with d3-drag), the b1/b2 controls, a key's own edits (which only those emit), the
     // exercise parameters' reader, Share, the export, the service worker's registration and the math's schemes
     // beyond the lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'interact', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
-    // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts, handle-intents.ts and
-    // exercise/from-state.ts hold are not in the first load.
+    // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts, handle-intents.ts,
+    // exercise/from-state.ts and interact.ts hold are not in the first load (nor d3-drag's).
     const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
-    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring']) expect(firstCode, words).not.toContain(words);
+    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring', 'Shift for bigger steps', 'touch-action']) expect(firstCode, words).not.toContain(words);
     // Nor Vite's preload helper (it asks whether the browser knows modulepreload): a lazy chunk's import is the import alone.
     expect(firstCode, 'the preload helper').not.toMatch(/relList/);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
@@ -203,7 +210,7 @@ describe('size budgets (gzip -9)', () => {
     const size = first.reduce((sum, f) => sum + gzip(f), 0);
     console.log(`embed.html JS, first load: ${first.map((f) => `${f.slice(DIST.length + 1)} ${kb(gzip(f))}`).join(', ')}; ${kb(size)} (budget ${kb(EMBED_PAGE_FIRST_BUDGET)})`);
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes', 'table', 'keymap', 'handle-drag']) expect(first.map(name), lazy).not.toContain(lazy);
+    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes', 'table', 'keymap', 'interact', 'handle-drag']) expect(first.map(name), lazy).not.toContain(lazy);
     expect(size).toBeLessThanOrEqual(EMBED_PAGE_FIRST_BUDGET);
   });
 
@@ -227,7 +234,7 @@ describe('size budgets (gzip -9)', () => {
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
-    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'keymap', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
+    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'interact', 'keymap', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
     for (const file of [EMBED, ...chunks]) {
       for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
         const target = resolve(dirname(file), ref);

@@ -184,6 +184,10 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       expect([unstyled.frame, unstyled.card]).toEqual(['16px', '0px']);
       expect(unstyled.hidden).toBeGreaterThan(20);
       expect(s.warnings).toEqual([expect.stringMatching(/^<spline-lookup>: its styles \(http:.+\/no-folder\/spline-lookup\/spline-lookup-[\w-]{8}\.css\) could not be loaded \(HTTP 404\); the figures work, unstyled$/)]);
+      // The keys' drag handles are in the folder too: the figure says so, and draws no handle.
+      await ready(s.page, '#a');
+      expect(await alertsOf(s.page, '#a')).toMatch(/The keys’ drag and keyboard handles could not be loaded \(.+\); the next change tries again\./);
+      expect(await s.page.locator('#a circle.sl-key-handle').count()).toBe(0);
       // Cardinal's math is in the folder: the change says it could not be applied and the figure keeps linear's p = 0.
       await set(s.page, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
       await s.page.waitForFunction(() => /The choice could not be applied: its code could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));

@@ -5,7 +5,7 @@ import { closeBrowser, currentUrl, hookValue, openPage, ready, url } from '../su
 afterAll(closeBrowser);
 
 /*
- * The key table, the "?" list and the b1/b2 controls come after the first drawing, and the step rows
+ * The key table, the "?" list, the keys' handles and the b1/b2 controls come after the first drawing, and the step rows
  * beyond the lecture's when first needed (issue 12: out of the first load,
  * and out of its long task). Their chunks are held here until the test lets them go, so what the
  * page does in between is certain rather than a race with the network.
@@ -213,6 +213,56 @@ describe('parts built after the first drawing', () => {
       await page.selectOption('select[data-control="interpolation"]', 'linear');
       await ready(page);
       expect(await page.locator('[role="alert"]').innerText()).not.toContain('b₁ and b₂');
+    } finally {
+      await s.close();
+    }
+  });
+
+  it("the keys' handles: their chunk is asked for with the first view; until it is in, the plot's wrapper is aria-busy with no key handle, the cards filled; then key 1 nudged up by 0.1 gives p = (2/3)·2.1 − (1/3)·4 = 1/15", async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const interact = await hold(page, 'interact');
+      await page.goto(url('index.html'));
+      await interact.requested;
+      // The other cards do not wait for the handles: step 4's p = 0 while the chunk is held.
+      await page.waitForSelector('.sl-main:not([aria-busy])');
+      expect(await hookValue(page, 'p')).toBe('0');
+      expect(await page.getAttribute('.sl-plot-wrap', 'aria-busy')).toBe('true');
+      expect(await page.locator('circle.sl-key-handle').count()).toBe(0);
+      await interact.release();
+      await ready(page);
+      expect(await page.locator('circle.sl-key-handle').count()).toBe(3);
+      await page.locator('circle.sl-key-handle').nth(1).focus();
+      await page.keyboard.press('ArrowUp');
+      await ready(page);
+      expect(Number(await hookValue(page, 'p'))).toBeCloseTo(1 / 15, 12);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it("the keys' handles that could not be loaded: the figure's alert says so, the figure is not busy and its numbers are right; the next change loads them", async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const interact = await hold(page, 'interact');
+      await page.goto(url('index.html'));
+      await interact.requested;
+      await interact.fail();
+      await ready(page);
+      expect(await page.locator('[role="alert"]').innerText()).toMatch(/The keys’ drag and keyboard handles could not be loaded \(.+\); the next change tries again\./);
+      expect(await page.getAttribute('.sl-plot-wrap', 'aria-busy')).toBeNull();
+      expect(await page.locator('circle.sl-key-handle').count()).toBe(0);
+      expect(await hookValue(page, 'p')).toBe('0');
+      await interact.release();
+      await page.locator('.sl-cards').focus();
+      await page.keyboard.press(']');
+      await ready(page);
+      expect(await currentUrl(page)).toContain('t=3.1');
+      expect(await page.locator('circle.sl-key-handle').count()).toBe(3);
+      expect(await page.locator('[role="alert"]').innerText()).not.toContain('could not be loaded');
     } finally {
       await s.close();
     }
