@@ -134,15 +134,15 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
       const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
-      // The first render is the entry's alone; a task after it the hidden "?" list comes.
-      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap'))]);
+      // The first render is the entry's alone; a task after it the hidden "?" list and the keys' handles come.
+      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap')), expect.stringMatching(chunk('interact'))]);
       // Its CSS is the one file beside it, fetched from the script's folder, not the page's.
       expect(s.fetched).toEqual([expect.stringMatching(/^\/course\/week-3\/spline-lookup\/spline-lookup-[\w-]{8}\.css$/)]);
       expect(await styled(s.page)).toEqual(STYLED);
       expect(s.warnings).toEqual([]);
       await everyPart(s.page);
       // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set.
-      expect(s.scripts.slice(2).sort()).toEqual([
+      expect(s.scripts.slice(3).sort()).toEqual([
         expect.stringMatching(chunk('key-intents')),
         expect.stringMatching(chunk('late-rows')),
         expect.stringMatching(chunk('matrix')),

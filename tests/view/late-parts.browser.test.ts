@@ -44,13 +44,14 @@ async function firstVisitScripts(page: Page): Promise<string[]> {
   return scripts;
 }
 
-/** The demo at `query` with the chunk `name` aborted, once the page says it is done. */
-async function withoutChunk(page: Page, name: string, query = ''): Promise<void> {
+/** The demo at `query` with the chunk `name` aborted, once the page says it is done; `release` lets the next request through. */
+async function withoutChunk(page: Page, name: string, query = '') {
   const chunk = await hold(page, name);
   await page.goto(url(`index.html${query}`));
   await chunk.requested;
   await chunk.fail();
   await ready(page);
+  return chunk;
 }
 
 describe('parts built after the first drawing', () => {
@@ -247,11 +248,7 @@ describe('parts built after the first drawing', () => {
     const s = await openPage('');
     try {
       const { page } = s;
-      const interact = await hold(page, 'interact');
-      await page.goto(url('index.html'));
-      await interact.requested;
-      await interact.fail();
-      await ready(page);
+      const interact = await withoutChunk(page, 'interact');
       expect(await page.locator('[role="alert"]').innerText()).toMatch(/The keys’ drag and keyboard handles could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-plot-wrap', 'aria-busy')).toBeNull();
       expect(await page.locator('circle.sl-key-handle').count()).toBe(0);
