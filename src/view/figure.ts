@@ -3,7 +3,6 @@ import type { Problem } from '../model/problem';
 import type { Action, Emit } from './action';
 import { createAlert, createNarration } from './announce';
 import { createController, type Status } from './controller';
-import { createInteraction } from './interact';
 import { figureCommand, keyCommand, type Command } from './keyboard';
 import { button, el } from './kit/dom';
 import { afterPaint } from './kit/part';
@@ -15,6 +14,7 @@ import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
 import { createLateKeymap } from './late-keymap';
 import { createLateTable } from './late-table';
+import { createLateInteraction } from './late-interact';
 import { createTimeControl } from './time-control';
 import { createToolbar } from './toolbar';
 import { createWhyViews, type WhyMakers } from './why';
@@ -120,11 +120,12 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const loadViews = options.loadViews;
   const why = createWhyViews(uid, plot.svg, emit, loadViews && (() => Promise.all([loadViews(), loadSchemes()]).then(([m]) => m)), (m) => plot.arrange(m));
   plotCol.append(why.under);
-  const interaction = createInteraction(
+  const interaction = createLateInteraction(
     plotWrap,
     { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (text) => narration.say(text), problems: (messages) => alert.show('handles', messages) },
     editable,
     !exercise,
+    (messages) => alert.show('interaction', messages),
   );
   const steps = has('steps') ? createStepsPanel(uid, emit) : null;
   const time = createTimeControl(uid, { emit, act });
@@ -160,7 +161,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
    * The first drawing is what the first view shows: the plot, the t control and the current step's
    * card. The rest (the other cards, the keys' pointer and keyboard handles) comes in a task after
    * that is painted, so the first render is two shorter tasks, not one long one (issue 12's TBT);
-   * `main` is aria-busy until then (the README's "a figure is complete when nothing in it is aria-busy").
+   * `main` is aria-busy until then (the README's "a figure is complete when nothing in it is
+   * aria-busy"). The handles' code loads meanwhile (late-interact.ts), the plot's wrapper busy until they are in.
    */
   let firstView = true;
   let latest: PlotModel | null = null;
@@ -176,7 +178,11 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   function draw(model: PlotModel, redraw: Redraw, status: Status): void {
     const { state } = model;
-    if (firstView && !latest) afterPaint(win, completeView);
+    if (firstView && !latest) {
+      afterPaint(win, completeView);
+      // Their own place busy until they are in: their chunk may come after the other cards.
+      interaction.build(plotWrap, () => latest && interaction.render(latest));
+    }
     latest = model;
     if (firstView) {
       // Only what the first view shows; completeView() draws the rest from the latest model.

@@ -134,15 +134,15 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
       const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
-      // The first render is the entry's alone; a task after it the hidden "?" list comes.
-      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap'))]);
+      // The first render is the entry's alone; a task after it the hidden "?" list and the keys' handles come.
+      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap')), expect.stringMatching(chunk('interact'))]);
       // Its CSS is the one file beside it, fetched from the script's folder, not the page's.
       expect(s.fetched).toEqual([expect.stringMatching(/^\/course\/week-3\/spline-lookup\/spline-lookup-[\w-]{8}\.css$/)]);
       expect(await styled(s.page)).toEqual(STYLED);
       expect(s.warnings).toEqual([]);
       await everyPart(s.page);
       // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set.
-      expect(s.scripts.slice(2).sort()).toEqual([
+      expect(s.scripts.slice(3).sort()).toEqual([
         expect.stringMatching(chunk('key-intents')),
         expect.stringMatching(chunk('late-rows')),
         expect.stringMatching(chunk('matrix')),
@@ -184,6 +184,10 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       expect([unstyled.frame, unstyled.card]).toEqual(['16px', '0px']);
       expect(unstyled.hidden).toBeGreaterThan(20);
       expect(s.warnings).toEqual([expect.stringMatching(/^<spline-lookup>: its styles \(http:.+\/no-folder\/spline-lookup\/spline-lookup-[\w-]{8}\.css\) could not be loaded \(HTTP 404\); the figures work, unstyled$/)]);
+      // The keys' drag handles are in the folder too: the figure says so, and draws no handle.
+      await ready(s.page, '#a');
+      expect(await alertsOf(s.page, '#a')).toMatch(/The keys’ drag and keyboard handles could not be loaded \(.+\); the next change tries again\./);
+      expect(await s.page.locator('#a circle.sl-key-handle').count()).toBe(0);
       // Cardinal's math is in the folder: the change says it could not be applied and the figure keeps linear's p = 0.
       await set(s.page, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
       await s.page.waitForFunction(() => /The choice could not be applied: its code could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
