@@ -90,6 +90,8 @@ class KeyedSpline implements Spline {
   private readonly startSlope: number;
   private readonly endSlope: number;
   private readonly extrapolates: boolean;
+  /** Clamp outside the keys: evaluate answers t beyond them with the end values, without a call. */
+  private readonly clamps: boolean;
   private keyList: readonly Key[] | null;
   /** Step 3's rule, in floats; its exact twin is made on the first lookupExact. */
   private readonly rule: ControlRule<number>;
@@ -150,6 +152,7 @@ class KeyedSpline implements Spline {
     this.startValue = table.values[0] as number;
     this.endValue = table.values[table.count - 1] as number;
     this.extrapolates = this.options.extrapolation === 'extrapolate';
+    this.clamps = this.options.extrapolation === 'clamp';
     this.span = { start: this.start, end: this.end, startValue: this.startValue, endValue: this.endValue };
     // The curve's own slope at its ends, in time units: p'(0) = n(b1 − b0)/h and p'(1) = n(bn − bn−1)/h,
     // from the control points themselves. The power form's c1 + 2c2 + 3c3 cancels to nothing when
@@ -235,11 +238,17 @@ class KeyedSpline implements Spline {
       }
       return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
     }
-    // The end keys themselves, which every sweep from start to end meets, answered here: a call
-    // that runs once in a loop makes V8 keep the caller's values in memory around it for the whole
-    // loop (a sweep over 10³ uniform keys: 4.2 against 2.6 ns with the ends nudged inside).
-    if (t === this.start) return this.startValue;
-    if (t === this.end) return this.endValue;
+    // The end keys themselves, which every sweep from start to end meets, and under clamp any t
+    // beyond them (a sweep's last point an ulp past the end: start + k·(end − start)/(count − 1)),
+    // answered here: a call that runs once in a loop makes V8 keep the caller's values in memory
+    // around it for the whole loop (a sweep over 10³ uniform keys: 4.2 against 2.6 ns with the ends
+    // nudged inside; over 10³ geometric keys, whose last point rounds past the end, 5.7 against 3.3).
+    // (t − t is 0 for a finite t: ±∞ goes on to evaluateSlow's error.)
+    if (t <= this.start) {
+      if (t === this.start || (this.clamps && t - t === 0)) return this.startValue;
+    } else if (t >= this.end) {
+      if (t === this.end || (this.clamps && t - t === 0)) return this.endValue;
+    }
     return this.evaluateSlow(t);
   }
 

@@ -53,8 +53,11 @@ describe('documented errors name the key and what is wrong', () => {
 
   it('a non-finite t in evaluate, derivative and lookup', () => {
     const spline = createSpline({ values: [1, 2] });
+    // Explicit times too: under clamp, evaluate answers any finite t past the keys without a call, ±∞ not.
+    const explicit = createSpline([{ t: 0, p: 1 }, { t: 2, p: 3 }]);
     for (const t of [Number.NaN, Number.POSITIVE_INFINITY, Number.NEGATIVE_INFINITY]) {
       expect(errorOf(() => spline.evaluate(t)).message).toBe(`t must be a finite number, got ${t}`);
+      expect(errorOf(() => explicit.evaluate(t)).message).toBe(`t must be a finite number, got ${t}`);
       expect(errorOf(() => spline.derivative(t)).message).toMatch(/^t must be a finite number/);
       expect(errorOf(() => spline.secondDerivative(t)).message).toMatch(/^t must be a finite number/);
       expect(errorOf(() => spline.lookup(t)).message).toMatch(/^t must be a finite number/);

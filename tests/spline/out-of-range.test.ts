@@ -16,6 +16,11 @@ describe('clamp', () => {
     expect(spline.lookup(9)).toMatchObject({ region: 'after', segment: 1, t0: 2, t1: 5, u: 1, p: -4 });
   });
 
+  it('evaluates to the end values just past the keys (a sweep’s last point an ulp past the end) and far past them', () => {
+    const after = 5 + 2 ** -50;
+    expect([spline.evaluate(-1e-300), spline.evaluate(-1e300), spline.evaluate(after), spline.evaluate(1e300)]).toEqual([0, 0, -4, -4]);
+  });
+
   it('takes the last segment with u = 1 at the last key', () => {
     expect(spline.lookup(5)).toMatchObject({ region: 'inside', segment: 1, u: 1, p: -4 });
   });
