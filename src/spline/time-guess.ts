@@ -110,8 +110,7 @@ export function guessOf(guess: TimeGuess, t: number, segments: number): number {
 
 /** How much of the span the model's guess gets right (hitShare). */
 export function guessHits(guess: TimeGuess, times: Float64Array): number {
-  const segments = times.length - 1;
-  return hitShare(times, (t) => guessOf(guess, t, segments));
+  return hitShare(times, guess);
 }
 
 /**
@@ -120,11 +119,7 @@ export function guessHits(guess: TimeGuess, times: Float64Array): number {
  * the model costs three.
  */
 export function evenGuessHits(times: Float64Array): number {
-  const segments = times.length - 1;
-  if (segments < 1) return 0;
-  const origin = times[0] as number;
-  const scale = segments / ((times[segments] as number) - origin);
-  return hitShare(times, (t) => Math.min(((t - origin) * scale) | 0, segments - 1));
+  return times.length > 1 ? hitShare(times, null) : 0;
 }
 
 /**
@@ -133,10 +128,14 @@ export function evenGuessHits(times: Float64Array): number {
  * closed): 4,096 guesses and two reads each. A walk over the times to each sample's segment took a
  * build of 10⁵ keys 0.15 ms per share, and measuring each segment's overlap with its cell a tenth of it.
  */
-function hitShare(times: Float64Array, guess: (t: number) => number): number {
+function hitShare(times: Float64Array, model: TimeGuess | null): number {
   const segments = times.length - 1;
   const origin = times[0] as number;
   const span = (times[segments] as number) - origin;
+  // The even guess (model null) written here, not passed in as a function: a call through one of
+  // two closures is not inlined, and boxed each sample's t (131 KB of garbage a build of jittered
+  // keys, which brought the collector's next scavenge that much sooner).
+  const scale = segments / span;
   const samples = Math.min(HIT_SAMPLES, 8 * segments);
   let hits = 0;
   for (let s = 0; s < samples; s++) {
@@ -145,7 +144,7 @@ function hitShare(times: Float64Array, guess: (t: number) => number): number {
     // x − ⌊x⌋ is x % 1 exactly for x ≥ 0, without the call to fmod that % on doubles makes.
     const phase = s * GOLDEN;
     const t = origin + ((s + (phase - Math.floor(phase))) / samples) * span;
-    const g = guess(t);
+    const g = model === null ? Math.min(((t - origin) * scale) | 0, segments - 1) : guessOf(model, t, segments);
     if (g >= 0 && (times[g] as number) <= t && (g >= segments - 1 || (times[g + 1] as number) > t)) hits++;
   }
   return hits / samples;
