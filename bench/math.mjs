@@ -124,9 +124,13 @@ if (parts.includes('schemes')) {
   // hot path); at 10⁵ keys natural and B-spline construction within 2× Catmull-Rom's, and Catmull-Rom's
   // within 2 ms (issue 16). The B-spline's evaluation is reported: where time is not linear in u, step 2 is a solve.
   console.log('Targets: natural ÷ CR ≤ 1.1 (evaluate); build natural ÷ CR and build B-spline ÷ CR ≤ 2 at 10⁵ keys; build CR ≤ 2 ms at 10⁵ keys.');
+  // Builds are medians of 41 or more (schemes-job.mjs): the shares of the builds beside the reference
+  // that took page faults (met memory the allocator had handed back) or held a collection's pause, and
+  // the mean of all of them, are printed so a slow build is counted, not hidden.
+  console.log('Build CR beside the reference: the target’s figure (median); the shares and means are of the same builds.');
   console.log('');
-  console.log('| times | n | Catmull-Rom | natural | B-spline | natural ÷ CR | B-spline ÷ CR | build CR (ms) | build natural (ms) | build B-spline (ms) | build natural ÷ CR | build B-spline ÷ CR | build CR beside the reference (ms) | reference build (ms) | CR ÷ reference build |');
-  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+  console.log('| times | n | Catmull-Rom | natural | B-spline | natural ÷ CR | B-spline ÷ CR | build CR (ms) | build natural (ms) | build B-spline (ms) | build natural ÷ CR | build B-spline ÷ CR | build CR beside the reference (ms) | reference build (ms) | CR ÷ reference build | builds with page faults, CR / ref | builds holding a GC pause, CR / ref | mean build, CR / ref (ms) |');
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
   const schemeSizes = process.env.BENCH_SIZES ? sizes.filter((n) => n <= 100000) : [1000, 100000];
   for (const [times, spacing] of [['uniform', 'even'], ['explicit', 'near-even'], ['explicit', 'jitter']]) {
     for (const n of schemeSizes) {
@@ -140,9 +144,10 @@ if (parts.includes('schemes')) {
       const [bcr, bnat, bbs] = ['catmull-rom', 'natural', 'b-spline'].map((s) => pick(s, 'build'));
       // The reference build and CR's build beside it from the same process: the process whose CR build was fastest.
       const pair = runs.reduce((a, b) => (b.buildBeside < a.buildBeside ? b : a));
+      const shares = (x) => `${f(x.module, 2)} / ${f(x.reference, 2)}`;
       schemeRuns.push(n);
       console.log(
-        `| ${times} (${spacing}) | ${n.toLocaleString('en')} | ${f(cr)} | ${f(nat)} | ${f(bs)} | ${ratio(nat, cr)} | ${ratio(bs, cr)} | ${f(bcr, 2)} | ${f(bnat, 2)} | ${f(bbs, 2)} | ${ratio(bnat, bcr)} | ${ratio(bbs, bcr)} | ${f(pair.buildBeside, 2)} | ${f(pair.buildReference, 2)} | ${ratio(pair.buildBeside, pair.buildReference)} |`,
+        `| ${times} (${spacing}) | ${n.toLocaleString('en')} | ${f(cr)} | ${f(nat)} | ${f(bs)} | ${ratio(nat, cr)} | ${ratio(bs, cr)} | ${f(bcr, 2)} | ${f(bnat, 2)} | ${f(bbs, 2)} | ${ratio(bnat, bcr)} | ${ratio(bbs, bcr)} | ${f(pair.buildBeside, 2)} | ${f(pair.buildReference, 2)} | ${ratio(pair.buildBeside, pair.buildReference)} | ${shares(pair.faultShare)} | ${shares(pair.gcShare)} | ${f(pair.buildMean.module, 2)} / ${f(pair.buildMean.reference, 2)} |`,
       );
     }
   }
