@@ -243,12 +243,10 @@ class KeyedSpline implements Spline {
     // answered here: a call that runs once in a loop makes V8 keep the caller's values in memory
     // around it for the whole loop (a sweep over 10³ uniform keys: 4.2 against 2.6 ns with the ends
     // nudged inside; over 10³ geometric keys, whose last point rounds past the end, 5.7 against 3.3).
-    // (t − t is 0 for a finite t: ±∞ goes on to evaluateSlow's error.)
-    if (t <= this.start) {
-      if (t === this.start || (this.clamps && t - t === 0)) return this.startValue;
-    } else if (t >= this.end) {
-      if (t === this.end || (this.clamps && t - t === 0)) return this.endValue;
-    }
+    // Here t ≤ start, t ≥ end or NaN; t − t is 0 for a finite t (±∞ goes on to evaluateSlow's error).
+    if (this.clamps && t - t === 0) return t <= this.start ? this.startValue : this.endValue;
+    if (t === this.start) return this.startValue;
+    if (t === this.end) return this.endValue;
     return this.evaluateSlow(t);
   }
 
