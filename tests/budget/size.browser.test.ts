@@ -126,17 +126,17 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // those, rounded up to 0.1 KB. The 45 KB targets are still open (see BENCHMARKS.md, seventh stop).
 // The labels kept off the dashed lines outside the keys (s7, same command, before s7-size): 54.00 / 112.92
 // KB demo, 54.21 / 107.00 KB spline-lookup.js, 107.38 KB the one file, 61.62 KB embed.html (+0.16 each).
-// Both merged (same command): 51.56 / 113.75 KB demo, 51.74 / 107.87 KB spline-lookup.js, 107.71 KB the
-// one file, 59.19 KB embed.html; budgets those, rounded up.
+// Both merged, with s7-perf16's inline clamp in evaluate (same command): 51.59 / 113.79 KB demo, 51.77 /
+// 107.90 KB spline-lookup.js, 107.74 KB the one file, 59.22 KB embed.html; budgets those, rounded up.
 const DEMO_FIRST_BUDGET = 51.6 * 1024;
 const DEMO_ALL_BUDGET = 113.8 * 1024;
 const EMBED_BUDGET = 51.8 * 1024;
-const EMBED_ALL_BUDGET = 107.9 * 1024;
+const EMBED_ALL_BUDGET = 108.0 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
 const EMBED_SINGLE_BUDGET = 107.8 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 59.2 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 59.3 * 1024;
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
