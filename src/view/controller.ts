@@ -48,6 +48,8 @@ export interface Controller {
   emit(intent: Intent): string | null;
   /** A pointer gesture starts or ends: everything in between is one undo entry. */
   gesture(active: boolean): void;
+  /** run() once every change asked for so far has applied: at once, or after the schemes a change waits for. */
+  settled(run: () => void): void;
   select(index: number | null): void;
   togglePlay(): void;
   undo(): void;
@@ -81,6 +83,8 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   /** waiting: a gesture began and has changed nothing yet; recording: its first change made an undo entry. */
   let gesture: 'off' | 'waiting' | 'recording' = 'off';
   let keyDrag = false;
+  /** The changes waiting, in order, for the schemes to load; null when none is loading. */
+  let queued: (() => void)[] | null = null;
   /** Exercise mode's answered steps; undefined in explore mode. */
   let answered = options.answered;
   let mistake: PlotMistake | undefined;
@@ -132,18 +136,35 @@ export function createController(initial: AppState, drawing: Drawing, options: C
    * recorded before: a change that waited is one undo entry, and a failed load keeps the last good state.
    */
   function whenSchemes(run: () => void): void {
+    // Behind a load every later change waits its turn: a fast drag's moves and its end apply in order, as one undo entry.
+    if (queued) {
+      queued.push(run);
+      return;
+    }
     try {
       run();
     } catch (e) {
       if (!(e instanceof SchemesNotLoaded) || !options.loadSchemes) throw e;
+      const waiting = [run];
+      queued = waiting;
       options.schemesLoading?.(true);
       options.loadSchemes().then(
         () => {
+          queued = null;
           options.schemesLoading?.(false);
-          run();
+          waiting.forEach(whenSchemes);
         },
         (failure: unknown) => {
+          queued = null;
           options.schemesLoading?.(false, loadFailure(failure));
+          // What needed the schemes is dropped (choosing again tries again); what did not (a gesture's end) still applies.
+          for (const later of waiting) {
+            try {
+              later();
+            } catch (e) {
+              if (!(e instanceof SchemesNotLoaded)) throw e;
+            }
+          }
           // The menus show the state again, not the choice that could not be applied.
           show(state, true);
         },
@@ -199,12 +220,15 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       return problem;
     },
     gesture(active) {
-      gesture = active ? 'waiting' : 'off';
-      if (!active && keyDrag) {
-        keyDrag = false;
-        show(state, true);
-      }
+      whenSchemes(() => {
+        gesture = active ? 'waiting' : 'off';
+        if (!active && keyDrag) {
+          keyDrag = false;
+          show(state, true);
+        }
+      });
     },
+    settled: whenSchemes,
     select(i) {
       if (selected !== i) reselect(i);
     },

@@ -109,6 +109,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const skip = editable ? button('Skip to the plot’s keys', '', () => interaction.focusKey(controller.selected ?? 0), 'sl-button sl-skip sl-visually-hidden') : null;
   const alert = createAlert();
   const narration = createNarration(win);
+  /** The current step's narration as last said. */
+  let stepWords = '';
   const main = el('div', 'sl-main');
   const plotCol = el('div', 'sl-plot-col');
   const plotWrap = el('div', 'sl-plot-wrap');
@@ -122,7 +124,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   plotCol.append(why.under);
   const interaction = createLateInteraction(
     plotWrap,
-    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (text) => narration.say(text), problems: (messages) => alert.show('handles', messages) },
+    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (words) => controller.settled(() => narration.say(words())), problems: (messages) => alert.show('handles', messages) },
     editable,
     !exercise,
     (messages) => alert.show('interaction', messages),
@@ -213,7 +215,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     viewsMenu?.render(state);
     const spoken = steps?.update(model);
     if (steps && redraw.kind === 'all') layout.scheduleFit();
-    if (spoken !== undefined) narration.say(spoken);
+    // A redraw that leaves the step's words as they were (a resize, a late part arriving) says nothing: it would talk over what a drag or an exercise just said.
+    if (spoken !== undefined && spoken !== stepWords) narration.say((stepWords = spoken));
   }
 
   function drawSelection(model: PlotModel, indices: readonly number[]): void {

@@ -18,8 +18,8 @@ export interface InteractHandlers {
   select(index: number | null): void;
   /** A key press on key i's handle, for the keyboard's reading. */
   keydown(index: number, event: KeyboardEvent): void;
-  /** A sentence for the aria-live line (what a handle drag or key press did). */
-  say(text: string): void;
+  /** A sentence for the aria-live line (what a handle drag or key press did), worded once the change has applied. */
+  say(words: () => string): void;
   /** Why the b1/b2 controls are not there (their code could not be loaded); none once they are. */
   problems(messages: readonly string[]): void;
 }

@@ -22,8 +22,8 @@ export interface HandleHandlers {
   emit: Emit;
   /** One drag, one undo entry. */
   gesture(active: boolean): void;
-  /** A sentence for the aria-live line: what the drag or key press did to the key's handles. */
-  say(text: string): void;
+  /** A sentence for the aria-live line: what the drag or key press did to the key's handles, worded once it has applied. */
+  say(words: () => string): void;
 }
 
 export interface HandleControls {
@@ -153,7 +153,8 @@ export function createHandleControls(
         })
         .on('end', (e: PointerDrag) => {
           handlers.gesture(false);
-          if (model && e.subject) handlers.say(handleChange(before, model.state, e.subject.target.index, e.subject.target.side, model.spline));
+          const subject = e.subject;
+          if (subject) handlers.say(() => (model ? handleChange(before, model.state, subject.target.index, subject.target.side, model.spline) : ''));
         }),
     )
     .on('keydown', (e: KeyboardEvent) => {
@@ -165,7 +166,7 @@ export function createHandleControls(
       e.stopPropagation();
       const was = modeNow(target);
       const problem = handlers.emit(intent);
-      handlers.say(problem ?? handleChange(was, model.state, target.index, target.side, model.spline));
+      handlers.say(() => problem ?? (model ? handleChange(was, model.state, target.index, target.side, model.spline) : ''));
     });
   let before: HandleMode = 'auto';
 
