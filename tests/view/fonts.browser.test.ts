@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, withDemo } from '../support/page';
+import { closeBrowser, openPage, ready, withDemo } from '../support/page';
 
 /*
  * The figure's text in as few font families as it needs (issue 12's cold first layout): in a fresh
@@ -25,5 +25,20 @@ describe("the figure's fonts", () => {
       const [body, figure] = await page.evaluate(() => [document.body, document.querySelector('.sl-figure')!].map((e) => getComputedStyle(e).fontFamily));
       expect(figure).toBe(body);
     });
+  });
+
+  it("a <spline-lookup> element's own box and its figure name the same stack as the demo's", async () => {
+    const s = await openPage('example-course-page.html');
+    try {
+      await ready(s.page, 'spline-lookup');
+      const [embed, figure] = await s.page.evaluate(() => {
+        const root = document.querySelector('spline-lookup')!.shadowRoot!;
+        return [root.querySelector('.sl-embed')!, root.querySelector('.sl-figure')!].map((e) => getComputedStyle(e).fontFamily);
+      });
+      expect(embed).toBe(figure);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
   });
 });
