@@ -209,34 +209,20 @@ class KeyedSpline implements Spline {
   }
 
   evaluate(t: number): number {
-    // Inside the keys first: the hot path, one segment found and one Horner step, inlined
-    // here (rather than calling locateInside) because a call per evaluation doubles its cost.
+    // Inside the keys first: the hot path, one segment found and one Horner step, in methods V8
+    // inlines here (a call per evaluation would double its cost). Each kind of times in its own
+    // method: an inlined function's whole bytecode counts against V8's inlining budget, and with
+    // both kinds here a sweep over explicit times lost recordAt's inlining (3.9 → 8.1 ns at 10⁶).
     if (t > this.start && t < this.end) {
-      const c = this.coefficients;
       const times = this.times;
-      let j: number;
-      let u: number;
-      if (times === null) {
-        const q = (t - this.start) / this.dt;
-        // q ≥ 0 inside the keys and below 2³¹ for any spline that fits in memory: | 0 is ⌊q⌋, faster.
-        const i = q | 0;
-        u = q - i;
-        // Within rounding of a key (a t typed as a key time): locateInside snaps it onto the key.
-        // snapU = segmentCount·SNAP ≥ q·SNAP, so this catches every such t with two comparisons.
-        if (u <= this.snapU || u >= 1 - this.snapU || i >= this.segmentCount) {
-          return this.evaluateSlow(t);
-        }
-        j = 4 * i;
-      } else {
-        // Weighted handles (explicit keys only): step 2 is a solve, off the hot path.
-        if (this.weighted !== null) return this.evaluateSlow(t);
-        const r = this.recordAt(t, times);
-        const a = c[r] as number;
-        const b = c[r + 1] as number;
-        u = (t - a) / (b - a);
-        j = r + 2;
-      }
-      return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
+      if (times === null) return this.evenAt(t);
+      // Weighted handles (explicit keys only): step 2 is a solve, off the hot path.
+      if (this.weighted !== null) return this.evaluateSlow(t);
+      const c = this.coefficients;
+      const r = this.recordAt(t, times);
+      const a = c[r] as number;
+      const u = (t - a) / ((c[r + 1] as number) - a);
+      return (c[r + 2] as number) + u * ((c[r + 3] as number) + u * ((c[r + 4] as number) + u * (c[r + 5] as number)));
     }
     // The end keys themselves, which every sweep from start to end meets, and under clamp any t
     // beyond them (a sweep's last point an ulp past the end: start + k·(end − start)/(count − 1)),
@@ -248,6 +234,20 @@ class KeyedSpline implements Spline {
     if (t === this.start) return this.startValue;
     if (t === this.end) return this.endValue;
     return this.evaluateSlow(t);
+  }
+
+  /** evaluate for even key times, start < t < end: the segment by a division. */
+  private evenAt(t: number): number {
+    const q = (t - this.start) / this.dt;
+    // q ≥ 0 inside the keys and below 2³¹ for any spline that fits in memory: | 0 is ⌊q⌋, faster.
+    const i = q | 0;
+    const u = q - i;
+    // Within rounding of a key (a t typed as a key time): locateInside snaps it onto the key.
+    // snapU = segmentCount·SNAP ≥ q·SNAP, so this catches every such t with two comparisons.
+    if (u <= this.snapU || u >= 1 - this.snapU || i >= this.segmentCount) return this.evaluateSlow(t);
+    const c = this.coefficients;
+    const j = 4 * i;
+    return (c[j] as number) + u * ((c[j + 1] as number) + u * ((c[j + 2] as number) + u * (c[j + 3] as number)));
   }
 
   /**
