@@ -128,9 +128,12 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // KB demo, 54.21 / 107.00 KB spline-lookup.js, 107.38 KB the one file, 61.62 KB embed.html (+0.16 each).
 // Both merged, with s7-perf16's inline clamp in evaluate (same command): 51.59 / 113.79 KB demo, 51.77 /
 // 107.90 KB spline-lookup.js, 107.74 KB the one file, 59.22 KB embed.html; budgets those, rounded up.
-const DEMO_FIRST_BUDGET = 51.6 * 1024;
-const DEMO_ALL_BUDGET = 113.8 * 1024;
-const EMBED_BUDGET = 51.8 * 1024;
+// s8: the controller's queue behind a schemes load (a fast handle drag, one gesture) and evaluate's
+// kinds of times in their own methods: 51.66 / 113.86 KB demo, 51.86 / 107.99 KB spline-lookup.js,
+// 107.79 KB the one file, 59.25 KB embed.html (+0.05 to +0.09).
+const DEMO_FIRST_BUDGET = 51.7 * 1024;
+const DEMO_ALL_BUDGET = 113.9 * 1024;
+const EMBED_BUDGET = 51.9 * 1024;
 const EMBED_ALL_BUDGET = 108.0 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
 const EMBED_SINGLE_BUDGET = 107.8 * 1024;
