@@ -1,5 +1,6 @@
 import * as views from '../view/why/views.ts';
 import * as lateRows from '../view/steps/late-rows.ts';
+import * as lateCards from '../view/steps/late-cards.ts';
 import * as tangentSliders from '../view/tangent-control.ts';
 import * as exercise from '../view/exercise/session.ts';
 import * as schemes from '../spline/schemes.ts';
@@ -14,4 +15,4 @@ import type { EmbedParts } from './parts.ts';
  * page that can hold only one file. A dynamic import here would not split that file but wrap each
  * part in a lazy initialiser.
  */
-export const parts: EmbedParts = { views, lateRows, tangentSliders, exercise, schemes, keyTable, keymap, handles, interact };
+export const parts: EmbedParts = { views, lateRows, lateCards, tangentSliders, exercise, schemes, keyTable, keymap, handles, interact };

@@ -1,5 +1,5 @@
 import type { WhyMakers } from '../view/why/index.ts';
-import type { LateRows } from '../view/steps/late.ts';
+import type { LateCards, LateRows } from '../view/steps/late.ts';
 
 type Sliders = typeof import('../view/tangent-control.ts');
 type Exercise = typeof import('../view/exercise/session.ts');
@@ -21,6 +21,7 @@ export type Part<M> = M | (() => Promise<M>);
 export interface EmbedParts {
   readonly views: Part<WhyMakers>;
   readonly lateRows: Part<LateRows>;
+  readonly lateCards: Part<LateCards>;
   readonly tangentSliders: Part<Sliders>;
   readonly exercise: Part<Exercise>;
   readonly schemes: Part<Schemes>;
@@ -33,6 +34,7 @@ export interface EmbedParts {
 export const parts: EmbedParts = {
   views: () => import('../view/why/views.ts'),
   lateRows: () => import('../view/steps/late-rows.ts'),
+  lateCards: () => import('../view/steps/late-cards.ts'),
   tangentSliders: () => import('../view/tangent-control.ts'),
   exercise: () => import('../view/exercise/session.ts'),
   schemes: () => import('../spline/schemes.ts'),

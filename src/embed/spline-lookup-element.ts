@@ -7,7 +7,7 @@ import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
 import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
-import { provideLateRows } from '../view/steps/late.ts';
+import { loadLateCards, provideLateCards, provideLateRows } from '../view/steps/late.ts';
 import { provideTangentSliders } from '../view/tangent-sliders.ts';
 import { provideSchemes } from '../view/schemes.ts';
 import { provideKeyTable } from '../view/late-table.ts';
@@ -48,6 +48,9 @@ export interface SplineErrorDetail {
 // build (parts.ts). Each is loaded the first time a state needs it; a failed load says so where the
 // part would be, and the next change tries again.
 provideLateRows(parts.lateRows);
+// Steps 2–4's cards: their download starts now, beside the CSS's, so a figure on another step finds them at its first drawing.
+provideLateCards(parts.lateCards);
+loadLateCards().catch(() => undefined);
 provideTangentSliders(parts.tangentSliders);
 // The math's schemes beyond the lecture's (natural, B-spline, the other rules, cycles, keys' own fields).
 provideSchemes(parts.schemes);

@@ -128,15 +128,23 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // KB demo, 54.21 / 107.00 KB spline-lookup.js, 107.38 KB the one file, 61.62 KB embed.html (+0.16 each).
 // Both merged, with s7-perf16's inline clamp in evaluate (same command): 51.59 / 113.79 KB demo, 51.77 /
 // 107.90 KB spline-lookup.js, 107.74 KB the one file, 59.22 KB embed.html; budgets those, rounded up.
-const DEMO_FIRST_BUDGET = 51.6 * 1024;
-const DEMO_ALL_BUDGET = 113.8 * 1024;
-const EMBED_BUDGET = 51.8 * 1024;
-const EMBED_ALL_BUDGET = 108.0 * 1024;
+// s8-size (issue 12; same command, main at 2a05c9c measured 51.65 / 113.88 demo, 51.85 / 107.98 spline-lookup.js,
+// 107.79 the one file, 59.25 embed.html, each over its budget by the font stack's bytes): the cards of steps 2–4
+// (compute-u.ts, control-points.ts, interpolate.ts: steps/late-cards.ts) as a chunk loaded beside the first view,
+// which fills step 1's card alone: 50.10 / 114.60 KB demo (+0.7 with every chunk: the chunk's header and imports),
+// 50.26 / 108.53 KB spline-lookup.js, 107.74 KB the one file, 57.68 KB embed.html. Budgets: those, rounded up.
+const DEMO_FIRST_BUDGET = 50.2 * 1024;
+const DEMO_ALL_BUDGET = 114.7 * 1024;
+const EMBED_BUDGET = 50.3 * 1024;
+const EMBED_ALL_BUDGET = 108.6 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
 const EMBED_SINGLE_BUDGET = 107.8 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 59.3 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 57.7 * 1024;
+
+/** Words only the cards of steps 2–4 hold (compute-u.ts, control-points.ts, interpolate.ts): they load beside the first view. */
+const STEP_2_TO_4_WORDS = ['u is held at the start', 'stands in)', 'Clamp would hold'];
 
 const gzip = (file: string) => gzipSync(readFileSync(file), { level: 9 }).length;
 const kb = (bytes: number) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -189,20 +197,20 @@ describe('size budgets (gzip -9)', () => {
     const [a, b] = [sized(first), sized(later)];
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
-    // What loads later is not in the first load: the why views, the late step rows, the tangent
+    // What loads later is not in the first load: the why views, the late step rows, the cards of steps 2–4, the tangent
     // sliders, the key table, the "?" list, the keys' handles (with d3-drag), the b1/b2 controls, a key's own edits (which only those emit), the
     // exercise parameters' reader, Share, the export, the service worker's registration and the math's schemes
     // beyond the lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'table', 'keymap', 'interact', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
+    for (const lazy of ['views', 'late-rows', 'late-cards', 'tangent-control', 'table', 'keymap', 'interact', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
     // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts, handle-intents.ts,
-    // exercise/from-state.ts and interact.ts hold are not in the first load (nor d3-drag's).
+    // exercise/from-state.ts, interact.ts and the cards of steps 2–4 hold are not in the first load (nor d3-drag's).
     const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
-    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring', 'Shift for bigger steps', 'touch-action']) expect(firstCode, words).not.toContain(words);
+    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring', 'Shift for bigger steps', 'touch-action', ...STEP_2_TO_4_WORDS]) expect(firstCode, words).not.toContain(words);
     // Nor Vite's preload helper (it asks whether the browser knows modulepreload): a lazy chunk's import is the import alone.
     expect(firstCode, 'the preload helper').not.toMatch(/relList/);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
@@ -214,7 +222,7 @@ describe('size budgets (gzip -9)', () => {
     const size = first.reduce((sum, f) => sum + gzip(f), 0);
     console.log(`embed.html JS, first load: ${first.map((f) => `${f.slice(DIST.length + 1)} ${kb(gzip(f))}`).join(', ')}; ${kb(size)} (budget ${kb(EMBED_PAGE_FIRST_BUDGET)})`);
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
-    for (const lazy of ['views', 'late-rows', 'tangent-control', 'session', 'schemes', 'table', 'keymap', 'interact', 'handle-drag']) expect(first.map(name), lazy).not.toContain(lazy);
+    for (const lazy of ['views', 'late-rows', 'late-cards', 'tangent-control', 'session', 'schemes', 'table', 'keymap', 'interact', 'handle-drag']) expect(first.map(name), lazy).not.toContain(lazy);
     expect(size).toBeLessThanOrEqual(EMBED_PAGE_FIRST_BUDGET);
   });
 
@@ -228,6 +236,7 @@ describe('size budgets (gzip -9)', () => {
     const all = [...first, ...later].reduce((sum, f) => sum + gzip(f), 0);
     console.log(`dist/spline-lookup.js: ${kb(gzip(EMBED))} gzip (budget ${kb(EMBED_BUDGET)}); later: ${sizes}; all ${kb(all)} (budget ${kb(EMBED_ALL_BUDGET)})`);
     expect(first).toEqual([EMBED]);
+    for (const words of STEP_2_TO_4_WORDS) expect(readFileSync(EMBED, 'utf8'), words).not.toContain(words);
     expect(gzip(EMBED)).toBeLessThanOrEqual(EMBED_BUDGET);
     expect(all).toBeLessThanOrEqual(EMBED_ALL_BUDGET);
   });
@@ -238,7 +247,7 @@ describe('size budgets (gzip -9)', () => {
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
-    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'interact', 'keymap', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
+    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'interact', 'keymap', 'late-cards', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
     for (const file of [EMBED, ...chunks]) {
       for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
         const target = resolve(dirname(file), ref);

@@ -134,15 +134,16 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
       const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
-      // The first render is the entry's alone; a task after it the hidden "?" list and the keys' handles come.
-      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('keymap')), expect.stringMatching(chunk('interact'))]);
+      // The first render is the entry's alone: the cards of steps 2–4 are asked for beside its CSS (a figure on
+      // step 1 draws without them); a task after it the hidden "?" list and the keys' handles come.
+      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('late-cards')), expect.stringMatching(chunk('keymap')), expect.stringMatching(chunk('interact'))]);
       // Its CSS is the one file beside it, fetched from the script's folder, not the page's.
       expect(s.fetched).toEqual([expect.stringMatching(/^\/course\/week-3\/spline-lookup\/spline-lookup-[\w-]{8}\.css$/)]);
       expect(await styled(s.page)).toEqual(STYLED);
       expect(s.warnings).toEqual([]);
       await everyPart(s.page);
       // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set.
-      expect(s.scripts.slice(3).sort()).toEqual([
+      expect(s.scripts.slice(4).sort()).toEqual([
         expect.stringMatching(chunk('key-intents')),
         expect.stringMatching(chunk('late-rows')),
         expect.stringMatching(chunk('matrix')),
@@ -178,7 +179,9 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
   it('draws the first render; a part that does not load says so in the figure, which keeps its state and numbers', async () => {
     const s = await course('no-folder/figures.html');
     try {
-      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
+      // Step 1's card is in the entry: t = 3 lies in segment 1, [2, 5].
+      const first = await hooksOf(s.page, '#a');
+      expect([num(first.segment), num(first.t0), num(first.t1)]).toEqual([1, 2, 5]);
       // Without its CSS the figure is drawn unstyled, works, and the console says why.
       const unstyled = await styled(s.page);
       expect([unstyled.frame, unstyled.card]).toEqual(['16px', '0px']);
@@ -188,14 +191,21 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       await ready(s.page, '#a');
       expect(await alertsOf(s.page, '#a')).toMatch(/The keys’ drag and keyboard handles could not be loaded \(.+\); the next change tries again\./);
       expect(await s.page.locator('#a circle.sl-key-handle').count()).toBe(0);
+      // The cards of steps 2–4 are in the folder too: each says so where its rows would be.
+      for (const step of [2, 3, 4]) expect(await s.page.locator(`#a [data-step="${step}"] .sl-formula`).innerText()).toMatch(/This step's rows could not be loaded \(.+\); the next change tries again\./);
+      // The plot is the entry's: on step 4 it reads p off, p = (2/3)·2 + (1/3)·(−4) = 0.
+      const plotP = () => s.page.locator('#a .sl-result-label').textContent();
+      await set(s.page, { step: '4' });
+      await ready(s.page, '#a');
+      expect(await plotP()).toBe('p(3) = 0');
       // Cardinal's math is in the folder: the change says it could not be applied and the figure keeps linear's p = 0.
       await set(s.page, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
       await s.page.waitForFunction(() => /The choice could not be applied: its code could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
       await ready(s.page, '#a');
-      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
-      // Catmull-Rom with the lecture's tangents is in the entry: it applies, its step 3 rows too.
+      expect(await plotP()).toBe('p(3) = 0');
+      // Catmull-Rom with the lecture's tangents is in the entry: it applies: b = 2, 4/3, −3, −4 at u = 1/3 give p = (8·2 + 12·(4/3) + 6·(−3) + 1·(−4))/27 = 10/27.
       await set(s.page, { tangents: null, tension: null });
-      await expect.poll(async () => num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(10 / 27, 12);
+      await expect.poll(plotP).toBe('p(3) = 10/27');
 
       const error = s.page.evaluate(
         () => new Promise<string[]>((ok) => document.querySelector<SplineLookupElement>('#a')!.addEventListener('spline-error', (e) => ok(e.detail.errors.map((x) => x.message)), { once: true })),
@@ -205,8 +215,8 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       expect(await alertsOf(s.page, '#a')).toContain('mode: the exercise could not be loaded');
       // The figure shows the state it was given, explored: the worked example at t = 3.
       await ready(s.page, '#a');
-      const h = await hooksOf(s.page, '#a');
-      expect([num(h.segment), num(h.u), num(h.p)]).toEqual([1, expect.closeTo(1 / 3, 12), expect.closeTo(0, 12)]);
+      expect(num((await hooksOf(s.page, '#a')).segment)).toBe(1);
+      expect(await plotP()).toBe('p(3) = 0');
       expect(await s.page.evaluate(() => {
         const el = document.querySelector<SplineLookupElement>('#a')!;
         return { mode: el.mode, keys: el.keys, interpolation: el.interpolation, t: el.t };

@@ -88,6 +88,57 @@ describe('parts built after the first drawing', () => {
     }
   });
 
+  it("the cards of steps 2–4: their chunk is asked for with the first view; a step gone to before it is in shows the waiting card, the step list aria-busy; then u = (3 − 2)/(5 − 2) = 1/3", async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const cards = await hold(page, 'late-cards');
+      await page.goto(url('index.html'));
+      await cards.requested;
+      // Step 1's card is drawn without them: t = 3 lies in segment 1, [2, 5].
+      await page.waitForSelector('.sl-main:not([aria-busy])');
+      expect(await hookValue(page, 'segment')).toBe('1');
+      expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBe('true');
+      await page.getByRole('button', { name: 'Next step' }).click();
+      const card = page.locator('[data-step="2"]');
+      await page.waitForSelector('[data-step="2"][aria-current="step"]');
+      expect(await card.locator('.sl-formula').innerText()).toBe('…');
+      expect(await card.locator('[data-trace="u"]').count()).toBe(0);
+      expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBe('true');
+      await cards.release();
+      await ready(page);
+      expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBeNull();
+      expect(Number(await hookValue(page, 'u'))).toBeCloseTo(1 / 3, 12);
+      // Step 4: p = (2/3)·2 + (1/3)·(−4) = 0.
+      expect(await hookValue(page, 'p')).toBe('0');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('the cards of steps 2–4 that could not be loaded say so in their place, the list not busy, step 1 right; the next change loads them', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const cards = await withoutChunk(page, 'late-cards');
+      expect(await hookValue(page, 'segment')).toBe('1');
+      expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBeNull();
+      for (const step of [2, 3, 4]) expect(await page.locator(`[data-step="${step}"] .sl-formula`).innerText()).toMatch(/This step's rows could not be loaded \(.+\); the next change tries again\./);
+      await cards.release();
+      await page.locator('.sl-cards').focus();
+      await page.keyboard.press(']');
+      await ready(page);
+      expect(await currentUrl(page)).toContain('t=3.1');
+      // At t = 3.1: u = (3.1 − 2)/3 = 11/30, p = (19/30)·2 + (11/30)·(−4) = −6/30 = −0.2.
+      expect(Number(await hookValue(page, 'u'))).toBeCloseTo(11 / 30, 12);
+      expect(Number(await hookValue(page, 'p'))).toBeCloseTo(-0.2, 12);
+      expect(await page.locator('.sl-cards').innerText()).not.toContain('could not be loaded');
+    } finally {
+      await s.close();
+    }
+  });
+
   it('the key table: its place is aria-busy (no fields) until its chunk is in; a value typed the moment it is there is kept', async () => {
     const s = await openPage('');
     try {

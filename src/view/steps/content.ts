@@ -10,8 +10,8 @@ export interface StepContent {
   rows: Row[];
   result: VChild[];
   spoken: string;
-  /** The card's own rows are still loading (late.ts): shown for now, drawn again when they come. */
-  waiting?: boolean;
+  /** The card's own rows are still loading (late.ts): shown for now, drawn again when this load has finished. */
+  waiting?: () => Promise<unknown>;
 }
 
 export type StepBuilder = (model: PlotModel, n: LookupNumbers) => StepContent;

@@ -2,18 +2,18 @@ import type { PlotModel } from '../model';
 import { lookupNumbers } from '../model';
 import type { StepBuilder, StepContent } from './content';
 import { findStep } from './find-interval';
-import { parameterStep } from './compute-u';
-import { controlsStep } from './control-points';
-import { interpolateStep } from './interpolate';
-import { loadLateRows } from './late';
+import { lateCards, loadLateCards, waitingCard, type LateCards } from './late';
 import { h, patch, type VNode } from '../vnode';
 import type { Emit } from '../action';
 
+/** Step `step`'s builder from late-cards.ts, or its waiting card until that is here. */
+const late = (step: number, name: keyof LateCards): StepBuilder => (model, n) => lateCards()?.[name](model, n) ?? waitingCard(step);
+
 const STEPS: { title: string; build: StepBuilder }[] = [
   { title: 'Find the interval', build: findStep },
-  { title: 'Compute u', build: parameterStep },
-  { title: 'Get the control points', build: controlsStep },
-  { title: 'Interpolate', build: interpolateStep },
+  { title: 'Compute u', build: late(2, 'parameterStep') },
+  { title: 'Get the control points', build: late(3, 'controlsStep') },
+  { title: 'Interpolate', build: late(4, 'interpolateStep') },
 ];
 
 export interface StepsPanel {
@@ -114,29 +114,31 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
    */
   let completed = false;
   /**
-   * A card whose rows are not loaded yet (late.ts) shows its result line; the list is aria-busy
-   * (tests and screen readers wait) until the rows are here and the cards drawn again from the latest model.
+   * A card whose rows or builder are not loaded yet (late.ts) shows what it can; the list is aria-busy
+   * (tests and screen readers wait) until they are here and the cards drawn again from the latest model.
    */
   let latest: PlotModel | null = null;
-  let waiting = false;
+  const loading = new Set<() => Promise<unknown>>();
   let retry = true;
   const showBusy = () => {
-    if (waiting || !completed) list.setAttribute('aria-busy', 'true');
+    if (loading.size > 0 || !completed) list.setAttribute('aria-busy', 'true');
     else list.removeAttribute('aria-busy');
   };
   showBusy();
-  function awaitRows(): void {
-    if (waiting) return;
-    waiting = true;
+  // The other steps' builders: their download starts with the first drawing, for complete() to find them in.
+  loadLateCards().catch(() => undefined);
+  function awaitLoad(load: () => Promise<unknown>): void {
+    if (loading.has(load)) return;
+    loading.add(load);
     showBusy();
-    loadLateRows()
+    load()
       .then(() => {
-        waiting = false;
+        loading.delete(load);
         showBusy();
         if (latest) update(latest);
       })
       .catch(() => {
-        waiting = false;
+        loading.delete(load);
         showBusy();
         // The cards say why (waitingStep); the next change, not this redraw, tries again.
         retry = false;
@@ -162,7 +164,7 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
       else {
         content = s.build(model, numbers);
         fill(k, content);
-        if (content.waiting && retry) awaitRows();
+        if (content.waiting && retry) awaitLoad(content.waiting);
         if (k === 2) kept = content.waiting ? null : { spline, segment: lookup.segment, region: lookup.region, content };
       }
       if (k + 1 === step) {
