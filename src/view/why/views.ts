@@ -9,3 +9,4 @@ export { createDerivativePlot } from './derivative';
 export { createSlopeView } from './slope';
 export { createMatrixView } from './matrix';
 export { createCompareView } from './compare';
+export { createWhyFrame } from './frame';
