@@ -139,6 +139,10 @@ export default defineConfig({
         index: 'index.html',
         embed: 'embed.html',
       },
+      // d3-array is one module: its top-level `bisector(ascending)` and the `.left`/`.right` read off it are not known to
+      // be pure, so they stayed in the first load although the plot uses ticks and tickIncrement alone. Property reads
+      // here have no side effects (no getter is read for its effect, e.g. to force a layout).
+      treeshake: { manualPureFunctions: ['bisector'], propertyReadSideEffects: false },
       output: { codeSplitting: { groups: [{ name: firstLoadChunk(), debugName: 'first load' }] } },
     },
   },

@@ -104,6 +104,8 @@ export default defineConfig(({ mode }) => {
         // code the chunks share with the entry into it: every shared module became a chunk of its own,
         // loaded before the first render. The entry may export more (the chunks import from it).
         preserveEntrySignatures: 'allow-extension',
+        // As in vite.config.ts: d3-array's unused bisectors out, which these two keep (property reads here have no side effects).
+        treeshake: { manualPureFunctions: ['bisector'], propertyReadSideEffects: false },
         output: {
           chunkFileNames: pkg ? 'parts/[name]-[hash].js' : 'spline-lookup/[name]-[hash].js',
           // Library mode minifies ES output without whitespace removal, to keep the pure annotations a

@@ -136,15 +136,18 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Then the why views' frame (which view goes where, made when first on: why/frame.ts) with the views' chunk, the
 // first load keeping their two places and the load: 49.83 / 114.77 KB demo, 49.99 / 108.73 KB spline-lookup.js,
 // 107.97 KB the one file (+0.2: the frame's own module), 57.41 KB embed.html. Budgets: those, rounded up.
-const DEMO_FIRST_BUDGET = 49.9 * 1024;
-const DEMO_ALL_BUDGET = 114.8 * 1024;
-const EMBED_BUDGET = 50.0 * 1024;
-const EMBED_ALL_BUDGET = 108.8 * 1024;
+// Then d3-array's bisectors, which the plot never calls (treeshake: bisector pure, property reads without side
+// effects, in vite.config.ts and vite.embed.config.ts): 49.55 / 114.52 KB demo, 49.73 / 108.45 KB spline-lookup.js,
+// 107.69 KB the one file, 57.14 KB embed.html. Budgets: those, rounded up. The 45 KB targets are still open.
+const DEMO_FIRST_BUDGET = 49.6 * 1024;
+const DEMO_ALL_BUDGET = 114.6 * 1024;
+const EMBED_BUDGET = 49.8 * 1024;
+const EMBED_ALL_BUDGET = 108.5 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 108.0 * 1024;
+const EMBED_SINGLE_BUDGET = 107.7 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 57.5 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 57.2 * 1024;
 
 /** Words only the cards of steps 2–4 hold (compute-u.ts, control-points.ts, interpolate.ts): they load beside the first view. */
 const STEP_2_TO_4_WORDS = ['u is held at the start', 'stands in)', 'Clamp would hold'];
