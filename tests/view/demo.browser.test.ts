@@ -27,6 +27,24 @@ describe('the demo page', () => {
       expect(await page.locator('[role="alert"]').textContent()).toBe('');
     }));
 
+  it('a redraw that leaves the step’s words as they were says nothing: a resize does not talk over the live line', () =>
+    withDemo('', async ({ page }) => {
+      const live = page.locator('[aria-live="polite"]');
+      await expect.poll(() => live.textContent()).toContain('Step 1 of 4');
+      await page.evaluate(() => {
+        const w = window as unknown as { liveChanges: number };
+        w.liveChanges = 0;
+        new MutationObserver(() => w.liveChanges++).observe(document.querySelector('[aria-live="polite"]')!, { childList: true, characterData: true, subtree: true });
+      });
+      const width = () => page.evaluate(() => document.querySelector('svg[data-plot="main"]')!.getBoundingClientRect().width);
+      const before = await width();
+      await page.setViewportSize({ width: 1100, height: 720 });
+      await expect.poll(width).not.toBe(before);
+      // The narration speaks 350 ms after the figure is still: twice that, and it has not.
+      await page.waitForTimeout(700);
+      expect(await page.evaluate(() => (window as unknown as { liveChanges: number }).liveChanges)).toBe(0);
+    }));
+
   it('←/→, Home/End and the buttons move aria-current; the narration follows', () =>
     withDemo('', async ({ page }) => {
       await page.focus('.sl-cards');
