@@ -32,13 +32,13 @@ async function hold(page: Page, name: string) {
 }
 
 /** The paths of the scripts the demo's first visit (the worked example) asks for, once it is done. */
-async function firstVisitScripts(page: Page): Promise<string[]> {
+async function firstVisitScripts(page: Page, path = 'index.html'): Promise<string[]> {
   const scripts: string[] = [];
   const asked = (r: Request) => {
     if (r.resourceType() === 'script') scripts.push(new URL(r.url()).pathname);
   };
   page.on('request', asked);
-  await page.goto(url('index.html'));
+  await page.goto(url(path));
   await ready(page);
   page.off('request', asked);
   return scripts;
@@ -111,6 +111,19 @@ describe('parts built after the first drawing', () => {
       expect(Number(await hookValue(page, 'u'))).toBeCloseTo(1 / 3, 12);
       // Step 4: p = (2/3)·2 + (1/3)·(−4) = 0.
       expect(await hookValue(page, 'p')).toBe('0');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('an exercise page, whose cards are its own, does not ask for the cards of steps 2–4; exploring does', async () => {
+    const s = await openPage('');
+    try {
+      const exercise = await firstVisitScripts(s.page, 'index.html?mode=exercise&exercise=7&level=3&count=5');
+      expect(exercise.some((p) => p.includes('/session-'))).toBe(true);
+      expect(exercise.filter((p) => p.includes('late-cards'))).toEqual([]);
+      expect((await firstVisitScripts(s.page)).filter((p) => p.includes('late-cards'))).toHaveLength(1);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();
