@@ -129,7 +129,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     !exercise,
     (messages) => alert.show('interaction', messages),
   );
-  const steps = has('steps') ? createStepsPanel(uid, emit) : null;
+  const steps = has('steps') ? createStepsPanel(uid, emit, (words) => sayStep(words)) : null;
   const time = createTimeControl(uid, { emit, act });
   if (!exercise) plotCol.append(time.root);
   if (steps) main.append(steps.root);
@@ -215,8 +215,12 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     viewsMenu?.render(state);
     const spoken = steps?.update(model);
     if (steps && redraw.kind === 'all') layout.scheduleFit();
-    // A redraw that leaves the step's words as they were (a resize, a late part arriving) says nothing: it would talk over what a drag or an exercise just said.
-    if (spoken !== undefined && spoken !== stepWords) narration.say((stepWords = spoken));
+    if (spoken !== undefined) sayStep(spoken);
+  }
+
+  /** The current step's words, when they changed: a redraw that leaves them as they were (a resize) would talk over what a drag or an exercise just said. */
+  function sayStep(words: string): void {
+    if (words !== stepWords) narration.say((stepWords = words));
   }
 
   function drawSelection(model: PlotModel, indices: readonly number[]): void {

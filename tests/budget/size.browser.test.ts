@@ -141,12 +141,13 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // 107.69 KB the one file, 57.14 KB embed.html. Budgets: those, rounded up. The 45 KB targets are still open.
 // Merged into main with evaluate's kinds of times in their own methods (same command): 49.57 / 114.53 KB
 // demo, 49.74 / 108.46 KB spline-lookup.js, 107.69 KB the one file, 57.15 KB embed.html: within those budgets.
+// The step's words spoken when a late card's load fills it (s8): the one file 107.72 KB, its budget 107.8.
 const DEMO_FIRST_BUDGET = 49.6 * 1024;
 const DEMO_ALL_BUDGET = 114.6 * 1024;
 const EMBED_BUDGET = 49.8 * 1024;
 const EMBED_ALL_BUDGET = 108.5 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 107.7 * 1024;
+const EMBED_SINGLE_BUDGET = 107.8 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
 const EMBED_PAGE_FIRST_BUDGET = 57.2 * 1024;

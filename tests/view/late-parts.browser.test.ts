@@ -109,6 +109,8 @@ describe('parts built after the first drawing', () => {
       await ready(page);
       expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBeNull();
       expect(Number(await hookValue(page, 'u'))).toBeCloseTo(1 / 3, 12);
+      // The card's words are spoken when they come, not only the waiting card's "Step 2 of 4.".
+      await expect.poll(() => page.locator('[aria-live="polite"]').textContent()).toBe('Step 2 of 4: u equals 3 minus 2 over 5 minus 2, which is one third.');
       // Step 4: p = (2/3)·2 + (1/3)·(−4) = 0.
       expect(await hookValue(page, 'p')).toBe('0');
       expect(s.problems).toEqual([]);

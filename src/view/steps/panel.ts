@@ -41,7 +41,8 @@ function button(text: string, label: string, onClick: () => void): HTMLButtonEle
  * The four-step panel: one card per step of the lookup, the current one marked aria-current="step".
  * Previous / Next and a card's heading emit the step they ask for.
  */
-export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
+/** `speak`: the current step's words, when a load the cards waited for has filled them (a redraw's are returned by update). */
+export function createStepsPanel(uid: string, emit: Emit, speak: (words: string) => void = () => undefined): StepsPanel {
   const root = document.createElement('section');
   root.className = 'sl-steps';
   root.setAttribute('aria-labelledby', `${uid}-steps-title`);
@@ -135,7 +136,7 @@ export function createStepsPanel(uid: string, emit: Emit): StepsPanel {
       .then(() => {
         loading.delete(load);
         showBusy();
-        if (latest) update(latest);
+        if (latest) speak(update(latest));
       })
       .catch(() => {
         loading.delete(load);
