@@ -129,7 +129,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     !exercise,
     (messages) => alert.show('interaction', messages),
   );
-  const steps = has('steps') ? createStepsPanel(uid, emit, (words) => sayStep(words)) : null;
+  const steps = has('steps') ? createStepsPanel(uid, emit, sayStep) : null;
   const time = createTimeControl(uid, { emit, act });
   if (!exercise) plotCol.append(time.root);
   if (steps) main.append(steps.root);

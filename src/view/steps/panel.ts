@@ -39,10 +39,10 @@ function button(text: string, label: string, onClick: () => void): HTMLButtonEle
 
 /**
  * The four-step panel: one card per step of the lookup, the current one marked aria-current="step".
- * Previous / Next and a card's heading emit the step they ask for.
+ * Previous / Next and a card's heading emit the step they ask for. `speak` gets the current step's
+ * words when a load the cards waited for has filled them (a redraw's are returned by update).
  */
-/** `speak`: the current step's words, when a load the cards waited for has filled them (a redraw's are returned by update). */
-export function createStepsPanel(uid: string, emit: Emit, speak: (words: string) => void = () => undefined): StepsPanel {
+export function createStepsPanel(uid: string, emit: Emit, speak: (words: string) => void): StepsPanel {
   const root = document.createElement('section');
   root.className = 'sl-steps';
   root.setAttribute('aria-labelledby', `${uid}-steps-title`);
