@@ -1,9 +1,12 @@
+import { searchBucket } from './segment-search.ts';
+
 /*
  * Step 1's first try for explicit key times: the segment a coarse model of the keys' times gives.
  * The model is the key index as a function of time, x(t) (x(t_i) = i, linear between keys),
  * sampled at K + 1 evenly spaced knots τ_k = origin + k/scale and interpolated linearly between
  * them: guess(t) = ⌊x_k + f·(x_{k+1} − x_k)⌋ with k + f = (t − origin)·scale. Even spacing is the
- * case K = 1. Clustered or geometric keys, whose density changes slowly, are modelled as well as
+ * case K = 1. Where the density changes, x bends and each chord lies to one side of it (below, for
+ * gaps that grow): each inner knot is raised or lowered towards the curve (shiftedKnot). Clustered or geometric keys, whose density changes slowly, are modelled as well as
  * near-even ones by an even guess; the table is small (one Float64 per SEGMENTS_PER_KNOT segments),
  * so a right guess reads one segment record and nothing else from main memory. A wrong guess is
  * caught by the record's own times, and the bucket grid (segment-search.ts) answers instead.
@@ -12,7 +15,7 @@ export interface TimeGuess {
   readonly origin: number;
   /** Knots per unit of time. */
   readonly scale: number;
-  /** x at the knots, K + 2 of them: the last one repeated, for a t that rounds onto knot K. */
+  /** x at the knots (the inner ones shifted, shiftedKnot), K + 2 of them: the last one repeated, for a t that rounds onto knot K. */
   readonly knots: Float64Array;
 }
 
@@ -96,8 +99,43 @@ export function timeGuess(times: Float64Array): TimeGuess {
   }
   knots[count] = segments;
   knots[count + 1] = segments;
-  return { origin, scale, knots };
+  if (count < 2) return { origin, scale, knots };
+  // x halfway between each two knots, in a second walk of the same kind.
+  const halves = new Float64Array(count);
+  i = 0;
+  advance = 0;
+  for (let k = 0; k < count; k++) {
+    const x = indexAt(times, origin + (k + 0.5) / scale, i, i + advance);
+    halves[k] = x;
+    const next = Math.min(x | 0, segments - 1);
+    advance = next - i;
+    i = next;
+  }
+  const shifted = knots.slice();
+  for (let k = 1; k < count; k++) shifted[k] = shiftedKnot(knots[k - 1] as number, halves[k - 1] as number, knots[k] as number, halves[k] as number, knots[k + 1] as number, segments);
+  return { origin, scale, knots: shifted };
 }
+
+/**
+ * Inner knot k from x at knots k − 1, k, k + 1 and halfway between them. Where x bends, the chord
+ * over a cell misses it by e(f) ≈ 4·m·f(1 − f), m the miss halfway, all to one side, so every
+ * guess in the cell errs the same way. Moved by SHIFT·m, the chord crosses the curve and the share
+ * of guesses off by a segment falls (geometric gaps at 10⁶ keys: 1.8 % → 0.7 %). m is the smaller
+ * of the two cells' (the minmod of numerical schemes), and nothing where they bend opposite ways:
+ * at a kink, e.g. clustered keys' edge, one cell bends and its straight neighbour stays exact.
+ */
+function shiftedKnot(xBefore: number, halfBefore: number, x: number, halfAfter: number, xAfter: number, segments: number): number {
+  const before = halfBefore - (xBefore + x) / 2;
+  const after = halfAfter - (x + xAfter) / 2;
+  const m = before * after <= 0 ? 0 : Math.abs(before) < Math.abs(after) ? before : after;
+  return Math.min(Math.max(x + SHIFT * m, 0), segments);
+}
+
+/**
+ * Of the miss halfway: e(f) − SHIFT·m is then off by at most a quarter of m, and the guesses
+ * off by a segment are the fewest near there (0.75 is e's median over the cell).
+ */
+const SHIFT = 0.75;
 
 /** The guessed segment of t in [times[0], times[last]]: evaluate's arithmetic, for the tests and the hit count. */
 export function guessOf(guess: TimeGuess, t: number, segments: number): number {
@@ -155,16 +193,24 @@ const GOLDEN = 0.6180339887498949;
 
 /**
  * The knots after key k (not an end key) moved, times holding its new time: x changes between
- * keys k − 1 and k + 1 only, so only the knots there are recomputed. A copy; an end key moved
- * (which moves the span) gives a new model.
+ * keys k − 1 and k + 1 only, so only the knots there and one more each way are recomputed, each
+ * from five values of x found by binary search (O(log n)). A copy; an end key moved (which moves
+ * the span) gives a new model.
  */
 export function moveGuessKey(guess: TimeGuess, times: Float64Array, k: number): TimeGuess {
   const segments = times.length - 1;
   if (k === 0 || k === segments || guess.scale === 0) return timeGuess(times);
   const knots = guess.knots.slice();
   const count = knots.length - 2;
-  const from = Math.max(1, Math.ceil(((times[k - 1] as number) - guess.origin) * guess.scale));
-  const to = Math.min(count - 1, Math.floor(((times[k + 1] as number) - guess.origin) * guess.scale));
-  for (let j = from; j <= to; j++) knots[j] = indexAt(times, guess.origin + j / guess.scale, k - 1);
+  // x changes on (t_{k−1}, t_{k+1}), which knots from … to and the halves from − 1 … to see; a knot's
+  // shift reads the knots and halves beside it, so one more knot each way.
+  const from = Math.max(1, Math.ceil(((times[k - 1] as number) - guess.origin) * guess.scale - 0.5));
+  const to = Math.min(count - 1, Math.floor(((times[k + 1] as number) - guess.origin) * guess.scale + 0.5));
+  const x = (tau: number): number => indexAt(times, tau, searchBucket(times, tau, 0, segments - 1));
+  const at = (j: number): number => (j <= 0 ? 0 : j >= count ? segments : x(guess.origin + j / guess.scale));
+  for (let j = Math.max(1, from - 1); j <= Math.min(count - 1, to + 1); j++) {
+    const half = (h: number): number => x(guess.origin + (h + 0.5) / guess.scale);
+    knots[j] = shiftedKnot(at(j - 1), half(j - 1), at(j), half(j), at(j + 1), segments);
+  }
   return { ...guess, knots };
 }

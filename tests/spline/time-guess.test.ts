@@ -10,6 +10,18 @@ function indexByDefinition(times: Float64Array, tau: number): number {
   return i + (tau - (times[i] as number)) / ((times[i + 1] as number) - (times[i] as number));
 }
 
+/** The same x(τ), its segment found by bisection (for 10⁶ keys). */
+function indexByDefinitionFast(times: Float64Array, tau: number): number {
+  let lo = 0;
+  let hi = times.length - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if ((times[mid] as number) <= tau) lo = mid;
+    else hi = mid;
+  }
+  return lo + (tau - (times[lo] as number)) / ((times[lo + 1] as number) - (times[lo] as number));
+}
+
 function segmentByScan(times: Float64Array, t: number): number {
   let i = 0;
   while (i < times.length - 2 && (times[i + 1] as number) <= t) i++;
@@ -40,19 +52,45 @@ describe('time-guess: the model of the keys’ times that step 1 tries first', (
     expect(guessOf(guess, 1.6, 2)).toBe(1);
   });
 
-  it('every knot is x(τ_k) by its definition, τ_k = origin + k/scale (property)', () => {
+  it('the end knots are x(τ_k) by its definition, τ_k = origin + k/scale; an inner one is moved towards the bend by 0.75 of the chord’s miss halfway, the smaller of its two cells’ (property)', () => {
     fc.assert(
       fc.property(smoothTimes, (times) => {
         const guess = timeGuess(times);
         const count = guess.knots.length - 2;
         expect(count).toBe(Math.min(MAX_KNOTS, Math.ceil((times.length - 1) / SEGMENTS_PER_KNOT)));
-        for (let k = 0; k <= count; k++) {
-          expect(guess.knots[k]).toBeCloseTo(indexByDefinition(times, guess.origin + k / guess.scale), 9);
+        const x = (k: number) => indexByDefinition(times, guess.origin + k / guess.scale);
+        // The chord over cell [k, k + 1] against x halfway along it.
+        const miss = (k: number) => x(k + 0.5) - (x(k) + x(k + 1)) / 2;
+        expect(guess.knots[0]).toBe(0);
+        for (let k = 1; k < count; k++) {
+          const [before, after] = [miss(k - 1), miss(k)];
+          const bend = before * after <= 0 ? 0 : Math.sign(before) * Math.min(Math.abs(before), Math.abs(after));
+          expect(guess.knots[k]).toBeCloseTo(x(k) + 0.75 * bend, 8);
         }
+        expect(guess.knots[count]).toBe(times.length - 1);
         expect(guess.knots[count + 1]).toBe(times.length - 1);
       }),
       { numRuns: 60 },
     );
+  });
+
+  it('by hand: 64 segments, the first 32 of length 1 and the rest of length 3: the one inner knot sits at the kink, where the cells bend opposite ways, and stays x(τ_1) = 40', () => {
+    // Span 32 + 96 = 128, two cells of 64: τ_1 = 64 is 32 past the kink at t = 32, x = 32 + 32/3.
+    // Cell 0: x(32) = 32 halfway, the chord (0 + 42.67)/2 = 21.33 below it; cell 1: x(96) = 53.33, the chord (42.67 + 64)/2 = 53.33: straight.
+    const times = fromGaps(65, (i) => (i < 32 ? 1 : 3));
+    const guess = timeGuess(times);
+    expect(guess.knots.length).toBe(4);
+    expect(guess.knots[1]).toBeCloseTo(32 + 32 / 3, 12);
+  });
+
+  it('geometric gaps growing 10× over 10⁶ keys (4096 knots, 244 segments a cell): the shifted knots name t’s segment for over 99 % of the span, chords through x(τ_k) for under 98.5 %', () => {
+    const n = 1_000_000;
+    const times = geometric(n);
+    const guess = timeGuess(times);
+    expect(guess.knots.length).toBe(MAX_KNOTS + 2);
+    const onCurve = { ...guess, knots: Float64Array.from(guess.knots, (_, k) => (k > MAX_KNOTS ? n - 1 : indexByDefinitionFast(times, guess.origin + k / guess.scale))) };
+    expect(guessHits(guess, times)).toBeGreaterThan(0.99);
+    expect(guessHits(onCurve, times)).toBeLessThan(0.985);
   });
 
   it('clustered and geometric keys at 10³: the model is right for over 70 % of the span, the even guess is not, and step 1 tries the model', () => {
