@@ -24,8 +24,8 @@ const params = new URLSearchParams(location.search);
 // The math's schemes beyond the lecture's come as a chunk, when a state first asks for one; the
 // first render waits for it only when the URL does (?interpolation=natural, compare=b-spline, …).
 provideSchemes(() => import('../spline/schemes'));
-// Steps 2–4's cards come as a chunk beside the first drawing (the worked example's first view is step 1's card);
-// an address that names an exercise leaves them to the figure that asks (an exercise's cards are its own).
+// Steps 2–4's cards and plot layers come as a chunk beside the first drawing (the worked example's first view is
+// step 1's, linear); an address that names an exercise leaves them to the plot that asks (an exercise's cards are its own).
 provideLateCards(() => import('../view/steps/late-cards'));
 const lateCards = EXERCISE_PARAMS.some((name) => params.has(name)) ? null : loadLateCards();
 const { state, errors } = await withSchemes(() => {
@@ -121,7 +121,8 @@ provideHandleControls(() => import('../view/plot/handle-drag'));
 // The keys' pointer and keyboard handles and the t line's drag (with d3-drag): the first view is a drawing, they come a task after it.
 provideInteraction(() => import('../view/interact'));
 // An address on another step draws its card at the first view, as step 1's is: it waits for them (a failed load: the card says why).
-if (!worksheet && !exercising && state.step !== 1) await (lateCards ?? loadLateCards()).catch(() => undefined);
+// So does Catmull-Rom's, whose handles on the plot come with them.
+if (!worksheet && !exercising && (state.step !== 1 || state.interpolation === 'catmull-rom')) await (lateCards ?? loadLateCards()).catch(() => undefined);
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
   : exercising

@@ -142,15 +142,19 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // Merged into main with evaluate's kinds of times in their own methods (same command): 49.57 / 114.53 KB
 // demo, 49.74 / 108.46 KB spline-lookup.js, 107.69 KB the one file, 57.15 KB embed.html: within those budgets.
 // The step's words spoken when a late card's load fills it (s8): the one file 107.72 KB, its budget 107.8.
-const DEMO_FIRST_BUDGET = 49.6 * 1024;
-const DEMO_ALL_BUDGET = 114.6 * 1024;
-const EMBED_BUDGET = 49.8 * 1024;
-const EMBED_ALL_BUDGET = 108.5 * 1024;
+// The plot's layers of steps 2–4 and Catmull-Rom's handles (late-step-layers.ts, tangent-layers.ts) with the
+// cards of steps 2–4 (ninth stop, same command): 48.67 / 115.08 KB demo, 48.84 / 109.27 KB spline-lookup.js
+// (−0.90 first, +0.55 and +0.81 with every chunk: the chunk's imports, the plot's loader), 108.24 KB the one
+// file (+0.52: the split modules and the loader, all bundled), 56.22 KB embed.html. Budgets: those, rounded up.
+const DEMO_FIRST_BUDGET = 48.7 * 1024;
+const DEMO_ALL_BUDGET = 115.1 * 1024;
+const EMBED_BUDGET = 48.9 * 1024;
+const EMBED_ALL_BUDGET = 109.3 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 107.8 * 1024;
+const EMBED_SINGLE_BUDGET = 108.3 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 57.2 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 56.3 * 1024;
 
 /** Words only the cards of steps 2–4 hold (compute-u.ts, control-points.ts, interpolate.ts): they load beside the first view. */
 const STEP_2_TO_4_WORDS = ['u is held at the start', 'stands in)', 'Clamp would hold'];

@@ -193,19 +193,22 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       expect(await s.page.locator('#a circle.sl-key-handle').count()).toBe(0);
       // The cards of steps 2–4 are in the folder too: each says so where its rows would be.
       for (const step of [2, 3, 4]) expect(await s.page.locator(`#a [data-step="${step}"] .sl-formula`).innerText()).toMatch(/This step's rows could not be loaded \(.+\); the next change tries again\./);
-      // The plot is the entry's: on step 4 it reads p off, p = (2/3)·2 + (1/3)·(−4) = 0.
-      const plotP = () => s.page.locator('#a .sl-result-label').textContent();
+      // The lookup is the entry's: on step 4, p = (2/3)·2 + (1/3)·(−4) = 0, as the plot's description says. The
+      // plot's marks of steps 2–4 come with their cards: the plot is drawn without them, and is not busy.
+      const lookupP = async () => Number((await s.page.locator('#a svg[data-plot="main"] desc').textContent())?.match(/, p = (−?[\d.]+),/)?.[1]?.replace('−', '-'));
       await set(s.page, { step: '4' });
       await ready(s.page, '#a');
-      expect(await plotP()).toBe('p(3) = 0');
+      expect(await lookupP()).toBe(0);
+      expect(await s.page.locator('#a svg[data-plot="main"] .sl-interval').count()).toBe(1);
+      expect(await s.page.locator('#a .sl-result-label').count()).toBe(0);
       // Cardinal's math is in the folder: the change says it could not be applied and the figure keeps linear's p = 0.
       await set(s.page, { interpolation: 'catmull-rom', tangents: 'cardinal', tension: '0.5' });
       await s.page.waitForFunction(() => /The choice could not be applied: its code could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
       await ready(s.page, '#a');
-      expect(await plotP()).toBe('p(3) = 0');
+      expect(await lookupP()).toBe(0);
       // Catmull-Rom with the lecture's tangents is in the entry: it applies: b = 2, 4/3, −3, −4 at u = 1/3 give p = (8·2 + 12·(4/3) + 6·(−3) + 1·(−4))/27 = 10/27.
       await set(s.page, { tangents: null, tension: null });
-      await expect.poll(plotP).toBe('p(3) = 10/27');
+      await expect.poll(lookupP).toBeCloseTo(10 / 27, 4);
 
       const error = s.page.evaluate(
         () => new Promise<string[]>((ok) => document.querySelector<SplineLookupElement>('#a')!.addEventListener('spline-error', (e) => ok(e.detail.errors.map((x) => x.message)), { once: true })),
@@ -216,7 +219,7 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       // The figure shows the state it was given, explored: the worked example at t = 3.
       await ready(s.page, '#a');
       expect(num((await hooksOf(s.page, '#a')).segment)).toBe(1);
-      expect(await plotP()).toBe('p(3) = 0');
+      expect(await lookupP()).toBe(0);
       expect(await s.page.evaluate(() => {
         const el = document.querySelector<SplineLookupElement>('#a')!;
         return { mode: el.mode, keys: el.keys, interpolation: el.interpolation, t: el.t };

@@ -69,8 +69,13 @@ async function expectHidden(page: Page, answers: Record<string, Fraction>): Prom
   }
 }
 
-/** What the plot draws of the lookup: the step layers' marks and the point on the curve. */
+/** What the plot draws of the lookup: the step layers' marks and the point on the curve, once the plot is not busy (their code may be coming). */
 async function plotMarks(page: Page, host?: string) {
+  await page.waitForFunction((h) => {
+    const root = h ? document.querySelector(h)?.shadowRoot : document;
+    const svg = root?.querySelector('svg[data-plot="main"]');
+    return svg && !svg.matches('[aria-busy="true"]');
+  }, host ?? null);
   return page.evaluate((h) => {
     const root = h ? document.querySelector(h)!.shadowRoot! : document;
     const svg = root.querySelector('svg[data-plot="main"]')!;

@@ -105,9 +105,16 @@ describe('parts built after the first drawing', () => {
       expect(await card.locator('.sl-formula').innerText()).toBe('…');
       expect(await card.locator('[data-trace="u"]').count()).toBe(0);
       expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBe('true');
+      // The plot's marks of steps 2–4 come with them: no u ruler yet, the plot busy; step 1's interval is drawn.
+      const plot = 'svg[data-plot="main"]';
+      expect(await page.locator(`${plot} .sl-ruler`).count()).toBe(0);
+      expect(await page.locator(`${plot} .sl-interval`).count()).toBe(1);
+      expect(await page.getAttribute(plot, 'aria-busy')).toBe('true');
       await cards.release();
       await ready(page);
       expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBeNull();
+      expect(await page.getAttribute(plot, 'aria-busy')).toBeNull();
+      expect(await page.locator(`${plot} .sl-ruler-label`).textContent()).toBe('u = 1/3');
       expect(Number(await hookValue(page, 'u'))).toBeCloseTo(1 / 3, 12);
       // The card's words are spoken when they come, not only the waiting card's "Step 2 of 4.".
       await expect.poll(() => page.locator('[aria-live="polite"]').textContent()).toBe('Step 2 of 4: u equals 3 minus 2 over 5 minus 2, which is one third.');
@@ -126,6 +133,45 @@ describe('parts built after the first drawing', () => {
       expect(exercise.some((p) => p.includes('/session-'))).toBe(true);
       expect(exercise.filter((p) => p.includes('late-cards'))).toEqual([]);
       expect((await firstVisitScripts(s.page)).filter((p) => p.includes('late-cards'))).toHaveLength(1);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it("Catmull-Rom's handles on the plot come with the cards of steps 2–4: chosen before they are in, the plot is busy with no handle; then b1 of segment 1 is at (2 + (5 − 2)/3, 2 + (−4 − 0)/6) = (3, 4/3)", async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const cards = await hold(page, 'late-cards');
+      await page.goto(url('index.html'));
+      await cards.requested;
+      await page.waitForSelector('.sl-main:not([aria-busy])');
+      const plot = 'svg[data-plot="main"]';
+      await page.selectOption('select[name$="-interpolation"]', 'catmull-rom');
+      await page.waitForSelector(`${plot}[aria-busy="true"]`);
+      expect(await page.locator(`${plot} .sl-tangent, ${plot} .sl-tangent-current`).count()).toBe(0);
+      await cards.release();
+      await ready(page);
+      expect(await page.getAttribute(plot, 'aria-busy')).toBeNull();
+      // Keys ⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩: segment 1 runs from t = 2 to 5, so b1 sits a third along, at t = 3, and
+      // p = 2 + (−4 − 0)/6 = 4/3 (the lecture's b1 = p1 + (p2 − p0)/6). The square's centre is 6 px in from its corner.
+      const centre = await page.evaluate((sel) => {
+        const rect = document.querySelector(`${sel} .sl-tangent-current rect.sl-b1`)!;
+        return [Number(rect.getAttribute('x')) + 6, Number(rect.getAttribute('y')) + 6];
+      }, plot);
+      const expected = await page.evaluate(({ sel }) => {
+        // Where t = 3 and p = 4/3 fall on the plot: the ticks of t = 2 and 4, p = 0 and 2, read off the axes (d3-axis
+        // puts each tick half a pixel past its value's place, for a crisp line).
+        const ticks = (axis: string) =>
+          new Map([...document.querySelectorAll(`${sel} .sl-axis-${axis} .tick`)].map((g) => [g.textContent!.replace('−', '-'), g.getAttribute('transform')!]));
+        const at = (m: Map<string, string>, v: string, k: 0 | 1) => Number(/translate\(([-\d.]+),([-\d.]+)\)/.exec(m.get(v)!)![k + 1]) - 0.5;
+        const tx = ticks('x');
+        const py = ticks('y');
+        return [(at(tx, '2', 0) + at(tx, '4', 0)) / 2, at(py, '0', 1) + (4 / 3 / 2) * (at(py, '2', 1) - at(py, '0', 1))];
+      }, { sel: plot });
+      expect(centre[0]).toBeCloseTo(expected[0]!, 1);
+      expect(centre[1]).toBeCloseTo(expected[1]!, 1);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();

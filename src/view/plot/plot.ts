@@ -11,8 +11,9 @@ import type { Spline } from '../../spline/core';
 import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
 import { SVG_NS, type Group, type Layer } from './layer';
-import { currentTangent, HANDLE_LEGEND, hasHandles, tangents, updateTangents } from './tangents';
-import { controlsLayer, intervalLayer, resultLayer, rulerLayer, timeLayer } from './step-layers';
+import { currentHandlesShown, HANDLE_LEGEND, handlesShown, hasHandles } from './tangents';
+import { intervalLayer, timeLayer } from './step-layers';
+import { lateCards, loadLateCards } from '../steps/late';
 
 export interface Plot {
   readonly svg: SVGSVGElement;
@@ -41,8 +42,8 @@ export interface MistakeLayers {
   readonly over: Layer;
 }
 
-/** Step layers in drawing order; layer k belongs to step k. */
-const STEP_LAYERS = [intervalLayer, rulerLayer, controlsLayer, resultLayer] as const;
+/** The plot's layers that come with steps 2–4's cards (steps/late-cards.ts). */
+type LateLayer = 'rulerLayer' | 'controlsLayer' | 'resultLayer' | 'tangents' | 'updateTangents' | 'currentTangent';
 
 function describe(model: PlotModel): string {
   const { spline, lookup, state } = model;
@@ -102,6 +103,41 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
   const gMistakeMarks = layer('sl-layer-mistake-marks');
   const stepGroups = [gStep1, gStep2, gStep3, gStep4];
 
+  /**
+   * A layer whose code comes with steps 2–4's cards: drawn when that is in. A model that would show
+   * it before then has the plot aria-busy and asks for it, and the last model is drawn again when it
+   * comes (the worked example's first view, linear at step 1, never asks). A failed load leaves the
+   * plot as it is, not busy: the cards say why, and the next change that shows the layer asks again.
+   */
+  let lastModel: PlotModel | null = null;
+  let asking = false;
+  function lateLayer(name: LateLayer, shown: (model: PlotModel) => boolean = () => true): Layer {
+    return (g, model) => {
+      const layer = lateCards()?.[name];
+      if (layer) layer(g, model);
+      else if (shown(model) && !asking) {
+        asking = true;
+        svg.attr('aria-busy', 'true');
+        const done = () => {
+          asking = false;
+          svg.attr('aria-busy', null);
+        };
+        loadLateCards().then(
+          () => {
+            done();
+            if (lastModel) render(lastModel);
+          },
+          done,
+        );
+      }
+    };
+  }
+  /** Step layers in drawing order; layer k belongs to step k. */
+  const stepLayers: readonly Layer[] = [intervalLayer, lateLayer('rulerLayer'), lateLayer('controlsLayer'), lateLayer('resultLayer')];
+  const tangents = lateLayer('tangents', handlesShown);
+  const updateTangents = lateLayer('updateTangents', handlesShown);
+  const currentTangent = lateLayer('currentTangent', currentHandlesShown);
+
   let shownStep = 0;
   // Drag shading (natural splines): what the keys' moves since the last other change did to each segment.
   let lastDrawn: Spline | null = null;
@@ -114,12 +150,13 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
     changedLayer(gChanged, model, change, lastMoved);
   }
   function renderLookup(model: PlotModel): void {
+    lastModel = model;
     const step = drawnStep(model);
     stepGroups.forEach((g, k) => {
       // Steps up to the current one are shown (the story so far); the current one is emphasised.
       const n = k + 1;
       if (step !== shownStep) g.classed('is-shown', n <= step).classed('is-current', n === step);
-      if (n <= step) STEP_LAYERS[k]!(g, model);
+      if (n <= step) stepLayers[k]!(g, model);
       // An exercise's unanswered step keeps nothing, not even hidden: its text would be the answer.
       else if (model.answered !== undefined) g.selectChildren().remove();
     });

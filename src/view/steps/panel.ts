@@ -2,12 +2,12 @@ import type { PlotModel } from '../model';
 import { lookupNumbers } from '../model';
 import type { StepBuilder, StepContent } from './content';
 import { findStep } from './find-interval';
-import { lateCards, loadLateCards, waitingCard, type LateCards } from './late';
+import { lateCards, loadLateCards, waitingCard } from './late';
 import { h, patch, type VNode } from '../vnode';
 import type { Emit } from '../action';
 
 /** Step `step`'s builder from late-cards.ts, or its waiting card until that is here. */
-const late = (step: number, name: keyof LateCards): StepBuilder => (model, n) => lateCards()?.[name](model, n) ?? waitingCard(step);
+const late = (step: number, name: 'parameterStep' | 'controlsStep' | 'interpolateStep'): StepBuilder => (model, n) => lateCards()?.[name](model, n) ?? waitingCard(step);
 
 const STEPS: { title: string; build: StepBuilder }[] = [
   { title: 'Find the interval', build: findStep },
