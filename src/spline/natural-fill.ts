@@ -178,10 +178,7 @@ export function fillNaturalSegments(into: SegmentTable, table: KeyTable, slopes:
   const { values: p, times } = table;
   for (let i = first; i <= last; i++) {
     const r = stride * i;
-    if (times) {
-      c[r] = times[i] as number;
-      c[r + 1] = times[i + 1] as number;
-    }
+    if (times) c[r] = times[i] as number;
     const j = r + offset;
     const third = (timeOf(table, i + 1) - timeOf(table, i)) / 3;
     const b0 = p[i] as number;

@@ -45,10 +45,7 @@ export function fillPlainSegments(into: SegmentTable, table: KeyTable, rule: Pla
   let term = rule === 'linear' ? 0 : keyTerm(p, times, start, dt, lastKey, timeScaled, first);
   for (let i = first; i <= last; i++) {
     const r = stride * i;
-    if (times) {
-      c[r] = times[i] as number;
-      c[r + 1] = times[i + 1] as number;
-    }
+    if (times) c[r] = times[i] as number;
     const j = r + offset;
     const b0 = p[i] as number;
     const b3 = p[i + 1] as number;

@@ -220,9 +220,10 @@ class KeyedSpline implements Spline {
       if (this.weighted !== null) return this.evaluateSlow(t);
       const c = this.coefficients;
       const r = this.recordAt(t, times);
+      // Record r is [t_i, c0, c1, c2, c3], and t_{i+1} the next one's first number (segments.ts).
       const a = c[r] as number;
-      const u = (t - a) / ((c[r + 1] as number) - a);
-      return (c[r + 2] as number) + u * ((c[r + 3] as number) + u * ((c[r + 4] as number) + u * (c[r + 5] as number)));
+      const u = (t - a) / ((c[r + 5] as number) - a);
+      return (c[r + 1] as number) + u * ((c[r + 2] as number) + u * ((c[r + 3] as number) + u * (c[r + 4] as number)));
     }
     // The end keys themselves, which every sweep from start to end meets, and under clamp any t
     // beyond them (a sweep's last point an ulp past the end: start + k·(end − start)/(count − 1)),
@@ -258,13 +259,14 @@ class KeyedSpline implements Spline {
     const c = this.coefficients;
     let r: number;
     if (this.walking) {
-      // A sorted sweep: t in the segment the last lookup found, or the next one (the table ends in
-      // a record [∞, ∞], so the last segment has a next); the field is stored only on a step. Random
+      // A sorted sweep: t in the segment the last lookup found, or the next one (records of 5, whose
+      // next's end is at r + 10; the table ends in a record [t_n, ∞, …], so the last segment has a next
+      // that ends at ∞); the field is stored only on a step. Random
       // lookups load only the flag, which they seldom set (two finds in a row a segment apart): the
       // walk's own test first, with its loads of the walk's record, cost them 1–2 ns at 10³–10⁶ keys.
       r = this.lastFound;
-      if (t >= (c[r] as number) && t < (c[r + 7] as number)) {
-        if (t >= (c[r + 1] as number)) this.lastFound = r += 6;
+      if (t >= (c[r] as number) && t < (c[r + 10] as number)) {
+        if (t >= (c[r + 5] as number)) this.lastFound = r += 5;
         return r;
       }
       this.walking = false;
@@ -284,12 +286,12 @@ class KeyedSpline implements Spline {
         i = (x0 + (y - k) * ((knots[k + 1] as number) - x0)) | 0;
       }
       if (i >= this.segmentCount) i = this.segmentCount - 1;
-      r = 6 * i;
-      if (t >= (c[r + 1] as number)) {
-        r += 6;
-        if (t >= (c[r + 1] as number)) r = -1;
+      r = 5 * i;
+      if (t >= (c[r + 5] as number)) {
+        r += 5;
+        if (t >= (c[r + 5] as number)) r = -1;
       } else if ((c[r] as number) > t) {
-        r -= 6;
+        r -= 5;
         if ((c[r] as number) > t) r = -1;
       } else {
         // The guess itself: random lookups' usual case, done without reading the field.
@@ -302,16 +304,16 @@ class KeyedSpline implements Spline {
       const first = this.gridFirst;
       const bucket = ((t - this.gridOrigin) * this.gridScale) | 0;
       const i = first[bucket] as number;
-      r = 6 * i;
-      if (t >= (c[r + 1] as number)) {
-        r += 6;
-        if (t >= (c[r + 1] as number)) r = 6 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
+      r = 5 * i;
+      if (t >= (c[r + 5] as number)) {
+        r += 5;
+        if (t >= (c[r + 5] as number)) r = 5 * searchBucket(times, t, i + 2, first[bucket + 1] as number);
       }
     }
     // A walk starting: the search found the segment the last lookup found, or the next one.
     const found = this.lastFound;
     this.lastFound = r;
-    if (r === found || r === found + 6) this.walking = true;
+    if (r === found || r === found + 5) this.walking = true;
     return r;
   }
 
@@ -434,11 +436,11 @@ class KeyedSpline implements Spline {
     let r = this.lastFound;
     for (let k = 0; k < count; k++) {
       const t = times[k] as number;
-      if (t > start && t < end && t >= (c[r] as number) && t < (c[r + 7] as number)) {
-        if (t >= (c[r + 1] as number)) r += 6;
+      if (t > start && t < end && t >= (c[r] as number) && t < (c[r + 10] as number)) {
+        if (t >= (c[r + 5] as number)) r += 5;
         const a = c[r] as number;
-        const u = (t - a) / ((c[r + 1] as number) - a);
-        out[k] = (c[r + 2] as number) + u * ((c[r + 3] as number) + u * ((c[r + 4] as number) + u * (c[r + 5] as number)));
+        const u = (t - a) / ((c[r + 5] as number) - a);
+        out[k] = (c[r + 1] as number) + u * ((c[r + 2] as number) + u * ((c[r + 3] as number) + u * (c[r + 4] as number)));
       } else {
         out[k] = this.evaluate(t);
         r = this.lastFound;
@@ -483,7 +485,7 @@ class KeyedSpline implements Spline {
   private locateInside(t: number): number {
     const times = this.times;
     if (times !== null) {
-      const i = this.recordAt(t, times) / 6;
+      const i = this.recordAt(t, times) / 5;
       const a = times[i] as number;
       this.u = (t - a) / ((times[i + 1] as number) - a);
       if (this.weighted?.[i]) {

@@ -33,24 +33,24 @@ let time = 0;
 const explicitKeys: Key[] = values.map((p, i) => ({ t: i === 0 ? 0 : (time += 10 ** ((i - 1) / (n - 2))), p }));
 
 describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => {
-  it('explicit times: 9n − 4 + ⌈(n − 1)/32⌉ + 2 Float64 = 9.030 per key at n = 1000', () => {
-    // n values + n times (the key table) + 6 per segment [t_i, t_{i+1}, c0..c3] and the end
-    // record [∞, ∞] that the sweep test reads past the last segment + the grid's
+  it('explicit times: 8n + 1 + ⌈(n − 1)/32⌉ + 2 Float64 = 8.035 per key at n = 1000', () => {
+    // n values + n times (the key table) + 5 per segment [t_i, c0..c3] and the end record
+    // [t_n, ∞, ∞, ∞, ∞, ∞] (the last segment's end, and past it what the sweep test reads) + the grid's
     // 2(n − 1) + 2 Int32 (two buckets a segment, and two past the end) = half as many Float64,
     // + the time model's knots (time-guess.ts): one per 32 segments, and two more.
-    const expected = n + n + 6 * (n - 1) + 2 + (2 * (n - 1) + 2) / 2 + Math.ceil((n - 1) / 32) + 2;
-    expect(expected).toBe(9 * n - 4 + 34);
+    const expected = n + n + 5 * (n - 1) + 6 + (2 * (n - 1) + 2) / 2 + Math.ceil((n - 1) / 32) + 2;
+    expect(expected).toBe(8 * n + 1 + 34);
     const spline = createSpline(explicitKeys);
     expect(typedArrayBytes(spline)).toBe(8 * expected);
     expect(float64PerKey(spline, n)).toBeLessThanOrEqual(10);
   });
 
-  it('near-even times (the even-spacing guess goes first): a grid of one bucket per 32 segments, 8n + 47 Float64, also after withKey', () => {
+  it('near-even times (the even-spacing guess goes first): a grid of one bucket per 32 segments, 7n + 52 Float64, also after withKey', () => {
     const nearEven = values.map((p, i) => ({ t: i + (i % 3 === 0 ? 0.05 : -0.05), p }));
     nearEven[0] = { t: 0, p: values[0] as number };
     // The key table, the records and their end, the knots as above; the grid ⌈(n − 1)/32⌉ + 2 = 34 Int32.
-    const expected = n + n + 6 * (n - 1) + 2 + (Math.ceil((n - 1) / 32) + 2) / 2 + Math.ceil((n - 1) / 32) + 2;
-    expect(expected).toBe(8 * n + 47);
+    const expected = n + n + 5 * (n - 1) + 6 + (Math.ceil((n - 1) / 32) + 2) / 2 + Math.ceil((n - 1) / 32) + 2;
+    expect(expected).toBe(7 * n + 52);
     const spline = createSpline(nearEven);
     expect(typedArrayBytes(spline)).toBe(8 * expected);
     expect(typedArrayBytes(spline.withKey(500, { t: 500.02, p: 3 }))).toBe(8 * expected);
@@ -65,17 +65,17 @@ describe('memory per key (issue 16: ≤ 10 Float64, any index included)', () => 
     expect(float64PerKey(spline, n)).toBeLessThanOrEqual(10);
   });
 
-  it('weighted handles add 1 byte and 4 time control points per segment: 13n − 8 + 34 Float64 and n − 1 bytes', () => {
+  it('weighted handles add 1 byte and 4 time control points per segment: 12n − 3 + 34 Float64 and n − 1 bytes', () => {
     const weighted = explicitKeys.map((k) => ({ ...k, out: { slope: 0, weight: 0.5 } }));
     const spline = createSpline(weighted);
-    expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 4 + 34 + 4 * (n - 1)) + (n - 1));
+    expect(typedArrayBytes(spline)).toBe(8 * (8 * n + 1 + 34 + 4 * (n - 1)) + (n - 1));
   });
 
-  it('a natural spline keeps its key slopes beside the lookup’s tables: one Float64 per key more, 10n + 30', () => {
-    // The lookup's 9n − 4 + 34 (as above) + a slope per key (natural-fill.ts), which spline.controls(i) reads.
+  it('a natural spline keeps its key slopes beside the lookup’s tables: one Float64 per key more, 9n + 35', () => {
+    // The lookup's 8n + 1 + 34 (as above) + a slope per key (natural-fill.ts), which spline.controls(i) reads.
     const spline = createSpline(explicitKeys, { interpolation: 'natural' });
-    expect(typedArrayBytes(spline)).toBe(8 * (9 * n - 4 + 34 + n));
-    expect(typedArrayBytes(spline.withKey(500, { t: (explicitKeys[500] as Key).t + 0.02, p: 3 }))).toBe(8 * (10 * n + 30));
+    expect(typedArrayBytes(spline)).toBe(8 * (8 * n + 1 + 34 + n));
+    expect(typedArrayBytes(spline.withKey(500, { t: (explicitKeys[500] as Key).t + 0.02, p: 3 }))).toBe(8 * (9 * n + 35));
   });
 
   it('a B-spline keeps its own records (n + 1 segments of 13) and segment starts: 17n + 17 Float64, above the lookup’s 10', () => {

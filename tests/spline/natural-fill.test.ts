@@ -24,7 +24,7 @@ function generic(keys: readonly Key[] | { values: number[]; start: number; dt: n
   const slopes = naturalSlopes(floats, naturalSystem(floats, access, ends), table.count);
   const records: number[] = [];
   for (let i = 0; i < table.count - 1; i++) {
-    if (table.times) records.push(table.times[i]!, table.times[i + 1]!);
+    if (table.times) records.push(table.times[i]!);
     records.push(...powerForm(naturalControls(floats, access, slopes, i)));
   }
   return { slopes, records };
@@ -47,9 +47,11 @@ describe('natural-fill: the natural spline’s slopes and table in floats, witho
     const slopes = Array.from(naturalFloatSlopes(floatKeys(keyTable(keys)), 'natural'));
     expect(slopes.map((m) => m + 0)).toEqual([1.5, 0, -1.5].map((m) => expect.closeTo(m, 15)));
     // b = [0, 0 + 1.5/3, 1 − 0/3, 1] = [0, 1/2, 1, 1]: c = [0, 3/2, 0, −1/2].
-    const record = Array.from(powerCoefficients(keyTable(keys), controlRule(floats, floatKeys(keyTable(keys)), resolveOptions({ interpolation: 'natural' }))).data.subarray(0, 6));
-    expect(record.slice(0, 2)).toEqual([0, 1]);
-    record.slice(2).forEach((c, k) => expect(c).toBeCloseTo([0, 1.5, 0, -0.5][k]!, 14));
+    // Record 0 is [t_0, c0..c3], and segment 1's record starts with t_1 = 1, segment 0's end.
+    const data = powerCoefficients(keyTable(keys), controlRule(floats, floatKeys(keyTable(keys)), resolveOptions({ interpolation: 'natural' }))).data;
+    const record = Array.from(data.subarray(0, 6));
+    expect([record[0], record[5]]).toEqual([0, 1]);
+    record.slice(1, 5).forEach((c, k) => expect(c).toBeCloseTo([0, 1.5, 0, -0.5][k]!, 14));
     expect(createSpline(keys, { interpolation: 'natural' }).evaluate(0.5)).toBeCloseTo(0.75 - 0.0625, 14);
   });
 
@@ -62,7 +64,7 @@ describe('natural-fill: the natural spline’s slopes and table in floats, witho
         expect(Array.from(naturalFloatSlopes(floatKeys(table), end))).toEqual(want.slopes);
         const rule = controlRule(floats, floatKeys(table), resolveOptions({ interpolation: 'natural', ends: end }));
         expect(rule.floatSlopes).toBeInstanceOf(Float64Array);
-        expect(Array.from(powerCoefficients(table, rule).data)).toEqual([...want.records, Infinity, Infinity]);
+        expect(Array.from(powerCoefficients(table, rule).data)).toEqual([...want.records, keys[keys.length - 1]!.t, ...Array<number>(5).fill(Infinity)]);
       }),
       { numRuns: 300 },
     );

@@ -25,7 +25,7 @@ function recordsByKernel(keys: readonly Key[] | { values: number[]; start: numbe
   const out: number[] = [];
   for (let i = 0; i < table.count - 1; i++) {
     const b = rule === 'linear' ? linearControls(access, i) : catmullRomControls(floats, access, i, rule);
-    if (table.times) out.push(table.times[i] as number, table.times[i + 1] as number);
+    if (table.times) out.push(table.times[i] as number);
     out.push(...powerForm(b));
   }
   return out;
@@ -67,8 +67,9 @@ describe('plain-fill: the lecture rules’ coefficient table without control-poi
       fc.property(explicitKeys, plainRule, (keys, rule) => {
         const table = keyTable(keys);
         const segments = powerCoefficients(table, controlRule(floats, floatKeys(table), optionsOf(rule)));
-        // Then the end record [∞, ∞] that step 1's sweep test reads past the last segment.
-        expect(Array.from(segments.data)).toEqual([...recordsByKernel(keys, rule), Infinity, Infinity]);
+        // Then the end record: the last key's time (the last segment's t_{i+1}) and the ∞ that step 1's sweep test reads past it.
+        const last = keys[keys.length - 1]!.t;
+        expect(Array.from(segments.data)).toEqual([...recordsByKernel(keys, rule), last, Infinity, Infinity, Infinity, Infinity, Infinity]);
       }),
       { numRuns: 300 },
     );
@@ -91,11 +92,11 @@ describe('plain-fill: the lecture rules’ coefficient table without control-poi
         const table = keyTable(keys);
         const segments = table.count - 1;
         const [first, last] = [x % segments, y % segments].sort((a, b) => a - b) as [number, number];
-        const data = new Float64Array(6 * segments).fill(Number.NaN);
-        fillPlainSegments({ data, stride: 6, offset: 2 }, table, rule, first, last);
+        const data = new Float64Array(5 * segments).fill(Number.NaN);
+        fillPlainSegments({ data, stride: 5, offset: 1 }, table, rule, first, last);
         const expected = recordsByKernel(keys, rule);
         Array.from(data).forEach((c, k) => {
-          const segment = Math.floor(k / 6);
+          const segment = Math.floor(k / 5);
           if (segment >= first && segment <= last) expect(c).toBe(expected[k]);
           else expect(c).toBeNaN();
         });
