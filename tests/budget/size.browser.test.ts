@@ -146,8 +146,10 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // cards of steps 2–4 (ninth stop, same command): 48.67 / 115.08 KB demo, 48.84 / 109.27 KB spline-lookup.js
 // (−0.90 first, +0.55 and +0.81 with every chunk: the chunk's imports, the plot's loader), 108.24 KB the one
 // file (+0.52: the split modules and the loader, all bundled), 56.22 KB embed.html. Budgets: those, rounded up.
+// Then the explicit records of five numbers (issue 16, same command): 48.68 / 115.11 KB demo, 48.85 / 109.28 KB
+// spline-lookup.js, 108.27 KB the one file, 56.24 KB embed.html; the demo's budget with every chunk 115.2.
 const DEMO_FIRST_BUDGET = 48.7 * 1024;
-const DEMO_ALL_BUDGET = 115.1 * 1024;
+const DEMO_ALL_BUDGET = 115.2 * 1024;
 const EMBED_BUDGET = 48.9 * 1024;
 const EMBED_ALL_BUDGET = 109.3 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
