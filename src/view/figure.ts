@@ -109,8 +109,13 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   const skip = editable ? button('Skip to the plot’s keys', '', () => interaction.focusKey(controller.selected ?? 0), 'sl-button sl-skip sl-visually-hidden') : null;
   const alert = createAlert();
   const narration = createNarration(win);
-  /** The current step's narration as last said. */
+  /** The current step's narration as last said, and whether another sentence (a drag's, an exercise's) came after it. */
   let stepWords = '';
+  let saidSince = false;
+  const say = (text: string): void => {
+    saidSince = true;
+    narration.say(text);
+  };
   const main = el('div', 'sl-main');
   const plotCol = el('div', 'sl-plot-col');
   const plotWrap = el('div', 'sl-plot-wrap');
@@ -124,12 +129,12 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   plotCol.append(why.under);
   const interaction = createLateInteraction(
     plotWrap,
-    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (words) => controller.settled(() => narration.say(words())), problems: (messages) => alert.show('handles', messages) },
+    { emit, gesture: (active) => controller.gesture(active), select: (i) => controller.select(i), keydown: keyHandleKeydown, say: (words) => controller.settled(() => say(words())), problems: (messages) => alert.show('handles', messages) },
     editable,
     !exercise,
     (messages) => alert.show('interaction', messages),
   );
-  const steps = has('steps') ? createStepsPanel(uid, emit, sayStep) : null;
+  const steps = has('steps') ? createStepsPanel(uid, emit, sayArrived) : null;
   const time = createTimeControl(uid, { emit, act });
   if (!exercise) plotCol.append(time.root);
   if (steps) main.append(steps.root);
@@ -220,7 +225,20 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
 
   /** The current step's words, when they changed: a redraw that leaves them as they were (a resize) would talk over what a drag or an exercise just said. */
   function sayStep(words: string): void {
-    if (words !== stepWords) narration.say((stepWords = words));
+    if (words === stepWords) return;
+    stepWords = words;
+    saidSince = false;
+    narration.say(words);
+  }
+
+  /**
+   * A card's words when its code came after it was shown: said unless another sentence came since
+   * the step's words (a drag's "Key 1 is aligned now"), which they would talk over within the live
+   * line's pause. They are the step's words from then on either way.
+   */
+  function sayArrived(words: string): void {
+    if (saidSince) stepWords = words;
+    else sayStep(words);
   }
 
   function drawSelection(model: PlotModel, indices: readonly number[]): void {
@@ -316,7 +334,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     undo: () => controller.undo(),
     redo: () => controller.redo(),
     handleKey,
-    say: (text) => narration.say(text),
+    say,
     setAnswered: (n, mistake) => controller.setAnswered(n, mistake),
   };
 }

@@ -292,6 +292,36 @@ describe('parts built after the first drawing', () => {
     }
   });
 
+  it("a drag's sentence is not talked over by step rows that come after it: b1 dragged to an aligned key while its rows load, the live line keeps \"Key 1 is aligned now (was auto)\"", async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      // A key's own handles make step 3's rows tangent-rows.ts's (late-rows), held here until the drag is done.
+      const rows = await hold(page, 'late-rows');
+      await page.goto(url('index.html?keys=0:0,2:2,5:-4&interpolation=catmull-rom&t=3&step=3'));
+      await ready(page);
+      const box = (await page.locator('rect[data-handle="1out"]').boundingBox())!;
+      const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(x, y - 30, { steps: 3 });
+      await page.mouse.move(x, y - 60, { steps: 3 });
+      await page.mouse.up();
+      await rows.requested;
+      const live = page.locator('[aria-live="polite"]');
+      await expect.poll(() => live.textContent()).toContain('Key 1 is aligned now (was auto)');
+      await rows.release();
+      await ready(page);
+      // The rows are in (the card's words are its own again), and past the live line's pause (350 ms) the drag's sentence stands.
+      expect(await page.locator('[data-step="3"] .sl-formula').first().innerText()).not.toBe('…');
+      await page.waitForTimeout(500);
+      expect(await live.textContent()).toContain('Key 1 is aligned now (was auto)');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
   it('the b1/b2 controls: the linear first view never asks for their chunk; Catmull-Rom’s first view holds its layer aria-busy, with no square, until it is in; then b1 of segment 1 has slope (4/3 − 2)/(3/3) = −2/3', async () => {
     const s = await openPage('');
     try {
