@@ -148,12 +148,14 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // file (+0.52: the split modules and the loader, all bundled), 56.22 KB embed.html. Budgets: those, rounded up.
 // Then the explicit records of five numbers (issue 16, same command): 48.68 / 115.11 KB demo, 48.85 / 109.28 KB
 // spline-lookup.js, 108.27 KB the one file, 56.24 KB embed.html; the demo's budget with every chunk 115.2.
-const DEMO_FIRST_BUDGET = 48.7 * 1024;
+// The figure's note of a sentence said after the step's words (70ae30a): the demo's first load 49,874 B and the one
+// file 110,902 B, a few bytes over; budgets 48.8 and 108.4.
+const DEMO_FIRST_BUDGET = 48.8 * 1024;
 const DEMO_ALL_BUDGET = 115.2 * 1024;
 const EMBED_BUDGET = 48.9 * 1024;
 const EMBED_ALL_BUDGET = 109.3 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 108.3 * 1024;
+const EMBED_SINGLE_BUDGET = 108.4 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
 const EMBED_PAGE_FIRST_BUDGET = 56.3 * 1024;
