@@ -43,7 +43,7 @@ export interface MistakeLayers {
 }
 
 /** The plot's layers that come with steps 2–4's cards (steps/late-cards.ts). */
-type LateLayer = 'rulerLayer' | 'controlsLayer' | 'resultLayer' | 'tangents' | 'updateTangents' | 'currentTangent';
+type LateLayer = 'rulerLayer' | 'controlsLayer' | 'resultLayer' | 'tangents' | 'currentTangent';
 
 function describe(model: PlotModel): string {
   const { spline, lookup, state } = model;
@@ -135,7 +135,6 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
   /** Step layers in drawing order; layer k belongs to step k. */
   const stepLayers: readonly Layer[] = [intervalLayer, lateLayer('rulerLayer'), lateLayer('controlsLayer'), lateLayer('resultLayer')];
   const tangents = lateLayer('tangents', handlesShown);
-  const updateTangents = lateLayer('updateTangents', handlesShown);
   const currentTangent = lateLayer('currentTangent', currentHandlesShown);
 
   let shownStep = 0;
@@ -190,7 +189,8 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
 
   function renderKeys(model: PlotModel, indices: readonly number[]): void {
     outside(gOutside, model);
-    updateTangents(gTangents, model);
+    // After keys moved in place (a drag): the two paths again, O(segments) ≤ HANDLE_LIMIT.
+    tangents(gTangents, model);
     deBoorLayer(gDeBoor, model);
     updateCurve(gCurve, model, indices);
     updateKeys(gKeys, model, indices);

@@ -1,6 +1,5 @@
 import type { BaseType, Selection } from 'd3-selection';
 import type { Frame } from './frame';
-import type { PlotModel } from '../model';
 import type { Group, Layer } from './layer';
 import { currentHandlesShown, type Handle, HANDLE_LEGEND, handlesOf, handlesShown, hasWeightedHandles } from './tangents';
 
@@ -81,9 +80,6 @@ function legend(g: Group, on: boolean): void {
       return e;
     });
 }
-
-/** After keys moved in place (a drag): the two paths again, O(segments) ≤ HANDLE_LIMIT. */
-export const updateTangents = (g: Group, model: PlotModel): void => tangents(g, model);
 
 /** The same handles, strong, for the segment in use; redrawn on every t change (O(1)). */
 export const currentTangent: Layer = (g, model) => {

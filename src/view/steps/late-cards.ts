@@ -9,4 +9,4 @@ export { parameterStep } from './compute-u';
 export { controlsStep } from './control-points';
 export { interpolateStep } from './interpolate';
 export { controlsLayer, resultLayer, rulerLayer } from '../plot/late-step-layers';
-export { currentTangent, tangents, updateTangents } from '../plot/tangent-layers';
+export { currentTangent, tangents } from '../plot/tangent-layers';
