@@ -11,7 +11,7 @@ export default defineConfig({
           include: ['tests/**/*.test.ts'],
           exclude: ['tests/**/*.browser.test.ts'],
           environment: 'node',
-          setupFiles: ['tests/support/register-schemes.ts', 'tests/support/register-key-intents.ts'],
+          setupFiles: ['tests/support/register-schemes.ts', 'tests/support/register-key-intents.ts', 'tests/support/provide-edits.ts'],
           // The fuzz tests run 10,000 cases; beside browser tests on two cores that can take a while.
           testTimeout: 60_000,
         },

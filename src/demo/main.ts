@@ -7,15 +7,16 @@ import { provideKeyTable } from '../view/late-table';
 import { provideKeymap } from '../view/late-keymap';
 import { provideHandleControls } from '../view/plot/late-handles';
 import { provideInteraction } from '../view/late-interact';
+import { provideEdits } from '../view/late-edits';
 import { provideTangentSliders } from '../view/tangent-sliders';
 import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
 import { loadFailure } from '../view/kit/part';
-import { EXERCISE_PARAMS, parseState, serializeState } from '../model/parse';
+import { EXERCISE_PARAMS } from '../model/exercise/param-names';
 import { PRESETS } from '../model/presets';
 import { shareButton } from './share-button';
-import type { AppState } from '../model/state';
+import { DEFAULT_STATE, type AppState } from '../model/state';
 
 /** The lecture demo: the figure with every panel, the state mirrored in the URL. */
 const host = document.querySelector<HTMLElement>('#demo')!;
@@ -28,16 +29,31 @@ provideSchemes(() => import('../spline/schemes'));
 // step 1's, linear); an address that names an exercise leaves them to the plot that asks (an exercise's cards are its own).
 provideLateCards(() => import('../view/steps/late-cards'));
 const lateCards = EXERCISE_PARAMS.some((name) => params.has(name)) ? null : loadLateCards();
-const { state, errors } = await withSchemes(() => {
-  const parsed = parseState((name) => params.get(name));
-  requireStateSchemes(parsed.state);
-  return parsed;
-}).catch((e: unknown) => {
-  // The chunk did not come (offline without the cache): the worked example, and the address's wish in words.
-  const lecture = parseState(() => null);
-  const why = loadFailure(e);
-  return { ...lecture, errors: [{ param: 'address', message: `This address asks for a scheme whose code could not be loaded (${why}); the figure shows the worked example. Reload to try again.` }] };
-});
+// The address's reader and writer (model/parse.ts) are a chunk too: the worked example's bare address
+// needs neither until a change is written to it.
+const loadParse = () => import('../model/parse');
+let serialize: ((s: AppState) => string) | null = null;
+/** The worked example, and why the address's wish could not be met, in words. */
+const lectureBecause = (message: string) => ({ state: DEFAULT_STATE, errors: [{ param: 'address', message }] });
+async function readAddress(): Promise<{ state: AppState; errors: readonly { param: string; message: string }[] }> {
+  if ([...params.keys()].length === 0) return { state: DEFAULT_STATE, errors: [] };
+  let parse: Awaited<ReturnType<typeof loadParse>>;
+  try {
+    parse = await loadParse();
+  } catch (e) {
+    return lectureBecause(`This address could not be read: its code could not be loaded (${loadFailure(e)}); the figure shows the worked example. Reload to try again.`);
+  }
+  serialize = parse.serializeState;
+  return withSchemes(() => {
+    const parsed = parse.parseState((name) => params.get(name));
+    requireStateSchemes(parsed.state);
+    return parsed;
+  }).catch((e: unknown) =>
+    // The chunk did not come (offline without the cache).
+    lectureBecause(`This address asks for a scheme whose code could not be loaded (${loadFailure(e)}); the figure shows the worked example. Reload to try again.`),
+  );
+}
+const { state, errors } = await readAddress();
 // The mode and exercise set's reader comes with an address that names one (a chunk): a first visit explores.
 const page = EXERCISE_PARAMS.some((name) => params.has(name))
   ? await import('../model/exercise/params')
@@ -48,10 +64,6 @@ const page = EXERCISE_PARAMS.some((name) => params.has(name))
 const exercising = page.mode === 'exercise';
 /** Worksheet mode: the exercises as a print layout, the answer key on a page of its own. */
 const worksheet = page.mode === 'worksheet';
-
-function writeUrl(s: AppState): void {
-  history.replaceState(null, '', `${location.pathname}?${serializeState(s)}`);
-}
 
 /**
  * <html data-url> says whether the address holds the state shown ("current") or a write of it
@@ -79,7 +91,15 @@ let urlTimer = 0;
 function flushUrl(): void {
   window.clearTimeout(urlTimer);
   urlTimer = 0;
-  if (pending) writeUrl(pending);
+  // The first write from a bare address waits for the writer's chunk; a failed load leaves the write pending for the next change.
+  if (pending && !serialize) {
+    loadParse().then((m) => {
+      serialize = m.serializeState;
+      flushUrl();
+    }, () => undefined);
+    return;
+  }
+  if (pending && serialize) history.replaceState(null, '', `${location.pathname}?${serialize(pending)}`);
   pending = null;
   markUrl('current');
 }
@@ -120,6 +140,8 @@ provideKeymap(() => import('../view/keymap'));
 provideHandleControls(() => import('../view/plot/handle-drag'));
 // The keys' pointer and keyboard handles and the t line's drag (with d3-drag): the first view is a drawing, they come a task after it.
 provideInteraction(() => import('../view/interact'));
+// The edits (what a key drag, a button or a menu asks of the state) come with them: a first view changes nothing.
+provideEdits(() => import('../model/intent'));
 // An address on another step draws its card at the first view, as step 1's is: it waits for them (a failed load: the card says why).
 // So does Catmull-Rom's, whose handles on the plot come with them.
 if (!worksheet && !exercising && (state.step !== 1 || state.interpolation === 'catmull-rom')) await (lateCards ?? loadLateCards()).catch(() => undefined);

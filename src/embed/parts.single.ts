@@ -8,6 +8,7 @@ import * as keyTable from '../view/table.ts';
 import * as keymap from '../view/keymap.ts';
 import * as handles from '../view/plot/handle-drag.ts';
 import * as interact from '../view/interact.ts';
+import * as edits from '../model/intent.ts';
 import type { EmbedParts } from './parts.ts';
 
 /**
@@ -15,4 +16,4 @@ import type { EmbedParts } from './parts.ts';
  * page that can hold only one file. A dynamic import here would not split that file but wrap each
  * part in a lazy initialiser.
  */
-export const parts: EmbedParts = { views, lateRows, lateCards, tangentSliders, exercise, schemes, keyTable, keymap, handles, interact };
+export const parts: EmbedParts = { views, lateRows, lateCards, tangentSliders, exercise, schemes, keyTable, keymap, handles, interact, edits };

@@ -8,6 +8,7 @@ type KeyTable = typeof import('../view/table.ts');
 type Keymap = typeof import('../view/keymap.ts');
 type Handles = typeof import('../view/plot/handle-drag.ts');
 type Interact = typeof import('../view/interact.ts');
+type Edits = typeof import('../model/intent.ts');
 
 /** A part of the figure most pages never show: the module itself, bundled, or a loader of its chunk. */
 export type Part<M> = M | (() => Promise<M>);
@@ -29,6 +30,7 @@ export interface EmbedParts {
   readonly keymap: Part<Keymap>;
   readonly handles: Part<Handles>;
   readonly interact: Part<Interact>;
+  readonly edits: Part<Edits>;
 }
 
 export const parts: EmbedParts = {
@@ -42,4 +44,5 @@ export const parts: EmbedParts = {
   keymap: () => import('../view/keymap.ts'),
   handles: () => import('../view/plot/handle-drag.ts'),
   interact: () => import('../view/interact.ts'),
+  edits: () => import('../model/intent.ts'),
 };

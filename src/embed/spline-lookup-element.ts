@@ -15,6 +15,7 @@ import { provideKeymap } from '../view/late-keymap.ts';
 import { elementSheets } from './element-css.ts';
 import { provideHandleControls } from '../view/plot/late-handles.ts';
 import { provideInteraction } from '../view/late-interact.ts';
+import { provideEdits } from '../view/late-edits.ts';
 import { parts, type Part } from './parts.ts';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
@@ -61,6 +62,8 @@ provideKeymap(parts.keymap);
 provideHandleControls(parts.handles);
 // The keys' pointer and keyboard handles and the t line's drag, a task after the first drawing.
 provideInteraction(parts.interact);
+// The edits the handles, buttons and menus ask for, with them.
+provideEdits(parts.edits);
 const loadViews = loaderOf(parts.views);
 type ExerciseModule = typeof import('../view/exercise/session.ts');
 let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;

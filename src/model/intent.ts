@@ -4,10 +4,8 @@ import type { Edited, HandleSide } from './key-edits';
 import type { Tcb } from './tangents';
 import { parseNumber } from './number';
 import { tProblem } from './rules';
-import {
-  addKey, buildProblem, editKey, endKeys, endsProblem, joinsEnds, keyAt, keyCount, moveKey, setEnds, nextStep, prevStep, removeKey, setExtrapolation, setInterpolation,
-  setCompare, setSlope, setStep, setT, setTangents, snap, toggleView, type AppState, type View,
-} from './state';
+import { buildProblem, endKeys, endsProblem, joinsEnds, keyAt, keyCount, setEnds, setSlope, setStep, setT, snap, type AppState, type View } from './state';
+import { addKey, editKey, moveKey, nextStep, prevStep, removeKey, setCompare, setExtrapolation, setInterpolation, setTangents, toggleView } from './state-changes';
 
 /**
  * Where a pointed-at or slid-to number lands: on the lecture's 0.1 grid; free (6 significant

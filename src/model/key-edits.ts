@@ -1,6 +1,7 @@
 import type { Handle, HandleMode, Key, KeyInterpolation, Spline } from '../spline/core';
 import { keyFieldsProblem, withField } from './key-fields';
-import { keyAt, keyCount, keysOf, splineOf, toExplicit, withKeys, type AppState } from './state';
+import { keyAt, keyCount, keysOf, splineOf, withKeys, type AppState } from './state';
+import { toExplicit } from './state-changes';
 import type { Tcb } from './tangents';
 
 /*

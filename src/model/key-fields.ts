@@ -1,7 +1,7 @@
 import { createSpline, SplineError, type Handle, type HandleMode, type Key, type KeyFields, type KeyInterpolation } from '../spline/core';
 import { hasOwnFields } from '../spline/key-modes';
 import { formatNumber, parseNumber, quote, type Parsed } from './number';
-import { parseTcb } from './tangents';
+import { parseTcb } from './tangent-params';
 
 /*
  * A key's own fields in the `keys` syntax: `t:p` then `~`-separated parts, e.g.
@@ -75,20 +75,6 @@ export function formatKeyFields(key: Key): string {
   if (key.in) parts.push(`in(${handleText(key.in)})`);
   if (key.out) parts.push(`out(${handleText(key.out)})`);
   return parts.map((p) => `~${p}`).join('');
-}
-
-const sameHandle = (a: Handle | undefined, b: Handle | undefined) => a === b || (a !== undefined && b !== undefined && a.slope === b.slope && a.weight === b.weight);
-
-/** The same fields (a key's t and p aside). */
-export function sameKeyFields(a: Key, b: Key): boolean {
-  if (a === b) return true;
-  return (
-    a.interpolation === b.interpolation &&
-    a.handles === b.handles &&
-    (a.tcb === b.tcb || (a.tcb !== undefined && b.tcb !== undefined && a.tcb.every((x, k) => x === b.tcb![k]))) &&
-    sameHandle(a.in, b.in) &&
-    sameHandle(a.out, b.out)
-  );
 }
 
 /** Key with one field set (undefined: removed), the others kept. */

@@ -4,7 +4,8 @@ import type { Problem } from './problem';
 import { COMPARE_ENTRIES, MAX_COMPARE, type CompareEntry } from './compare';
 import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformProblem } from './rules';
 import { DEFAULT_STATE, endsProblem, keysOf, setEnds, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
-import { parseTcb, parseTension, ruleShape, tangentParams, tangentRule } from './tangents';
+import { ruleShape, tangentRule } from './tangents';
+import { parseTcb, parseTension, tangentParams } from './tangent-params';
 import { formatKeyFields, keyFieldsProblem, parseKeyFields } from './key-fields';
 
 export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
@@ -340,6 +341,4 @@ export function serializeState(state: AppState): string {
   return [keyParams(state.keys), ...parts.map(([name, value]) => param(name, value))].join('&');
 }
 
-/** The parameters (and attributes) that choose the mode and a generated exercise set, beside the state's (exercise/params.ts reads them). */
-export const EXERCISE_PARAMS = ['mode', 'exercise', 'level', 'count'] as const;
-export type ExerciseParam = (typeof EXERCISE_PARAMS)[number];
+export { EXERCISE_PARAMS, type ExerciseParam } from './exercise/param-names';

@@ -1,5 +1,5 @@
 import { History } from '../model/history';
-import { applyIntent, type Intent } from '../model/intent';
+import type { Intent } from '../model/intent';
 import { buildScene, type Scene } from '../model/scene';
 import { requireStateSchemes } from '../model/schemes';
 import { SchemesNotLoaded } from '../spline/parts';
@@ -7,6 +7,7 @@ import { setStep, setT, snap, statesEqual, type AppState } from '../model/state'
 import type { PlotMistake, PlotModel } from './model';
 import { createPlayer, pauseGrid } from './play';
 import { loadFailure } from './kit/part';
+import { applyIntent, EditsNotLoaded, loadEdits } from './late-edits';
 import type { Frame } from './plot/frame';
 import { planRedraw, type Redraw, type Size } from './redraw';
 
@@ -34,8 +35,8 @@ export interface ControllerOptions {
   readonly answered?: number;
   /** Loads the math's schemes (view/schemes.ts) when a change needs them; the change applies once they are in. */
   readonly loadSchemes?: () => Promise<void>;
-  /** The schemes are loading (true), in (false), or could not be loaded (the reason): the figure is aria-busy meanwhile and says why. */
-  readonly schemesLoading?: (loading: boolean, failure?: string) => void;
+  /** A change's code (the edits, the math's schemes) is loading (true), in (false), or could not be loaded (the reason): the figure is aria-busy meanwhile and says why. */
+  readonly codeLoading?: (loading: boolean, failure?: string) => void;
 }
 
 export interface Controller {
@@ -83,7 +84,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   /** waiting: a gesture began and has changed nothing yet; recording: its first change made an undo entry. */
   let gesture: 'off' | 'waiting' | 'recording' = 'off';
   let keyDrag = false;
-  /** The changes waiting, in order, for the schemes to load; null when none is loading. */
+  /** The changes waiting, in order, for their code to load; null when none is loading. */
   let queued: (() => void)[] | null = null;
   /** Exercise mode's answered steps; undefined in explore mode. */
   let answered = options.answered;
@@ -131,11 +132,12 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   }
 
   /**
-   * run() now, or, when the state it makes needs the math's schemes first (a menu's natural, a
-   * typed key's tcb), once they are loaded: then again, on the state of that moment. Nothing is
-   * recorded before: a change that waited is one undo entry, and a failed load keeps the last good state.
+   * run() now, or, when it needs code still to come first (the edits before the first change; the
+   * math's schemes for a menu's natural, a typed key's tcb), once that is loaded: then again, on the
+   * state of that moment. Nothing is recorded before: a change that waited is one undo entry, and a
+   * failed load keeps the last good state.
    */
-  function whenSchemes(run: () => void): void {
+  function whenLoaded(run: () => void): void {
     // Behind a load every later change waits its turn: a fast drag's moves and its end apply in order, as one undo entry.
     if (queued) {
       queued.push(run);
@@ -144,25 +146,26 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     try {
       run();
     } catch (e) {
-      if (!(e instanceof SchemesNotLoaded) || !options.loadSchemes) throw e;
+      const load = e instanceof SchemesNotLoaded ? options.loadSchemes : e instanceof EditsNotLoaded ? loadEdits : undefined;
+      if (!load) throw e;
       const waiting = [run];
       queued = waiting;
-      options.schemesLoading?.(true);
-      options.loadSchemes().then(
+      options.codeLoading?.(true);
+      load().then(
         () => {
           queued = null;
-          options.schemesLoading?.(false);
-          waiting.forEach(whenSchemes);
+          options.codeLoading?.(false);
+          waiting.forEach(whenLoaded);
         },
         (failure: unknown) => {
           queued = null;
-          options.schemesLoading?.(false, loadFailure(failure));
-          // What needed the schemes is dropped (choosing again tries again); what did not (a gesture's end) still applies.
+          options.codeLoading?.(false, loadFailure(failure));
+          // What needed the code is dropped (choosing again tries again); what did not (a gesture's end) still applies.
           for (const later of waiting) {
             try {
               later();
             } catch (e) {
-              if (!(e instanceof SchemesNotLoaded)) throw e;
+              if (!(e instanceof SchemesNotLoaded || e instanceof EditsNotLoaded)) throw e;
             }
           }
           // The menus show the state again, not the choice that could not be applied.
@@ -172,7 +175,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     }
   }
 
-  const player = createPlayer(options.win, (t) => show(applyIntent(state, { kind: 'set-t', t, place: 'exact' }).state), () => {
+  const player = createPlayer(options.win, (t) => show(setT(state, t)), () => {
     // A paused t lands on the figure's time grid: 4.9, not 4.8620032 (whose exact lookup reads 379844/78125).
     const next = player.playing ? state : setT(state, snap(state.t, pauseGrid(scene.spline, state.t)));
     // Start and stop count as changes (the URL follows); the frames in between do not.
@@ -210,7 +213,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     },
     emit(intent) {
       let problem: string | null = null;
-      whenSchemes(() => {
+      whenLoaded(() => {
         const applied = applyIntent(state, intent);
         problem = applied.problem;
         // Only a pointer drags a key; while it does, the scales stay put.
@@ -220,7 +223,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       return problem;
     },
     gesture(active) {
-      whenSchemes(() => {
+      whenLoaded(() => {
         gesture = active ? 'waiting' : 'off';
         if (!active && keyDrag) {
           keyDrag = false;
@@ -228,7 +231,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
         }
       });
     },
-    settled: whenSchemes,
+    settled: whenLoaded,
     select(i) {
       if (selected !== i) reselect(i);
     },
@@ -241,7 +244,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     redo: () => travel(() => setStep(history.redo(), state.step)),
     reset(next) {
       player.stop();
-      whenSchemes(() => {
+      whenLoaded(() => {
         const built = sceneBefore(next);
         history = newHistory(next);
         show(next, true, built);
@@ -250,7 +253,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     load(next) {
       player.stop();
       gesture = 'off';
-      whenSchemes(() => change(next, true));
+      whenLoaded(() => change(next, true));
     },
     redraw: () => show(state, true),
     setAnswered(steps, wrong) {

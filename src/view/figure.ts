@@ -95,8 +95,8 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
     onChange: options.onChange,
     answered: exercise ? 0 : undefined,
     loadSchemes,
-    schemesLoading(loading, failure) {
-      // The whole figure waits for the change (a scheme's code loading); tests and screen readers read it as busy.
+    codeLoading(loading, failure) {
+      // The whole figure waits for the change (its code loading: the edits, a scheme's); tests and screen readers read it as busy.
       if (loading) root.setAttribute('aria-busy', 'true');
       else root.removeAttribute('aria-busy');
       alert.show('schemes', failure === undefined ? [] : [`The choice could not be applied: its code could not be loaded (${failure}); the figure shows the last state, and choosing again tries again.`]);
@@ -169,7 +169,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
    * card. The rest (the other cards, the keys' pointer and keyboard handles) comes in a task after
    * that is painted, so the first render is two shorter tasks, not one long one (issue 12's TBT);
    * `main` is aria-busy until then (the README's "a figure is complete when nothing in it is
-   * aria-busy"). The handles' code loads meanwhile (late-interact.ts), the plot's wrapper busy until they are in.
+   * aria-busy"). The handles' code and the edits load meanwhile (late-interact.ts), the plot's wrapper busy until they are in.
    */
   let firstView = true;
   let latest: PlotModel | null = null;

@@ -1,5 +1,6 @@
 import { latePart, useAfterPaint } from './kit/part';
 import type { Interaction, InteractHandlers } from './interact';
+import { loadEdits } from './late-edits';
 
 type Interact = typeof import('./interact');
 
@@ -7,6 +8,9 @@ const interact = latePart<Interact>('pointer and keyboard handles', 'provideInte
 
 /** Where the interaction layer's code comes from (see provideLateRows): a chunk (the demo) or the module, bundled (the element). */
 export const provideInteraction = (from: Interact | (() => Promise<Interact>)) => interact.provide(from);
+
+/** The handles with the edits they emit (late-edits.ts): the layer is there when a drag can change the state. */
+const withEdits = { load: () => Promise.all([interact.load(), loadEdits()]).then(([m]) => m) };
 
 export interface LateInteraction extends Omit<Interaction, 'svg'> {
   /**
@@ -37,7 +41,7 @@ export function createLateInteraction(
   function build(place: Element, then: () => void): void {
     retry = null;
     useAfterPaint(
-      interact,
+      withEdits,
       place,
       (m) => {
         real = m.createInteraction(container, handlers, editable, movableT);

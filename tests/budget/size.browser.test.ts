@@ -150,15 +150,23 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // spline-lookup.js, 108.27 KB the one file, 56.24 KB embed.html; the demo's budget with every chunk 115.2.
 // The figure's note of a sentence said after the step's words (70ae30a): the demo's first load 49,874 B and the one
 // file 110,902 B, a few bytes over; budgets 48.8 and 108.4.
-const DEMO_FIRST_BUDGET = 48.8 * 1024;
-const DEMO_ALL_BUDGET = 115.2 * 1024;
-const EMBED_BUDGET = 48.9 * 1024;
-const EMBED_ALL_BUDGET = 109.3 * 1024;
+// The edits (model/intent.ts with the state's changes, state-changes.ts) as a chunk that comes with the keys'
+// handles, and the demo's address reader and writer (parse.ts, with tangent-params.ts and key-fields.ts) as a
+// chunk that a bare address never waits for (tenth stop, same command): 45,351 B = 44.29 KB demo first load
+// (−4.42), 117.52 KB with every chunk (+2.41: the new chunks' own imports and headers, the shared modules'
+// facades, the loaders); 47.72 / 110.07 KB spline-lookup.js (−1.14 first, +0.79 all), 108.59 KB the one file
+// (+0.29: the stand-ins, bundled), 56.10 KB embed.html. The demo's first load is under issue 12's 45 KB, its
+// budget now; the others are those sizes rounded up. spline-lookup.js's 45 KB is still open: its first render
+// reads its attributes, so it needs the reader the demo now leaves out.
+const DEMO_FIRST_BUDGET = 45 * 1024;
+const DEMO_ALL_BUDGET = 117.6 * 1024;
+const EMBED_BUDGET = 47.8 * 1024;
+const EMBED_ALL_BUDGET = 110.1 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 108.4 * 1024;
+const EMBED_SINGLE_BUDGET = 108.6 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 56.3 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 56.2 * 1024;
 
 /** Words only the cards of steps 2–4 hold (compute-u.ts, control-points.ts, interpolate.ts): they load beside the first view. */
 const STEP_2_TO_4_WORDS = ['u is held at the start', 'stands in)', 'Clamp would hold'];
@@ -215,19 +223,19 @@ describe('size budgets (gzip -9)', () => {
     const list = (files: typeof a) => files.map((s) => `${s.file} ${kb(s.gzip)}`).join(', ');
     console.log(`demo JS, first load: ${list(a)}; ${kb(sum(a))} gzip (budget ${kb(DEMO_FIRST_BUDGET)}); later: ${list(b)}; all ${kb(sum(a) + sum(b))} (budget ${kb(DEMO_ALL_BUDGET)})`);
     // What loads later is not in the first load: the why views, the late step rows, the cards of steps 2–4, the tangent
-    // sliders, the key table, the "?" list, the keys' handles (with d3-drag), the b1/b2 controls, a key's own edits (which only those emit), the
+    // sliders, the key table, the "?" list, the keys' handles (with d3-drag), the edits (intent.ts, with the keys' changes), the b1/b2 controls, a key's own edits (which only those emit), the
     // exercise parameters' reader, Share, the export, the service worker's registration and the math's schemes
     // beyond the lecture's each have a chunk of their own.
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
     const firstNames = a.map((f) => name(join(DIST, f.file)));
-    for (const lazy of ['views', 'late-rows', 'late-cards', 'tangent-control', 'table', 'keymap', 'interact', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
+    for (const lazy of ['views', 'late-rows', 'late-cards', 'tangent-control', 'table', 'keymap', 'interact', 'intent', 'handle-drag', 'key-intents', 'params', 'share', 'export', 'offline', 'schemes']) {
       expect(b.map((f) => name(join(DIST, f.file))), lazy).toContain(lazy);
       expect(firstNames, lazy).not.toContain(lazy);
     }
-    // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts, handle-intents.ts,
+    // Their code, not only a file's name: words only table.ts, keymap.ts, handle-drag.ts, handle-intents.ts, state-changes.ts,
     // exercise/from-state.ts, interact.ts and the cards of steps 2–4 hold are not in the first load (nor d3-drag's).
     const firstCode = first.map((f) => readFileSync(f, 'utf8')).join('\n');
-    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring', 'Shift for bigger steps', 'touch-action', ...STEP_2_TO_4_WORDS]) expect(firstCode, words).not.toContain(words);
+    for (const words of ['Keys table (scrolls sideways', 'show / hide this list', 'Alt with left and right its weight', 'expected "in; out" (slopes', 'is for exploring', 'Shift for bigger steps', 'touch-action', 'uniform key times follow from t0 and dt', ...STEP_2_TO_4_WORDS]) expect(firstCode, words).not.toContain(words);
     // Nor Vite's preload helper (it asks whether the browser knows modulepreload): a lazy chunk's import is the import alone.
     expect(firstCode, 'the preload helper').not.toMatch(/relList/);
     expect(sum(a)).toBeLessThanOrEqual(DEMO_FIRST_BUDGET);
@@ -239,7 +247,7 @@ describe('size budgets (gzip -9)', () => {
     const size = first.reduce((sum, f) => sum + gzip(f), 0);
     console.log(`embed.html JS, first load: ${first.map((f) => `${f.slice(DIST.length + 1)} ${kb(gzip(f))}`).join(', ')}; ${kb(size)} (budget ${kb(EMBED_PAGE_FIRST_BUDGET)})`);
     const name = (f: string) => f.slice(DIST.length + 1).replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '');
-    for (const lazy of ['views', 'late-rows', 'late-cards', 'tangent-control', 'session', 'schemes', 'table', 'keymap', 'interact', 'handle-drag']) expect(first.map(name), lazy).not.toContain(lazy);
+    for (const lazy of ['views', 'late-rows', 'late-cards', 'tangent-control', 'session', 'schemes', 'table', 'keymap', 'interact', 'intent', 'handle-drag']) expect(first.map(name), lazy).not.toContain(lazy);
     expect(size).toBeLessThanOrEqual(EMBED_PAGE_FIRST_BUDGET);
   });
 
@@ -264,7 +272,7 @@ describe('size budgets (gzip -9)', () => {
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
-    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'interact', 'keymap', 'late-cards', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
+    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'intent', 'interact', 'keymap', 'late-cards', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
     for (const file of [EMBED, ...chunks]) {
       for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
         const target = resolve(dirname(file), ref);

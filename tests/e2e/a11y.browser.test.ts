@@ -5,7 +5,7 @@ import { parseState, serializeState } from '../../src/model/parse';
 import { splineOf } from '../../src/model/state';
 import { seriousViolations } from '../support/axe';
 import { TEXT_BOXES, horizontalOverflow, overlappingBoxes } from '../support/geometry';
-import { closeBrowser, look, openPage, ready, url, type Session } from '../support/page';
+import { closeBrowser, currentUrl, look, openPage, ready, url, type Session } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -151,7 +151,7 @@ describe('keyboard', () => {
 
   /** The page's trace against the math module for the state in its URL. */
   async function traceMatchesMath(page: Page): Promise<{ p: number; want: number; t: number }> {
-    const search = await page.evaluate(() => location.search);
+    const search = new URL(await currentUrl(page)).search;
     const { state, errors } = parseState((n) => new URLSearchParams(search).get(n));
     expect(errors).toEqual([]);
     const want = splineOf(state).lookup(state.t).p;
@@ -166,7 +166,7 @@ describe('keyboard', () => {
       const { page } = s;
       await ready(page);
       await page.locator('circle.sl-key-handle').nth(1).focus();
-      const keys = async () => new URLSearchParams(await page.evaluate(() => location.search)).get('keys');
+      const keys = async () => new URL(await currentUrl(page)).searchParams.get('keys');
       await page.keyboard.press('ArrowUp'); // p 2 → 2.1
       expect(await keys()).toBe('0:0,2:2.1,5:-4');
       // p(3) = 2.1 + (−4 − 2.1)/3
@@ -203,7 +203,7 @@ describe('keyboard', () => {
     try {
       const { page } = s;
       await ready(page);
-      const t = async () => Number(new URLSearchParams(await page.evaluate(() => location.search)).get('t'));
+      const t = async () => Number(new URL(await currentUrl(page)).searchParams.get('t'));
       await page.focus('input.sl-range');
       // The slider steps by 0.1 or finer (1/200 of the plotted range).
       const step = Number(await page.getAttribute('input.sl-range', 'step'));

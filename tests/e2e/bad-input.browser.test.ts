@@ -2,7 +2,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { MAX_INPUT_LENGTH, MAX_KEYS } from '../../src/model/parse';
 import { WORKED_PARAMS } from '../support/lecture';
-import { closeBrowser, look, openPage, readableTicks, ready, type Session } from '../support/page';
+import { closeBrowser, currentUrl, look, openPage, readableTicks, ready, type Session } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -407,9 +407,9 @@ describe('bad input in the key table', () => {
   it('stray spaces and the Unicode minus are accepted', async () => {
     await s.page.fill(cell(2, 'p'), '  \u22122  ');
     expect(await s.page.getAttribute(cell(2, 'p'), 'aria-invalid')).toBe('false');
-    expect(await s.page.evaluate(() => location.search)).toContain('keys=0:0,2:2,5:-2');
+    expect(new URL(await currentUrl(s.page)).search).toContain('keys=0:0,2:2,5:-2');
     await s.page.fill(cell(2, 'p'), '-4');
-    expect(await s.page.evaluate(() => location.search)).toContain('keys=0:0,2:2,5:-4');
+    expect(new URL(await currentUrl(s.page)).search).toContain('keys=0:0,2:2,5:-4');
   });
 
   it('1e300 and 1e-300 typed in: no NaN or Infinity on screen, readable axes', async () => {
@@ -495,7 +495,7 @@ describe('the key table keeps bad text while keys come and go', () => {
     // Fixing it applies it: keys now 0.5:0.5, 1:1, 2:4, 3:8.
     await page.fill(cell(3, 'p'), '8');
     expect(await page.getAttribute(cell(3, 'p'), 'aria-invalid')).toBe('false');
-    expect(new URL(page.url()).searchParams.get('keys')).toBe('0.5:0.5,1:1,2:4,3:8');
+    expect(new URL(await currentUrl(page)).searchParams.get('keys')).toBe('0.5:0.5,1:1,2:4,3:8');
     expect(s.problems).toEqual([]);
   });
 
@@ -504,6 +504,6 @@ describe('the key table keeps bad text while keys come and go', () => {
     await page.fill(cell(2, 't'), 'oops');
     await page.click('button[aria-label="Remove key 2"]');
     expect(await page.locator('input[aria-invalid="true"]').count()).toBe(0);
-    expect(new URL(page.url()).searchParams.get('keys')).toBe('0.5:0.5,1:1,3:8');
+    expect(new URL(await currentUrl(page)).searchParams.get('keys')).toBe('0.5:0.5,1:1,3:8');
   });
 });

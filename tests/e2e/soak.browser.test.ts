@@ -2,7 +2,7 @@ import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { parseState } from '../../src/model/parse';
 import { keysOf, splineOf, type AppState } from '../../src/model/state';
-import { closeBrowser, hooksOf, openPage, ready } from '../support/page';
+import { closeBrowser, currentUrl, hooksOf, openPage, ready } from '../support/page';
 import { prng } from '../support/prng';
 
 afterAll(closeBrowser);
@@ -24,7 +24,8 @@ interface Shown {
   trace: Record<string, string>;
 }
 
-const shown = async (page: Page): Promise<Shown> => ({ search: await page.evaluate(() => location.search), trace: await hooksOf(page) });
+/** The address (once it holds the state shown: <html data-url="current">) and the trace. */
+const shown = async (page: Page): Promise<Shown> => ({ search: new URL(await currentUrl(page)).search, trace: await hooksOf(page) });
 
 const close = (a: number, b: number) => a === b || Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
 
@@ -69,6 +70,10 @@ describe('soak', () => {
     let viewport = { width: 1280, height: 800 };
     try {
       await ready(page);
+      // The address's writer comes with the first change (a chunk, src/demo/main.ts): one change, and its write
+      // waited for, so the batches below, which read location.search right after each change, read a written one.
+      await page.click('button[aria-label="Next step"]');
+      expect(new URL(await currentUrl(page)).searchParams.get('step')).toBe('2');
 
       /** Real mouse drag from (x, y) by (dx, dy) in a few steps. */
       async function drag(x: number, y: number, dx: number, dy: number, modifier?: 'Shift'): Promise<void> {

@@ -135,15 +135,21 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
       const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
       // The first render is the entry's alone: the cards of steps 2–4 are asked for beside its CSS (a figure on
-      // step 1 draws without them); a task after it the hidden "?" list and the keys' handles come.
-      expect(s.scripts).toEqual(['/course/week-3/spline-lookup.js', expect.stringMatching(chunk('late-cards')), expect.stringMatching(chunk('keymap')), expect.stringMatching(chunk('interact'))]);
+      // step 1 draws without them); a task after it the hidden "?" list and the keys' handles come, with the edits they emit.
+      expect(s.scripts).toEqual([
+        '/course/week-3/spline-lookup.js',
+        expect.stringMatching(chunk('late-cards')),
+        expect.stringMatching(chunk('keymap')),
+        expect.stringMatching(chunk('interact')),
+        expect.stringMatching(chunk('intent')),
+      ]);
       // Its CSS is the one file beside it, fetched from the script's folder, not the page's.
       expect(s.fetched).toEqual([expect.stringMatching(/^\/course\/week-3\/spline-lookup\/spline-lookup-[\w-]{8}\.css$/)]);
       expect(await styled(s.page)).toEqual(STYLED);
       expect(s.warnings).toEqual([]);
       await everyPart(s.page);
       // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set.
-      expect(s.scripts.slice(4).sort()).toEqual([
+      expect(s.scripts.slice(5).sort()).toEqual([
         expect.stringMatching(chunk('key-intents')),
         expect.stringMatching(chunk('late-rows')),
         expect.stringMatching(chunk('matrix')),
@@ -226,6 +232,12 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       })).toEqual({ mode: 'exercise', keys: '0:0,2:2,5:-4', interpolation: 'linear', t: 3 });
       expect(await s.page.locator(`#a ${statement}`).count()).toBe(0);
       expect(await shadowText(s.page)).not.toMatch(/NaN|undefined/);
+      // The edits are in the folder too: Previous says its change could not be applied, and the figure stays on step 4.
+      await s.page.locator('#a button[aria-label="Previous step"]').click();
+      await s.page.waitForFunction(() => /The choice could not be applied: its code could not be loaded/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
+      await ready(s.page, '#a');
+      expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.step)).toBe(4);
+      expect(await lookupP()).toBe(0);
       // What went wrong is the missing files, said by the browser, and nothing else: no uncaught error.
       expect(s.problems.filter((m) => !/Failed to load resource: .*404/.test(m))).toEqual([]);
       expect(s.scripts.filter((f) => f.startsWith('/no-folder/spline-lookup/')).length).toBeGreaterThanOrEqual(3);

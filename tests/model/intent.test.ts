@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { applyIntent, place, type Intent } from '../../src/model/intent';
-import { addKey, DEFAULT_STATE, editKey, keysOf, removeKey, splineOf, type AppState } from '../../src/model/state';
+import { DEFAULT_STATE, keysOf, splineOf, type AppState } from '../../src/model/state';
+import { addKey, editKey, removeKey } from '../../src/model/state-changes';
 
 /** The lecture's worked example: linear through <0,0>, <2,2>, <5,−4>, t = 3. */
 const WORKED = DEFAULT_STATE;

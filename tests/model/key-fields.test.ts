@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { applyIntent } from '../../src/model/intent';
 import { parseKeys, parseState, serializeState } from '../../src/model/parse';
-import { DEFAULT_STATE, keysOf, moveKey, splineOf, statesEqual, type AppState } from '../../src/model/state';
+import { DEFAULT_STATE, keysOf, splineOf, statesEqual, type AppState } from '../../src/model/state';
+import { moveKey } from '../../src/model/state-changes';
 
 const params = (query: string) => {
   const search = new URLSearchParams(query);

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { buildScene } from '../../src/model/scene';
-import { DEFAULT_STATE, keysOf, moveKey, setInterpolation, setT, setTangents, withKeys, type AppState } from '../../src/model/state';
+import { DEFAULT_STATE, keysOf, setT, withKeys, type AppState } from '../../src/model/state';
+import { setInterpolation, setTangents } from '../../src/model/state-changes';
+import { moveKey } from '../../src/model/state-changes';
 
 /** The lecture's worked example: keys <0,0>, <2,2>, <5,−4>, linear, t = 3. */
 const WORKED = DEFAULT_STATE;

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseState, serializeState, stateProblems } from '../../src/model/parse';
-import { removeKey, setSlope, slopeOf, statesEqual } from '../../src/model/state';
+import { setSlope, slopeOf, statesEqual } from '../../src/model/state';
+import { removeKey } from '../../src/model/state-changes';
 import { readState } from '../../src/embed/attributes';
 import { WORKED_PARAMS } from '../support/lecture';
 

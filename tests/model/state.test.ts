@@ -1,26 +1,8 @@
 import { describe, it, expect } from 'vitest';
 import { createSpline } from '../../src/spline';
-import {
-  addKey,
-  DEFAULT_STATE,
-  editKey,
-  keysOf,
-  moveKey,
-  nextStep,
-  prevStep,
-  removeKey,
-  setExtrapolation,
-  setInterpolation,
-  setStep,
-  setT,
-  setViews,
-  snap,
-  splineInput,
-  statesEqual,
-  toExplicit,
-  toggleView,
-  type AppState,
-} from '../../src/model/state';
+import { DEFAULT_STATE, keysOf, setStep, setT, snap, splineInput, statesEqual, type AppState } from '../../src/model/state';
+import { nextStep, prevStep, setExtrapolation, setInterpolation, setViews, toggleView } from '../../src/model/state-changes';
+import { addKey, editKey, moveKey, removeKey, toExplicit } from '../../src/model/state-changes';
 
 const uniform = (values: number[], t0 = 0, dt = 1): AppState => ({ ...DEFAULT_STATE, keys: { kind: 'uniform', values, start: t0, dt } });
 const pairs = (s: AppState) => keysOf(s).map((k) => [k.t, k.p]);

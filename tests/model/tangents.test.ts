@@ -3,7 +3,8 @@ import { readState } from '../../src/embed/attributes';
 import { applyIntent } from '../../src/model/intent';
 import { parseState, serializeState, stateProblems } from '../../src/model/parse';
 import { DEFAULT_STATE, sameTangents, splineOf, statesEqual, type AppState } from '../../src/model/state';
-import { parseTcb, parseTension, tangentRule } from '../../src/model/tangents';
+import { tangentRule } from '../../src/model/tangents';
+import { parseTcb, parseTension } from '../../src/model/tangent-params';
 
 const params = (query: string) => {
   const search = new URLSearchParams(query);

@@ -4,11 +4,13 @@ import { createController, type Drawing } from '../../src/view/controller';
 import type { PlotModel } from '../../src/view/model';
 import type { Redraw } from '../../src/view/redraw';
 
-/** A controller whose drawings are recorded instead of drawn, in a window that never animates. */
+/** A window that never animates. */
+const win = { requestAnimationFrame: () => 0, cancelAnimationFrame: () => undefined, setTimeout: () => 0, clearTimeout: () => undefined } as unknown as Window;
+
+/** A controller whose drawings are recorded instead of drawn, in that window. */
 function recorded() {
   const drawn: PlotModel[] = [];
   const drawing: Drawing = { draw: (model) => drawn.push(model), drawSelection: () => undefined };
-  const win = { requestAnimationFrame: () => 0, cancelAnimationFrame: () => undefined, setTimeout: () => 0, clearTimeout: () => undefined } as unknown as Window;
   const controller = createController(DEFAULT_STATE, drawing, { win, size: () => ({ width: 640, height: 400, scale: 1 }) });
   return { controller, drawn };
 }
@@ -41,8 +43,7 @@ describe('a handle drag is one undo entry', () => {
     const { parseState } = await import('../../src/model/parse');
     const start = parseState((name) => ({ keys: '0:0,2:2,5:-4', interpolation: 'catmull-rom', t: '3' } as Record<string, string>)[name] ?? null).state;
     const drawn: PlotModel[] = [];
-    const win = { requestAnimationFrame: () => 0, cancelAnimationFrame: () => undefined, setTimeout: () => 0, clearTimeout: () => undefined } as unknown as Window;
-    const controller = createController(start, { draw: (m) => drawn.push(m), drawSelection: () => undefined }, { win, size: () => ({ width: 640, height: 400, scale: 1 }) });
+      const controller = createController(start, { draw: (m) => drawn.push(m), drawSelection: () => undefined }, { win, size: () => ({ width: 640, height: 400, scale: 1 }) });
     controller.redraw();
     controller.gesture(true);
     for (const p of [2.5, 3, 3.5]) controller.emit({ kind: 'drag-handle', index: 1, side: 'out', t: 3, p, weighted: false, mode: 'aligned' });
@@ -63,21 +64,21 @@ describe('a drag whose first move waits for the schemes', () => {
       // A fresh module graph: the math and the handles' intents registered in it, as the setup files do.
       await import('../../src/spline/index.ts');
       await import('../../src/model/key-intents');
+      (await import('../../src/view/late-edits')).provideEdits(await import('../../src/model/intent'));
       const { createController } = await import('../../src/view/controller');
       const { parseState } = await import('../../src/model/parse');
       const start = parseState((name) => ({ keys: '0:0,2:2,5:-4', interpolation: 'catmull-rom', t: '3' } as Record<string, string>)[name] ?? null).state;
       const drawn: { redraw: Redraw; key1: unknown }[] = [];
       let finish = () => undefined as void;
       const busy: boolean[] = [];
-      const win = { requestAnimationFrame: () => 0, cancelAnimationFrame: () => undefined, setTimeout: () => 0, clearTimeout: () => undefined } as unknown as Window;
-      const controller = createController(
+          const controller = createController(
         start,
         { draw: (m, redraw) => drawn.push({ redraw, key1: m.state.keys.kind === 'explicit' ? m.state.keys.keys[1] : null }), drawSelection: () => undefined },
         {
           win,
           size: () => ({ width: 640, height: 400, scale: 1 }),
           loadSchemes: () => new Promise<void>((done) => (finish = () => ((loaded = true), done()))),
-          schemesLoading: (loading) => busy.push(loading),
+          codeLoading: (loading) => busy.push(loading),
         },
       );
       controller.redraw();
@@ -103,6 +104,75 @@ describe('a drag whose first move waits for the schemes', () => {
       expect(controller.state.keys.kind === 'explicit' && controller.state.keys.keys[1]).toEqual({ t: 2, p: 2 });
     } finally {
       vi.doUnmock('../../src/spline/parts');
+      vi.resetModules();
+    }
+  });
+});
+
+describe('changes made before the edits have loaded', () => {
+  it('wait for them, busy, and apply in order once they are in: Next, then t = 4, give step 2 at u = 2/3', async () => {
+    vi.resetModules();
+    try {
+      const { provideEdits } = await import('../../src/view/late-edits');
+      const intent = await import('../../src/model/intent');
+      let arrive = () => undefined as void;
+      provideEdits(() => new Promise<typeof intent>((done) => (arrive = () => done(intent))));
+      const { createController } = await import('../../src/view/controller');
+      const { DEFAULT_STATE: start } = await import('../../src/model/state');
+      const drawn: PlotModel[] = [];
+      const busy: boolean[] = [];
+          const controller = createController(start, { draw: (m) => drawn.push(m), drawSelection: () => undefined }, {
+        win,
+        size: () => ({ width: 640, height: 400, scale: 1 }),
+        codeLoading: (loading) => busy.push(loading),
+      });
+      controller.redraw();
+      expect(controller.emit({ kind: 'step', by: 1 })).toBeNull();
+      controller.emit({ kind: 'set-t', t: 4, place: 'grid' });
+      // Nothing applied yet: the worked example's step 1 at t = 3, one drawing, the figure busy.
+      expect(drawn).toHaveLength(1);
+      expect([controller.state.step, controller.state.t]).toEqual([1, 3]);
+      expect(busy).toEqual([true]);
+      arrive();
+      await new Promise((r) => setTimeout(r, 0));
+      expect(busy).toEqual([true, false]);
+      // Keys <2,2>, <5,−4> at t = 4: u = (4 − 2)/(5 − 2) = 2/3, p = 2 + (2/3)(−6) = −2.
+      expect([controller.state.step, controller.state.t]).toEqual([2, 4]);
+      expect(drawn.at(-1)!.exact?.u.toString()).toBe('2/3');
+      expect(drawn.at(-1)!.exact?.p.toString()).toBe('-2');
+      // The step is reading, not editing: only the t change is an undo entry.
+      controller.undo();
+      expect([controller.state.step, controller.state.t]).toEqual([2, 3]);
+    } finally {
+      vi.resetModules();
+    }
+  });
+
+  it('a failed load keeps the state and says why; the next change tries again', async () => {
+    vi.resetModules();
+    try {
+      const { provideEdits } = await import('../../src/view/late-edits');
+      const intent = await import('../../src/model/intent');
+      let tries = 0;
+      provideEdits(() => (++tries === 1 ? Promise.reject(new Error('offline')) : Promise.resolve(intent)));
+      const { createController } = await import('../../src/view/controller');
+      const { DEFAULT_STATE: start } = await import('../../src/model/state');
+      const loading: [boolean, string | undefined][] = [];
+          const controller = createController(start, { draw: () => undefined, drawSelection: () => undefined }, {
+        win,
+        size: () => ({ width: 640, height: 400, scale: 1 }),
+        codeLoading: (busy, failure) => loading.push([busy, failure]),
+      });
+      controller.redraw();
+      controller.emit({ kind: 'set-t', t: 4, place: 'grid' });
+      await new Promise((r) => setTimeout(r, 0));
+      expect(loading).toEqual([[true, undefined], [false, 'offline']]);
+      expect(controller.state.t).toBe(3);
+      controller.emit({ kind: 'set-t', t: 4.5, place: 'grid' });
+      await new Promise((r) => setTimeout(r, 0));
+      expect(tries).toBe(2);
+      expect(controller.state.t).toBe(4.5);
+    } finally {
       vi.resetModules();
     }
   });

@@ -3,7 +3,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { parseState } from '../../src/model/parse';
 import { statesEqual } from '../../src/model/state';
-import { closeBrowser, hookValue, openDemo, ready, tick, withDemo } from '../support/page';
+import { closeBrowser, currentUrl, hookValue, openDemo, ready, tick, withDemo } from '../support/page';
 
 afterAll(closeBrowser);
 
@@ -63,7 +63,7 @@ describe('the demo page', () => {
       expect(await current(page)).toBe('1');
       await page.getByRole('button', { name: 'Next step' }).click();
       expect(await current(page)).toBe('2');
-      expect(page.url()).toContain('step=2');
+      expect(await currentUrl(page)).toContain('step=2');
     }));
 
   it('dragging t on the plot to 4 gives u = 2/3, p = −2; undo brings t = 3 back', () =>
@@ -78,7 +78,7 @@ describe('the demo page', () => {
       await page.mouse.up();
       expect(await hookValue(page, 'u')).toBe(String(2 / 3));
       expect(await hookValue(page, 'p')).toBe('-2');
-      expect(page.url()).toContain('t=4');
+      expect(await currentUrl(page)).toContain('t=4');
       await page.keyboard.press('Control+z');
       expect(await hookValue(page, 'p')).toBe('0');
       await page.keyboard.press('Control+Shift+z');
@@ -99,7 +99,7 @@ describe('the demo page', () => {
       await page.mouse.up();
       expect(await hookValue(page, 'controls')).toBe('2,-2');
       expect(await hookValue(page, 'p')).toBe(String(2 / 3));
-      expect(page.url()).toContain('keys=0:0,2:2,5:-2');
+      expect(await currentUrl(page)).toContain('keys=0:0,2:2,5:-2');
       expect(await page.inputValue('input[data-key="2"][data-field="p"]')).toBe('−2');
     }));
 
@@ -124,7 +124,7 @@ describe('the demo page', () => {
       await page.locator('circle.sl-key-handle').nth(1).focus();
       await page.keyboard.press('Shift+ArrowDown'); // p 2 → 1
       await page.keyboard.press('ArrowRight'); // t 2 → 2.1
-      expect(page.url()).toContain('keys=0:0,2.1:1,5:-4');
+      expect(await currentUrl(page)).toContain('keys=0:0,2.1:1,5:-4');
       expect(await current(page)).toBe('1'); // arrows moved the key, not the step
     }));
 
@@ -142,7 +142,7 @@ describe('the demo page', () => {
       expect(await page.inputValue('input[data-control="t"]')).toBe('4');
       expect(await hookValue(page, 'u')).toBe(String(2 / 3));
       expect(await hookValue(page, 'p')).toBe(String(-11 / 6));
-      expect(page.url()).toContain('t=4');
+      expect(await currentUrl(page)).toContain('t=4');
     }));
 
   it('a bad table entry keeps the text, says what is wrong, and the old curve stays drawn', () =>
@@ -174,7 +174,7 @@ describe('the demo page', () => {
       expect(await page.locator('[data-step="3"]').innerText()).toContain('4/3');
       // One exact cubic per segment: two segments, two C commands.
       expect((await curveD(page))!.match(/C/g)).toHaveLength(2);
-      expect(page.url()).toContain('interpolation=catmull-rom');
+      expect(await currentUrl(page)).toContain('interpolation=catmull-rom');
     }));
 
   it('a URL round trip restores the state, and the URL written back parses to the same state', async () => {
@@ -190,7 +190,7 @@ describe('the demo page', () => {
       await page.focus('.sl-cards');
       await page.keyboard.press('Home');
       await page.keyboard.press('End');
-      const written = new URL(page.url()).searchParams;
+      const written = new URL(await currentUrl(page)).searchParams;
       const original = new URLSearchParams(query);
       const a = parseState((k) => written.get(k));
       const b = parseState((k) => original.get(k));
@@ -246,7 +246,7 @@ describe('the demo page', () => {
       await page.keyboard.press('Escape');
       expect(await page.locator('.sl-keymap').isVisible()).toBe(false);
       await page.selectOption('select[data-control="preset"]', 'angle');
-      expect(page.url()).toContain('views=arm');
+      expect(await currentUrl(page)).toContain('views=arm');
       // The views' code comes when one is first on: the figure is busy until it is drawn.
       await ready(page);
       expect(await page.locator('.sl-arm').count()).toBe(1);
@@ -276,7 +276,7 @@ describe('the demo page', () => {
       // From t = 3 it jumps to the last key, then past it (clamped: p stays −4), then stops.
       await expect.poll(() => hookValue(page, 'p'), { timeout: 4000 }).toBe('-4');
       await expect.poll(() => page.getAttribute('button[data-control="play"]', 'aria-pressed'), { timeout: 4000 }).toBe('false');
-      expect(Number(new URL(page.url()).searchParams.get('t'))).toBeGreaterThan(5);
+      expect(Number(new URL(await currentUrl(page)).searchParams.get('t'))).toBeGreaterThan(5);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();

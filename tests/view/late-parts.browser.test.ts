@@ -139,6 +139,57 @@ describe('parts built after the first drawing', () => {
     }
   });
 
+  it('the edits come with the keys’ handles: while they are held the plot is busy, and a Next pressed meanwhile waits, the figure busy, then steps to 2 once they are in', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      const edits = await hold(page, 'intent');
+      await page.goto(url('index.html'));
+      await edits.requested;
+      await page.waitForSelector('.sl-main:not([aria-busy])');
+      // The plot's wrapper waits for its handles and their edits: no key can be dragged yet.
+      expect(await page.locator('[aria-busy="true"] svg[data-plot="main"]').count()).toBe(1);
+      expect(await page.locator('circle.sl-key-handle').count()).toBe(0);
+      await page.click('button[aria-label="Next step"]');
+      await page.waitForSelector('.sl-figure[aria-busy="true"]');
+      expect(await page.getAttribute('[aria-current="step"]', 'data-step')).toBe('1');
+      await edits.release();
+      await ready(page);
+      expect(await page.getAttribute('[aria-current="step"]', 'data-step')).toBe('2');
+      // Step 2 of the worked example: u = (3 − 2)/(5 − 2) = 1/3.
+      expect(Number(await hookValue(page, 'u'))).toBe(1 / 3);
+      expect(await page.locator('circle.sl-key-handle').count()).toBe(3);
+      expect(new URL(await currentUrl(page)).searchParams.get('step')).toBe('2');
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('the address’s reader: a bare address never asks for it; the first change does, the address pending until it is in; an address with a query waits for it', async () => {
+    const s = await openPage('');
+    try {
+      const { page } = s;
+      expect((await firstVisitScripts(page)).filter((f) => f.includes('/parse-'))).toEqual([]);
+      const parse = await hold(page, 'parse');
+      await page.goto(url('index.html'));
+      await ready(page);
+      await page.click('button[aria-label="Next step"]');
+      await parse.requested;
+      expect(await page.getAttribute('html', 'data-url')).toBe('pending');
+      expect(await page.evaluate(() => location.search)).toBe('');
+      await parse.release();
+      expect(new URL(await currentUrl(page)).searchParams.get('step')).toBe('2');
+      // With a query: t = 4 in segment 1 = [2, 5], u = (4 − 2)/3 = 2/3, p = 2 + (2/3)(−4 − 2) = −2.
+      await page.goto(url('index.html?t=4'));
+      await ready(page);
+      expect([Number(await hookValue(page, 'u')), await hookValue(page, 'p')]).toEqual([2 / 3, '-2']);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
   it("Catmull-Rom's handles on the plot come with the cards of steps 2–4: chosen before they are in, the plot is busy with no handle; then b1 of segment 1 is at (2 + (5 − 2)/3, 2 + (−4 − 0)/6) = (3, 4/3)", async () => {
     const s = await openPage('');
     try {

@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, hookNumber, hookSelector, openPage, ready, screenshotPath, withDemo } from '../support/page';
+import { closeBrowser, currentUrl, hookNumber, hookSelector, openPage, ready, screenshotPath, withDemo } from '../support/page';
 import { horizontalOverflow } from '../support/geometry';
 
 afterAll(closeBrowser);
@@ -51,7 +51,7 @@ describe('derivative plot', () => {
       await expect.poll(() => caption.innerText()).toContain('dp/dt is continuous at every key');
       expect(Math.abs(await hookNumber(page, hookSelector('slope-jump', '[data-key="1"]')))).toBeLessThan(1e-12);
       expect(Math.abs(await hookNumber(page, hookSelector('slope-jump', '[data-key="2"]')))).toBeLessThan(1e-12);
-      expect(page.url()).toContain('tangents=time-scaled');
+      expect(await currentUrl(page)).toContain('tangents=time-scaled');
     }));
 
   it('the preset makes the point in one click, and d²p/dt² can be turned on beside it', () =>
@@ -61,7 +61,7 @@ describe('derivative plot', () => {
       expect(await hookNumber(page, hookSelector('slope-jump', '[data-key="1"]'))).toBeCloseTo(-1, 12);
       await page.click('button[data-control="view-second-derivative"]');
       expect(await page.getAttribute('button[data-control="view-second-derivative"]', 'aria-pressed')).toBe('true');
-      expect(page.url()).toContain('views=derivative,second-derivative');
+      expect(await currentUrl(page)).toContain('views=derivative,second-derivative');
       expect(await pathD(page, 'svg[data-plot="second-derivative"] path.sl-d-line')).toMatch(/^M.*L/);
       // Segment 0 = [0, 0 + 2/6, 2 − 3/6, 2] = [0, 1/3, 3/2, 2] (h = 1): p'' at u = 1 is 6(2 − 3 + 1/3) = −4.
       // Segment 1 = [2, 2 + 3/6, 3 + 2/6, 3] = [2, 5/2, 10/3, 3] (h = 3): p'' at u = 0 is 6(10/3 − 5 + 2)/9 = 2/9.
@@ -244,7 +244,7 @@ describe('the views in the URL, the embed and on a phone', () => {
     withDemo('', async ({ page }) => {
       await page.click('button[data-control="view-continuity"]');
       await page.click('button[data-control="view-derivative"]');
-      expect(page.url()).toContain('views=derivative,continuity');
+      expect(await currentUrl(page)).toContain('views=derivative,continuity');
       // The views' code is a chunk of its own: their place is aria-busy until it has loaded.
       await ready(page);
       expect(await page.locator('[data-plot="continuity"]').isVisible()).toBe(true);

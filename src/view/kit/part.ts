@@ -61,7 +61,7 @@ export function afterPaint(win: Window, fn: () => void): void {
  * Load `part` at once (its download starts now) and `use` it in a task after the next paint, `place`
  * aria-busy until then; a load that did not come leaves `place` not busy and `failed` told why.
  */
-export function useAfterPaint<M>(part: LatePart<M>, place: Element, use: (m: M) => void, failed: (why: string) => void): void {
+export function useAfterPaint<M>(part: Pick<LatePart<M>, 'load'>, place: Element, use: (m: M) => void, failed: (why: string) => void): void {
   place.setAttribute('aria-busy', 'true');
   const loading = part.load();
   // Handled after the paint: not an unhandled rejection meanwhile.
