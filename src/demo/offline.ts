@@ -25,12 +25,15 @@ export function registerOffline(win: Window = window): void {
   // bookmark or a reload offline comes back to it.
   const { pathname, search, hash } = win.location;
   if (pathname.endsWith('/')) win.history.replaceState(win.history.state, '', `${pathname}index.html${search}${hash}`);
-  // A new worker taking over from one that controlled this page is an update: reload into its files.
-  // The first install's takeover (clientsClaim) of an uncontrolled page is none.
-  let controlled = workers.controller !== null;
+  // A new worker taking over from another that controlled this page is an update: reload into its files.
+  // The first install's takeover (clientsClaim) of an uncontrolled page is none, and so is the event of a
+  // takeover already seen here: WebKit sets the controller and fires its event in a later task, so a page
+  // whose script ran in between reads the new worker as its controller, then gets the event for it.
+  let current = workers.controller;
   workers.addEventListener('controllerchange', () => {
-    if (controlled) win.location.reload();
-    controlled = true;
+    const next = workers.controller;
+    if (current && next && next !== current) win.location.reload();
+    current = next;
   });
   const register = () =>
     workers
