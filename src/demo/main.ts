@@ -12,7 +12,7 @@ import { provideTangentSliders } from '../view/tangent-sliders';
 import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
-import { loadFailure } from '../view/kit/part';
+import { loadFailure, nextTask } from '../view/kit/part';
 import { EXERCISE_PARAMS } from '../model/exercise/param-names';
 import { PRESETS } from '../model/presets';
 import { shareButton } from './share-button';
@@ -145,6 +145,9 @@ provideEdits(() => import('../model/intent'));
 // An address on another step draws its card at the first view, as step 1's is: it waits for them (a failed load: the card says why).
 // So does Catmull-Rom's, whose handles on the plot come with them.
 if (!worksheet && !exercising && (state.step !== 1 || state.interpolation === 'catmull-rom')) await (lateCards ?? loadLateCards()).catch(() => undefined);
+// The figure is built in a task of its own, not in the one that ran the page's code: two shorter
+// tasks rather than one long one (issue 12's TBT).
+await nextTask(window);
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
   : exercising

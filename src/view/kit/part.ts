@@ -52,6 +52,9 @@ export function latePart<M>(what: string, provider: string): LatePart<M> {
 /** The message of a failed load, for the place the part would be. */
 export const loadFailure = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
+/** The next task: what awaits it runs in a task of its own, not in the long one before it. */
+export const nextTask = (win: Window): Promise<void> => new Promise((done) => win.setTimeout(done));
+
 /** fn in a task of its own after the next frame is painted: what a first view can show a moment later. */
 export function afterPaint(win: Window, fn: () => void): void {
   win.requestAnimationFrame(() => win.setTimeout(fn));
