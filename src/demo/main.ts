@@ -146,7 +146,8 @@ provideEdits(() => import('../model/intent'));
 // So does Catmull-Rom's, whose handles on the plot come with them.
 if (!worksheet && !exercising && (state.step !== 1 || state.interpolation === 'catmull-rom')) await (lateCards ?? loadLateCards()).catch(() => undefined);
 // The figure is built in a task of its own, not in the one that ran the page's code: two shorter
-// tasks rather than one long one (issue 12's TBT).
+// tasks rather than one long one, and the page's own text painted first (Lighthouse's FCP and LCP
+// 0.1 and 0.17 s sooner; BENCHMARKS.md, issue 12's tenth stop).
 await nextTask(window);
 const figures = worksheet
   ? (await import('../view/exercise/worksheet')).mountWorksheet(host, page.set, state)
