@@ -11,6 +11,7 @@ import { keyCount, keysOf, setStep, splineOf, VIEWS, withKeys, type AppState, ty
  * reads a state and sets what an address or an attribute gives (state.ts).
  */
 
+/** Steps stop at 4 and at 1 rather than wrapping. */
 export const nextStep = (state: AppState): AppState => setStep(state, state.step + 1);
 export const prevStep = (state: AppState): AppState => setStep(state, state.step - 1);
 

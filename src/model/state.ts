@@ -244,7 +244,6 @@ export function setStep(state: AppState, step: number): AppState {
   return { ...state, step: Math.min(4, Math.max(1, Math.round(step))) as Step };
 }
 
-/** Steps stop at 4 and at 1 rather than wrapping. */
 /** The end condition; undefined (or the scheme's default) is stored as absent. */
 export function setEnds(state: AppState, ends: Ends | undefined): AppState {
   const { ends: _drop, ...rest } = state;
