@@ -31,6 +31,20 @@ async function hold(page: Page, name: string) {
   return { requested, release: () => settle('continue'), fail: () => settle('abort') };
 }
 
+/**
+ * `body` on a fresh page, with no address yet, so a test can hold a chunk before the demo asks for it.
+ * The page must report no problem, unless the test makes one (a chunk that fails logs its 404 or abort).
+ */
+async function onFreshPage(body: (page: Page) => Promise<void>, { problemsExpected = false } = {}): Promise<void> {
+  const s = await openPage('');
+  try {
+    await body(s.page);
+    if (!problemsExpected) expect(s.problems).toEqual([]);
+  } finally {
+    await s.close();
+  }
+}
+
 /** The paths of the scripts the demo's first visit (the worked example) asks for, once it is done. */
 async function firstVisitScripts(page: Page, path = 'index.html'): Promise<string[]> {
   const scripts: string[] = [];
@@ -56,9 +70,7 @@ async function withoutChunk(page: Page, name: string, query = '') {
 
 describe('parts built after the first drawing', () => {
   it('the first drawing is the plot and the current step\'s card; the other cards and the keys\' handles come a task later, the figure aria-busy until then', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       // What the page holds when the demo marks figure-ready, right after mounting the figure (src/demo/main.ts).
       await page.addInitScript(() => {
         const mark = performance.mark.bind(performance);
@@ -82,16 +94,11 @@ describe('parts built after the first drawing', () => {
       expect(await page.$$eval('.sl-card', (cs) => cs.map((c) => c.querySelector('.sl-card-result')!.textContent !== ''))).toEqual([true, true, true, true]);
       expect(await page.locator('circle.sl-key-handle').count()).toBe(3);
       expect(await page.locator('.sl-main').getAttribute('aria-busy')).toBeNull();
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it("the cards of steps 2–4: their chunk is asked for with the first view; a step gone to before it is in shows the waiting card, the step list aria-busy; then u = (3 − 2)/(5 − 2) = 1/3", async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       const cards = await hold(page, 'late-cards');
       await page.goto(url('index.html'));
       await cards.requested;
@@ -120,29 +127,20 @@ describe('parts built after the first drawing', () => {
       await expect.poll(() => page.locator('[aria-live="polite"]').textContent()).toBe('Step 2 of 4: u equals 3 minus 2 over 5 minus 2, which is one third.');
       // Step 4: p = (2/3)·2 + (1/3)·(−4) = 0.
       expect(await hookValue(page, 'p')).toBe('0');
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it('an exercise page, whose cards are its own, does not ask for the cards of steps 2–4; exploring does', async () => {
-    const s = await openPage('');
-    try {
-      const exercise = await firstVisitScripts(s.page, 'index.html?mode=exercise&exercise=7&level=3&count=5');
+    await onFreshPage(async (page) => {
+      const exercise = await firstVisitScripts(page, 'index.html?mode=exercise&exercise=7&level=3&count=5');
       expect(exercise.some((p) => p.includes('/session-'))).toBe(true);
       expect(exercise.filter((p) => p.includes('late-cards'))).toEqual([]);
-      expect((await firstVisitScripts(s.page)).filter((p) => p.includes('late-cards'))).toHaveLength(1);
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+      expect((await firstVisitScripts(page)).filter((p) => p.includes('late-cards'))).toHaveLength(1);
+    });
   });
 
   it('the edits come with the keys’ handles: while they are held the plot is busy, and a Next pressed meanwhile waits, the figure busy, then steps to 2 once they are in', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       const edits = await hold(page, 'intent');
       await page.goto(url('index.html'));
       await edits.requested;
@@ -160,16 +158,11 @@ describe('parts built after the first drawing', () => {
       expect(Number(await hookValue(page, 'u'))).toBe(1 / 3);
       expect(await page.locator('circle.sl-key-handle').count()).toBe(3);
       expect(new URL(await currentUrl(page)).searchParams.get('step')).toBe('2');
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it('the address’s reader: a bare address never asks for it; the first change does, the address pending until it is in; an address with a query waits for it', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       expect((await firstVisitScripts(page)).filter((f) => f.includes('/parse-'))).toEqual([]);
       const parse = await hold(page, 'parse');
       await page.goto(url('index.html'));
@@ -184,16 +177,11 @@ describe('parts built after the first drawing', () => {
       await page.goto(url('index.html?t=4'));
       await ready(page);
       expect([Number(await hookValue(page, 'u')), await hookValue(page, 'p')]).toEqual([2 / 3, '-2']);
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it("Catmull-Rom's handles on the plot come with the cards of steps 2–4: chosen before they are in, the plot is busy with no handle; then b1 of segment 1 is at (2 + (5 − 2)/3, 2 + (−4 − 0)/6) = (3, 4/3)", async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       const cards = await hold(page, 'late-cards');
       await page.goto(url('index.html'));
       await cards.requested;
@@ -223,16 +211,11 @@ describe('parts built after the first drawing', () => {
       }, { sel: plot });
       expect(centre[0]).toBeCloseTo(expected[0]!, 1);
       expect(centre[1]).toBeCloseTo(expected[1]!, 1);
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it('the cards of steps 2–4 that could not be loaded say so in their place, the list not busy, step 1 right; the next change loads them', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       const cards = await withoutChunk(page, 'late-cards');
       expect(await hookValue(page, 'segment')).toBe('1');
       expect(await page.getAttribute('.sl-cards', 'aria-busy')).toBeNull();
@@ -246,15 +229,11 @@ describe('parts built after the first drawing', () => {
       expect(Number(await hookValue(page, 'u'))).toBeCloseTo(11 / 30, 12);
       expect(Number(await hookValue(page, 'p'))).toBeCloseTo(-0.2, 12);
       expect(await page.locator('.sl-cards').innerText()).not.toContain('could not be loaded');
-    } finally {
-      await s.close();
-    }
+    }, { problemsExpected: true });
   });
 
   it('the key table: its place is aria-busy (no fields) until its chunk is in; a value typed the moment it is there is kept', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       // The lecture's keys (0,0), (2,2), (5,−4) at t = 3, linear: segment 1, u = 1/3, p = 2·(2/3) − 4·(1/3) = 0.
       const table = await hold(page, 'table');
       await page.goto(url('index.html'));
@@ -273,28 +252,19 @@ describe('parts built after the first drawing', () => {
       expect(await hookValue(page, 'p')).toBe('2');
       expect(await field.inputValue()).toBe('5');
       expect(await page.getAttribute('.sl-table', 'aria-busy')).toBeNull();
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it('the key table that could not be loaded says so in its place, not a blank, and is not busy', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       await withoutChunk(page, 'table');
       expect(await page.locator('.sl-table').innerText()).toMatch(/The key table could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-table', 'aria-busy')).toBeNull();
-    } finally {
-      await s.close();
-    }
+    }, { problemsExpected: true });
   });
 
   it('"?" pressed before the keyboard list is in opens it when it comes', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       const keymap = await hold(page, 'keymap');
       await page.goto(url('index.html'));
       await keymap.requested;
@@ -308,16 +278,11 @@ describe('parts built after the first drawing', () => {
       expect(await map.innerText()).toContain('show / hide this list');
       await page.keyboard.press('Escape');
       expect(await map.isVisible()).toBe(false);
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it("step 3's rows that could not be loaded: the card says so under its result line, the lookup is right, and the next change loads them", async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       // Cardinal's rows (tangent-rows.ts) come in the late step rows' chunk; the schemes' chunk comes as usual.
       const rows = await hold(page, 'late-rows');
       await page.goto(url('index.html?keys=0:0,2:2,5:-4&interpolation=catmull-rom&tangents=cardinal&tension=0.5&t=3&step=3'));
@@ -338,15 +303,11 @@ describe('parts built after the first drawing', () => {
       expect(await currentUrl(page)).toContain('t=3.1');
       expect(await card.innerText()).not.toContain('could not be loaded');
       expect(await card.innerText()).toContain('tension');
-    } finally {
-      await s.close();
-    }
+    }, { problemsExpected: true });
   });
 
   it("a drag's sentence is not talked over by step rows that come after it: b1 dragged to an aligned key while its rows load, the live line keeps \"Key 1 is aligned now (was auto)\"", async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       // A key's own handles make step 3's rows tangent-rows.ts's (late-rows), held here until the drag is done.
       const rows = await hold(page, 'late-rows');
       await page.goto(url('index.html?keys=0:0,2:2,5:-4&interpolation=catmull-rom&t=3&step=3'));
@@ -367,16 +328,11 @@ describe('parts built after the first drawing', () => {
       expect(await page.locator('[data-step="3"] .sl-formula').first().innerText()).not.toBe('…');
       await page.waitForTimeout(500);
       expect(await live.textContent()).toContain('Key 1 is aligned now (was auto)');
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it('the b1/b2 controls: the linear first view never asks for their chunk; Catmull-Rom’s first view holds its layer aria-busy, with no square, until it is in; then b1 of segment 1 has slope (4/3 − 2)/(3/3) = −2/3', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       expect((await firstVisitScripts(page)).filter((f) => f.includes('/handle-drag-'))).toEqual([]);
       // The worked example under Catmull-Rom: b1 = p1 + (p2 − p0)/6 = 2 + (−4 − 0)/6 = 4/3, a third of h = 3 after key 1.
       const handles = await hold(page, 'handle-drag');
@@ -389,16 +345,11 @@ describe('parts built after the first drawing', () => {
       await ready(page);
       expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
       expect(Number(await page.getAttribute('rect.sl-b-handle[data-handle="1out"]', 'aria-valuenow'))).toBeCloseTo(-2 / 3, 5);
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it('the b1/b2 controls that could not be loaded say so in the figure’s alert, and are not busy; a state without them drops the message', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       await withoutChunk(page, 'handle-drag', '?interpolation=catmull-rom');
       expect(await page.locator('[role="alert"]').innerText()).toMatch(/The b₁ and b₂ handles could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBeNull();
@@ -407,15 +358,11 @@ describe('parts built after the first drawing', () => {
       await page.selectOption('select[data-control="interpolation"]', 'linear');
       await ready(page);
       expect(await page.locator('[role="alert"]').innerText()).not.toContain('b₁ and b₂');
-    } finally {
-      await s.close();
-    }
+    }, { problemsExpected: true });
   });
 
   it("the keys' handles: their chunk is asked for with the first view; until it is in, the plot's wrapper is aria-busy with no key handle, the cards filled; then key 1 nudged up by 0.1 gives p = (2/3)·2.1 − (1/3)·4 = 1/15", async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       const interact = await hold(page, 'interact');
       await page.goto(url('index.html'));
       await interact.requested;
@@ -431,16 +378,11 @@ describe('parts built after the first drawing', () => {
       await page.keyboard.press('ArrowUp');
       await ready(page);
       expect(Number(await hookValue(page, 'p'))).toBeCloseTo(1 / 15, 12);
-      expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it("the keys' handles that could not be loaded: the figure's alert says so, the figure is not busy and its numbers are right; the next change loads them", async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       const interact = await withoutChunk(page, 'interact');
       expect(await page.locator('[role="alert"]').innerText()).toMatch(/The keys’ drag and keyboard handles could not be loaded \(.+\); the next change tries again\./);
       expect(await page.getAttribute('.sl-plot-wrap', 'aria-busy')).toBeNull();
@@ -453,22 +395,16 @@ describe('parts built after the first drawing', () => {
       expect(await currentUrl(page)).toContain('t=3.1');
       expect(await page.locator('circle.sl-key-handle').count()).toBe(3);
       expect(await page.locator('[role="alert"]').innerText()).not.toContain('could not be loaded');
-    } finally {
-      await s.close();
-    }
+    }, { problemsExpected: true });
   });
 
   it('an address with mode=exercise whose reader could not be loaded shows the figure and says why; the first visit never asks for it', async () => {
-    const s = await openPage('');
-    try {
-      const { page } = s;
+    await onFreshPage(async (page) => {
       expect((await firstVisitScripts(page)).filter((f) => f.includes('/params-'))).toEqual([]);
       await withoutChunk(page, 'params', '?mode=exercise');
       expect(await page.locator('[role="alert"]').innerText()).toMatch(/mode: the exercise could not be loaded \(.+\); showing the figure\. Reload to try again\./);
       // The worked example, explored: p = 0 at t = 3.
       expect(await hookValue(page, 'p')).toBe('0');
-    } finally {
-      await s.close();
-    }
+    }, { problemsExpected: true });
   });
 });
