@@ -58,11 +58,17 @@ async function firstVisitScripts(page: Page, path = 'index.html'): Promise<strin
   return scripts;
 }
 
-/** The demo at `query` with the chunk `name` aborted, once the page says it is done; `release` lets the next request through. */
-async function withoutChunk(page: Page, name: string, query = '') {
+/** The demo at `query`, opened with the chunk `name` held, once the page has asked for it. */
+async function heldAt(page: Page, name: string, query = '') {
   const chunk = await hold(page, name);
   await page.goto(url(`index.html${query}`));
   await chunk.requested;
+  return chunk;
+}
+
+/** The demo at `query` with the chunk `name` aborted, once the page says it is done; `release` lets the next request through. */
+async function withoutChunk(page: Page, name: string, query = '') {
+  const chunk = await heldAt(page, name, query);
   await chunk.fail();
   await ready(page);
   return chunk;
@@ -99,9 +105,7 @@ describe('parts built after the first drawing', () => {
 
   it("the cards of steps 2–4: their chunk is asked for with the first view; a step gone to before it is in shows the waiting card, the step list aria-busy; then u = (3 − 2)/(5 − 2) = 1/3", async () => {
     await onFreshPage(async (page) => {
-      const cards = await hold(page, 'late-cards');
-      await page.goto(url('index.html'));
-      await cards.requested;
+      const cards = await heldAt(page, 'late-cards');
       // Step 1's card is drawn without them: t = 3 lies in segment 1, [2, 5].
       await page.waitForSelector('.sl-main:not([aria-busy])');
       expect(await hookValue(page, 'segment')).toBe('1');
@@ -141,9 +145,7 @@ describe('parts built after the first drawing', () => {
 
   it('the edits come with the keys’ handles: while they are held the plot is busy, and a Next pressed meanwhile waits, the figure busy, then steps to 2 once they are in', async () => {
     await onFreshPage(async (page) => {
-      const edits = await hold(page, 'intent');
-      await page.goto(url('index.html'));
-      await edits.requested;
+      const edits = await heldAt(page, 'intent');
       await page.waitForSelector('.sl-main:not([aria-busy])');
       // The plot's wrapper waits for its handles and their edits: no key can be dragged yet.
       expect(await page.locator('[aria-busy="true"] svg[data-plot="main"]').count()).toBe(1);
@@ -182,9 +184,7 @@ describe('parts built after the first drawing', () => {
 
   it("Catmull-Rom's handles on the plot come with the cards of steps 2–4: chosen before they are in, the plot is busy with no handle; then b1 of segment 1 is at (2 + (5 − 2)/3, 2 + (−4 − 0)/6) = (3, 4/3)", async () => {
     await onFreshPage(async (page) => {
-      const cards = await hold(page, 'late-cards');
-      await page.goto(url('index.html'));
-      await cards.requested;
+      const cards = await heldAt(page, 'late-cards');
       await page.waitForSelector('.sl-main:not([aria-busy])');
       const plot = 'svg[data-plot="main"]';
       await page.selectOption('select[name$="-interpolation"]', 'catmull-rom');
@@ -235,9 +235,7 @@ describe('parts built after the first drawing', () => {
   it('the key table: its place is aria-busy (no fields) until its chunk is in; a value typed the moment it is there is kept', async () => {
     await onFreshPage(async (page) => {
       // The lecture's keys (0,0), (2,2), (5,−4) at t = 3, linear: segment 1, u = 1/3, p = 2·(2/3) − 4·(1/3) = 0.
-      const table = await hold(page, 'table');
-      await page.goto(url('index.html'));
-      await table.requested;
+      const table = await heldAt(page, 'table');
       await page.waitForSelector('.sl-card-result');
       expect(await page.getAttribute('.sl-table', 'aria-busy')).toBe('true');
       expect(await page.locator('.sl-table input').count()).toBe(0);
@@ -265,9 +263,7 @@ describe('parts built after the first drawing', () => {
 
   it('"?" pressed before the keyboard list is in opens it when it comes', async () => {
     await onFreshPage(async (page) => {
-      const keymap = await hold(page, 'keymap');
-      await page.goto(url('index.html'));
-      await keymap.requested;
+      const keymap = await heldAt(page, 'keymap');
       await page.waitForSelector('.sl-card-result');
       await page.keyboard.press('?');
       expect(await page.locator('.sl-keymap').isVisible()).toBe(false);
@@ -284,9 +280,7 @@ describe('parts built after the first drawing', () => {
   it("step 3's rows that could not be loaded: the card says so under its result line, the lookup is right, and the next change loads them", async () => {
     await onFreshPage(async (page) => {
       // Cardinal's rows (tangent-rows.ts) come in the late step rows' chunk; the schemes' chunk comes as usual.
-      const rows = await hold(page, 'late-rows');
-      await page.goto(url('index.html?keys=0:0,2:2,5:-4&interpolation=catmull-rom&tangents=cardinal&tension=0.5&t=3&step=3'));
-      await rows.requested;
+      const rows = await heldAt(page, 'late-rows', '?keys=0:0,2:2,5:-4&interpolation=catmull-rom&tangents=cardinal&tension=0.5&t=3&step=3');
       await rows.fail();
       await ready(page);
       // By hand: tension ½ halves the lecture's offsets, b1 = 2 + ½·(−4 − 0)/6 = 5/3 and b2 = −4 − ½·(−4 − 2)/6 = −7/2
@@ -335,9 +329,7 @@ describe('parts built after the first drawing', () => {
     await onFreshPage(async (page) => {
       expect((await firstVisitScripts(page)).filter((f) => f.includes('/handle-drag-'))).toEqual([]);
       // The worked example under Catmull-Rom: b1 = p1 + (p2 − p0)/6 = 2 + (−4 − 0)/6 = 4/3, a third of h = 3 after key 1.
-      const handles = await hold(page, 'handle-drag');
-      await page.goto(url('index.html?interpolation=catmull-rom'));
-      await handles.requested;
+      const handles = await heldAt(page, 'handle-drag', '?interpolation=catmull-rom');
       await page.waitForSelector('.sl-card-result');
       expect(await page.getAttribute('.sl-b-handles', 'aria-busy')).toBe('true');
       expect(await page.locator('rect.sl-b-handle').count()).toBe(0);
@@ -363,9 +355,7 @@ describe('parts built after the first drawing', () => {
 
   it("the keys' handles: their chunk is asked for with the first view; until it is in, the plot's wrapper is aria-busy with no key handle, the cards filled; then key 1 nudged up by 0.1 gives p = (2/3)·2.1 − (1/3)·4 = 1/15", async () => {
     await onFreshPage(async (page) => {
-      const interact = await hold(page, 'interact');
-      await page.goto(url('index.html'));
-      await interact.requested;
+      const interact = await heldAt(page, 'interact');
       // The other cards do not wait for the handles: step 4's p = 0 while the chunk is held.
       await page.waitForSelector('.sl-main:not([aria-busy])');
       expect(await hookValue(page, 'p')).toBe('0');
