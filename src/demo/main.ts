@@ -34,14 +34,14 @@ const lateCards = EXERCISE_PARAMS.some((name) => params.has(name)) ? null : load
 const loadParse = () => import('../model/parse');
 let serialize: ((s: AppState) => string) | null = null;
 /** The worked example, and why the address's wish could not be met, in words. */
-const lectureBecause = (message: string) => ({ state: DEFAULT_STATE, errors: [{ param: 'address', message }] });
+const lectureBecause = (why: string) => ({ state: DEFAULT_STATE, errors: [{ param: 'address', message: `${why}; the figure shows the worked example. Reload to try again.` }] });
 async function readAddress(): Promise<{ state: AppState; errors: readonly { param: string; message: string }[] }> {
   if ([...params.keys()].length === 0) return { state: DEFAULT_STATE, errors: [] };
   let parse: Awaited<ReturnType<typeof loadParse>>;
   try {
     parse = await loadParse();
   } catch (e) {
-    return lectureBecause(`This address could not be read: its code could not be loaded (${loadFailure(e)}); the figure shows the worked example. Reload to try again.`);
+    return lectureBecause(`This address could not be read: its code could not be loaded (${loadFailure(e)})`);
   }
   serialize = parse.serializeState;
   return withSchemes(() => {
@@ -50,7 +50,7 @@ async function readAddress(): Promise<{ state: AppState; errors: readonly { para
     return parsed;
   }).catch((e: unknown) =>
     // The chunk did not come (offline without the cache).
-    lectureBecause(`This address asks for a scheme whose code could not be loaded (${loadFailure(e)}); the figure shows the worked example. Reload to try again.`),
+    lectureBecause(`This address asks for a scheme whose code could not be loaded (${loadFailure(e)})`),
   );
 }
 const { state, errors } = await readAddress();
