@@ -1,12 +1,12 @@
-import { createSpline, keySlope, optionValues, type ExactLookup, type KeySlope, type Lookup, type Spline, type SplineOptions } from '../spline/core';
+import { createSpline, optionValues, type ExactLookup, type Lookup, type Spline, type SplineOptions } from '../spline/core';
 import { SchemesNotLoaded } from '../spline/parts';
 import { compareSpline, type CompareEntry } from './compare';
-import { keyAt, keysMovedInPlace, sameSplineInput, slopeOf, splineOf, type AppState } from './state';
+import { keyAt, keysMovedInPlace, sameSplineInput, splineOf, type AppState } from './state';
 
 /**
  * Everything the figure draws from, for one state: the spline, its lookup at t (in floats and,
  * where the inputs allow, exact), and what the why-views set beside it: the same keys linear
- * and Catmull-Rom, the lecture's Catmull-Rom, and the slope derivation at the chosen key.
+ * and Catmull-Rom, the lecture's Catmull-Rom, the other out-of-range rule, the compared schemes.
  * Views read these; none builds a spline of its own.
  */
 export interface Scene {
@@ -32,8 +32,6 @@ export interface Comparisons {
   readonly catmullRom: Spline;
   /** The lecture's Catmull-Rom: its uniform tangents, the figure's rule outside the keys. */
   readonly lecture: Spline;
-  /** The slope view's derivation at its key (notes §6); null with fewer than two keys or no exact form. */
-  readonly slope: KeySlope | null;
   /**
    * The figure's cubic, for the slope view and the continuity gallery: the figure's spline, or
    * where its segments are linear, catmullRom (the lecture's own by default: the cubic the notes derive).
@@ -123,7 +121,6 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
   }
   const { lookup, exact } = lookupAt(spline, state.t);
   const { extrapolation, tangents } = spline.options;
-  let slope: KeySlope | null | undefined;
   return {
     state,
     spline,
@@ -149,16 +146,6 @@ export function buildScene(state: AppState, previous: Scene | null = null): Scen
           const made = compared(spline, entry);
           return made ? [{ entry, spline: made }] : [];
         });
-      },
-      get slope() {
-        if (slope === undefined) {
-          try {
-            slope = spline.keys.length < 2 ? null : keySlope(spline.keys, slopeOf(state).key);
-          } catch {
-            slope = null;
-          }
-        }
-        return slope;
       },
       get cubic() {
         return spline.options.interpolation === 'linear' ? this.catmullRom : spline;

@@ -36,18 +36,6 @@ describe("the scene of the lecture's worked example", () => {
     expect(b3).toBe(-4);
   });
 
-  it('derives the slope at key 1: secants 2 and −6, tangent −2, b1 = 4/3, b2 = 8/3', () => {
-    // f'0 = p1 − p0 = 2, f'1 = p2 − p1 = −6, tangent (2 − 6)/2 = −2;
-    // b1 = p1 + (p2 − p0)/6 = 2 − 4/6 = 4/3, b2 = p1 − (p2 − p0)/6 = 2 + 4/6 = 8/3.
-    const slope = scene.compare.slope!;
-    expect(slope.key).toBe(1);
-    expect(slope.secantLeft.toString()).toBe('2');
-    expect(slope.secantRight.toString()).toBe('-6');
-    expect(slope.tangent.toString()).toBe('-2');
-    expect(slope.b1?.toString()).toBe('4/3');
-    expect(slope.b2?.toString()).toBe('8/3');
-  });
-
   it('gives the figure its own spline as compare.linear when the figure is linear', () => {
     expect(scene.compare.linear).toBe(scene.spline);
   });
@@ -69,7 +57,7 @@ describe("the scene of the lecture's worked example", () => {
   it('builds each comparison once: a second read gives the same object', () => {
     const again = buildScene(WORKED);
     expect(again.compare.catmullRom).toBe(again.compare.catmullRom);
-    expect(again.compare.slope).toBe(again.compare.slope);
+    expect(again.compare.lecture).toBe(again.compare.lecture);
   });
 });
 
