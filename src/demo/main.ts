@@ -8,7 +8,8 @@ import { provideKeymap } from '../view/late-keymap';
 import { provideHandleControls } from '../view/plot/late-handles';
 import { provideInteraction } from '../view/late-interact';
 import { provideEdits } from '../view/late-edits';
-import { provideTangentSliders } from '../view/tangent-sliders';
+import * as menus from '../view/menus';
+import { provideMenus } from '../view/late-menus';
 import { provideSchemes, withSchemes } from '../view/schemes';
 import { requireStateSchemes } from '../model/schemes';
 import { button as kitButton } from '../view/kit/dom';
@@ -31,7 +32,8 @@ provideLateCards(() => import('../view/steps/late-cards'));
 const lateCards = EXERCISE_PARAMS.some((name) => params.has(name)) ? null : loadLateCards();
 // The address's reader and writer (model/parse.ts) are a chunk too: the worked example's bare address
 // needs neither until a change is written to it.
-const loadParse = () => import('../model/parse');
+// A key's own fields' reader comes with it (it registers itself as it loads).
+const loadParse = () => Promise.all([import('../model/parse'), import('../model/key-fields-reader')]).then(([m]) => m);
 let serialize: ((s: AppState) => string) | null = null;
 /** The worked example, and why the address's wish could not be met, in words. */
 const lectureBecause = (why: string) => ({ state: DEFAULT_STATE, errors: [{ param: 'address', message: `${why}; the figure shows the worked example. Reload to try again.` }] });
@@ -56,7 +58,7 @@ async function readAddress(): Promise<{ state: AppState; errors: readonly { para
 const { state, errors } = await readAddress();
 // The mode and exercise set's reader comes with an address that names one (a chunk): a first visit explores.
 const page = EXERCISE_PARAMS.some((name) => params.has(name))
-  ? await import('../model/exercise/params')
+  ? await import('../model/exercise/from-state')
     .then((m) => m.parseExerciseParams((name) => params.get(name), state))
     .catch((e: unknown) => ({ mode: 'explore' as const, set: null, errors: [{ param: 'mode', message: `mode: the exercise could not be loaded (${loadFailure(e)}); showing the figure. Reload to try again.` }] }))
   : { mode: 'explore' as const, set: null, errors: [] };
@@ -128,10 +130,12 @@ document.addEventListener('visibilitychange', () => {
 // Exercise and worksheet pages load their code when asked for (a chunk each): exploring, the first
 // view, never waits for it.
 const loadViews = () => import('../view/why/views');
+// The toolbar and the Views group, which the demo always shows: in its first load.
+provideMenus(menus);
 // Likewise the step rows of the rules and schemes beyond the lecture's two, and the tangent sliders:
 // loaded the first time a state needs them (their place aria-busy until then).
 provideLateRows(() => import('../view/steps/late-rows'));
-provideTangentSliders(() => import('../view/tangent-control'));
+menus.provideTangentSliders(() => import('../view/tangent-control'));
 // The key table, below the plot: its chunk comes while the plot is drawn, its rows a task after (aria-busy until then).
 provideKeyTable(() => import('../view/table'));
 // The "?" list likewise, hidden until asked for (a "?" before it is there opens it when it comes).
@@ -143,8 +147,8 @@ provideInteraction(() => import('../view/interact'));
 // The edits (what a key drag, a button or a menu asks of the state) come with them: a first view changes nothing.
 provideEdits(() => import('../model/intent'));
 // An address on another step draws its card at the first view, as step 1's is: it waits for them (a failed load: the card says why).
-// So does Catmull-Rom's, whose handles on the plot come with them.
-if (!worksheet && !exercising && (state.step !== 1 || state.interpolation === 'catmull-rom')) await (lateCards ?? loadLateCards()).catch(() => undefined);
+// So do Catmull-Rom's and a B-spline's, whose handles and control polygon on the plot come with them.
+if (!worksheet && !exercising && (state.step !== 1 || state.interpolation === 'catmull-rom' || state.interpolation === 'b-spline')) await (lateCards ?? loadLateCards()).catch(() => undefined);
 // The figure is built in a task of its own, not in the one that ran the page's code: two shorter
 // tasks rather than one long one, and the page's own text painted first (Lighthouse's FCP and LCP
 // 0.1 and 0.17 s sooner; BENCHMARKS.md, issue 12's tenth stop).

@@ -1,4 +1,4 @@
-import { SplineLookupElement } from './spline-lookup-element.ts';
+import { loadPartsFor, SplineLookupElement } from './spline-lookup-element.ts';
 import { whenStyled } from './element-css.ts';
 
 /**
@@ -9,6 +9,8 @@ import { whenStyled } from './element-css.ts';
  * SplineLookupElement.define('my-tag') instead.
  */
 whenStyled(() => SplineLookupElement.define());
+// The page's figures are in it (a module script runs once the page is parsed): what their first drawing needs loads beside the CSS.
+loadPartsFor(document.querySelectorAll('spline-lookup'));
 
 declare global {
   interface HTMLElementTagNameMap {

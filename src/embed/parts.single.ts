@@ -9,6 +9,8 @@ import * as keymap from '../view/keymap.ts';
 import * as handles from '../view/plot/handle-drag.ts';
 import * as interact from '../view/interact.ts';
 import * as edits from '../model/intent.ts';
+import * as menus from '../view/menus.ts';
+import * as keyFields from '../model/key-fields-load.ts';
 import type { EmbedParts } from './parts.ts';
 
 /**
@@ -16,4 +18,4 @@ import type { EmbedParts } from './parts.ts';
  * page that can hold only one file. A dynamic import here would not split that file but wrap each
  * part in a lazy initialiser.
  */
-export const parts: EmbedParts = { views, lateRows, lateCards, tangentSliders, exercise, schemes, keyTable, keymap, handles, interact, edits };
+export const parts: EmbedParts = { views, lateRows, lateCards, tangentSliders, exercise, schemes, keyTable, keymap, handles, interact, edits, menus, keyFields };

@@ -9,6 +9,8 @@ type Keymap = typeof import('../view/keymap.ts');
 type Handles = typeof import('../view/plot/handle-drag.ts');
 type Interact = typeof import('../view/interact.ts');
 type Edits = typeof import('../model/intent.ts');
+type Menus = typeof import('../view/menus.ts');
+type KeyFields = typeof import('../model/key-fields-load.ts');
 
 /** A part of the figure most pages never show: the module itself, bundled, or a loader of its chunk. */
 export type Part<M> = M | (() => Promise<M>);
@@ -31,6 +33,8 @@ export interface EmbedParts {
   readonly handles: Part<Handles>;
   readonly interact: Part<Interact>;
   readonly edits: Part<Edits>;
+  readonly menus: Part<Menus>;
+  readonly keyFields: Part<KeyFields>;
 }
 
 export const parts: EmbedParts = {
@@ -45,4 +49,6 @@ export const parts: EmbedParts = {
   handles: () => import('../view/plot/handle-drag.ts'),
   interact: () => import('../view/interact.ts'),
   edits: () => import('../model/intent.ts'),
+  menus: () => import('../view/menus.ts'),
+  keyFields: () => import('../model/key-fields-load.ts'),
 };

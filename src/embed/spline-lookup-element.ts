@@ -1,15 +1,17 @@
 /// <reference types="vite/client" />
 import { OPTIONS, type Ends, type Extrapolation, type Interpolation, type Key, type OptionName, type Spline, type SplineOptions, type Step, type Tangents } from '../spline/core.ts';
 import { EXERCISE_PARAMS, serializeState, type ExerciseParam, type Param } from '../model/parse.ts';
-import { parseExerciseParams, type ExerciseSet } from '../model/exercise/params.ts';
+import { readExerciseParams, withinScope, type ExerciseSet } from '../model/exercise/params.ts';
 import type { AnswerDetail, CompleteDetail } from '../model/exercise/events.ts';
 import type { Problem } from '../model/problem.ts';
 import { formatNumber } from '../model/number.ts';
-import { keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
+import { DEFAULT_STATE, keysOf, splineInput, splineOf, statesEqual, type AppState } from '../model/state.ts';
 import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import { loadLateCards, provideLateCards, provideLateRows } from '../view/steps/late.ts';
-import { provideTangentSliders } from '../view/tangent-sliders.ts';
-import { provideSchemes } from '../view/schemes.ts';
+import { isMenu, loadedMenus, loadMenus, provideMenus } from '../view/late-menus.ts';
+import { loadSchemes, provideSchemes } from '../view/schemes.ts';
+import { SchemesNotLoaded } from '../spline/parts.ts';
+import { KeyFieldsNotLoaded } from '../model/key-fields.ts';
 import { provideKeyTable } from '../view/late-table.ts';
 import { provideKeymap } from '../view/late-keymap.ts';
 import { elementSheets } from './element-css.ts';
@@ -17,6 +19,7 @@ import { provideHandleControls } from '../view/plot/late-handles.ts';
 import { provideInteraction } from '../view/late-interact.ts';
 import { provideEdits } from '../view/late-edits.ts';
 import { parts, type Part } from './parts.ts';
+import { loadFailure } from '../view/kit/part.ts';
 import { attributesFor, LAYOUT_ATTRIBUTES, layoutsEqual, readLayout, readState, STATE_ATTRIBUTES, type Layout, type LayoutAttribute } from './attributes.ts';
 
 /** The panels `controls` may name, in the order the figure shows them. */
@@ -52,7 +55,8 @@ provideLateRows(parts.lateRows);
 // Steps 2–4's cards: their download starts now, beside the CSS's, so a figure on another step finds them at its first drawing.
 provideLateCards(parts.lateCards);
 loadLateCards().catch(() => undefined);
-provideTangentSliders(parts.tangentSliders);
+// The toolbar and the Views group (controls="toolbar,views"), with the tangent sliders only the toolbar shows.
+provideMenus(withModule(parts.menus, (m) => m.provideTangentSliders(parts.tangentSliders)));
 // The math's schemes beyond the lecture's (natural, B-spline, the other rules, cycles, keys' own fields).
 provideSchemes(parts.schemes);
 // The key table and the "?" list, built a task after the first drawing.
@@ -68,9 +72,34 @@ const loadViews = loaderOf(parts.views);
 type ExerciseModule = typeof import('../view/exercise/session.ts');
 let exerciseModule: ExerciseModule | null = typeof parts.exercise === 'function' ? null : parts.exercise;
 const loadExercise = loaderOf(parts.exercise);
+// The reader of keys' own fields (keys="…,2:2~constant,…"), which registers itself as it loads; with the schemes, which check the fields.
+const loadKeyFields = loaderOf(parts.keyFields);
+
+/** What an element waits for before it draws a state that needs it. */
+type Waited = 'exercise' | 'menus' | 'key fields';
 
 function loaderOf<M>(part: Part<M>): () => Promise<M> {
   return typeof part === 'function' ? (part as () => Promise<M>) : () => Promise.resolve(part);
+}
+
+/** `part` with `use` run on its module as soon as that is here (at once, for a bundled part). */
+function withModule<M>(part: Part<M>, use: (m: M) => void): Part<M> {
+  const used = (m: M) => (use(m), m);
+  return typeof part === 'function' ? () => (part as () => Promise<M>)().then(used) : used(part);
+}
+
+/** The panels this element shows (its `controls` and `editable`). */
+const panelsOf = (element: Element): readonly PanelName[] => readLayout<PanelName>((n) => element.getAttribute(n), PANELS, DEFAULT_PANELS).layout.panels;
+
+/**
+ * Start the downloads these figures need before their first drawing, beside the CSS's: the menus,
+ * for a figure that shows them (define.ts, with the page's <spline-lookup> elements). A figure
+ * added later that shows them waits for them.
+ */
+export function loadPartsFor(elements: Iterable<Element>): void {
+  for (const element of elements) {
+    if (panelsOf(element).some(isMenu)) return void loadMenus().catch(() => undefined);
+  }
 }
 
 /**
@@ -117,10 +146,12 @@ export class SplineLookupElement extends HTMLElement {
   #writing = false;
   /** In exercise mode, what the exercise was mounted from (its set, state and height); null in explore mode. */
   #exercise: string | null = null;
-  /** The exercise's chunk is loading for this element. */
-  #exerciseLoading = false;
-  /** Why the exercise's chunk did not load, for the one sync that shows it (the next change tries again). */
-  #exerciseFailure: string | null = null;
+  /** A part this element's next drawing needs is loading. */
+  #loading = false;
+  /** Which part did not load and why, for the one sync that shows it (the next change tries again). */
+  #failed: { part: Waited; why: string } | null = null;
+  /** The figure wants the menus but was mounted without them (their chunk did not load): mounted again once they are here. */
+  #withoutMenus = false;
 
   constructor() {
     super();
@@ -306,8 +337,14 @@ export class SplineLookupElement extends HTMLElement {
 
   // ---- internals ----
 
+  /**
+   * The mode and set the attributes ask for. Whether the state is one the exercises teach is the
+   * exercise's code's to say (its chunk): until that is here, `mode` is the mode asked for.
+   */
   #readExercise(state: AppState | null = this.#state) {
-    return parseExerciseParams((n) => this.getAttribute(n), state ?? undefined);
+    const get = (n: string) => this.getAttribute(n);
+    const page = readExerciseParams(get);
+    return state && exerciseModule ? withinScope(page, get, state, exerciseModule.exerciseScopeProblem) : page;
   }
 
   #set(name: string, value: string | null): void {
@@ -317,7 +354,14 @@ export class SplineLookupElement extends HTMLElement {
 
   #current(): AppState {
     this.#flush();
-    return this.#state ?? readState((n) => this.getAttribute(n), null).state;
+    if (this.#state) return this.#state;
+    try {
+      return readState((n) => this.getAttribute(n), null).state;
+    } catch (e) {
+      // Keys with their own fields, before the schemes that check them are here: the figure is not drawn yet either.
+      if (e instanceof KeyFieldsNotLoaded || e instanceof SchemesNotLoaded) return DEFAULT_STATE;
+      throw e;
+    }
   }
 
   #flush(): void {
@@ -335,30 +379,53 @@ export class SplineLookupElement extends HTMLElement {
     this.#pending = false;
     const get = (n: string) => this.getAttribute(n);
     const previous = this.#state;
-    const parsed = readState(get, previous);
+    const failed = this.#failed;
+    this.#failed = null;
+    const failure = (part: Waited) => (failed?.part === part ? failed.why : null);
     const { layout, errors: layoutErrors } = this.#readLayout();
+    let parsed: ReturnType<typeof readState>;
+    try {
+      parsed = readState(get, previous);
+    } catch (e) {
+      // A key's own fields (keys="…,2:2~constant,…"): their reader and the math's schemes, which check them, are loaded first.
+      if (!(e instanceof KeyFieldsNotLoaded || e instanceof SchemesNotLoaded)) throw e;
+      const why = failure('key fields');
+      if (why === null) return this.#waitFor('key fields', () => Promise.all([loadKeyFields(), loadSchemes()]), null, layoutErrors);
+      parsed = {
+        state: previous ?? DEFAULT_STATE,
+        errors: [{ param: 'keys', message: `keys: a key's own fields need code that could not be loaded (${why}); showing the ${previous ? 'last keys' : 'worked example'}, the next change tries again` }],
+      };
+    }
     const page = this.#readExercise(parsed.state);
     const errors: Problem<Param | LayoutAttribute | ExerciseParam>[] = [...parsed.errors, ...layoutErrors, ...page.errors];
     const state = parsed.state;
     if (page.mode === 'worksheet') errors.push({ param: 'mode', message: 'mode: worksheet is a page of its own (index.html?mode=worksheet&exercise=…), not a mode of the element; showing the figure' });
+    const wantsMenus = layout.panels.some(isMenu);
     if (page.mode === 'exercise') {
       if (exerciseModule) {
         this.#syncExercise(exerciseModule, state, page.set, layout);
         this.#showErrors(errors);
         return;
       }
-      const failure = this.#exerciseFailure;
-      this.#exerciseFailure = null;
-      if (failure === null) {
-        this.#waitForExercise(state, errors);
+      const why = failure('exercise');
+      if (why === null) {
+        this.#waitFor('exercise', () => loadExercise().then((m) => void (exerciseModule = m)), state, errors);
         return;
       }
       // The figure explores the same state meanwhile, and says why it is not the exercise.
-      errors.push({ param: 'mode', message: `mode: the exercise could not be loaded (${failure}); showing the figure, the next change tries again` });
+      errors.push({ param: 'mode', message: `mode: the exercise could not be loaded (${why}); showing the figure, the next change tries again` });
+    } else if (wantsMenus && !loadedMenus()) {
+      const why = failure('menus');
+      if (why === null) {
+        this.#waitFor('menus', loadMenus, state, errors);
+        return;
+      }
+      errors.push({ param: 'controls', message: `controls: the toolbar and the Views group could not be loaded (${why}); showing the figure without them, the next change tries again` });
     }
     try {
-      if (!this.#figure || !this.#layout || this.#exercise !== null || !layoutsEqual(layout, this.#layout)) {
+      if (!this.#figure || !this.#layout || this.#exercise !== null || !layoutsEqual(layout, this.#layout) || (this.#withoutMenus && loadedMenus())) {
         this.#mount(state, layout);
+        this.#withoutMenus = wantsMenus && !loadedMenus();
       } else if (!previous || !statesEqual(state, previous)) {
         this.#figure.setState(state);
       }
@@ -372,27 +439,30 @@ export class SplineLookupElement extends HTMLElement {
     if (previous && this.#state && !statesEqual(this.#state, previous)) this.#emit(this.#state, source);
   }
 
-  /** Exercise mode before its chunk is here: the figure shown so far follows the state, busy, until the chunk has loaded or failed. */
-  #waitForExercise(state: AppState, errors: readonly Problem[]): void {
-    if (this.#figure && this.#state && !statesEqual(state, this.#state)) this.#figure.setState(state);
-    this.#state = state;
+  /**
+   * A state whose drawing needs a chunk that is not here yet (the exercise's, the menus'; the schemes,
+   * to read it, then `state` is null): the figure shown so far (if any) follows the state, busy,
+   * until the chunk has loaded or failed; then the state is drawn (a failure said in the figure).
+   */
+  #waitFor(part: Waited, load: () => Promise<unknown>, state: AppState | null, errors: readonly Problem[]): void {
+    if (state) {
+      if (this.#figure && this.#state && !statesEqual(state, this.#state)) this.#figure.setState(state);
+      this.#state = state;
+    }
     this.#showErrors(errors);
-    if (this.#exerciseLoading) return;
-    this.#exerciseLoading = true;
+    if (this.#loading) return;
+    this.#loading = true;
     this.#container.setAttribute('aria-busy', 'true');
-    const settled = (failure: string | null) => {
-      this.#exerciseLoading = false;
+    const settled = (why: string | null) => {
+      this.#loading = false;
       this.#container.removeAttribute('aria-busy');
-      this.#exerciseFailure = failure;
+      this.#failed = why === null ? null : { part, why };
       if (this.isConnected) this.#sync('attribute');
-      this.#exerciseFailure = null;
+      this.#failed = null;
     };
-    loadExercise().then(
-      (m) => {
-        exerciseModule = m;
-        settled(null);
-      },
-      (e: unknown) => settled(e instanceof Error ? e.message : String(e)),
+    load().then(
+      () => settled(null),
+      (e: unknown) => settled(loadFailure(e)),
     );
   }
 

@@ -1,7 +1,7 @@
 import type { Handle } from '../spline/core';
 import { clampWeight, handleAtPoint, keyHandleState, setHandles, setHandleSlope, type Edited, type HandleSide } from './key-edits';
 import { formatNumber } from './number';
-import { parseHandle } from './key-fields';
+import { parseHandle } from './key-fields-reader';
 import { snap, type AppState } from './state';
 
 /*

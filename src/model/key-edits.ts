@@ -1,5 +1,6 @@
 import type { Handle, HandleMode, Key, KeyInterpolation, Spline } from '../spline/core';
-import { keyFieldsProblem, withField } from './key-fields';
+import { withField } from './key-fields';
+import { keyFieldsProblem } from './key-fields-reader';
 import { keyAt, keyCount, keysOf, splineOf, withKeys, type AppState } from './state';
 import { toExplicit } from './state-changes';
 import type { Tcb } from './tangents';

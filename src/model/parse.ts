@@ -6,7 +6,7 @@ import { keysProblem, MAX_INPUT_LENGTH, MAX_KEYS, MAX_TIME, tProblem, uniformPro
 import { DEFAULT_STATE, endsProblem, keysOf, setEnds, setSlope, SLOPE_LINES, slopeOf, VIEWS, type AppState, type KeySource, type Step, type View } from './state';
 import { ruleShape, tangentRule } from './tangents';
 import { parseTcb, parseTension, tangentParams } from './tangent-params';
-import { formatKeyFields, keyFieldsProblem, parseKeyFields } from './key-fields';
+import { formatKeyFields, keyFieldsReader } from './key-fields';
 
 export { MAX_INPUT_LENGTH, MAX_KEYS } from './rules';
 export type { Parsed } from './number';
@@ -48,6 +48,8 @@ export function parseKeys(text: string): Parsed<Key[]> {
   const items = splitList(text, 'key');
   if (!items.ok) return items;
   const keys: Key[] = [];
+  /** Some key has fields of its own (key-fields-reader.ts reads and checks them). */
+  let own = false;
   for (const [i, item] of items.value.entries()) {
     const where = `key ${i} (${quote(item)})`;
     // A key's own modes follow its t:p after "~" (key-fields.ts).
@@ -66,11 +68,12 @@ export function parseKeys(text: string): Parsed<Key[]> {
       keys.push({ t: t.value, p: p.value });
       continue;
     }
-    const fields = parseKeyFields(modes);
+    const fields = keyFieldsReader().parseKeyFields(modes);
     if (!fields.ok) return fail(`${where}: ${fields.message}`);
     keys.push({ t: t.value, p: p.value, ...fields.value });
+    own = true;
   }
-  const problem = keysProblem(keys) ?? keyFieldsProblem(keys);
+  const problem = keysProblem(keys) ?? (own ? keyFieldsReader().keyFieldsProblem(keys) : null);
   return problem ? fail(problem) : ok(keys);
 }
 

@@ -3,7 +3,7 @@ import type { Problem } from '../model/problem';
 import type { Action, Emit } from './action';
 import { createAlert, createNarration } from './announce';
 import { createController, type Status } from './controller';
-import { figureCommand, keyCommand, type Command } from './keyboard';
+import { figureCommand, type Command } from './keyboard';
 import { button, el } from './kit/dom';
 import { afterPaint } from './kit/part';
 import { createLayout } from './layout';
@@ -14,15 +14,15 @@ import type { Redraw } from './redraw';
 import { createStepsPanel } from './steps/panel';
 import { createLateKeymap } from './late-keymap';
 import { createLateTable } from './late-table';
-import { createLateInteraction } from './late-interact';
+import { createLateInteraction, loadedInteraction } from './late-interact';
 import { createTimeControl } from './time-control';
-import { createToolbar } from './toolbar';
 import { createWhyViews, type WhyMakers } from './why';
-import { createViewsMenu } from './why/views-menu';
+import { loadedMenus } from './late-menus';
 
 export type Panel = 'steps' | 'table' | 'toolbar' | 'views';
 
 export interface FigureOptions {
+  /** The panels beside the plot and the t control; the toolbar and the Views group only once their code is loaded (late-menus.ts). */
   panels: readonly Panel[];
   editable: boolean;
   /**
@@ -139,11 +139,13 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   if (!exercise) plotCol.append(time.root);
   if (steps) main.append(steps.root);
   if (exercise) main.append(exercise.aside);
-  const toolbar = has('toolbar') ? createToolbar(uid, { emit, act, gesture: (active) => controller.gesture(active) }) : null;
+  // The menus' code is here if the page loaded it first (late-menus.ts); without it, the figure has none.
+  const menus = loadedMenus();
+  const toolbar = has('toolbar') && menus ? menus.createToolbar(uid, { emit, act, gesture: (active) => controller.gesture(active) }) : null;
   const table = has('table')
     ? createLateTable(uid, editable, { emit, problems: (messages) => alert.show('table', messages) })
     : null;
-  const viewsMenu = has('views') ? createViewsMenu((view) => emit({ kind: 'toggle-view', view }), (entries) => emit({ kind: 'compare', entries })) : null;
+  const viewsMenu = has('views') && menus ? menus.createViewsMenu((view) => emit({ kind: 'toggle-view', view }), (entries) => emit({ kind: 'compare', entries })) : null;
   const keymap = createLateKeymap(uid);
   if (skip) root.append(skip);
   root.append(alert.root);
@@ -158,7 +160,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
   container.append(frameElement);
   let presenting = false;
   const layout = createLayout({
-    win, root, plotCol, plotWrap, belowPlot: time.root, steps, height: options.height, toolbar: has('toolbar'),
+    win, root, plotCol, plotWrap, belowPlot: time.root, steps, height: options.height, toolbar: toolbar !== null,
     presenting: () => presenting,
     drawn: () => controller.frame,
     resized: () => controller.redraw(),
@@ -300,7 +302,7 @@ export function mountFigure(container: HTMLElement, initial: AppState, options: 
       }
       return;
     }
-    const command = keyCommand(e, i, controller.scene.spline.keys.length);
+    const command = loadedInteraction()?.keyCommand(e, i, controller.scene.spline.keys.length);
     if (!command) return;
     run(command);
     e.preventDefault();

@@ -9,6 +9,11 @@ import { SVG_NS } from './plot/layer';
 import { sizeSvg } from './plot/frame';
 import { createLateHandleControls } from './plot/late-handles';
 
+// What a key press on a key's handle asks for, with the handles.
+export { keyCommand } from './key-handle-keys';
+// A natural spline's drag shading: only a drag or a nudge of a key, which these handles make, shades.
+export { changedLayer, segmentChange } from './plot/changed';
+
 /** What the interaction layer tells the figure; the controller owns state, history and the selection. */
 export interface InteractHandlers {
   /** The t line and keys dragged. */

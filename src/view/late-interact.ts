@@ -12,6 +12,12 @@ export const provideInteraction = (from: Interact | (() => Promise<Interact>)) =
 /** The handles with the edits they emit (late-edits.ts): the layer is there when a drag can change the state. */
 const withEdits = { load: () => Promise.all([interact.load(), loadEdits()]).then(([m]) => m) };
 
+/**
+ * The layer's code, once it is here, for what comes with it: how a key handle's key presses are read
+ * (key-handle-keys.ts) and a drag's shading (plot/changed.ts).
+ */
+export const loadedInteraction = (): Interact | null => interact.module;
+
 export interface LateInteraction extends Omit<Interaction, 'svg'> {
   /**
    * Load the layer (its download starts now) and build it a task after the next paint, `place`

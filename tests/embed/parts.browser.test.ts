@@ -19,7 +19,8 @@ let site: string;
 let server: Server;
 let base: string;
 
-const page = (script: string, after = '') => `<!doctype html>
+const WORKED = 'keys="0:0,2:2,5:-4" interpolation="linear" t="3" controls="steps,toolbar,views"';
+const page = (script: string, after = '', figure = WORKED) => `<!doctype html>
 <html lang="en">
   <head>
     <meta charset="utf-8" />
@@ -29,7 +30,7 @@ const page = (script: string, after = '') => `<!doctype html>
   </head>
   <body>
     <p>The lecture's worked example:</p>
-    <spline-lookup id="a" keys="0:0,2:2,5:-4" interpolation="linear" t="3" controls="steps,toolbar,views"></spline-lookup>
+    <spline-lookup id="a" ${figure}></spline-lookup>
   </body>
 </html>
 `;
@@ -44,6 +45,8 @@ beforeAll(async () => {
   // A course script that runs before the element is defined (its CSS still loading) and sets a property.
   writeFileSync(join(week, 'early.js'), `const el = document.querySelector('#a'); el.dataset.definedEarly = String(Boolean(customElements.get('spline-lookup'))); el.t = 4;\n`);
   writeFileSync(join(week, 'early.html'), page('spline-lookup.js', 'early.js'));
+  // Key 1 holds its value over segment 1 (its own field, ~constant).
+  writeFileSync(join(week, 'own-fields.html'), page('spline-lookup.js', '', 'keys="0:0,2:2~constant,5:-4" interpolation="linear" t="3"'));
   mkdirSync(join(site, 'no-folder'));
   cpSync(join(DIST, 'spline-lookup.js'), join(site, 'no-folder/spline-lookup.js'));
   writeFileSync(join(site, 'no-folder/figures.html'), page('spline-lookup.js'));
@@ -134,11 +137,13 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
       const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
-      // The first render is the entry's alone: the cards of steps 2–4 are asked for beside its CSS (a figure on
-      // step 1 draws without them); a task after it the hidden "?" list and the keys' handles come, with the edits they emit.
+      // The first render is the entry's and, for a figure that shows them (controls="…,toolbar,views"), the menus':
+      // they and the cards of steps 2–4 are asked for beside its CSS (a figure on step 1 draws without the cards);
+      // a task after it the hidden "?" list and the keys' handles come, with the edits they emit.
       expect(s.scripts).toEqual([
         '/course/week-3/spline-lookup.js',
         expect.stringMatching(chunk('late-cards')),
+        expect.stringMatching(chunk('menus')),
         expect.stringMatching(chunk('keymap')),
         expect.stringMatching(chunk('interact')),
         expect.stringMatching(chunk('intent')),
@@ -148,8 +153,9 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
       expect(await styled(s.page)).toEqual(STYLED);
       expect(s.warnings).toEqual([]);
       await everyPart(s.page);
-      // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set.
-      expect(s.scripts.slice(5).sort()).toEqual([
+      // key-intents comes with the tangent sliders: a key's own T, C, B, which only they set, and the reader of a key's own fields, which it checks.
+      expect(s.scripts.slice(6).sort()).toEqual([
+        expect.stringMatching(chunk('key-fields-reader')),
         expect.stringMatching(chunk('key-intents')),
         expect.stringMatching(chunk('late-rows')),
         expect.stringMatching(chunk('matrix')),
@@ -158,6 +164,25 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
         expect.stringMatching(chunk('tangent-control')),
         expect.stringMatching(chunk('views')),
       ]);
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
+describe('dist/spline-lookup.js with keys that have fields of their own', () => {
+  it('draws them once their reader and the schemes that check them are in: key 1 ~constant holds p = 2 over segment 1, so p(3) = 2', async () => {
+    const s = await course('course/week-3/own-fields.html');
+    try {
+      const hooks = await hooksOf(s.page, '#a');
+      expect([num(hooks.segment), num(hooks.p)]).toEqual([1, 2]);
+      expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.keys)).toBe('0:0,2:2,5:-4');
+      expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.errors.length)).toBe(0);
+      const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
+      for (const name of ['key-fields-load', 'key-fields-reader', 'schemes']) expect(s.scripts, name).toContainEqual(expect.stringMatching(chunk(name)));
+      // No toolbar or Views group asked for: their code never loads.
+      expect(s.scripts.filter((f) => f.includes('/menus-'))).toEqual([]);
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();
@@ -197,6 +222,9 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       await ready(s.page, '#a');
       expect(await alertsOf(s.page, '#a')).toMatch(/The keys’ drag and keyboard handles could not be loaded \(.+\); the next change tries again\./);
       expect(await s.page.locator('#a circle.sl-key-handle').count()).toBe(0);
+      // So are the menus its controls ask for: it is drawn without them, and says so.
+      expect(await alertsOf(s.page, '#a')).toMatch(/controls: the toolbar and the Views group could not be loaded \(.+\); showing the figure without them, the next change tries again/);
+      expect(await s.page.locator('#a .sl-toolbar, #a .sl-views').count()).toBe(0);
       // The cards of steps 2–4 are in the folder too: each says so where its rows would be.
       for (const step of [2, 3, 4]) expect(await s.page.locator(`#a [data-step="${step}"] .sl-formula`).innerText()).toMatch(/This step's rows could not be loaded \(.+\); the next change tries again\./);
       // The lookup is the entry's: on step 4, p = (2/3)·2 + (1/3)·(−4) = 0, as the plot's description says. The
@@ -215,6 +243,14 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       // Catmull-Rom with the lecture's tangents is in the entry: it applies: b = 2, 4/3, −3, −4 at u = 1/3 give p = (8·2 + 12·(4/3) + 6·(−3) + 1·(−4))/27 = 10/27.
       await set(s.page, { tangents: null, tension: null });
       await expect.poll(lookupP).toBeCloseTo(10 / 27, 4);
+
+      // A key's own fields are read and checked by code in the folder: the figure says so and keeps its keys.
+      await set(s.page, { keys: '0:0,2:2~constant,5:-4' });
+      await s.page.waitForFunction(() => /keys: a key's own fields need code that could not be loaded \(.+\); showing the last keys, the next change tries again/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
+      await ready(s.page, '#a');
+      expect(await lookupP()).toBeCloseTo(10 / 27, 4);
+      await set(s.page, { keys: '0:0,2:2,5:-4' });
+      await s.page.waitForFunction(() => !/a key's own fields need code/.test(document.querySelector('#a')!.shadowRoot!.textContent ?? ''));
 
       const error = s.page.evaluate(
         () => new Promise<string[]>((ok) => document.querySelector<SplineLookupElement>('#a')!.addEventListener('spline-error', (e) => ok(e.detail.errors.map((x) => x.message)), { once: true })),
@@ -247,6 +283,12 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       await set(s.page, { t: '4' });
       await s.page.locator(`#a ${statement}`).waitFor();
       expect(await s.page.locator(`#a ${statement}`).textContent()).toBe('A linear spline through the keys ⟨0, 0⟩, ⟨2, 2⟩, ⟨5, −4⟩. Look up p at t = 4, step by step.');
+      expect(await alertsOf(s.page, '#a')).toBe('');
+      // Exploring again, the figure has the menus it was drawn without.
+      await set(s.page, { mode: null });
+      await s.page.locator('#a .sl-toolbar').waitFor();
+      await ready(s.page, '#a');
+      expect(await s.page.locator('#a .sl-views').count()).toBe(1);
       expect(await alertsOf(s.page, '#a')).toBe('');
     } finally {
       await s.close();

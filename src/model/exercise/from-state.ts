@@ -1,5 +1,6 @@
 import { DEFAULT_STATE, keysOf, type AppState } from '../state.ts';
 import type { Exercise } from './exercise.ts';
+import { readExerciseParams, withinScope, type ExercisePage } from './params.ts';
 
 /**
  * Why the figure's state cannot be an exercise, or null: the exercises teach the lecture's lookup
@@ -34,4 +35,10 @@ export function exerciseOf(state: AppState): Exercise {
 /** The figure's state that shows an exercise: its keys, options and t, at step 1 with no extra views. */
 export function stateOfExercise(exercise: Exercise): AppState {
   return { ...DEFAULT_STATE, keys: { kind: 'explicit', keys: exercise.keys.slice() }, ...exercise.options, t: exercise.t, step: 1, views: [] };
+}
+
+/** The mode and the exercise set (readExerciseParams), and with the state, within the exercises' scope (withinScope). */
+export function parseExerciseParams(get: (name: string) => string | null, state?: AppState): ExercisePage {
+  const page = readExerciseParams(get);
+  return state ? withinScope(page, get, state, exerciseScopeProblem) : page;
 }

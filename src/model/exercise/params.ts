@@ -2,13 +2,13 @@ import { formatNumber, type Parsed } from '../number.ts';
 import type { Problem } from '../problem.ts';
 import { fail, ok, oneOf, parseLimitedNumber, reader, wholeIn, type ExerciseParam } from '../parse.ts';
 import type { AppState } from '../state.ts';
-import { exerciseScopeProblem } from './from-state.ts';
 import { DEFAULT_COUNT, MAX_COUNT, type Level } from './limits.ts';
 
 /*
  * The page's mode and generated exercise set (mode=, exercise=, level=, count=), read and written
  * as parse.ts reads the state. A file of its own: the demo loads it only for an address that names
- * one of them (a first visit explores), the element with its attributes.
+ * one of them (a first visit explores, from-state.ts's parseExerciseParams), the element with its
+ * attributes (whether the state is one to ask about comes with the exercise's chunk).
  */
 
 /**
@@ -41,21 +41,23 @@ export const parseLevel = (text: string): Parsed<Level> => {
 };
 export const parseCount = wholeIn(1, MAX_COUNT, 'how many exercises');
 
+/** What the mode and set parameters ask for. */
+export interface ExercisePage {
+  mode: Mode;
+  set: ExerciseSet | null;
+  errors: Problem<ExerciseParam>[];
+}
+
 /**
  * The mode and the exercise set, read as parseState reads the state: a missing parameter takes its
  * default (explore; level 1; count 5), a malformed one its default and an error. Without `exercise`
- * there is no set (the exercise is the state's own), and level and count are reported as ignored.
+ * there is no set (the exercise is the state's own, which must be one the exercises teach:
+ * withinScope), and level and count are reported as ignored.
  */
-export function parseExerciseParams(get: (name: string) => string | null, state?: AppState): { mode: Mode; set: ExerciseSet | null; errors: Problem<ExerciseParam>[] } {
+export function readExerciseParams(get: (name: string) => string | null): ExercisePage {
   const errors: Problem<ExerciseParam>[] = [];
   const read = reader(get, errors);
-  let mode = read('mode', parseMode) ?? 'explore';
-  // Without a seed the exercise is the figure's own state: one the exercises teach.
-  const scope = mode !== 'explore' && get('exercise') == null && state ? exerciseScopeProblem(state) : null;
-  if (scope) {
-    errors.push({ param: 'mode', message: `mode: ${scope}: showing the figure` });
-    mode = 'explore';
-  }
+  const mode = read('mode', parseMode) ?? 'explore';
   const seed = read('exercise', parseSeed);
   const level = read('level', parseLevel) ?? 1;
   const count = read('count', parseCount) ?? DEFAULT_COUNT;
@@ -65,6 +67,17 @@ export function parseExerciseParams(get: (name: string) => string | null, state?
     }
   }
   return { mode, set: seed === undefined ? null : { seed, level, count }, errors };
+}
+
+/**
+ * Without a seed the exercise is the figure's own state: one the exercises teach (`scope`:
+ * from-state.ts, which parseExerciseParams there passes and the element takes from the exercise's
+ * chunk), else the page explores it and says why, first.
+ */
+export function withinScope(page: ExercisePage, get: (name: string) => string | null, state: AppState, scope: (state: AppState) => string | null): ExercisePage {
+  const problem = page.mode !== 'explore' && get('exercise') == null ? scope(state) : null;
+  if (!problem) return page;
+  return { ...page, mode: 'explore', errors: [{ param: 'mode', message: `mode: ${problem}: showing the figure` }, ...page.errors] };
 }
 
 /** The mode and set as query parameters (without "?"); explore without a set writes nothing. */

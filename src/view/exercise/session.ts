@@ -30,6 +30,8 @@ import { mistakeLayer, mistakeMarksLayer } from '../plot/mistake-layer';
 import { statementOf } from './statement';
 
 export type { AnswerDetail, CompleteDetail };
+/** For the element, which reads its mode before this chunk is here (exercise/params.ts withinScope). */
+export { exerciseScopeProblem } from '../../model/exercise/from-state.ts';
 
 export interface ExerciseOptions {
   /** A generated set (kept in storage per seed and level), or null: the state's own exercise, not kept. */

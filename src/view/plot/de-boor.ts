@@ -4,9 +4,6 @@ import type { Layer } from './layer';
 /** Past this many keys the polygon is one long path for little to see; the curve is drawn alone. */
 const POLYGON_LIMIT = 5000;
 
-/** What the plot says about a B-spline, on it and in its description. */
-export const B_SPLINE_NOTE = 'B-spline: the keys are its control polygon (dashed); the curve does not pass through the inner keys.';
-
 /**
  * A B-spline's keys are de Boor points, not points on the curve: they are joined as its control
  * polygon, and a line on the plot says so. Any other scheme passes through its keys: nothing drawn.

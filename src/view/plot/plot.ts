@@ -5,8 +5,6 @@ import { drawnStep, stepAnswered, type PlotModel } from '../model';
 import { axes } from './axes';
 import { curve, outside, updateCurve } from './curve';
 import { keys, updateKeys } from './keys';
-import { B_SPLINE_NOTE, deBoorLayer } from './de-boor';
-import { changedLayer, segmentChange } from './changed';
 import type { Spline } from '../../spline/core';
 import { arrangeLabels } from './labels';
 import { sizeSvg } from './frame';
@@ -14,6 +12,7 @@ import { SVG_NS, type Group, type Layer } from './layer';
 import { currentHandlesShown, HANDLE_LEGEND, handlesShown, hasHandles } from './tangents';
 import { intervalLayer, timeLayer } from './step-layers';
 import { lateCards, loadLateCards } from '../steps/late';
+import { loadedInteraction } from '../late-interact';
 
 export interface Plot {
   readonly svg: SVGSVGElement;
@@ -43,7 +42,10 @@ export interface MistakeLayers {
 }
 
 /** The plot's layers that come with steps 2–4's cards (steps/late-cards.ts). */
-type LateLayer = 'rulerLayer' | 'controlsLayer' | 'resultLayer' | 'tangents' | 'currentTangent';
+type LateLayer = 'rulerLayer' | 'controlsLayer' | 'resultLayer' | 'tangents' | 'currentTangent' | 'deBoorLayer';
+
+/** What the plot's description says about a B-spline (its control polygon, de-boor.ts, is drawn on it). */
+const B_SPLINE_NOTE = 'B-spline: the keys are its control polygon (dashed); the curve does not pass through the inner keys.';
 
 function describe(model: PlotModel): string {
   const { spline, lookup, state } = model;
@@ -136,6 +138,7 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
   const stepLayers: readonly Layer[] = [intervalLayer, lateLayer('rulerLayer'), lateLayer('controlsLayer'), lateLayer('resultLayer')];
   const tangents = lateLayer('tangents', handlesShown);
   const currentTangent = lateLayer('currentTangent', currentHandlesShown);
+  const deBoorLayer = lateLayer('deBoorLayer', (model) => model.state.interpolation === 'b-spline');
 
   let shownStep = 0;
   // Drag shading (natural splines): what the keys' moves since the last other change did to each segment.
@@ -144,9 +147,12 @@ export function createPlot(container: HTMLElement, uid: string, marks?: MistakeL
   let lastMoved: readonly number[] = [];
   let settled = true;
   const shades = (model: PlotModel) => model.state.interpolation === 'natural';
+  /** Its code comes with the keys' handles (late-interact.ts): before they are there, nothing has moved. */
   function shade(model: PlotModel): void {
-    const change = dragBase && shades(model) ? segmentChange(dragBase, model.spline, lastMoved) : null;
-    changedLayer(gChanged, model, change, lastMoved);
+    const code = loadedInteraction();
+    if (!code) return;
+    const change = dragBase && shades(model) ? code.segmentChange(dragBase, model.spline, lastMoved) : null;
+    code.changedLayer(gChanged, model, change, lastMoved);
   }
   function renderLookup(model: PlotModel): void {
     lastModel = model;

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseState, serializeState } from '../../../src/model/parse.ts';
-import { parseExerciseParams, serializeExerciseParams } from '../../../src/model/exercise/params.ts';
+import { serializeExerciseParams } from '../../../src/model/exercise/params.ts';
+import { parseExerciseParams } from '../../../src/model/exercise/from-state.ts';
 import { answeredSteps, emptyProgress, exerciseOf, exerciseTrace, recordAnswer, recordHint, stateOfExercise, type Exercise } from '../../../src/model/exercise/index.ts';
 import { DEFAULT_STATE } from '../../../src/model/state.ts';
 import { WORKED_KEYS } from '../../support/lecture.ts';
