@@ -9,7 +9,7 @@ import { describe, expect, it } from 'vitest';
  * Runs in the browser project, whose global setup has just built dist/ (the site, then the embed).
  */
 const DIST = resolve(import.meta.dirname, '../../dist');
-// Held against growth at today's sizes; issue 12's 45 KB (first load and embed) is open. Lazy why
+// Held against growth at today's sizes; issue 12's 45 KB (first load and embed) is met (eleventh stop, below). Lazy why
 // views and Share brought the first load from 52.1 to 43.1 KB; then the math of issues 14 and 15
 // (every tangent rule and per-key mode, natural splines, B-splines, cycles, matrices: +8.5 KB,
 // which the figure's menus do not offer yet) and the exercise page's figure side (+4.6 KB) came
@@ -158,15 +158,24 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // (+0.29: the stand-ins, bundled), 56.10 KB embed.html. The demo's first load is under issue 12's 45 KB, its
 // budget now; the others are those sizes rounded up. spline-lookup.js's 45 KB is still open: its first render
 // reads its attributes, so it needs the reader the demo now leaves out.
+// Eleventh stop (same command): what a default figure (the plot and the steps) never runs left the first load. The
+// toolbar and the Views group (view/menus.ts: the element loads them beside its CSS when a figure's `controls` names
+// them), a key handle's keys and a natural spline's drag shading (with the handles, interact.ts), the reader of keys'
+// own fields (key-fields-reader.ts, with the schemes that check them), the exercises' scope check (with the exercise),
+// a B-spline's control polygon (with the cards of steps 2–4), and the scene's slope, which nothing read. 43.62 KB demo
+// first load (−0.67), 118.40 KB with every chunk (+0.88: the chunks' imports); 45,899 B = 44.82 KB spline-lookup.js
+// (−2.90), 111.63 KB with its chunks (+1.56), 109.26 KB the one file (+0.67: the loaders and waits, bundled, and the
+// element's wait for the schemes a key's own fields need, which was a blank figure), 54.94 KB embed.html. The
+// element's budget is now issue 12's 45 KB; the others are those sizes rounded up.
 const DEMO_FIRST_BUDGET = 45 * 1024;
-const DEMO_ALL_BUDGET = 117.6 * 1024;
-const EMBED_BUDGET = 47.8 * 1024;
-const EMBED_ALL_BUDGET = 110.1 * 1024;
+const DEMO_ALL_BUDGET = 118.5 * 1024;
+const EMBED_BUDGET = 45 * 1024;
+const EMBED_ALL_BUDGET = 111.7 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 108.6 * 1024;
+const EMBED_SINGLE_BUDGET = 109.3 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
-const EMBED_PAGE_FIRST_BUDGET = 56.2 * 1024;
+const EMBED_PAGE_FIRST_BUDGET = 55.0 * 1024;
 
 /** Words only the cards of steps 2–4 hold (compute-u.ts, control-points.ts, interpolate.ts): they load beside the first view. */
 const STEP_2_TO_4_WORDS = ['u is held at the start', 'stands in)', 'Clamp would hold'];
@@ -272,7 +281,7 @@ describe('size budgets (gzip -9)', () => {
     const dynamic = importsOf(EMBED, true).map((ref) => resolve(DIST, ref));
     // Each part of parts.ts is a chunk of its own, loaded when first needed.
     const name = (f: string) => f.slice(CHUNKS.length + 1).replace(/-[\w-]{8}\.js$/, '');
-    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'intent', 'interact', 'keymap', 'late-cards', 'late-rows', 'schemes', 'session', 'table', 'tangent-control', 'views']);
+    expect(dynamic.map(name).sort()).toEqual(['handle-drag', 'intent', 'interact', 'key-fields-load', 'keymap', 'late-cards', 'late-rows', 'menus', 'schemes', 'session', 'table', 'tangent-control', 'views']);
     for (const file of [EMBED, ...chunks]) {
       for (const ref of [...importsOf(file, false), ...importsOf(file, true)]) {
         const target = resolve(dirname(file), ref);
