@@ -10,7 +10,8 @@ import { mountFigure, type Figure, type Panel } from '../view/figure.ts';
 import { loadLateCards, provideLateCards, provideLateRows } from '../view/steps/late.ts';
 import { isMenu, loadedMenus, loadMenus, provideMenus } from '../view/late-menus.ts';
 import { loadSchemes, provideSchemes } from '../view/schemes.ts';
-import { SchemesNotLoaded } from '../spline/parts.ts';
+import { SchemesNotLoaded, schemesLoaded } from '../spline/parts.ts';
+import { stateSchemesNeed } from '../model/schemes.ts';
 import { KeyFieldsNotLoaded } from '../model/key-fields.ts';
 import { provideKeyTable } from '../view/late-table.ts';
 import { provideKeymap } from '../view/late-keymap.ts';
@@ -76,7 +77,7 @@ const loadExercise = loaderOf(parts.exercise);
 const loadKeyFields = loaderOf(parts.keyFields);
 
 /** What an element waits for before it draws a state that needs it. */
-type Waited = 'exercise' | 'menus' | 'key fields';
+type Waited = 'exercise' | 'figure' | 'key fields';
 
 function loaderOf<M>(part: Part<M>): () => Promise<M> {
   return typeof part === 'function' ? (part as () => Promise<M>) : () => Promise.resolve(part);
@@ -148,8 +149,8 @@ export class SplineLookupElement extends HTMLElement {
   #exercise: string | null = null;
   /** A part this element's next drawing needs is loading. */
   #loading = false;
-  /** Which part did not load and why, for the one sync that shows it (the next change tries again). */
-  #failed: { part: Waited; why: string } | null = null;
+  /** The parts that did not load, and why: the figure is drawn without them until the next attribute change, which tries again. */
+  readonly #failed = new Map<Waited, string>();
   /** The figure wants the menus but was mounted without them (their chunk did not load): mounted again once they are here. */
   #withoutMenus = false;
 
@@ -191,6 +192,7 @@ export class SplineLookupElement extends HTMLElement {
 
   attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
     if (this.#writing || old === value || !this.isConnected) return;
+    this.#failed.clear();
     // Coalesce: a script setting keys then t gets one update (and one event), not a transient error.
     if (this.#pending) return;
     this.#pending = true;
@@ -379,9 +381,7 @@ export class SplineLookupElement extends HTMLElement {
     this.#pending = false;
     const get = (n: string) => this.getAttribute(n);
     const previous = this.#state;
-    const failed = this.#failed;
-    this.#failed = null;
-    const failure = (part: Waited) => (failed?.part === part ? failed.why : null);
+    const failure = (part: Waited) => this.#failed.get(part) ?? null;
     const { layout, errors: layoutErrors } = this.#readLayout();
     let parsed: ReturnType<typeof readState>;
     try {
@@ -398,7 +398,7 @@ export class SplineLookupElement extends HTMLElement {
     }
     const page = this.#readExercise(parsed.state);
     const errors: Problem<Param | LayoutAttribute | ExerciseParam>[] = [...parsed.errors, ...layoutErrors, ...page.errors];
-    const state = parsed.state;
+    let state = parsed.state;
     if (page.mode === 'worksheet') errors.push({ param: 'mode', message: 'mode: worksheet is a page of its own (index.html?mode=worksheet&exercise=…), not a mode of the element; showing the figure' });
     const wantsMenus = layout.panels.some(isMenu);
     if (page.mode === 'exercise') {
@@ -414,16 +414,27 @@ export class SplineLookupElement extends HTMLElement {
       }
       // The figure explores the same state meanwhile, and says why it is not the exercise.
       errors.push({ param: 'mode', message: `mode: the exercise could not be loaded (${why}); showing the figure, the next change tries again` });
-    } else if (wantsMenus && !loadedMenus()) {
-      const why = failure('menus');
+    }
+    const mounting = !this.#figure || !this.#layout || this.#exercise !== null || !layoutsEqual(layout, this.#layout) || (this.#withoutMenus && loadedMenus());
+    // A figure is built with what its first drawing shows: its menus, and the math of a scheme beyond the lecture's
+    // (natural, B-spline, another rule, a cycle, compare=), both loaded at once. A figure already built loads a scheme itself.
+    const menusMissing = wantsMenus && !loadedMenus();
+    const need = mounting && !schemesLoaded() ? stateSchemesNeed(state) : null;
+    if (menusMissing || need !== null) {
+      const why = failure('figure');
       if (why === null) {
-        this.#waitFor('menus', loadMenus, state, errors);
+        this.#waitFor('figure', () => Promise.all([menusMissing && loadMenus(), need !== null && loadSchemes()]), need === null ? state : null, errors);
         return;
       }
-      errors.push({ param: 'controls', message: `controls: the toolbar and the Views group could not be loaded (${why}); showing the figure without them, the next change tries again` });
+      if (menusMissing) errors.push({ param: 'controls', message: `controls: the toolbar and the Views group could not be loaded (${why}); showing the figure without them, the next change tries again` });
+      if (need !== null && !schemesLoaded()) {
+        const param = need.startsWith('key') ? 'keys' : (need.split(' ')[0] as Param);
+        errors.push({ param, message: `${param}: the code for ${need} could not be loaded (${why}); showing the ${previous ? 'last state' : 'worked example'}, the next change tries again` });
+        state = previous ?? DEFAULT_STATE;
+      }
     }
     try {
-      if (!this.#figure || !this.#layout || this.#exercise !== null || !layoutsEqual(layout, this.#layout) || (this.#withoutMenus && loadedMenus())) {
+      if (mounting || !this.#figure) {
         this.#mount(state, layout);
         this.#withoutMenus = wantsMenus && !loadedMenus();
       } else if (!previous || !statesEqual(state, previous)) {
@@ -456,9 +467,8 @@ export class SplineLookupElement extends HTMLElement {
     const settled = (why: string | null) => {
       this.#loading = false;
       this.#container.removeAttribute('aria-busy');
-      this.#failed = why === null ? null : { part, why };
+      if (why !== null) this.#failed.set(part, why);
       if (this.isConnected) this.#sync('attribute');
-      this.#failed = null;
     };
     load().then(
       () => settled(null),

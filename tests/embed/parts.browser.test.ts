@@ -47,9 +47,13 @@ beforeAll(async () => {
   writeFileSync(join(week, 'early.html'), page('spline-lookup.js', 'early.js'));
   // Key 1 holds its value over segment 1 (its own field, ~constant).
   writeFileSync(join(week, 'own-fields.html'), page('spline-lookup.js', '', 'keys="0:0,2:2~constant,5:-4" interpolation="linear" t="3"'));
+  // A natural spline from the first render, with the toolbar: both come from the folder before it is drawn.
+  const natural = 'keys="0:0,2:2,5:-4" interpolation="natural" t="3" controls="toolbar,steps"';
+  writeFileSync(join(week, 'natural.html'), page('spline-lookup.js', '', natural));
   mkdirSync(join(site, 'no-folder'));
   cpSync(join(DIST, 'spline-lookup.js'), join(site, 'no-folder/spline-lookup.js'));
   writeFileSync(join(site, 'no-folder/figures.html'), page('spline-lookup.js'));
+  writeFileSync(join(site, 'no-folder/natural.html'), page('spline-lookup.js', '', natural));
   mkdirSync(join(site, 'one-file'));
   cpSync(join(DIST, 'spline-lookup.single.js'), join(site, 'one-file/spline-lookup.single.js'));
   writeFileSync(join(site, 'one-file/figures.html'), page('spline-lookup.single.js'));
@@ -96,6 +100,8 @@ const styled = (p: Page) =>
     };
   });
 const STYLED = { frame: '14px', card: '6px', hidden: 1 };
+/** A chunk of the course folder's copy, by its name (its hash is the build's). */
+const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
 
 const set = (p: Page, attributes: Record<string, string | null>) =>
   p.evaluate((attrs) => {
@@ -136,7 +142,6 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
     const s = await course('course/week-3/figures.html');
     try {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
-      const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
       // The first render is the entry's and, for a figure that shows them (controls="…,toolbar,views"), the menus':
       // they and the cards of steps 2–4 are asked for beside its CSS (a figure on step 1 draws without the cards);
       // a task after it the hidden "?" list and the keys' handles come, with the edits they emit.
@@ -171,6 +176,35 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
   });
 });
 
+describe('dist/spline-lookup.js whose first state needs the schemes beyond the lecture’s', () => {
+  // Natural on the worked example: M0 = M2 = 0 and M1 = −4 from 2·(2 + 3)·M1 = 6·(−6/3 − 2/2) = −18·… (notes), so p(3) = 1,
+  // the value tests/view/schemes-loading checks in the demo.
+  it('waits for them (and the toolbar) and draws the natural spline at once: p(3) = 1', async () => {
+    const s = await course('course/week-3/natural.html');
+    try {
+      expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(1, 12);
+      expect(await s.page.locator('#a select[data-control="interpolation"]').inputValue()).toBe('natural');
+      expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.errors.length)).toBe(0);
+      for (const name of ['menus', 'schemes']) expect(s.scripts, name).toContainEqual(expect.stringMatching(chunk(name)));
+      expect(s.problems).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+
+  it('without the folder, shows the worked example and says the natural spline’s code could not be loaded', async () => {
+    const s = await course('no-folder/natural.html');
+    try {
+      // p's mark on the plot comes with the cards of steps 2–4, in the folder too: the plot's description says it.
+      expect(await s.page.locator('#a svg[data-plot="main"] desc').textContent()).toMatch(/^Linear spline through the keys \(0, 0\), \(2, 2\), \(5, −4\), clamp outside them\. The current point is t = 3, p = 0, in segment 1\./);
+      expect(await alertsOf(s.page, '#a')).toMatch(/interpolation: the code for interpolation 'natural' could not be loaded \(.+\); showing the worked example, the next change tries again/);
+      expect(s.problems.filter((m) => !/Failed to load resource: .*404/.test(m))).toEqual([]);
+    } finally {
+      await s.close();
+    }
+  });
+});
+
 describe('dist/spline-lookup.js with keys that have fields of their own', () => {
   it('draws them once their reader and the schemes that check them are in: key 1 ~constant holds p = 2 over segment 1, so p(3) = 2', async () => {
     const s = await course('course/week-3/own-fields.html');
@@ -179,7 +213,6 @@ describe('dist/spline-lookup.js with keys that have fields of their own', () => 
       expect([num(hooks.segment), num(hooks.p)]).toEqual([1, 2]);
       expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.keys)).toBe('0:0,2:2,5:-4');
       expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.errors.length)).toBe(0);
-      const chunk = (name: string) => new RegExp(`^/course/week-3/spline-lookup/${name}-[\\w-]{8}\\.js$`);
       for (const name of ['key-fields-load', 'key-fields-reader', 'schemes']) expect(s.scripts, name).toContainEqual(expect.stringMatching(chunk(name)));
       // No toolbar or Views group asked for: their code never loads.
       expect(s.scripts.filter((f) => f.includes('/menus-'))).toEqual([]);
