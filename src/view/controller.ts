@@ -5,9 +5,10 @@ import { requireStateSchemes } from '../model/schemes';
 import { SchemesNotLoaded } from '../spline/parts';
 import { setStep, setT, snap, statesEqual, type AppState } from '../model/state';
 import type { PlotMistake, PlotModel } from './model';
-import { createPlayer, pauseGrid } from './play';
+import { pauseGrid, type Player } from './play';
 import { loadFailure } from './kit/part';
 import { applyIntent, EditsNotLoaded, loadEdits } from './late-edits';
+import { InteractionNotLoaded, loadedInteraction, loadInteraction } from './late-interact';
 import type { Frame } from './plot/frame';
 import { planRedraw, type Redraw, type Size } from './redraw';
 
@@ -92,7 +93,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   const plotModel = (): PlotModel =>
     answered === undefined ? { ...scene, frame: frame!, selected } : { ...scene, frame: frame!, selected, answered, ...(mistake ? { mistake } : {}) };
 
-  const status = (): Status => ({ canUndo: history.canUndo, canRedo: history.canRedo, playing: player.playing });
+  const status = (): Status => ({ canUndo: history.canUndo, canRedo: history.canRedo, playing: player?.playing ?? false });
 
   function show(next: AppState, force = false, built: Scene | null = null): void {
     const prev = state;
@@ -146,7 +147,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     try {
       run();
     } catch (e) {
-      const load = e instanceof SchemesNotLoaded ? options.loadSchemes : e instanceof EditsNotLoaded ? loadEdits : undefined;
+      const load = e instanceof SchemesNotLoaded ? options.loadSchemes : e instanceof EditsNotLoaded ? loadEdits : e instanceof InteractionNotLoaded ? loadInteraction : undefined;
       if (!load) throw e;
       const waiting = [run];
       queued = waiting;
@@ -165,7 +166,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
             try {
               later();
             } catch (e) {
-              if (!(e instanceof SchemesNotLoaded || e instanceof EditsNotLoaded)) throw e;
+              if (!(e instanceof SchemesNotLoaded || e instanceof EditsNotLoaded || e instanceof InteractionNotLoaded)) throw e;
             }
           }
           // The menus show the state again, not the choice that could not be applied.
@@ -175,14 +176,20 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     }
   }
 
-  const player = createPlayer(options.win, (t) => show(setT(state, t)), () => {
-    // A paused t lands on the figure's time grid: 4.9, not 4.8620032 (whose exact lookup reads 379844/78125).
-    const next = player.playing ? state : setT(state, snap(state.t, pauseGrid(scene.spline, state.t)));
-    // Start and stop count as changes (the URL follows); the frames in between do not.
-    history.push(next);
-    show(next);
-    options.onChange?.(state);
-  });
+  /** Play's loop, made at the first press: its code comes with the keys' handles (late-interact.ts). */
+  let player: Player | null = null;
+  function playerNow(): Player {
+    const code = loadedInteraction();
+    if (!code) throw new InteractionNotLoaded();
+    return (player ??= code.createPlayer(options.win, (t) => show(setT(state, t)), () => {
+      // A paused t lands on the figure's time grid: 4.9, not 4.8620032 (whose exact lookup reads 379844/78125).
+      const next = player?.playing ? state : setT(state, snap(state.t, pauseGrid(scene.spline, state.t)));
+      // Start and stop count as changes (the URL follows); the frames in between do not.
+      history.push(next);
+      show(next);
+      options.onChange?.(state);
+    }));
+  }
 
   function reselect(i: number | null): void {
     const was = selected;
@@ -193,7 +200,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
   }
 
   function travel(to: () => AppState): void {
-    player.stop();
+    player?.stop();
     show(to());
     options.onChange?.(state);
   }
@@ -236,14 +243,17 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       if (selected !== i) reselect(i);
     },
     togglePlay() {
-      if (!player.playing) gesture = 'off';
-      player.toggle(scene.spline, state.t);
+      whenLoaded(() => {
+        const p = playerNow();
+        if (!p.playing) gesture = 'off';
+        p.toggle(scene.spline, state.t);
+      });
     },
     // The step shown stays: undo takes back an edit, not the lecturer's place in the lookup.
     undo: () => travel(() => setStep(history.undo(), state.step)),
     redo: () => travel(() => setStep(history.redo(), state.step)),
     reset(next) {
-      player.stop();
+      player?.stop();
       whenLoaded(() => {
         const built = sceneBefore(next);
         history = newHistory(next);
@@ -251,7 +261,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       });
     },
     load(next) {
-      player.stop();
+      player?.stop();
       gesture = 'off';
       whenLoaded(() => change(next, true));
     },
@@ -261,6 +271,6 @@ export function createController(initial: AppState, drawing: Drawing, options: C
       mistake = wrong;
       show(state, true);
     },
-    stop: () => player.stop(),
+    stop: () => player?.stop(),
   };
 }

@@ -13,6 +13,8 @@ import { createLateHandleControls } from './plot/late-handles';
 export { keyCommand } from './key-handle-keys';
 // A natural spline's drag shading: only a drag or a nudge of a key, which these handles make, shades.
 export { changedLayer, segmentChange } from './plot/changed';
+// Play, the other way t moves besides the slider: its loop comes with the t line's drag.
+export { createPlayer } from './player';
 
 /** What the interaction layer tells the figure; the controller owns state, history and the selection. */
 export interface InteractHandlers {

@@ -14,9 +14,20 @@ const withEdits = { load: () => Promise.all([interact.load(), loadEdits()]).then
 
 /**
  * The layer's code, once it is here, for what comes with it: how a key handle's key presses are read
- * (key-handle-keys.ts) and a drag's shading (plot/changed.ts).
+ * (key-handle-keys.ts), a drag's shading (plot/changed.ts) and Play's loop (player.ts).
  */
 export const loadedInteraction = (): Interact | null => interact.module;
+
+/** Thrown by what needs the layer's code (Play) while it is still to come; the controller waits for it (loadInteraction) and runs again. */
+export class InteractionNotLoaded extends Error {
+  constructor() {
+    super('the pointer and keyboard handles are not loaded yet');
+    this.name = 'InteractionNotLoaded';
+  }
+}
+
+/** The layer's code, loaded (once; a failed load is tried again by the next call). */
+export const loadInteraction = (): Promise<Interact> => interact.load();
 
 export interface LateInteraction extends Omit<Interaction, 'svg'> {
   /**
