@@ -160,19 +160,19 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // reads its attributes, so it needs the reader the demo now leaves out.
 // Eleventh stop (same command): what a default figure (the plot and the steps) never runs left the first load. The
 // toolbar and the Views group (view/menus.ts: the element loads them beside its CSS when a figure's `controls` names
-// them), a key handle's keys and a natural spline's drag shading (with the handles, interact.ts), the reader of keys'
-// own fields (key-fields-reader.ts, with the schemes that check them), the exercises' scope check (with the exercise),
-// a B-spline's control polygon (with the cards of steps 2–4), and the scene's slope, which nothing read. 43.62 KB demo
-// first load (−0.67), 118.40 KB with every chunk (+0.88: the chunks' imports); 45,899 B = 44.82 KB spline-lookup.js
-// (−2.90), 111.63 KB with its chunks (+1.56), 109.26 KB the one file (+0.67: the loaders and waits, bundled, and the
-// element's wait for the schemes a key's own fields need, which was a blank figure), 54.94 KB embed.html. The
-// element's budget is now issue 12's 45 KB; the others are those sizes rounded up.
+// them), a key handle's keys, a natural spline's drag shading and Play's loop (with the handles, interact.ts), the
+// reader of keys' own fields (key-fields-reader.ts, with the schemes that check them), the exercises' scope check
+// (with the exercise), a B-spline's control polygon (with the cards of steps 2–4), and the scene's slope, which
+// nothing read. 43.48 KB demo first load (−0.81), 118.64 KB with every chunk (+1.12: the chunks' imports); 45,897 B =
+// 44.82 KB spline-lookup.js (−2.90), 111.95 KB with its chunks (+1.88), 109.58 KB the one file (+0.99: the loaders
+// and waits, bundled, and the element's waits for the schemes its first state or a key's own fields need, which were a
+// blank figure), 54.99 KB embed.html. The element's budget is now issue 12's 45 KB; the others are those sizes rounded up.
 const DEMO_FIRST_BUDGET = 45 * 1024;
-const DEMO_ALL_BUDGET = 118.5 * 1024;
+const DEMO_ALL_BUDGET = 118.7 * 1024;
 const EMBED_BUDGET = 45 * 1024;
-const EMBED_ALL_BUDGET = 111.7 * 1024;
+const EMBED_ALL_BUDGET = 112.0 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 109.3 * 1024;
+const EMBED_SINGLE_BUDGET = 109.6 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
 const EMBED_PAGE_FIRST_BUDGET = 55.0 * 1024;
