@@ -12,7 +12,7 @@ import { isMenu, loadedMenus, loadMenus, provideMenus } from '../view/late-menus
 import { loadSchemes, provideSchemes } from '../view/schemes.ts';
 import { SchemesNotLoaded, schemesLoaded } from '../spline/parts.ts';
 import { stateSchemesNeed } from '../model/schemes.ts';
-import { KeyFieldsNotLoaded } from '../model/key-fields.ts';
+import { formatKeyFields, KeyFieldsNotLoaded } from '../model/key-fields.ts';
 import { provideKeyTable } from '../view/late-table.ts';
 import { provideKeymap } from '../view/late-keymap.ts';
 import { elementSheets } from './element-css.ts';
@@ -210,9 +210,9 @@ export class SplineLookupElement extends HTMLElement {
     this.#flush();
     return this.#errors;
   }
-  /** The shown keys as "t:p,…" (also for uniform keys). Setting it replaces values/t0/dt. */
+  /** The shown keys as "t:p,…" (also for uniform keys), each with its own `~` fields, as `keys` takes them. Setting it replaces values/t0/dt. */
   get keys(): string {
-    return keysOf(this.#current()).map((k) => `${formatNumber(k.t)}:${formatNumber(k.p)}`).join(',');
+    return keysOf(this.#current()).map((k) => `${formatNumber(k.t)}:${formatNumber(k.p)}${formatKeyFields(k)}`).join(',');
   }
   set keys(text: string) {
     for (const name of ['values', 't0', 'dt']) this.removeAttribute(name);

@@ -211,7 +211,8 @@ describe('dist/spline-lookup.js with keys that have fields of their own', () => 
     try {
       const hooks = await hooksOf(s.page, '#a');
       expect([num(hooks.segment), num(hooks.p)]).toEqual([1, 2]);
-      expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.keys)).toBe('0:0,2:2,5:-4');
+      // The keys property reads them back as the attribute writes them.
+      expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.keys)).toBe('0:0,2:2~constant,5:-4');
       expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.errors.length)).toBe(0);
       for (const name of ['key-fields-load', 'key-fields-reader', 'schemes']) expect(s.scripts, name).toContainEqual(expect.stringMatching(chunk(name)));
       // No toolbar or Views group asked for: their code never loads.
