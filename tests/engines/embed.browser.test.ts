@@ -107,5 +107,17 @@ for (const name of selectedEngines()) {
         expect(await currentStep(page, 'spline-lookup')).toBe('3');
         expect(await page.evaluate(() => document.querySelector('spline-lookup')!.getAttribute('step'), null)).toBe('3');
       }));
+
+    // The figure's first state and panels whose code comes as chunks (the schemes' math, the toolbar and the Views
+    // group): it waits for both, then draws. Natural on the worked example: p(3) = 1 (tests/view/schemes-loading).
+    it('embed.html with a natural spline, the toolbar and the Views group from its first drawing: p(3) = 1, the menu on natural', () =>
+      withPage('embed.html?interpolation=natural&t=3&controls=steps,toolbar,views', { width: 1280, height: 720 }, async (page) => {
+        await ready(page, 'spline-lookup');
+        expect(Number((await hooks(page, 'spline-lookup')).p)).toBeCloseTo(1, 12);
+        expect(await page.evaluate(() => {
+          const root = document.querySelector('spline-lookup')!.shadowRoot!;
+          return { menu: root.querySelector<HTMLSelectElement>('select[data-control="interpolation"]')?.value, views: root.querySelectorAll('.sl-views button[data-control^="view-"]').length, errors: root.querySelector('[role="alert"]')?.textContent ?? '' };
+        }, null)).toEqual({ menu: 'natural', views: 7, errors: '' });
+      }));
   });
 }
