@@ -134,7 +134,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
 
   /**
    * run() now, or, when it needs code still to come first (the edits before the first change; the
-   * math's schemes for a menu's natural, a typed key's tcb), once that is loaded: then again, on the
+   * math's schemes for a menu's natural, a typed key's tcb; the handles' code for Play), once that is loaded: then again, on the
    * state of that moment. Nothing is recorded before: a change that waited is one undo entry, and a
    * failed load keeps the last good state.
    */
