@@ -89,8 +89,11 @@ function withModule<M>(part: Part<M>, use: (m: M) => void): Part<M> {
   return typeof part === 'function' ? () => (part as () => Promise<M>)().then(used) : used(part);
 }
 
-/** The panels this element shows (its `controls` and `editable`). */
-const panelsOf = (element: Element): readonly PanelName[] => readLayout<PanelName>((n) => element.getAttribute(n), PANELS, DEFAULT_PANELS).layout.panels;
+/** An element's layout attributes, read (its `controls`, `editable` and `height`). */
+const layoutOf = (element: Element) => readLayout<PanelName>((n) => element.getAttribute(n), PANELS, DEFAULT_PANELS);
+
+/** Thrown by the attributes' reader for keys with fields of their own before their reader and the schemes that check them are here. */
+const needsKeyFieldsCode = (e: unknown): boolean => e instanceof KeyFieldsNotLoaded || e instanceof SchemesNotLoaded;
 
 /**
  * Start the downloads these figures need before their first drawing, beside the CSS's: the menus,
@@ -99,7 +102,7 @@ const panelsOf = (element: Element): readonly PanelName[] => readLayout<PanelNam
  */
 export function loadPartsFor(elements: Iterable<Element>): void {
   for (const element of elements) {
-    if (panelsOf(element).some(isMenu)) return void loadMenus().catch(() => undefined);
+    if (layoutOf(element).layout.panels.some(isMenu)) return void loadMenus().catch(() => undefined);
   }
 }
 
@@ -293,13 +296,13 @@ export class SplineLookupElement extends HTMLElement {
   }
   /** The shown panels as a comma list ("" for the plot alone). */
   get controls(): string {
-    return this.#readLayout().layout.panels.join(',');
+    return layoutOf(this).layout.panels.join(',');
   }
   set controls(list: string | null) {
     this.#set('controls', list);
   }
   get height(): number | null {
-    return this.#readLayout().layout.height ?? null;
+    return layoutOf(this).layout.height ?? null;
   }
   set height(px: number | null) {
     this.#set('height', px === null ? null : formatNumber(px));
@@ -361,7 +364,7 @@ export class SplineLookupElement extends HTMLElement {
       return readState((n) => this.getAttribute(n), null).state;
     } catch (e) {
       // Keys with their own fields, before the schemes that check them are here: the figure is not drawn yet either.
-      if (e instanceof KeyFieldsNotLoaded || e instanceof SchemesNotLoaded) return DEFAULT_STATE;
+      if (needsKeyFieldsCode(e)) return DEFAULT_STATE;
       throw e;
     }
   }
@@ -372,23 +375,19 @@ export class SplineLookupElement extends HTMLElement {
     this.#sync('attribute');
   }
 
-  #readLayout() {
-    return readLayout<PanelName>((n) => this.getAttribute(n), PANELS, DEFAULT_PANELS);
-  }
-
   /** Attributes → state and layout → figure; reports rejected attributes inside the figure. */
   #sync(source: 'attribute'): void {
     this.#pending = false;
     const get = (n: string) => this.getAttribute(n);
     const previous = this.#state;
     const failure = (part: Waited) => this.#failed.get(part) ?? null;
-    const { layout, errors: layoutErrors } = this.#readLayout();
+    const { layout, errors: layoutErrors } = layoutOf(this);
     let parsed: ReturnType<typeof readState>;
     try {
       parsed = readState(get, previous);
     } catch (e) {
       // A key's own fields (keys="…,2:2~constant,…"): their reader and the math's schemes, which check them, are loaded first.
-      if (!(e instanceof KeyFieldsNotLoaded || e instanceof SchemesNotLoaded)) throw e;
+      if (!needsKeyFieldsCode(e)) throw e;
       const why = failure('key fields');
       if (why === null) return this.#waitFor('key fields', () => Promise.all([loadKeyFields(), loadSchemes()]), null, layoutErrors);
       parsed = {
@@ -434,11 +433,11 @@ export class SplineLookupElement extends HTMLElement {
       }
     }
     try {
-      if (mounting || !this.#figure) {
+      if (!mounting && this.#figure) {
+        if (!previous || !statesEqual(state, previous)) this.#figure.setState(state);
+      } else {
         this.#mount(state, layout);
         this.#withoutMenus = wantsMenus && !loadedMenus();
-      } else if (!previous || !statesEqual(state, previous)) {
-        this.#figure.setState(state);
       }
       this.#state = state;
     } catch (error) {
@@ -536,7 +535,7 @@ export class SplineLookupElement extends HTMLElement {
     } finally {
       this.#writing = false;
     }
-    this.#showErrors(this.#readLayout().errors);
+    this.#showErrors(layoutOf(this).errors);
     this.#emit(state, 'user');
   }
 
