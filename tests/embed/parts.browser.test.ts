@@ -84,6 +84,16 @@ async function course(path: string): Promise<Session & { scripts: string[]; fetc
   return { ...s, scripts, fetched, warnings };
 }
 
+/** The page at `path` (course()), given to `body`, and closed after it, whatever it found. */
+async function onCourse(path: string, body: (s: Awaited<ReturnType<typeof course>>) => Promise<void>): Promise<void> {
+  const s = await course(path);
+  try {
+    await body(s);
+  } finally {
+    await s.close();
+  }
+}
+
 /**
  * Three rules of the element's CSS, as the figure computes them: the element's frame
  * (spline-lookup.css: 14 px, where the page's default is 16), a card that is not the current
@@ -139,8 +149,7 @@ async function everyPart(p: Page): Promise<void> {
 
 describe('dist/spline-lookup.js with its folder, copied into a folder of a course site', () => {
   it('loads no chunk for the first render, then each part from the folder beside it when a state first needs it', async () => {
-    const s = await course('course/week-3/figures.html');
-    try {
+    await onCourse('course/week-3/figures.html', async (s) => {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
       // The first render is the entry's and, for a figure that shows them (controls="…,toolbar,views"), the menus':
       // they and the cards of steps 2–4 are asked for beside its CSS (a figure on step 1 draws without the cards);
@@ -170,9 +179,7 @@ describe('dist/spline-lookup.js with its folder, copied into a folder of a cours
         expect.stringMatching(chunk('views')),
       ]);
       expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 });
 
@@ -180,35 +187,28 @@ describe('dist/spline-lookup.js whose first state needs the schemes beyond the l
   // Natural on the worked example: M0 = M2 = 0 and M1 = −4 from 2·(2 + 3)·M1 = 6·(−6/3 − 2/2) = −18·… (notes), so p(3) = 1,
   // the value tests/view/schemes-loading checks in the demo.
   it('waits for them (and the toolbar) and draws the natural spline at once: p(3) = 1', async () => {
-    const s = await course('course/week-3/natural.html');
-    try {
+    await onCourse('course/week-3/natural.html', async (s) => {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(1, 12);
       expect(await s.page.locator('#a select[data-control="interpolation"]').inputValue()).toBe('natural');
       expect(await s.page.evaluate(() => document.querySelector<SplineLookupElement>('#a')!.errors.length)).toBe(0);
       for (const name of ['menus', 'schemes']) expect(s.scripts, name).toContainEqual(expect.stringMatching(chunk(name)));
       expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 
   it('without the folder, shows the worked example and says the natural spline’s code could not be loaded', async () => {
-    const s = await course('no-folder/natural.html');
-    try {
+    await onCourse('no-folder/natural.html', async (s) => {
       // p's mark on the plot comes with the cards of steps 2–4, in the folder too: the plot's description says it.
       expect(await s.page.locator('#a svg[data-plot="main"] desc').textContent()).toMatch(/^Linear spline through the keys \(0, 0\), \(2, 2\), \(5, −4\), clamp outside them\. The current point is t = 3, p = 0, in segment 1\./);
       expect(await alertsOf(s.page, '#a')).toMatch(/interpolation: the code for interpolation 'natural' could not be loaded \(.+\); showing the worked example, the next change tries again/);
       expect(s.problems.filter((m) => !/Failed to load resource: .*404/.test(m))).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 });
 
 describe('dist/spline-lookup.js with keys that have fields of their own', () => {
   it('draws them once their reader and the schemes that check them are in: key 1 ~constant holds p = 2 over segment 1, so p(3) = 2', async () => {
-    const s = await course('course/week-3/own-fields.html');
-    try {
+    await onCourse('course/week-3/own-fields.html', async (s) => {
       const hooks = await hooksOf(s.page, '#a');
       expect([num(hooks.segment), num(hooks.p)]).toEqual([1, 2]);
       // The keys property reads them back as the attribute writes them.
@@ -218,32 +218,26 @@ describe('dist/spline-lookup.js with keys that have fields of their own', () => 
       // No toolbar or Views group asked for: their code never loads.
       expect(s.scripts.filter((f) => f.includes('/menus-'))).toEqual([]);
       expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 });
 
 describe('dist/spline-lookup.js, defined once its CSS is in', () => {
   it('takes a property a course script set before it was defined', async () => {
-    const s = await course('course/week-3/early.html');
-    try {
+    await onCourse('course/week-3/early.html', async (s) => {
       // Linear on segment 1 at t = 4: u = (4 − 2)/3 = 2/3, p = 2 + (2/3)(−4 − 2) = −2.
       expect(await s.page.getAttribute('#a', 'data-defined-early')).toBe('false');
       expect(await s.page.getAttribute('#a', 't')).toBe('4');
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(-2, 12);
       expect(await s.page.evaluate(() => Object.hasOwn(document.querySelector('#a')!, 't'))).toBe(false);
       expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 });
 
 describe('dist/spline-lookup.js without its folder (not copied, or the network lost)', () => {
   it('draws the first render; a part that does not load says so in the figure, which keeps its state and numbers', async () => {
-    const s = await course('no-folder/figures.html');
-    try {
+    await onCourse('no-folder/figures.html', async (s) => {
       // Step 1's card is in the entry: t = 3 lies in segment 1, [2, 5].
       const first = await hooksOf(s.page, '#a');
       expect([num(first.segment), num(first.t0), num(first.t1)]).toEqual([1, 2, 5]);
@@ -324,16 +318,13 @@ describe('dist/spline-lookup.js without its folder (not copied, or the network l
       await ready(s.page, '#a');
       expect(await s.page.locator('#a .sl-views').count()).toBe(1);
       expect(await alertsOf(s.page, '#a')).toBe('');
-    } finally {
-      await s.close();
-    }
+    });
   });
 });
 
 describe('dist/spline-lookup.single.js alone in a folder', () => {
   it('needs no other file: every part is inside it', async () => {
-    const s = await course('one-file/figures.html');
-    try {
+    await onCourse('one-file/figures.html', async (s) => {
       expect(num((await hooksOf(s.page, '#a')).p)).toBeCloseTo(0, 12);
       // Its CSS is inside it too.
       expect(await styled(s.page)).toEqual(STYLED);
@@ -341,8 +332,6 @@ describe('dist/spline-lookup.single.js alone in a folder', () => {
       expect(s.scripts).toEqual(['/one-file/spline-lookup.single.js']);
       expect(s.fetched).toEqual([]);
       expect(s.problems).toEqual([]);
-    } finally {
-      await s.close();
-    }
+    });
   });
 });
