@@ -1,4 +1,5 @@
 import type { createBSpline } from './b-spline-spline.ts';
+import type { continuityReport } from './continuity.ts';
 import type { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
 import { isCycle } from './cycles.ts';
 import type { handleTimes, timeDerivatives } from './handles.ts';
@@ -16,7 +17,9 @@ import type { Key, ResolvedOptions, SplineOptions, UniformKeys } from './types.t
 /*
  * The math beyond the lecture's schemes and rules (linear and Catmull-Rom with its two tangents,
  * clamp and extrapolate): the natural spline's solve, the B-spline, the other tangent rules, the
- * keys' own fields (interpolation, tcb, handles, their weights' solve) and the cycles. The library's entry (index.ts) registers them on import; the figure imports
+ * keys' own fields (interpolation, tcb, handles, their weights' solve), the cycles, and the joins'
+ * continuity report (spline.continuity(), which only the why views and compare read, and they load
+ * with the schemes). The library's entry (index.ts) registers them on import; the figure imports
  * core.ts, which does not, and loads schemes.ts when a state first asks for one of them, so a first
  * visit to the worked example does not download them.
  */
@@ -44,6 +47,8 @@ export interface Schemes {
   readonly cycleSeams: typeof cycleSeams;
   readonly cycledLookup: typeof cycledLookup;
   readonly cycledDerivative: typeof cycledDerivative;
+  /** spline.continuity()'s joins, from each segment's polynomial. */
+  readonly continuityReport: typeof continuityReport;
 }
 
 /**

@@ -1,4 +1,5 @@
 import { createBSpline } from './b-spline-spline.ts';
+import { continuityReport } from './continuity.ts';
 import { cycleSeams, cycledDerivative, cycledLookup, exactCycle, floatCycle } from './cycle-lookup.ts';
 import { handleTimes, timeDerivatives } from './handles.ts';
 import { keyModes, replaceMode } from './key-mode-check.ts';
@@ -38,4 +39,5 @@ export const SCHEMES: Schemes = {
   cycleSeams,
   cycledLookup,
   cycledDerivative,
+  continuityReport,
 };

@@ -1,7 +1,7 @@
 import { floats } from './arithmetic.ts';
 import { bernsteinWeights } from './bezier.ts';
 import { checkKeyModes } from './combinations.ts';
-import { type ContinuityJoin, continuityReport } from './continuity.ts';
+import type { ContinuityJoin } from './continuity.ts';
 import { type ControlRule, controlRule } from './control-rule.ts';
 import { type CycleSpan, isCycle } from './cycles.ts';
 import { checkEnds } from './ends.ts';
@@ -46,6 +46,7 @@ export interface Spline {
   withKey(index: number, key: Key): Spline;
   sample(times: ArrayLike<number>, out?: Float64Array): Float64Array;
   sampleRange(tStart: number, tEnd: number, count: number, out?: Float64Array): Float64Array;
+  /** How the segments meet at each interior key. In the figure's math (core.ts), once the schemes are registered (the why views load them). */
   continuity(): ContinuityJoin[];
 }
 
@@ -449,7 +450,7 @@ class KeyedSpline implements Spline {
   }
 
   continuity(): ContinuityJoin[] {
-    const joins = continuityReport(
+    const joins = schemes().continuityReport(
       (i) => this.coefficients.subarray(this.stride * i + this.offset, this.stride * i + this.offset + 4),
       (i) => this.duration(i),
       (i) => timeOf(this.table, i),
