@@ -11,7 +11,7 @@ import type { Problem } from '../model/problem';
 /** The attributes that describe the spline: exactly the demo's URL parameters. */
 export const STATE_ATTRIBUTES: readonly Param[] = PARAMS;
 /** The attributes that describe the figure around it. */
-export const LAYOUT_ATTRIBUTES = ['editable', 'controls', 'height'] as const;
+export const LAYOUT_ATTRIBUTES = ['editable', 'controls', 'height', 'loading'] as const;
 export type LayoutAttribute = (typeof LAYOUT_ATTRIBUTES)[number];
 
 /** The plot is at least this tall and at most this tall, in CSS pixels. */
@@ -66,12 +66,15 @@ export interface Layout<P extends string> {
   panels: readonly P[];
   editable: boolean;
   height: number | undefined;
+  /** loading="lazy": drawn once it comes near the view, not at once. */
+  lazy: boolean;
 }
 
 /**
  * The layout attributes: `controls` is a comma list of panels (unknown names are reported and
  * skipped), `editable` is a boolean attribute (present = on, as in HTML), `height` a number of
- * CSS pixels for the plot. Without `controls`, an editable figure also shows the key table.
+ * CSS pixels for the plot, `loading` eager (the default) or lazy, as an image's. Without `controls`, an
+ * editable figure also shows the key table.
  */
 export function readLayout<P extends string>(
   get: Get,
@@ -101,7 +104,13 @@ export function readLayout<P extends string>(
       errors.push({ param: 'height', message: `height: ${formatNumber(n.value)} is out of range (expected ${MIN_HEIGHT} to ${MAX_HEIGHT} pixels)` });
     } else height = n.value;
   }
-  return { layout: { panels, editable, height }, errors };
+  // As HTML's enumerated attributes: any case.
+  const loading = get('loading');
+  const lazy = loading?.toLowerCase() === 'lazy';
+  if (loading !== null && !lazy && loading.toLowerCase() !== 'eager') {
+    errors.push({ param: 'loading', message: `loading: ${JSON.stringify(loading.slice(0, 30))} is not eager or lazy` });
+  }
+  return { layout: { panels, editable, height, lazy }, errors };
 }
 
 export function layoutsEqual<P extends string>(a: Layout<P>, b: Layout<P>): boolean {

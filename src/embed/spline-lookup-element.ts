@@ -157,6 +157,9 @@ export class SplineLookupElement extends HTMLElement {
   /** The figure wants the menus but was mounted without them (their chunk did not load): mounted again once they are here. */
   #withoutMenus = false;
 
+  /** Its custom state :state(waiting) while lazy and away from the view, for the page's placeholder (where the engine has custom states). */
+  #internals = this.attachInternals();
+
   constructor() {
     super();
     this.#root = this.attachShadow({ mode: 'open' });
@@ -167,10 +170,33 @@ export class SplineLookupElement extends HTMLElement {
     this.#root.append(this.#container);
   }
 
+  /** loading="lazy": the figures waiting to come within a screen of the view, as a lazy image waits, or to be printed. */
+  static #waiting = new Set<SplineLookupElement>();
+  static {
+    addEventListener('beforeprint', () => SplineLookupElement.#waiting.forEach((figure) => figure.#draw()));
+  }
+  #nearView?: IntersectionObserver;
+
   /** Sizing needs nothing here: the figure's own ResizeObserver follows its container's width. */
   connectedCallback(): void {
     this.#upgradeProperties();
+    if (!layoutOf(this).layout.lazy) return this.#draw();
+    this.#pending = false;
+    SplineLookupElement.#waiting.add(this);
+    this.#internals.states?.add('waiting');
+    this.#nearView ??= new IntersectionObserver((entries) => entries.at(-1)?.isIntersecting && this.#draw(), { rootMargin: '100%' });
+    this.#nearView.observe(this);
+  }
+
+  #draw(): void {
+    this.#stopWaiting();
     this.#sync('attribute');
+  }
+
+  #stopWaiting(): void {
+    SplineLookupElement.#waiting.delete(this);
+    this.#internals.states?.delete('waiting');
+    this.#nearView?.disconnect();
   }
 
   /**
@@ -187,6 +213,7 @@ export class SplineLookupElement extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    this.#stopWaiting();
     this.#figure?.destroy();
     this.#figure = null;
     this.#layout = null;
@@ -195,6 +222,8 @@ export class SplineLookupElement extends HTMLElement {
 
   attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
     if (this.#writing || old === value || !this.isConnected) return;
+    // A lazy figure reads its attributes when it is drawn; one made eager is drawn now.
+    if (SplineLookupElement.#waiting.has(this)) return this.connectedCallback();
     this.#failed.clear();
     // Coalesce: a script setting keys then t gets one update (and one event), not a transient error.
     if (this.#pending) return;

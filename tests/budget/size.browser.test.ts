@@ -167,12 +167,17 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // 44.82 KB spline-lookup.js (−2.90), 111.95 KB with its chunks (+1.88), 109.58 KB the one file (+0.99: the loaders
 // and waits, bundled, and the element's waits for the schemes its first state or a key's own fields need, which were a
 // blank figure), 54.99 KB embed.html. The element's budget is now issue 12's 45 KB; the others are those sizes rounded up.
+// Twelfth stop (same command): spline.continuity()'s report moved to the schemes' chunk (only the why views and compare
+// read it, and they load with the schemes), and the element's loading="lazy" (its observer, its custom state, its
+// draw before printing). 43.00 KB demo first load (−0.48), 118.63 KB with every chunk; 44.64 KB spline-lookup.js
+// (−0.18: −0.42 the report, +0.24 loading), 112.26 KB with its chunks (+0.31), 109.91 KB the one file (+0.33: loading),
+// 54.76 KB embed.html.
 const DEMO_FIRST_BUDGET = 45 * 1024;
 const DEMO_ALL_BUDGET = 118.7 * 1024;
 const EMBED_BUDGET = 45 * 1024;
-const EMBED_ALL_BUDGET = 112.0 * 1024;
+const EMBED_ALL_BUDGET = 112.3 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
-const EMBED_SINGLE_BUDGET = 109.6 * 1024;
+const EMBED_SINGLE_BUDGET = 110.0 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
 // (every part, and the rolldown runtime that wrapped them) to 71.66 KB: held there.
 const EMBED_PAGE_FIRST_BUDGET = 55.0 * 1024;

@@ -313,8 +313,12 @@ describe('the pages run under the strict CSP with zero violations', () => {
       await s.page.locator('#a select[data-control="extrapolation"]').selectOption('extrapolate');
       await s.page.goto(url('example-course-page.html'));
       await ready(s.page, 'spline-lookup');
+      // The iframe's figure and the exercise are loading="lazy": drawn as the reader scrolls to them.
+      await s.page.locator('iframe').scrollIntoViewIfNeeded();
       const frame = (await (await s.page.$('iframe'))!.contentFrame())!;
       await ready(frame, 'spline-lookup');
+      await s.page.locator('#exercise-7').scrollIntoViewIfNeeded();
+      await ready(s.page, '#exercise-7');
       expect(s.problems).toEqual([]);
     } finally {
       await s.close();

@@ -33,7 +33,7 @@ describe('readState: attributes to state', () => {
 
 describe('readLayout', () => {
   it('defaults to the steps panel; editable adds the key table', () => {
-    expect(readLayout(get({}), PANELS, ['steps']).layout).toEqual({ panels: ['steps'], editable: false, height: undefined });
+    expect(readLayout(get({}), PANELS, ['steps']).layout).toEqual({ panels: ['steps'], editable: false, height: undefined, lazy: false });
     expect(readLayout(get({ editable: '' }), PANELS, ['steps']).layout.panels).toEqual(['steps', 'table']);
   });
 
@@ -45,6 +45,16 @@ describe('readLayout', () => {
     expect(r.errors.map((e) => e.param)).toEqual(['controls', 'height']);
     expect(r.errors[0]!.message).toMatch(/"chart"/);
     expect(readLayout(get({ height: '320px' }), PANELS, []).layout.height).toBe(320);
+  });
+
+  it('reads loading as an image does, lazy or eager in any case, and names a value that is neither (drawn at once)', () => {
+    expect(readLayout(get({ loading: 'lazy' }), PANELS, []).layout.lazy).toBe(true);
+    expect(readLayout(get({ loading: 'LAZY' }), PANELS, []).layout.lazy).toBe(true);
+    expect(readLayout(get({ loading: 'eager' }), PANELS, []).layout).toMatchObject({ lazy: false });
+    expect(readLayout(get({ loading: 'eager' }), PANELS, []).errors).toEqual([]);
+    const r = readLayout(get({ loading: 'Lazy ' }), PANELS, []);
+    expect(r.layout.lazy).toBe(false);
+    expect(r.errors).toEqual([{ param: 'loading', message: 'loading: "Lazy " is not eager or lazy' }]);
   });
 });
 

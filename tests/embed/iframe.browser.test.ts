@@ -53,6 +53,9 @@ describe('the example course page', () => {
       const a = await hooksOf(s.page, 'spline-lookup');
       expect(num(a.u)).toBeCloseTo(1 / 3, 12);
       expect(num(a.p)).toBeCloseTo(0, 12);
+      // Its figure is loading=lazy, and the exercise below it: neither is drawn until the reader comes near.
+      expect(await s.page.evaluate(() => document.querySelector('#exercise-7')!.shadowRoot!.querySelector('svg'))).toBeNull();
+      await s.page.locator('iframe').scrollIntoViewIfNeeded();
       const frame = (await (await s.page.$('iframe'))!.contentFrame())!;
       await ready(frame, 'spline-lookup');
       const b = await hooksOf(frame, 'spline-lookup');

@@ -119,5 +119,24 @@ for (const name of selectedEngines()) {
           return { menu: root.querySelector<HTMLSelectElement>('select[data-control="interpolation"]')?.value, views: root.querySelectorAll('.sl-views button[data-control^="view-"]').length, errors: root.querySelector('[role="alert"]')?.textContent ?? '' };
         }, null)).toEqual({ menu: 'natural', views: 7, errors: '' });
       }));
+
+    // loading="lazy" (tests/fixtures/lazy.html): a figure 4,000 px down waits, its place held by the page's
+    // :state(waiting) rule, and is drawn once scrolled within a screen of the view. <0,0>, <4,8> at t = 1: u = 1/4, p = 2.
+    it('a loading="lazy" figure far down waits in :state(waiting) until it is scrolled near, then is drawn: p(1) = 2', () =>
+      withPage('fixtures/lazy.html', { width: 1280, height: 720 }, async (page) => {
+        await ready(page, '#near');
+        const far = () =>
+          page.evaluate(() => {
+            const el = document.querySelector('#far')!;
+            return { drawn: el.shadowRoot!.querySelector('svg') !== null, waiting: el.matches(':state(waiting)'), height: el.getBoundingClientRect().height };
+          }, null);
+        expect(await far()).toEqual({ drawn: false, waiting: true, height: 900 });
+        // Its top 500 px below the viewport's bottom edge: within a screen, not yet in view.
+        await page.evaluate(() => scrollTo(0, document.querySelector('#far')!.getBoundingClientRect().top + scrollY - innerHeight - 500), null);
+        await ready(page, '#far');
+        expect(await far()).toMatchObject({ drawn: true, waiting: false });
+        const h = await hooks(page, '#far');
+        expect([h.segment, h.u, h.p]).toEqual(['0', '0.25', '2']);
+      }));
   });
 }

@@ -149,6 +149,8 @@ describe('exercise mode: nothing gives an answer away', () => {
   it('inside <spline-lookup mode="exercise"> on the course page: its shadow root holds no answer either', async () => {
     const s = await openPage('example-course-page.html');
     try {
+      // loading="lazy": drawn once the reader scrolls near it.
+      await s.page.locator('#exercise-7').scrollIntoViewIfNeeded();
       await ready(s.page, '#exercise-7');
       expect(await s.page.locator('#exercise-7 [data-exercise-statement]').textContent()).toContain('⟨2, 2⟩, ⟨5, 5⟩, ⟨7, −2⟩, ⟨9, 0⟩. Look up p at t = 5.5');
       await expectHidden(s.page, { u: [1, 4], p: [13, 4] });
