@@ -1,6 +1,7 @@
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
+import { compileHint } from './scripts/compile-hint';
 
 /**
  * In `npm start`, serve /spline-lookup.js from the source, so public/example-course-page.html
@@ -126,7 +127,7 @@ function importWithoutPreload(): Plugin {
 /** The demo and the iframe page. public/ (the example course page, the icons) is copied as it is. */
 export default defineConfig({
   base: './',
-  plugins: [embedInDev(), importWithoutPreload(), offline, manifestOnlyInDemo()],
+  plugins: [embedInDev(), importWithoutPreload(), offline, manifestOnlyInDemo(), compileHint()],
   build: {
     target: 'es2022',
     // Every browser the figure targets (es2022) but Safari < 17 knows <link rel="modulepreload">; the rest

@@ -2,6 +2,7 @@ import { createHash } from 'node:crypto';
 import { rmSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { compileHint } from './scripts/compile-hint';
 
 /**
  * The embeddable figure, built after the site (vite.config.ts):
@@ -83,7 +84,7 @@ export default defineConfig(({ mode }) => {
   const single = mode === 'single';
   return {
     publicDir: false,
-    plugins: single ? [bundledParts()] : pkg ? [freshFolder('lib/embed/parts')] : [freshFolder('dist/spline-lookup'), ...cssBeside('spline-lookup')],
+    plugins: single ? [bundledParts(), compileHint()] : pkg ? [freshFolder('lib/embed/parts')] : [freshFolder('dist/spline-lookup'), ...cssBeside('spline-lookup'), compileHint()],
     build: {
       target: 'es2022',
       outDir: pkg ? 'lib/embed' : 'dist',

@@ -52,7 +52,8 @@ function allDrawn() {
   const roots = (doc) => [doc, ...[...doc.querySelectorAll('spline-lookup')].map((e) => e.shadowRoot).filter(Boolean)];
   const docs = [document, ...[...document.querySelectorAll('iframe')].map((f) => f.contentDocument).filter(Boolean)];
   const figures = docs.flatMap(roots).flatMap((r) => [...r.querySelectorAll('.sl-figure')]);
-  const hosts = docs.flatMap((d) => [...d.querySelectorAll('spline-lookup')]).length;
+  // A loading="lazy" figure away from the view waits (:state(waiting)): not drawn at load, by design.
+  const hosts = docs.flatMap((d) => [...d.querySelectorAll('spline-lookup')]).filter((e) => !e.matches(':state(waiting)')).length;
   const frames = document.querySelectorAll('iframe').length;
   if (figures.length < hosts || docs.length < frames + 1 || (figures.length === 0 && hosts === 0)) return false;
   if (docs.some((d) => d.readyState !== 'complete')) return false;

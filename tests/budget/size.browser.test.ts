@@ -171,9 +171,10 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // read it, and they load with the schemes), and the element's loading="lazy" (its observer, its custom state, its
 // draw before printing). 43.00 KB demo first load (−0.48), 118.63 KB with every chunk; 44.64 KB spline-lookup.js
 // (−0.18: −0.42 the report, +0.24 loading), 112.26 KB with its chunks (+0.31), 109.91 KB the one file (+0.33: loading),
-// 54.76 KB embed.html.
+// 54.76 KB embed.html. Then V8's compile hint, a first line on each file a page's first render runs
+// (scripts/compile-hint.ts): about 30 B each; the demo's budget with every chunk 118.8.
 const DEMO_FIRST_BUDGET = 45 * 1024;
-const DEMO_ALL_BUDGET = 118.7 * 1024;
+const DEMO_ALL_BUDGET = 118.8 * 1024;
 const EMBED_BUDGET = 45 * 1024;
 const EMBED_ALL_BUDGET = 112.3 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
@@ -328,6 +329,17 @@ describe('size budgets (gzip -9)', () => {
     const code = readFileSync(SINGLE, 'utf8');
     // A static or dynamic import of a path (its messages say "from `…`" in words, never a path).
     expect(code.match(/(?:\bfrom|\bimport)\s*\(?\s*["'`](?:\.{0,2}\/|[a-z]+:)[^"'`]*["'`]/g) ?? []).toEqual([]);
+  });
+
+  it("the files a first render runs begin with V8's compile hint (scripts/compile-hint.ts), and only they", () => {
+    const hinted = (file: string) => readFileSync(file, 'utf8').startsWith('//# allFunctionsCalledOnLoad\n');
+    const rel = (files: string[]) => files.map((f) => f.slice(DIST.length + 1)).sort();
+    // A chunk in one page's first load may come later in the other's (the address reader: embed.html's first, the demo's later).
+    const first = new Set(['index.html', 'embed.html'].flatMap((page) => scriptsOf(join(DIST, page)).first));
+    const assets = readdirSync(join(DIST, 'assets')).filter((f) => f.endsWith('.js')).map((f) => join(DIST, 'assets', f));
+    expect(rel(assets.filter(hinted))).toEqual(rel([...first]));
+    expect([hinted(EMBED), hinted(SINGLE)]).toEqual([true, true]);
+    expect(rel(readdirSync(CHUNKS).map((f) => join(CHUNKS, f)).filter((f) => f.endsWith('.js') && hinted(f)))).toEqual([]);
   });
 
   it('the embed files are fully minified: no source comments, no indented lines, a handful of lines', () => {
