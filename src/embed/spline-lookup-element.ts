@@ -181,6 +181,7 @@ export class SplineLookupElement extends HTMLElement {
   connectedCallback(): void {
     this.#upgradeProperties();
     if (!layoutOf(this).layout.lazy) return this.#draw();
+    // The sync an upgrade's attribute callbacks queued waits too.
     this.#pending = false;
     SplineLookupElement.#waiting.add(this);
     this.#internals.states?.add('waiting');
