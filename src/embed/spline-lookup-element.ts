@@ -457,8 +457,7 @@ export class SplineLookupElement extends HTMLElement {
       }
       if (menusMissing) errors.push({ param: 'controls', message: `controls: the toolbar and the Views group could not be loaded (${why}); showing the figure without them, the next change tries again` });
       if (need !== null && !schemesLoaded()) {
-        const param = need.startsWith('key') ? 'keys' : (need.split(' ')[0] as Param);
-        errors.push({ param, message: `${param}: the code for ${need} could not be loaded (${why}); showing the ${previous ? 'last state' : 'worked example'}, the next change tries again` });
+        errors.push({ param: need.param, message: `${need.param}: the code for ${need.words} could not be loaded (${why}); showing the ${previous ? 'last state' : 'worked example'}, the next change tries again` });
         state = previous ?? DEFAULT_STATE;
       }
     }

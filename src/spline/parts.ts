@@ -70,15 +70,21 @@ export function registerSchemes(schemes: Schemes): void {
 
 export const schemesLoaded = (): boolean => registered !== null;
 
-/** What in these options or keys needs the schemes (words for a message), or null for the lecture's own. */
-export function schemesNeed(options: SplineOptions, keys?: readonly Key[] | UniformKeys): string | null {
+/** What in a spline needs the schemes: the option, or its keys, and words for a message. */
+export interface SchemesNeed {
+  readonly on: 'interpolation' | 'extrapolation' | 'tangents' | 'keys';
+  readonly words: string;
+}
+
+/** What in these options or keys needs the schemes, or null for the lecture's own. */
+export function schemesNeed(options: SplineOptions, keys?: readonly Key[] | UniformKeys): SchemesNeed | null {
   const { interpolation, extrapolation, tangents = 'uniform' } = options;
-  if (interpolation === 'natural' || interpolation === 'b-spline') return `interpolation '${interpolation}'`;
-  if (extrapolation !== undefined && isCycle(extrapolation)) return `extrapolation '${extrapolation}'`;
+  if (interpolation === 'natural' || interpolation === 'b-spline') return { on: 'interpolation', words: `interpolation '${interpolation}'` };
+  if (extrapolation !== undefined && isCycle(extrapolation)) return { on: 'extrapolation', words: `extrapolation '${extrapolation}'` };
   const rule = typeof tangents === 'string' ? tangents : tangents.rule;
-  if (rule !== 'uniform' && rule !== 'time-scaled') return `tangents '${rule}'`;
+  if (rule !== 'uniform' && rule !== 'time-scaled') return { on: 'tangents', words: `tangents '${rule}'` };
   const own = Array.isArray(keys) ? (keys as readonly Key[]).findIndex(hasOwnFields) : -1;
-  if (own >= 0) return `key ${own}'s own fields`;
+  if (own >= 0) return { on: 'keys', words: `key ${own}'s own fields` };
   return null;
 }
 
@@ -86,7 +92,7 @@ export function schemesNeed(options: SplineOptions, keys?: readonly Key[] | Unif
 export function requireSchemes(options: ResolvedOptions, keys: readonly Key[] | UniformKeys): void {
   if (registered !== null) return;
   const need = schemesNeed(options, keys);
-  if (need !== null) throw new SchemesNotLoaded(need);
+  if (need !== null) throw new SchemesNotLoaded(need.words);
 }
 
 /** The registered schemes: for code that runs only on a spline requireSchemes let through. */

@@ -172,11 +172,13 @@ const DIST = resolve(import.meta.dirname, '../../dist');
 // draw before printing). 43.00 KB demo first load (−0.48), 118.63 KB with every chunk; 44.64 KB spline-lookup.js
 // (−0.18: −0.42 the report, +0.24 loading), 112.26 KB with its chunks (+0.31), 109.91 KB the one file (+0.33: loading),
 // 54.76 KB embed.html. Then V8's compile hint, a first line on each file a page's first render runs
-// (scripts/compile-hint.ts): about 30 B each; the demo's budget with every chunk 118.8.
+// (scripts/compile-hint.ts): about 30 B each; the demo's budget with every chunk 118.8. Then the schemes' need
+// naming its option or the keys rather than the element reading them off its words: 118.83 KB and 112.32 KB with
+// every chunk, budgets 118.9 and 112.4.
 const DEMO_FIRST_BUDGET = 45 * 1024;
-const DEMO_ALL_BUDGET = 118.8 * 1024;
+const DEMO_ALL_BUDGET = 118.9 * 1024;
 const EMBED_BUDGET = 45 * 1024;
-const EMBED_ALL_BUDGET = 112.3 * 1024;
+const EMBED_ALL_BUDGET = 112.4 * 1024;
 const EMBED_CSS_BUDGET = 5.2 * 1024;
 const EMBED_SINGLE_BUDGET = 110.0 * 1024;
 // embed.html's module is the element too: with its parts as chunks, its first load fell from 108.88 KB
