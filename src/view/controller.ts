@@ -138,6 +138,10 @@ export function createController(initial: AppState, drawing: Drawing, options: C
    * state of that moment. Nothing is recorded before: a change that waited is one undo entry, and a
    * failed load keeps the last good state.
    */
+  /** The loader of the code an error says is still to come (undefined if this figure has none for it); null for any other error. */
+  const loaderFor = (e: unknown): (() => Promise<unknown>) | undefined | null =>
+    e instanceof SchemesNotLoaded ? options.loadSchemes : e instanceof EditsNotLoaded ? loadEdits : e instanceof InteractionNotLoaded ? loadInteraction : null;
+
   function whenLoaded(run: () => void): void {
     // Behind a load every later change waits its turn: a fast drag's moves and its end apply in order, as one undo entry.
     if (queued) {
@@ -147,7 +151,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
     try {
       run();
     } catch (e) {
-      const load = e instanceof SchemesNotLoaded ? options.loadSchemes : e instanceof EditsNotLoaded ? loadEdits : e instanceof InteractionNotLoaded ? loadInteraction : undefined;
+      const load = loaderFor(e);
       if (!load) throw e;
       const waiting = [run];
       queued = waiting;
@@ -166,7 +170,7 @@ export function createController(initial: AppState, drawing: Drawing, options: C
             try {
               later();
             } catch (e) {
-              if (!(e instanceof SchemesNotLoaded || e instanceof EditsNotLoaded || e instanceof InteractionNotLoaded)) throw e;
+              if (loaderFor(e) === null) throw e;
             }
           }
           // The menus show the state again, not the choice that could not be applied.
