@@ -180,6 +180,11 @@ export class SplineLookupElement extends HTMLElement {
   /** Sizing needs nothing here: the figure's own ResizeObserver follows its container's width. */
   connectedCallback(): void {
     this.#upgradeProperties();
+    this.#drawOrWait();
+  }
+
+  /** Drawn now, or, loading="lazy", once it comes within a screen of the view. */
+  #drawOrWait(): void {
     if (!layoutOf(this).layout.lazy) return this.#draw();
     // The sync an upgrade's attribute callbacks queued waits too.
     this.#pending = false;
@@ -224,7 +229,7 @@ export class SplineLookupElement extends HTMLElement {
   attributeChangedCallback(_name: string, old: string | null, value: string | null): void {
     if (this.#writing || old === value || !this.isConnected) return;
     // A lazy figure reads its attributes when it is drawn; one made eager is drawn now.
-    if (SplineLookupElement.#waiting.has(this)) return this.connectedCallback();
+    if (SplineLookupElement.#waiting.has(this)) return this.#drawOrWait();
     this.#failed.clear();
     // Coalesce: a script setting keys then t gets one update (and one event), not a transient error.
     if (this.#pending) return;
@@ -457,7 +462,7 @@ export class SplineLookupElement extends HTMLElement {
       }
       if (menusMissing) errors.push({ param: 'controls', message: `controls: the toolbar and the Views group could not be loaded (${why}); showing the figure without them, the next change tries again` });
       if (need !== null && !schemesLoaded()) {
-        errors.push({ param: need.param, message: `${need.param}: the code for ${need.words} could not be loaded (${why}); showing the ${previous ? 'last state' : 'worked example'}, the next change tries again` });
+        errors.push({ param: need.on, message: `${need.on}: the code for ${need.words} could not be loaded (${why}); showing the ${previous ? 'last state' : 'worked example'}, the next change tries again` });
         state = previous ?? DEFAULT_STATE;
       }
     }
