@@ -106,8 +106,9 @@ export function readLayout<P extends string>(
   }
   // As HTML's enumerated attributes: any case.
   const loading = get('loading');
-  const lazy = loading?.toLowerCase() === 'lazy';
-  if (loading !== null && !lazy && loading.toLowerCase() !== 'eager') {
+  const kind = loading?.toLowerCase();
+  const lazy = kind === 'lazy';
+  if (loading !== null && !lazy && kind !== 'eager') {
     errors.push({ param: 'loading', message: `loading: ${JSON.stringify(loading.slice(0, 30))} is not eager or lazy` });
   }
   return { layout: { panels, editable, height, lazy }, errors };

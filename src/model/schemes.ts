@@ -8,12 +8,12 @@ import type { Param } from './parse';
  * or a compare= entry. The attribute (or URL parameter) that asks for it, and words for a message;
  * null when the lecture's own math draws it.
  */
-export function stateSchemesNeed(state: AppState): { readonly param: Param; readonly words: string } | null {
+export function stateSchemesNeed(state: AppState): { readonly on: Param; readonly words: string } | null {
   const { keys, options } = splineInput(state);
   const own = schemesNeed(options, keys);
-  if (own !== null) return { param: own.on, words: own.words };
+  if (own !== null) return own;
   const entry = (state.compare ?? []).find((e) => schemesNeed(compareOptions(e, state.extrapolation)) !== null);
-  return entry === undefined ? null : { param: 'compare', words: `compare '${entry}'` };
+  return entry === undefined ? null : { on: 'compare', words: `compare '${entry}'` };
 }
 
 /** SchemesNotLoaded when the state needs the schemes and they are not registered: the figure loads them, then applies it. */
